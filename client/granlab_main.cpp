@@ -1,0 +1,25 @@
+// granlab: the command-line client. Exit codes: `granlab help exit-codes`.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "engine/engine_version.hpp"
+#include "scene_commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"granlab: simulate and analyse the horizontally shaken granular layer"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  auto* version = app.add_subcommand("version", "print the client and engine versions");
+  version->callback([] {
+    std::cout << "granlab " << GRANLAB_VERSION << " (engine " << granlab::kEngineVersion << ")\n";
+  });
+  granlab::add_scene_commands(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 1;
+  }
+  return exit_code;
+}

@@ -1,0 +1,101 @@
+#include "scene_commands.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <iterator>
+
+#include "engine/effect_set.hpp"
+#include "engine/engine_version.hpp"
+#include "engine/run_parameters.hpp"
+#include "scene/field_error.hpp"
+#include "scene/scene_canonical.hpp"
+#include "scene/scene_json.hpp"
+
+namespace granlab {
+
+namespace {
+
+struct SceneArgs {
+  std::string path;
+  bool json = false;
+};
+
+std::string read_all(const std::string& path) {
+  if (path == "-") return {std::istreambuf_iterator<char>(std::cin), {}};
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+nlohmann::json derived_json(const Scene& scene) {
+  const RunParameters p = derive_run_parameters(scene);
+  return {{"dt", p.dt},
+          {"dt_stable", p.dt_stable},
+          {"t_contact", p.t_contact},
+          {"t_contact_bottom", p.t_contact_bottom},
+          {"steps_per_contact", p.steps_per_contact},
+          {"damping_ratio", p.damping_ratio},
+          {"gamma_n_mean_pair", p.gamma_n_mean},
+          {"gamma_s", {{"value", p.gamma_s}, {"cap", p.gamma_s_cap}, {"capped", p.gamma_s_capped}}},
+          {"bottom_spheres", p.bottom_spheres},
+          {"drive_steps", p.drive_steps},
+          {"settle_max_steps", p.settle_max_steps},
+          {"sample_interval", p.sample_interval},
+          {"effects", to_json(effects_for(scene))}};
+}
+
+int check(const SceneArgs& a) {
+  try {
+    const Scene scene = parse_scene_text(read_all(a.path));
+    nlohmann::json out = {{"valid", true},
+                          {"scene_hash", scene_hash(scene)},
+                          {"engine_version", kEngineVersion},
+                          {"scene", nlohmann::json::parse(canonical_text(scene))},
+                          {"derived", derived_json(scene)}};
+    if (a.json) {
+      std::cout << out.dump(2) << "\n";
+    } else {
+      const auto& d = out["derived"];
+      std::cout << "scene ok\n"
+                << "  hash      " << out["scene_hash"].get<std::string>() << "\n"
+                << "  kernel    " << d["effects"]["kernel"].get<std::string>() << "\n"
+                << "  dt        " << d["dt"].get<double>() << " s (stable up to "
+                << d["dt_stable"].get<double>() << " s; t_c = " << d["t_contact"].get<double>()
+                << " s)\n"
+                << "  gamma_s   " << d["gamma_s"]["value"].get<double>() << " N s/m"
+                << (d["gamma_s"]["capped"].get<bool>() ? " (the stable cap)" : "") << "\n"
+                << "  steps     " << d["drive_steps"].get<long long>() << " driven + up to "
+                << d["settle_max_steps"].get<long long>() << " settling\n";
+    }
+    return 0;
+  } catch (const InvalidInput& e) {
+    if (a.json) {
+      nlohmann::json errs = nlohmann::json::array();
+      for (const auto& fe : e.errors())
+        errs.push_back({{"path", fe.path}, {"value", fe.value}, {"allowed", fe.allowed}});
+      std::cout << nlohmann::json{{"valid", false}, {"errors", errs}}.dump(2) << "\n";
+    } else {
+      std::cerr << "scene refused:\n";
+      for (const auto& fe : e.errors()) std::cerr << "  " << fe.message() << "\n";
+    }
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "granlab: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+
+void add_scene_commands(CLI::App& app, int& exit_code) {
+  auto* scene = app.add_subcommand("scene", "work with scene files offline");
+  scene->require_subcommand(1);
+  auto args = std::make_shared<SceneArgs>();
+  auto* chk = scene->add_subcommand(
+      "check", "validate a scene; print its hash, kernel, dt and cost (exit 2 if refused)");
+  chk->add_option("file", args->path, "scene JSON file, or - for standard input")->required();
+  chk->add_flag("--json", args->json, "machine-readable output");
+  chk->callback([args, &exit_code] { exit_code = check(*args); });
+}
+
+}  // namespace granlab

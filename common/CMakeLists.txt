@@ -1,0 +1,34 @@
+# granlab_common: what the server and the client share. No networking, no files, no database:
+# the scene, the engine and the analysis are plain libraries.
+add_library(granlab_common STATIC
+  scene/field_error.cpp
+  scene/json_object_reader.cpp
+  scene/scene_presets.cpp
+  scene/scene_json.cpp
+  scene/scene_validate.cpp
+  scene/scene_canonical.cpp
+  scene/sha256.cpp
+  engine/stability_bound.cpp
+  engine/run_parameters.cpp
+  engine/effect_set.cpp
+  engine/initial_packing.cpp
+  engine/neighbor_list.cpp
+  engine/force_kernel_dispatch.cpp
+  engine/force_kernel_bottom_glued_row.cpp
+  engine/force_kernel_bottom_flat.cpp
+  engine/force_kernel_bottom_none.cpp
+  engine/integrator_dispatch.cpp
+  engine/simulation.cpp
+  engine/measurement.cpp
+  engine/watchdog.cpp
+  engine/engine_run.cpp
+  analysis/cycle_averages.cpp
+)
+target_include_directories(granlab_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(granlab_common PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen granlab_flags)
+# The engine's loops are the product: full optimisation whatever the build type.
+target_compile_options(granlab_common PRIVATE -O3)
+# GCC 12 reports a false -Wmaybe-uninitialized inside its own AVX-512 headers when Eigen's
+# eigenvalue solver is vectorised; the warning is about the compiler's header, not our code.
+set_source_files_properties(engine/stability_bound.cpp PROPERTIES COMPILE_OPTIONS
+  -Wno-maybe-uninitialized)

@@ -1,0 +1,44 @@
+// E_kin and T_gran as the paper defines them: the sampled signals averaged over whole drive
+// cycles after a transient (SPEC section 5). The uncertainty is the cycle-to-cycle scatter.
+#pragma once
+
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/sample.hpp"
+
+namespace granlab {
+
+// A number with its standard error; sigma is NaN when it cannot be estimated (one cycle).
+struct Estimate {
+  double value = 0;
+  double sigma = 0;
+  int count = 0;  // independent pieces it was estimated from
+};
+nlohmann::json to_json(const Estimate& e);
+
+struct CycleMean {
+  int cycle = 0;
+  int samples = 0;
+  double e_kin = 0, t_gran = 0;
+};
+
+class CycleAverager final : public SampleSink {
+ public:
+  void on_sample(const Sample& s) override;
+  const std::vector<CycleMean>& cycles() const { return cycles_; }
+  // Mean over cycles [first, first + count) of the per-cycle means, with the standard error.
+  Estimate e_kin(int first, int count) const;
+  Estimate t_gran(int first, int count) const;
+
+ private:
+  Estimate over(int first, int count, double CycleMean::*field) const;
+  std::vector<CycleMean> cycles_;
+  std::vector<double> sum_e_, sum_t_;
+};
+
+// Mean and standard error of independent values.
+Estimate mean_with_error(const std::vector<double>& values);
+
+}  // namespace granlab

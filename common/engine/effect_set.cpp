@@ -1,0 +1,50 @@
+#include "engine/effect_set.hpp"
+
+namespace granlab {
+
+EffectSet effects_for(const Scene& s) {
+  EffectSet e;
+  e.bottom = s.bottom.kind;
+  e.friction_grain = s.friction.mu > 0.0;
+  e.friction_bottom = s.friction.mu_wall > 0.0 && s.bottom.kind != BottomKind::none;
+  e.rotation = s.rotation.enabled && (e.friction_grain || e.friction_bottom);
+  e.gravity = s.gravity.g > 0.0;
+  e.normal_clipping = s.contact.clip_normal;
+  e.drive = s.drive.kind;
+  e.law = s.contact.law;
+  e.damping = s.contact.damping;
+  e.integrator = s.integrator.kind;
+  return e;
+}
+
+nlohmann::json to_json(const EffectSet& e) {
+  return {{"friction_grain", e.friction_grain},
+          {"friction_bottom", e.friction_bottom},
+          {"rotation", e.rotation},
+          {"gravity", e.gravity},
+          {"normal_clipping", e.normal_clipping},
+          {"drive", to_string(e.drive)},
+          {"bottom", to_string(e.bottom)},
+          {"contact_law", to_string(e.law)},
+          {"damping", to_string(e.damping)},
+          {"integrator", to_string(e.integrator)},
+          {"kernel", kernel_name(e)}};
+}
+
+std::string kernel_name(const EffectSet& e) {
+  std::string k = std::string(to_string(e.law)) + "/" + to_string(e.damping);
+  if (e.friction_grain || e.friction_bottom) {
+    k += "+friction(";
+    k += e.friction_grain ? (e.friction_bottom ? "grain,bottom" : "grain") : "bottom";
+    k += ")";
+  }
+  if (e.rotation) k += "+rotation";
+  if (e.normal_clipping) k += "+clipping";
+  k += std::string("+bottom:") + to_string(e.bottom);
+  if (e.gravity) k += "+gravity";
+  if (e.drive != DriveKind::none) k += std::string("+drive:") + to_string(e.drive);
+  k += std::string("+") + to_string(e.integrator);
+  return k;
+}
+
+}  // namespace granlab

@@ -1,0 +1,206 @@
+#include "engine/engine_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <numbers>
+
+#include "engine/engine_version.hpp"
+#include "engine/measurement.hpp"
+#include "engine/simulation.hpp"
+
+namespace granlab {
+
+namespace {
+
+// Watchdogs, cancellation and progress every this many steps: ~10 ms at full speed.
+constexpr std::int64_t kCheckEvery = 16384;
+
+struct Cancelled {};
+
+double cpu_now() { return double(std::clock()) / CLOCKS_PER_SEC; }
+
+class PhaseRunner {
+ public:
+  PhaseRunner(Simulation& sim, const RunControl& ctl, RunResult& r) : sim_(sim), ctl_(ctl), r_(r) {}
+
+  void poll(const char* phase, std::int64_t done_before) {
+    if (ctl_.cancel && ctl_.cancel->load(std::memory_order_relaxed)) throw Cancelled{};
+    if (ctl_.on_progress) {
+      const RunParameters& p = r_.params;
+      Progress pr;
+      pr.phase = phase;
+      pr.steps_done = done_before + sim_.step();
+      const double settle = std::string_view(phase) == "settle" ? double(p.settle_max_steps)
+                                                                : double(r_.settle_steps);
+      pr.steps_planned = settle + double(ctl_.drive_steps ? *ctl_.drive_steps : p.drive_steps);
+      ctl_.on_progress(pr);
+    }
+  }
+
+  // Under gravity until the mean kinetic energy per grain falls below the tolerance.
+  void settle() {
+    const Scene& sc = sim_.scene();
+    const RunParameters& p = r_.params;
+    BodyForceModel body;
+    body.gy = -sc.gravity.g;
+    sim_.set_body_force(body);
+    sim_.reset_clock();
+    sim_.restart();
+    Watchdog wd(sim_, false, "settle");
+    const double tolerance =
+        sc.settle.kinetic_tolerance * p.mass_mean * sc.gravity.g * sc.grains.diameter;
+    // A layer that is still falling gains more than the tolerance within 0.1 ms; checking
+    // every millisecond therefore never mistakes the start of a fall for rest.
+    const std::int64_t every = std::max<std::int64_t>(1000, std::llround(1e-3 / p.dt));
+    for (;;) {
+      std::int64_t left = every;
+      while (left > 0) {
+        const std::int64_t chunk = std::min(left, kCheckEvery);
+        sim_.advance(chunk);
+        left -= chunk;
+        wd.check(sim_);
+        poll("settle", 0);
+      }
+      const double ke = measure(sim_.state(), sim_.contacts()).e_kin;  // per grain
+      if (ke < tolerance) break;
+      if (sim_.step() >= p.settle_max_steps)
+        wd.trip(sim_, -1, "kinetic_energy", ke, tolerance,
+                "the layer did not settle within settle.max_time = " +
+                    std::to_string(sc.settle.max_time) +
+                    " s (kinetic energy per grain still above settle.kinetic_tolerance)");
+    }
+    r_.settle_steps = sim_.step();
+  }
+
+  void drive(SampleSink& sink) {
+    const Scene& sc = sim_.scene();
+    const RunParameters& p = r_.params;
+    const double omega = 2.0 * std::numbers::pi * sc.drive.frequency;
+    BodyForceModel body;
+    body.gy = -sc.gravity.g;
+    if (sc.drive.kind != DriveKind::none) {
+      body.omega = omega;
+      const double a = sc.drive.amplitude * omega * omega;  // -X''(t) = A0 w^2 sin(w t)
+      (sc.drive.kind == DriveKind::horizontal ? body.drive_x : body.drive_y) = a;
+      // X(t) = A0 sin(w t): the container starts at full speed, the grains at rest in the lab.
+      const double kick = sc.drive.amplitude * omega;
+      auto& v = sc.drive.kind == DriveKind::horizontal ? sim_.state().vx : sim_.state().vy;
+      for (double& vi : v) vi -= kick;
+    }
+    sim_.set_body_force(body);
+    sim_.reset_clock();
+    sim_.restart();
+    Watchdog wd(sim_, sc.drive.kind != DriveKind::none, "drive");
+
+    const std::int64_t total = ctl_.drive_steps ? *ctl_.drive_steps : p.drive_steps;
+    const std::int64_t k = p.sample_interval;
+    CycleAverager averager;
+    auto emit = [&] {
+      Sample s = measure(sim_.state(), sim_.contacts());
+      s.step = sim_.step();
+      s.time = sim_.time();
+      s.cycle = int(std::floor(s.time * sc.drive.frequency));
+      sink.on_sample(s);
+      averager.on_sample(s);
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    emit();
+    std::int64_t last_check = 0;
+    while (sim_.step() < total) {
+      const std::int64_t next_sample = (sim_.step() / k + 1) * k;
+      const std::int64_t target = std::min({total, next_sample, last_check + kCheckEvery});
+      sim_.advance(target - sim_.step());
+      if (sim_.step() % k == 0) emit();
+      if (sim_.step() - last_check >= kCheckEvery || sim_.step() == total) {
+        last_check = sim_.step();
+        wd.check(sim_);
+        poll("drive", r_.settle_steps);
+      }
+    }
+    r_.drive_wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r_.drive_steps = sim_.step();
+    r_.cycles = averager.cycles();
+    // Only cycles that ran to their end count.
+    const int complete = int(std::floor(double(total) * p.dt * sc.drive.frequency + 1e-9));
+    const int first = std::min(sc.run.transient_cycles, complete);
+    const int count = ctl_.drive_steps ? complete - first
+                                       : std::min(sc.run.measured_cycles, complete - first);
+    r_.e_kin = averager.e_kin(first, count);
+    r_.t_gran = averager.t_gran(first, count);
+  }
+
+ private:
+  Simulation& sim_;
+  const RunControl& ctl_;
+  RunResult& r_;
+};
+
+}  // namespace
+
+const char* to_string(RunStatus s) {
+  switch (s) {
+    case RunStatus::completed: return "completed";
+    case RunStatus::cancelled: return "cancelled";
+    case RunStatus::watchdog: return "stopped_by_watchdog";
+  }
+  return "?";
+}
+
+RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = cpu_now();
+  RunResult r;
+  r.effects = ctl.effects ? *ctl.effects : effects_for(scene);
+  const std::vector<GrainInit> grains =
+      ctl.initial_state ? *ctl.initial_state : initial_packing(scene);
+  Simulation sim(scene, r.effects, grains);
+  r.params = sim.parameters();
+  PhaseRunner runner(sim, ctl, r);
+  try {
+    if (scene.gravity.g > 0.0 && (!ctl.initial_state || ctl.settle_initial_state)) runner.settle();
+    runner.drive(sink);
+  } catch (const WatchdogTrip& t) {
+    r.status = RunStatus::watchdog;
+    r.watchdog = t.diagnostic();
+  } catch (const Cancelled&) {
+    r.status = RunStatus::cancelled;
+  }
+  r.neighbor_builds = sim.neighbors().builds();
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  r.cpu_seconds = cpu_now() - cpu0;
+  return r;
+}
+
+nlohmann::json to_json(const RunResult& r) {
+  const RunParameters& p = r.params;
+  nlohmann::json cycles = nlohmann::json::array();
+  for (const auto& c : r.cycles)
+    cycles.push_back({{"cycle", c.cycle}, {"samples", c.samples}, {"e_kin", c.e_kin},
+                      {"t_gran", c.t_gran}});
+  nlohmann::json j = {
+      {"status", to_string(r.status)},
+      {"engine_version", kEngineVersion},
+      {"e_kin", to_json(r.e_kin)},
+      {"t_gran", to_json(r.t_gran)},
+      {"steps", r.settle_steps + r.drive_steps},
+      {"settle_steps", r.settle_steps},
+      {"drive_steps", r.drive_steps},
+      {"dt", p.dt},
+      {"t_contact", p.t_contact},
+      {"steps_per_contact", p.steps_per_contact},
+      {"dt_stable", p.dt_stable},
+      {"gamma_s", {{"value", p.gamma_s}, {"cap", p.gamma_s_cap}, {"capped", p.gamma_s_capped}}},
+      {"wall_seconds", r.wall_seconds},
+      {"cpu_seconds", r.cpu_seconds},
+      {"steps_per_second",
+       r.drive_wall_seconds > 0 ? double(r.drive_steps) / r.drive_wall_seconds : 0.0},
+      {"neighbor_builds", r.neighbor_builds},
+      {"effects", to_json(r.effects)},
+      {"cycles", cycles}};
+  if (r.watchdog) j["watchdog"] = to_json(*r.watchdog);
+  return j;
+}
+
+}  // namespace granlab

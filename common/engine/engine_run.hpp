@@ -1,0 +1,60 @@
+// A scene from start to finish: build the grains, settle them under gravity, kick the layer
+// (the container starts at full speed A0 w), drive it for the scene's cycles while sampling,
+// and average the order parameters over the measured cycles.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/cycle_averages.hpp"
+#include "engine/effect_set.hpp"
+#include "engine/initial_packing.hpp"
+#include "engine/run_parameters.hpp"
+#include "engine/sample.hpp"
+#include "engine/watchdog.hpp"
+#include "scene/scene.hpp"
+
+namespace granlab {
+
+struct Progress {
+  const char* phase = "";     // "settle" or "drive"
+  std::int64_t steps_done = 0;  // in all phases
+  double steps_planned = 0;     // settling counted at its maximum until it ends
+};
+
+struct RunControl {
+  const std::atomic<bool>* cancel = nullptr;  // checked every few thousand steps
+  std::function<void(const Progress&)> on_progress;
+  std::optional<std::int64_t> drive_steps;  // run exactly this many driven steps
+  std::optional<std::vector<GrainInit>> initial_state;  // instead of the generated packing
+  bool settle_initial_state = true;  // settle even a given state (skipped when it is at rest)
+  std::optional<EffectSet> effects;  // instead of effects_for(scene)
+};
+
+enum class RunStatus { completed, cancelled, watchdog };
+const char* to_string(RunStatus);
+
+struct RunResult {
+  RunStatus status = RunStatus::completed;
+  RunParameters params;
+  EffectSet effects;
+  std::int64_t settle_steps = 0, drive_steps = 0;
+  std::int64_t neighbor_builds = 0;
+  Estimate e_kin, t_gran;  // over the measured cycles (count 0 when none completed)
+  std::vector<CycleMean> cycles;
+  double wall_seconds = 0, cpu_seconds = 0;
+  double drive_wall_seconds = 0;  // the driven phase alone (steps_per_second)
+  std::optional<WatchdogDiagnostic> watchdog;
+};
+
+RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& control = {});
+
+nlohmann::json to_json(const RunResult& r);
+
+}  // namespace granlab

@@ -1,0 +1,5 @@
+#include "engine/force_kernel_instances.hpp"
+
+namespace granlab {
+GRANLAB_FORCE_KERNELS_FOR(BottomKind::flat)
+}  // namespace granlab

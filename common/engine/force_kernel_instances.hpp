@@ -1,0 +1,43 @@
+// Instantiates ContactForceKernel for every valid effect combination with one bottom kind.
+// Included by the three force_kernel_bottom_*.cpp files only (split to compile in parallel).
+#pragma once
+
+#include "engine/compile_time_switch.hpp"
+#include "engine/force_kernel.hpp"
+
+namespace granlab {
+
+template <BottomKind Bottom>
+std::unique_ptr<ForceKernel> make_force_kernel_for(const EffectSet& e, const ForceParams& p);
+
+template <BottomKind Bottom, class Law>
+std::unique_ptr<ForceKernel> make_with_law(const EffectSet& e, const ForceParams& p) {
+  return with_flag(e.normal_clipping, [&](auto clip) {
+    return with_flag(e.friction_grain, [&](auto fg) {
+      return with_flag(e.friction_bottom, [&](auto fb) {
+        return with_flag(e.rotation, [&](auto rot) -> std::unique_ptr<ForceKernel> {
+          constexpr bool kFg = decltype(fg)::value, kFb = decltype(fb)::value,
+                         kRot = decltype(rot)::value, kClip = decltype(clip)::value;
+          // Rotation without any tangential force, or bottom friction without a bottom, is
+          // never requested (effects_for) and so never compiled.
+          if constexpr ((kRot && !kFg && !kFb) || (kFb && Bottom == BottomKind::none)) {
+            return nullptr;
+          } else {
+            return std::make_unique<ContactForceKernel<Law, kFg, kFb, kRot, Bottom, kClip>>(p);
+          }
+        });
+      });
+    });
+  });
+}
+
+#define GRANLAB_FORCE_KERNELS_FOR(BOTTOM)                                                       \
+  template <>                                                                                   \
+  std::unique_ptr<ForceKernel> make_force_kernel_for<BOTTOM>(const EffectSet& e,                \
+                                                             const ForceParams& p) {            \
+    if (e.damping == DampingModel::per_pair)                                                    \
+      return make_with_law<BOTTOM, LinearSpringDashpot<PerPairDamping>>(e, p);                  \
+    return make_with_law<BOTTOM, LinearSpringDashpot<MeanPairDamping>>(e, p);                   \
+  }
+
+}  // namespace granlab

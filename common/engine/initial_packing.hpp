@@ -1,0 +1,23 @@
+// The grains before settling: diameters drawn from the seeded generator, centres on
+// `layers` zig-zag rows above the bottom, no two grains touching (SPEC section 2: "placed
+// as two layers, then settled under gravity").
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "scene/scene.hpp"
+
+namespace granlab {
+
+struct GrainInit {
+  double x = 0, y = 0, radius = 0;
+  double vx = 0, vy = 0, w = 0;
+};
+
+std::vector<GrainInit> initial_packing(const Scene& scene);
+
+// Height of the bottom's top surface (y of the highest bottom point).
+double bottom_top(const Scene& scene);
+
+}  // namespace granlab

@@ -1,0 +1,17 @@
+#include "engine/compile_time_switch.hpp"
+#include "engine/integrator_gear5.hpp"
+#include "engine/integrator_verlet.hpp"
+
+namespace granlab {
+
+std::unique_ptr<Integrator> make_integrator(const EffectSet& e, double dt, std::size_t n) {
+  return with_flag(e.rotation, [&](auto rot) {
+    return with_flag(e.body_force(), [&](auto body) -> std::unique_ptr<Integrator> {
+      constexpr bool kRot = decltype(rot)::value, kBody = decltype(body)::value;
+      if (e.integrator == IntegratorKind::gear5) return std::make_unique<Gear5<kRot, kBody>>(dt, n);
+      return std::make_unique<VelocityVerlet<kRot, kBody>>(dt);
+    });
+  });
+}
+
+}  // namespace granlab

@@ -1,0 +1,147 @@
+#include "engine/run_parameters.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/stability_bound.hpp"
+#include "scene/field_error.hpp"
+
+namespace granlab {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+double sphere_mass(double diameter, double density) {
+  return density * kPi * diameter * diameter * diameter / 6.0;
+}
+
+// Contacts on one disk of radius r_max by disks of radius r_min (the most a grain can have).
+double max_contacts(double r_min, double r_max) {
+  const double half_angle = std::asin(r_min / (r_max + r_min));
+  return std::max(kMaxContactsPerGrain, std::floor(kPi / half_angle));
+}
+
+std::string num(double x) { return nlohmann::json(x).dump(); }
+
+}  // namespace
+
+double damping_ratio_for(double e) {
+  if (e <= 0.0) return 1.0;
+  if (e >= 1.0) return 0.0;
+  const double l = std::log(e);
+  return -l / std::sqrt(kPi * kPi + l * l);
+}
+
+RunParameters derive_run_parameters(const Scene& s) {
+  RunParameters p;
+  const double d_min = s.grains.diameter - s.grains.diameter_spread;
+  const double d_max = s.grains.diameter + s.grains.diameter_spread;
+  p.mass_mean = sphere_mass(s.grains.diameter, s.grains.density);
+  p.mass_min = sphere_mass(d_min, s.grains.density);
+  p.radius_max = 0.5 * d_max;
+  const double kn = s.contact.kn;
+  const double zeta = damping_ratio_for(s.contact.restitution);
+  p.damping_ratio = zeta;
+
+  // Contact time of a linear spring-dashpot: pi / sqrt(w0^2 - eta^2), eta = zeta w0.
+  auto contact_time = [&](double m_eff) {
+    const double w0 = std::sqrt(kn / m_eff);
+    return zeta < 1.0 ? kPi / (w0 * std::sqrt(1.0 - zeta * zeta)) : kPi / w0;
+  };
+  const double m_eff_mean = 0.5 * p.mass_mean;
+  p.omega0_mean = std::sqrt(kn / m_eff_mean);
+  p.t_contact = contact_time(m_eff_mean);
+  p.t_contact_bottom = contact_time(p.mass_mean);
+  p.gamma_n_mean = 2.0 * zeta * std::sqrt(kn * m_eff_mean);
+
+  p.dt = s.integrator.dt ? *s.integrator.dt : p.t_contact / *s.integrator.steps_per_contact;
+  p.steps_per_contact = p.t_contact / p.dt;
+
+  p.period = 1.0 / s.drive.frequency;
+  p.settle_max_steps = std::int64_t(std::ceil(s.settle.max_time / p.dt));
+  p.drive_steps = std::int64_t(
+      std::llround((s.run.transient_cycles + s.run.measured_cycles) * p.period / p.dt));
+  p.transient_steps = std::int64_t(std::llround(s.run.transient_cycles * p.period / p.dt));
+  p.sample_interval =
+      std::max<std::int64_t>(1, std::int64_t(p.period / (p.dt * s.run.samples_per_cycle)));
+  p.planned_steps = double(p.settle_max_steps) + double(p.drive_steps);
+
+  // Stiffest collective mode (Gershgorin over the contacts of the smallest grain).
+  const double z = max_contacts(0.5 * d_min, 0.5 * d_max);
+  const double omega_max = std::sqrt(2.0 * z * kn / p.mass_min);
+  const double eta_max = s.contact.damping == DampingModel::per_pair
+                             ? 2.0 * z * zeta * std::sqrt(kn / p.mass_min)
+                             : z * p.gamma_n_mean / p.mass_min;
+  p.dt_stable = max_stable_step(s.integrator.kind, omega_max, eta_max, p.planned_steps);
+
+  // Tangential dashpot: d v_s/dt = -gamma_s v_s / m_t, 1/m_t = (1 + r^2 m/I)(1/m_i + 1/m_j);
+  // capped so that even a grain with z such contacts stays within the integrator's bound.
+  const double inertia_factor = s.rotation.enabled ? 3.5 : 1.0;  // 1 + r^2 m / I, I = 2/5 m r^2
+  const double m_t_min = p.mass_min / (2.0 * inertia_factor);
+  p.gamma_s_cap = max_stable_damping(s.integrator.kind) / z * m_t_min / p.dt;
+  if (!s.friction.gamma_s || *s.friction.gamma_s >= p.gamma_s_cap) {
+    p.gamma_s = p.gamma_s_cap;
+    p.gamma_s_capped = true;
+  } else {
+    p.gamma_s = *s.friction.gamma_s;
+  }
+
+  if (s.bottom.kind == BottomKind::glued_row) {
+    p.bottom_spheres = int(std::lround(s.channel.length / s.bottom.diameter));
+    p.bottom_spacing = s.channel.length / p.bottom_spheres;
+  }
+  return p;
+}
+
+void check_feasible(const Scene& s) {
+  const RunParameters p = derive_run_parameters(s);
+  std::vector<FieldError> errors;
+  const char* dt_field = s.integrator.dt ? "integrator.dt" : "integrator.steps_per_contact";
+  const std::string dt_value =
+      s.integrator.dt ? num(*s.integrator.dt) : num(*s.integrator.steps_per_contact);
+
+  if (!(p.dt <= p.dt_stable)) {
+    std::ostringstream a;
+    a << "dt = " << p.dt << " s is above the stability bound " << p.dt_stable << " s of "
+      << to_string(s.integrator.kind) << " for this scene's stiffest mode (k_n = "
+      << s.contact.kn << " N/m, e_n = " << s.contact.restitution
+      << ", smallest grain, up to 6 contacts); allowed: dt <= " << p.dt_stable
+      << " s, i.e. steps_per_contact >= " << p.t_contact / p.dt_stable;
+    errors.push_back({dt_field, dt_value, a.str()});
+  }
+  if (s.gravity.g > 0.0 && s.bottom.kind != BottomKind::none) {
+    // A bottom-layer grain carries the layers above it.
+    const double overlap = s.grains.layers * p.mass_mean * s.gravity.g / s.contact.kn;
+    const double r_small = s.bottom.kind == BottomKind::glued_row
+                               ? 0.5 * s.bottom.diameter
+                               : 0.5 * (s.grains.diameter - s.grains.diameter_spread);
+    if (overlap >= s.watchdog.max_overlap * r_small) {
+      std::ostringstream a;
+      a << "a stiffer spring: the layers' weight would press grains " << overlap
+        << " m into the bottom, beyond watchdog.max_overlap x radius = "
+        << s.watchdog.max_overlap * r_small << " m; allowed: k_n > "
+        << s.grains.layers * p.mass_mean * s.gravity.g / (s.watchdog.max_overlap * r_small)
+        << " N/m";
+      errors.push_back({"contact.kn", num(s.contact.kn), a.str()});
+    }
+  }
+  if (p.planned_steps > s.run.max_steps) {
+    std::ostringstream a;
+    a << "a run of at most run.max_steps = " << s.run.max_steps << " steps; this scene plans "
+      << p.planned_steps << " (" << p.drive_steps << " driven + up to " << p.settle_max_steps
+      << " settling, dt = " << p.dt << " s): fewer cycles, a larger dt or a higher run.max_steps";
+    errors.push_back({"run.max_steps", num(s.run.max_steps), a.str()});
+  }
+  if (p.period / p.dt < s.run.samples_per_cycle) {
+    std::ostringstream a;
+    a << "at most one sample per step: " << std::floor(p.period / p.dt) << " steps per cycle";
+    errors.push_back({"run.samples_per_cycle", std::to_string(s.run.samples_per_cycle), a.str()});
+  }
+  if (!errors.empty()) throw InvalidInput(std::move(errors));
+}
+
+}  // namespace granlab

@@ -1,0 +1,56 @@
+// What the engine derives from a scene before it runs: time step, contact time, damping
+// coefficients, the tangential-damping cap, the step counts of each phase. Pure functions of
+// the scene, so the validator, the engine and the daemon's planner agree on them.
+#pragma once
+
+#include <cstdint>
+
+#include "scene/scene.hpp"
+
+namespace granlab {
+
+// z_max: a disk touches at most six disks at least as large as itself. Gershgorin's theorem
+// then bounds the stiffest collective mode of a packing by six times a single contact.
+inline constexpr double kMaxContactsPerGrain = 6.0;
+
+struct RunParameters {
+  // Grains.
+  double mass_mean = 0;  // kg, grain of the mean diameter
+  double mass_min = 0;   // kg, smallest grain
+  double radius_max = 0;
+  // Contact: damping ratio zeta = eta / w0, the same for every pair (per_pair model).
+  double damping_ratio = 0;
+  double omega0_mean = 0;   // rad/s, two mean grains
+  double t_contact = 0;     // s, two mean grains (the SPEC's t_c); pi/w0 when e_n = 0
+  double t_contact_bottom = 0;  // s, a mean grain on a glued sphere (or flat wall)
+  double gamma_n_mean = 0;  // N s/m, mean pair (used by the mean_pair model)
+  // Time step and its bound.
+  double dt = 0;
+  double dt_stable = 0;       // the largest stable dt for this scene's stiffest modes
+  double steps_per_contact = 0;  // t_contact / dt
+  // Tangential damping.
+  double gamma_s = 0;          // the value used, N s/m
+  double gamma_s_cap = 0;      // the largest stable value
+  bool gamma_s_capped = false;  // the scene asked for more (or "max")
+  // Bottom.
+  int bottom_spheres = 0;
+  double bottom_spacing = 0;  // m; centres at (k + 1/2) spacing, y = 0
+  // Phases.
+  double period = 0;  // 1 / f
+  std::int64_t settle_max_steps = 0;
+  std::int64_t transient_steps = 0;  // steps of the drive phase before measuring
+  std::int64_t drive_steps = 0;      // all steps of the drive phase
+  std::int64_t sample_interval = 0;  // steps between samples
+  double planned_steps = 0;          // settle_max_steps + drive_steps
+};
+
+RunParameters derive_run_parameters(const Scene& scene);
+
+// Refuses (InvalidInput) a scene the engine cannot run faithfully: dt above the stability
+// bound, springs so soft the layer sinks into the bottom, more steps than run.max_steps.
+void check_feasible(const Scene& scene);
+
+// e_n -> zeta = -ln e / sqrt(pi^2 + ln^2 e); e_n = 0 is the critically damped limit zeta = 1.
+double damping_ratio_for(double restitution);
+
+}  // namespace granlab

@@ -1,0 +1,85 @@
+#include "engine/simulation.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace granlab {
+
+Simulation::Simulation(const Scene& scene, const EffectSet& effects,
+                       const std::vector<GrainInit>& grains)
+    : scene_(scene), params_(derive_run_parameters(scene)), effects_(effects) {
+  force_params_.law.kn = scene.contact.kn;
+  force_params_.law.damping_coef = 2.0 * params_.damping_ratio * std::sqrt(scene.contact.kn);
+  force_params_.law.gamma_n = params_.gamma_n_mean;
+  force_params_.mu = scene.friction.mu;
+  force_params_.mu_wall = scene.friction.mu_wall;
+  force_params_.gamma_s = params_.gamma_s;
+  force_params_.bottom_radius = 0.5 * scene.bottom.diameter;
+  force_params_.bottom_spacing = params_.bottom_spacing;
+  force_params_.overlap_limit = scene.watchdog.max_overlap;
+
+  const std::size_t n = grains.size();
+  state_.resize(n);
+  double r_max = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const GrainInit& g = grains[i];
+    const double d = 2.0 * g.radius;
+    const double m = scene.grains.density * std::numbers::pi * d * d * d / 6.0;
+    state_.x[i] = g.x;
+    state_.y[i] = g.y;
+    state_.vx[i] = g.vx;
+    state_.vy[i] = g.vy;
+    state_.w[i] = g.w;
+    state_.radius[i] = g.radius;
+    state_.mass[i] = m;
+    state_.inv_mass[i] = 1.0 / m;
+    state_.inv_inertia[i] = 10.0 / (m * d * d);  // I = m d^2 / 10, solid sphere
+    // Against the bottom m_eff = m_i: the bottom's mass is infinite.
+    state_.gamma_n_bottom[i] = scene.contact.damping == DampingModel::per_pair
+                                   ? force_params_.law.damping_coef * std::sqrt(m)
+                                   : params_.gamma_n_mean;
+    r_max = std::max(r_max, g.radius);
+  }
+  // Skin: a tenth of the largest radius; rebuilds are cheap, long lists are not.
+  neighbors_.configure(scene.channel.length, r_max, 0.1 * r_max);
+  forces_ = make_force_kernel(effects_, force_params_);
+  integrator_ = make_integrator(effects_, params_.dt, n);
+  restart();
+}
+
+BodyAcceleration Simulation::body_at(std::int64_t step) const {
+  BodyAcceleration a{body_.gx, body_.gy};
+  if (body_.omega != 0.0) {
+    const double s = std::sin(body_.omega * (double(step) * params_.dt));
+    a.ax += body_.drive_x * s;
+    a.ay += body_.drive_y * s;
+  }
+  return a;
+}
+
+void Simulation::restart() {
+  neighbors_.build(state_);
+  forces_->compute(state_, neighbors_, tally_);
+  integrator_->prime(state_, body_at(step_));
+}
+
+void Simulation::advance(std::int64_t steps) {
+  BodyAcceleration a_now = body_at(step_);
+  for (std::int64_t k = 0; k < steps; ++k) {
+    neighbors_.add_travel(integrator_->predict(state_, a_now));
+    if (neighbors_.needs_rebuild()) neighbors_.build(state_);
+    ++step_;
+    const BodyAcceleration a_next = body_at(step_);
+    forces_->compute(state_, neighbors_, tally_);
+    neighbors_.add_travel(integrator_->correct(state_, a_next));
+    a_now = a_next;
+  }
+}
+
+double Simulation::take_overlap_excess() {
+  const double e = tally_.overlap_excess;
+  tally_.overlap_excess = -1.0;
+  return e;
+}
+
+}  // namespace granlab

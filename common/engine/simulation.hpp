@@ -1,0 +1,72 @@
+// One system of grains advancing in time with the kernel compiled for its effect set. The
+// engine's run driver (engine_run.hpp) uses it for the scene's phases; tests use it directly
+// to set up collisions, gases and single grains.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "engine/effect_set.hpp"
+#include "engine/force_kernel.hpp"
+#include "engine/initial_packing.hpp"
+#include "engine/integrator.hpp"
+#include "engine/neighbor_list.hpp"
+#include "engine/run_parameters.hpp"
+#include "scene/scene.hpp"
+
+namespace granlab {
+
+// Uniform acceleration on every grain: constant part + drive part * sin(w t), t = step * dt.
+struct BodyForceModel {
+  double gx = 0, gy = 0;
+  double drive_x = 0, drive_y = 0;  // A0 w^2 along the drive's axis (the inertial -X'')
+  double omega = 0;
+};
+
+class Simulation {
+ public:
+  // `effects` is normally effects_for(scene); tests may ask for more (e.g. friction with mu = 0).
+  Simulation(const Scene& scene, const EffectSet& effects, const std::vector<GrainInit>& grains);
+
+  const Scene& scene() const { return scene_; }
+  const RunParameters& parameters() const { return params_; }
+  const EffectSet& effects() const { return effects_; }
+  const ForceParams& force_parameters() const { return force_params_; }
+  GrainState& state() { return state_; }
+  const GrainState& state() const { return state_; }
+  const NeighborList& neighbors() const { return neighbors_; }
+
+  void set_body_force(const BodyForceModel& body) { body_ = body; }
+  const BodyForceModel& body_force() const { return body_; }
+
+  // After changing positions or velocities from outside: rebuild the list, recompute the
+  // forces, restart the integrator's history.
+  void restart();
+  void advance(std::int64_t steps);
+
+  std::int64_t step() const { return step_; }
+  double time() const { return double(step_) * params_.dt; }  // never an accumulated sum
+  void reset_clock() { step_ = 0; }
+
+  std::int64_t contacts() const { return tally_.contacts; }
+  // Largest overlap beyond the watchdog's limit since the last call (negative: none).
+  double take_overlap_excess();
+
+ private:
+  BodyAcceleration body_at(std::int64_t step) const;
+
+  Scene scene_;
+  RunParameters params_;
+  EffectSet effects_;
+  ForceParams force_params_;
+  GrainState state_;
+  NeighborList neighbors_;
+  std::unique_ptr<ForceKernel> forces_;
+  std::unique_ptr<Integrator> integrator_;
+  BodyForceModel body_;
+  ContactTally tally_;
+  std::int64_t step_ = 0;
+};
+
+}  // namespace granlab

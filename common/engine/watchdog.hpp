@@ -1,0 +1,53 @@
+// Stops a run that has gone wrong, with a diagnostic that says where and how: a value that
+// is not finite, an overlap beyond a fraction of a radius, a grain below the bottom, a speed
+// no drive can give, energy rising without a drive, or a layer that never settles.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/simulation.hpp"
+
+namespace granlab {
+
+struct WatchdogDiagnostic {
+  std::string phase;  // "settle" or "drive"
+  std::int64_t step = 0;
+  double time = 0;
+  long grain = -1;       // index of the grain concerned, -1 for the whole layer
+  std::string quantity;  // "x", "vy", "overlap", "height", "speed", "energy", "kinetic_energy"
+  double value = 0, limit = 0;
+  std::string message;
+};
+
+nlohmann::json to_json(const WatchdogDiagnostic& d);
+
+class WatchdogTrip : public std::runtime_error {
+ public:
+  explicit WatchdogTrip(WatchdogDiagnostic d);
+  const WatchdogDiagnostic& diagnostic() const { return d_; }
+
+ private:
+  WatchdogDiagnostic d_;
+};
+
+class Watchdog {
+ public:
+  // Takes the reference energy and speed scale from the simulation's current state.
+  Watchdog(const Simulation& sim, bool driven, std::string phase);
+  void check(Simulation& sim) const;  // throws WatchdogTrip
+
+  [[noreturn]] void trip(const Simulation& sim, long grain, std::string quantity, double value,
+                         double limit, std::string message) const;
+
+ private:
+  std::string phase_;
+  bool driven_;
+  double energy_limit_ = 0;  // total energy allowed (undriven)
+  double speed_limit_ = 0;   // m/s
+};
+
+}  // namespace granlab

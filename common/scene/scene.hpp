@@ -1,0 +1,116 @@
+// The scene: a plain, serialisable description of one simulation, in SI units.
+// It holds what the user asked for; what the engine derives from it (dt, damping
+// coefficients, kernel) lives in engine/run_parameters.hpp. Values come from a preset
+// (scene_presets.cpp, SPEC section 2) merged with the user's overrides: scene_json.hpp.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace granlab {
+
+enum class DriveKind { horizontal, vertical, none };
+enum class BottomKind { glued_row, flat, none };
+enum class IntegratorKind { gear5, verlet };
+enum class ContactLawKind { linear };
+// per_pair: gamma_n from e_n for each contact's own effective mass (SPEC decision);
+// mean_pair: one gamma_n for all contacts, from two mean grains (what LAMMPS does).
+enum class DampingModel { per_pair, mean_pair };
+
+struct GrainsSpec {
+  int count{};
+  double diameter{};         // mean diameter, m
+  double diameter_spread{};  // half-width of the uniform distribution, m
+  double density{};           // kg/m^3
+  int layers{};                    // initial layers before settling
+};
+
+struct ChannelSpec {
+  double length{};  // periodic length, m
+};
+
+struct BottomSpec {
+  BottomKind kind{};
+  double diameter{};  // glued spheres, m (only for glued_row)
+};
+
+struct DriveSpec {
+  DriveKind kind{};
+  double amplitude{};  // A0, m
+  double frequency{};  // f, Hz; also the averaging cycle when kind is none
+};
+
+struct ContactSpec {
+  ContactLawKind law{};
+  double kn{};           // N/m
+  double restitution{};  // e_n
+  bool clip_normal{};   // F_n >= 0
+  DampingModel damping{};
+};
+
+struct FrictionSpec {
+  double mu{};       // grain-grain Coulomb coefficient
+  double mu_wall{};  // grain-bottom
+  // Tangential viscous coefficient, N s/m. Empty: the largest stable value for the integrator.
+  std::optional<double> gamma_s;
+};
+
+struct RotationSpec {
+  bool enabled{};
+};
+
+struct GravitySpec {
+  double g{};  // m/s^2, along -y
+};
+
+struct IntegratorSpec {
+  IntegratorKind kind{};
+  // Exactly one of the two is set: dt = t_c / steps_per_contact, or dt in seconds.
+  std::optional<double> steps_per_contact;
+  std::optional<double> dt;
+};
+
+struct RunSpec {
+  int transient_cycles{};
+  int measured_cycles{};
+  int samples_per_cycle{};
+  double max_steps{};  // refuse scenes that would run longer than this
+};
+
+struct SettleSpec {
+  double max_time{};  // s of settling before giving up
+  // Settled when the mean kinetic energy per grain is below this fraction of m g d.
+  double kinetic_tolerance{};
+};
+
+struct WatchdogSpec {
+  double max_overlap{};     // fraction of the smaller radius of a pair
+  double energy_growth{};  // undriven runs: allowed rise of total energy, in units of N m g d
+  double speed_factor{};  // max speed, in units of A0 w + sqrt(g d)
+};
+
+struct Scene {
+  std::string preset{};
+  std::uint64_t seed{};
+  GrainsSpec grains;
+  ChannelSpec channel;
+  BottomSpec bottom;
+  DriveSpec drive;
+  ContactSpec contact;
+  FrictionSpec friction;
+  RotationSpec rotation;
+  GravitySpec gravity;
+  IntegratorSpec integrator;
+  RunSpec run;
+  SettleSpec settle;
+  WatchdogSpec watchdog;
+};
+
+const char* to_string(DriveKind);
+const char* to_string(BottomKind);
+const char* to_string(IntegratorKind);
+const char* to_string(ContactLawKind);
+const char* to_string(DampingModel);
+
+}  // namespace granlab

@@ -1,0 +1,248 @@
+#include "scene/scene_json.hpp"
+
+#include "engine/run_parameters.hpp"
+#include "scene/json_object_reader.hpp"
+#include "scene/scene_presets.hpp"
+#include "scene/scene_validate.hpp"
+
+namespace granlab {
+
+using nlohmann::json;
+
+namespace {
+
+// integrator.dt and integrator.steps_per_contact are alternatives: the one the user gives
+// replaces the preset's, instead of both being present.
+void drop_replaced_alternative(json& merged, const json& user) {
+  if (!user.contains("integrator") || !user["integrator"].is_object()) return;
+  const json& ui = user["integrator"];
+  if (!merged.contains("integrator") || !merged["integrator"].is_object()) return;
+  json& mi = merged["integrator"];
+  if (ui.contains("dt") && !ui.contains("steps_per_contact")) mi.erase("steps_per_contact");
+  if (ui.contains("steps_per_contact") && !ui.contains("dt")) mi.erase("dt");
+}
+
+void read_gamma_s(JsonObjectReader& r, std::optional<double>& out, std::vector<FieldError>& errors,
+                  const json& object) {
+  const char* allowed = "\"max\" (the largest stable value) or a number >= 0 (N s/m)";
+  if (object.is_object() && object.contains("gamma_s") && object["gamma_s"].is_string()) {
+    std::string text;
+    r.string("gamma_s", text);
+    if (text != "max") errors.push_back({r.path_of("gamma_s"), json(text).dump(), allowed});
+    out.reset();
+    return;
+  }
+  double x = 0.0;
+  const std::size_t before = errors.size();
+  r.number("gamma_s", x, "N s/m, or \"max\"");
+  if (errors.size() == before) out = x;
+}
+
+Scene read_scene(const json& m, const std::string& preset, std::vector<FieldError>& errors) {
+  Scene s;
+  s.preset = preset;
+  JsonObjectReader top(m, "", errors);
+  top.unsigned_integer("seed", s.seed);
+  {
+    auto r = top.object("grains");
+    r.integer("count", s.grains.count);
+    r.number("diameter", s.grains.diameter, "m");
+    r.number("diameter_spread", s.grains.diameter_spread, "m");
+    r.number("density", s.grains.density, "kg/m^3");
+    r.integer("layers", s.grains.layers);
+    r.finish();
+  }
+  {
+    auto r = top.object("channel");
+    r.number("length", s.channel.length, "m");
+    r.finish();
+  }
+  {
+    auto r = top.object("bottom");
+    r.choice("kind", s.bottom.kind,
+             {{"glued_row", BottomKind::glued_row}, {"flat", BottomKind::flat},
+              {"none", BottomKind::none}});
+    if (s.bottom.kind == BottomKind::glued_row || r.has("diameter"))
+      r.number("diameter", s.bottom.diameter, "m");
+    r.finish();
+  }
+  {
+    auto r = top.object("drive");
+    r.choice("kind", s.drive.kind,
+             {{"horizontal", DriveKind::horizontal}, {"vertical", DriveKind::vertical},
+              {"none", DriveKind::none}});
+    if (s.drive.kind != DriveKind::none || r.has("amplitude"))
+      r.number("amplitude", s.drive.amplitude, "m");
+    r.number("frequency", s.drive.frequency, "Hz; sets the averaging cycle even without drive");
+    r.finish();
+  }
+  {
+    auto r = top.object("contact");
+    r.choice("law", s.contact.law, {{"linear", ContactLawKind::linear}});
+    r.number("kn", s.contact.kn, "N/m");
+    r.number("restitution", s.contact.restitution, "dimensionless");
+    r.boolean("clip_normal", s.contact.clip_normal);
+    r.choice("damping", s.contact.damping,
+             {{"per_pair", DampingModel::per_pair}, {"mean_pair", DampingModel::mean_pair}});
+    r.finish();
+  }
+  {
+    const json& fo = m.is_object() && m.contains("friction") ? m["friction"] : json();
+    auto r = top.object("friction");
+    r.number("mu", s.friction.mu, "dimensionless");
+    r.number("mu_wall", s.friction.mu_wall, "dimensionless");
+    read_gamma_s(r, s.friction.gamma_s, errors, fo);
+    r.finish();
+  }
+  {
+    auto r = top.object("rotation");
+    r.boolean("enabled", s.rotation.enabled);
+    r.finish();
+  }
+  {
+    auto r = top.object("gravity");
+    r.number("g", s.gravity.g, "m/s^2");
+    r.finish();
+  }
+  {
+    auto r = top.object("integrator");
+    r.choice("kind", s.integrator.kind,
+             {{"gear5", IntegratorKind::gear5}, {"verlet", IntegratorKind::verlet}});
+    r.optional_number("steps_per_contact", s.integrator.steps_per_contact, "dimensionless");
+    r.optional_number("dt", s.integrator.dt, "s");
+    if (s.integrator.steps_per_contact && s.integrator.dt)
+      errors.push_back({r.path_of("dt"), json(*s.integrator.dt).dump(),
+                        "either integrator.dt or integrator.steps_per_contact, not both"});
+    if (!s.integrator.steps_per_contact && !s.integrator.dt && r.has("kind"))
+      errors.push_back({r.path_of("steps_per_contact"), "missing",
+                        "integrator.steps_per_contact (dt = t_c / it) or integrator.dt (s)"});
+    r.finish();
+  }
+  {
+    auto r = top.object("run");
+    r.integer("transient_cycles", s.run.transient_cycles);
+    r.integer("measured_cycles", s.run.measured_cycles);
+    r.integer("samples_per_cycle", s.run.samples_per_cycle);
+    r.number("max_steps", s.run.max_steps, "steps");
+    r.finish();
+  }
+  {
+    auto r = top.object("settle");
+    r.number("max_time", s.settle.max_time, "s");
+    r.number("kinetic_tolerance", s.settle.kinetic_tolerance, "fraction of m g d per grain");
+    r.finish();
+  }
+  {
+    auto r = top.object("watchdog");
+    r.number("max_overlap", s.watchdog.max_overlap, "fraction of the smaller radius");
+    r.number("energy_growth", s.watchdog.energy_growth, "in units of N m g d");
+    r.number("speed_factor", s.watchdog.speed_factor, "in units of A0 w + sqrt(g d)");
+    r.finish();
+  }
+  top.finish();
+  return s;
+}
+
+}  // namespace
+
+Scene parse_scene(const json& user) {
+  if (!user.is_object())
+    throw InvalidInput({{"", JsonObjectReader::describe(user), "a JSON object"}});
+  std::string preset = "ristow1997";
+  if (user.contains("preset")) {
+    if (!user["preset"].is_string())
+      throw InvalidInput({{"preset", JsonObjectReader::describe(user["preset"]), "a string"}});
+    preset = user["preset"].get<std::string>();
+  }
+  json merged = preset_json(preset);
+  json overrides = user;
+  overrides.erase("preset");
+  drop_replaced_alternative(merged, overrides);
+  merged.merge_patch(overrides);
+
+  std::vector<FieldError> errors;
+  Scene scene = read_scene(merged, preset, errors);
+  if (!errors.empty()) throw InvalidInput(std::move(errors));
+  validate_scene(scene, errors);
+  if (!errors.empty()) throw InvalidInput(std::move(errors));
+  check_feasible(scene);  // stability bound and cost, from the derived run parameters
+  return scene;
+}
+
+Scene parse_scene_text(std::string_view text) {
+  json user;
+  try {
+    user = json::parse(text);
+  } catch (const json::exception& e) {  // syntax errors, and numbers beyond double's range
+    throw InvalidInput({{"", "text that is not JSON", std::string("valid JSON (") + e.what() + ")"}});
+  }
+  return parse_scene(user);
+}
+
+json scene_to_json(const Scene& s) {
+  json j;
+  j["seed"] = s.seed;
+  j["grains"] = {{"count", s.grains.count},
+                 {"diameter", s.grains.diameter},
+                 {"diameter_spread", s.grains.diameter_spread},
+                 {"density", s.grains.density},
+                 {"layers", s.grains.layers}};
+  j["channel"] = {{"length", s.channel.length}};
+  j["bottom"] = {{"kind", to_string(s.bottom.kind)}};
+  if (s.bottom.kind == BottomKind::glued_row) j["bottom"]["diameter"] = s.bottom.diameter;
+  j["drive"] = {{"kind", to_string(s.drive.kind)},
+                {"amplitude", s.drive.kind == DriveKind::none ? 0.0 : s.drive.amplitude},
+                {"frequency", s.drive.frequency}};
+  j["contact"] = {{"law", to_string(s.contact.law)},
+                  {"kn", s.contact.kn},
+                  {"restitution", s.contact.restitution},
+                  {"clip_normal", s.contact.clip_normal},
+                  {"damping", to_string(s.contact.damping)}};
+  j["friction"] = {{"mu", s.friction.mu}, {"mu_wall", s.friction.mu_wall}};
+  if (s.friction.gamma_s)
+    j["friction"]["gamma_s"] = *s.friction.gamma_s;
+  else
+    j["friction"]["gamma_s"] = "max";
+  j["rotation"] = {{"enabled", s.rotation.enabled}};
+  j["gravity"] = {{"g", s.gravity.g}};
+  j["integrator"] = {{"kind", to_string(s.integrator.kind)}};
+  if (s.integrator.steps_per_contact)
+    j["integrator"]["steps_per_contact"] = *s.integrator.steps_per_contact;
+  if (s.integrator.dt) j["integrator"]["dt"] = *s.integrator.dt;
+  j["run"] = {{"transient_cycles", s.run.transient_cycles},
+              {"measured_cycles", s.run.measured_cycles},
+              {"samples_per_cycle", s.run.samples_per_cycle},
+              {"max_steps", s.run.max_steps}};
+  j["settle"] = {{"max_time", s.settle.max_time},
+                 {"kinetic_tolerance", s.settle.kinetic_tolerance}};
+  j["watchdog"] = {{"max_overlap", s.watchdog.max_overlap},
+                   {"energy_growth", s.watchdog.energy_growth},
+                   {"speed_factor", s.watchdog.speed_factor}};
+  return j;
+}
+
+const char* to_string(DriveKind k) {
+  switch (k) {
+    case DriveKind::horizontal: return "horizontal";
+    case DriveKind::vertical: return "vertical";
+    case DriveKind::none: return "none";
+  }
+  return "?";
+}
+const char* to_string(BottomKind k) {
+  switch (k) {
+    case BottomKind::glued_row: return "glued_row";
+    case BottomKind::flat: return "flat";
+    case BottomKind::none: return "none";
+  }
+  return "?";
+}
+const char* to_string(IntegratorKind k) {
+  return k == IntegratorKind::gear5 ? "gear5" : "verlet";
+}
+const char* to_string(ContactLawKind) { return "linear"; }
+const char* to_string(DampingModel d) {
+  return d == DampingModel::per_pair ? "per_pair" : "mean_pair";
+}
+
+}  // namespace granlab

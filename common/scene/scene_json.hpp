@@ -1,0 +1,20 @@
+// Scene <-> JSON. Parsing merges the named preset with the user's fields, reads every field
+// strictly (type, finiteness, unknown keys) and validates ranges and consistency; any problem
+// throws InvalidInput listing every bad field. See docs/scene.md for the fields.
+#pragma once
+
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "scene/scene.hpp"
+
+namespace granlab {
+
+Scene parse_scene(const nlohmann::json& user);
+Scene parse_scene_text(std::string_view text);  // also reports JSON syntax errors
+
+// Every field of the scene, defaults filled in (the canonical form, see scene_canonical.hpp).
+nlohmann::json scene_to_json(const Scene& scene);
+
+}  // namespace granlab

@@ -1,0 +1,39 @@
+#include "scene/scene_presets.hpp"
+
+#include "scene/field_error.hpp"
+
+namespace granlab {
+
+namespace {
+
+// SPEC section 2, value by value. The drive's amplitude and frequency are the experiment's
+// variables, so the preset leaves them to the user.
+const char* const kRistow1997 = R"({
+  "seed": 1,
+  "grains": {"count": 342, "diameter": 0.56e-3, "diameter_spread": 0.04e-3,
+             "density": 2500.0, "layers": 2},
+  "channel": {"length": 0.1008},
+  "bottom": {"kind": "glued_row", "diameter": 0.14e-3},
+  "drive": {"kind": "horizontal"},
+  "contact": {"law": "linear", "kn": 1.0e6, "restitution": 0.75, "clip_normal": false,
+              "damping": "per_pair"},
+  "friction": {"mu": 0.10, "mu_wall": 0.13, "gamma_s": "max"},
+  "rotation": {"enabled": true},
+  "gravity": {"g": 9.81},
+  "integrator": {"kind": "gear5", "steps_per_contact": 50},
+  "run": {"transient_cycles": 5, "measured_cycles": 10, "samples_per_cycle": 100,
+          "max_steps": 2.0e10},
+  "settle": {"max_time": 1.0, "kinetic_tolerance": 1.0e-6},
+  "watchdog": {"max_overlap": 0.2, "energy_growth": 0.05, "speed_factor": 100.0}
+})";
+
+}  // namespace
+
+std::vector<std::string> preset_names() { return {"ristow1997"}; }
+
+nlohmann::json preset_json(std::string_view name) {
+  if (name == "ristow1997") return nlohmann::json::parse(kRistow1997);
+  throw InvalidInput({{"preset", nlohmann::json(std::string(name)).dump(), "\"ristow1997\""}});
+}
+
+}  // namespace granlab

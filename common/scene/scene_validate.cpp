@@ -1,0 +1,119 @@
+#include "scene/scene_validate.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace granlab {
+
+namespace {
+
+std::string num(double x) { return nlohmann::json(x).dump(); }
+
+class Checker {
+ public:
+  explicit Checker(std::vector<FieldError>& errors) : errors_(errors) {}
+
+  // lo <= x <= hi (or lo < x when open_lo)
+  void range(const char* path, double x, double lo, double hi, const char* unit,
+             bool open_lo = false) {
+    const bool ok = (open_lo ? x > lo : x >= lo) && x <= hi;
+    if (ok) return;
+    std::ostringstream allowed;
+    allowed << (open_lo ? "greater than " : "from ") << lo << (open_lo ? " and up to " : " to ")
+            << hi << " " << unit;
+    errors_.push_back({path, num(x), allowed.str()});
+  }
+  void irange(const char* path, long long x, long long lo, long long hi) {
+    if (x >= lo && x <= hi) return;
+    errors_.push_back(
+        {path, std::to_string(x), "an integer from " + std::to_string(lo) + " to " +
+                                      std::to_string(hi)});
+  }
+  void fail(const char* path, std::string value, std::string allowed) {
+    errors_.push_back({path, std::move(value), std::move(allowed)});
+  }
+
+ private:
+  std::vector<FieldError>& errors_;
+};
+
+}  // namespace
+
+void validate_scene(const Scene& s, std::vector<FieldError>& errors) {
+  Checker c(errors);
+  const std::size_t before = errors.size();
+
+  c.irange("grains.count", s.grains.count, 1, 1000000);
+  c.range("grains.diameter", s.grains.diameter, 0.0, 1.0, "m", true);
+  c.range("grains.diameter_spread", s.grains.diameter_spread, 0.0, 0.5 * s.grains.diameter,
+          "m (at most half the mean diameter, so every grain has a positive size)");
+  c.range("grains.density", s.grains.density, 0.0, 1e5, "kg/m^3", true);
+  c.irange("grains.layers", s.grains.layers, 1, 10000);
+  c.range("channel.length", s.channel.length, 0.0, 1000.0, "m", true);
+  if (s.bottom.kind == BottomKind::glued_row)
+    c.range("bottom.diameter", s.bottom.diameter, 0.0, 1.0, "m", true);
+  if (s.drive.kind == DriveKind::none) {
+    if (s.drive.amplitude != 0.0)
+      c.fail("drive.amplitude", num(s.drive.amplitude), "0 or absent when drive.kind is \"none\"");
+  } else {
+    c.range("drive.amplitude", s.drive.amplitude, 0.0, 10.0, "m", true);
+  }
+  c.range("drive.frequency", s.drive.frequency, 0.0, 1e4, "Hz", true);
+  c.range("contact.kn", s.contact.kn, 0.0, 1e13, "N/m", true);
+  c.range("contact.restitution", s.contact.restitution, 0.0, 1.0, "(0: no rebound, 1: elastic)");
+  c.range("friction.mu", s.friction.mu, 0.0, 10.0, "");
+  c.range("friction.mu_wall", s.friction.mu_wall, 0.0, 10.0, "");
+  if (s.friction.gamma_s) c.range("friction.gamma_s", *s.friction.gamma_s, 0.0, 1e12, "N s/m");
+  c.range("gravity.g", s.gravity.g, 0.0, 1e4, "m/s^2");
+  if (s.integrator.steps_per_contact)
+    c.range("integrator.steps_per_contact", *s.integrator.steps_per_contact, 1.0, 1e7, "");
+  if (s.integrator.dt) c.range("integrator.dt", *s.integrator.dt, 0.0, 1.0, "s", true);
+  c.irange("run.transient_cycles", s.run.transient_cycles, 0, 1000000);
+  c.irange("run.measured_cycles", s.run.measured_cycles, 1, 1000000);
+  c.irange("run.samples_per_cycle", s.run.samples_per_cycle, 1, 1000000);
+  c.range("run.max_steps", s.run.max_steps, 1.0, 1e15, "steps");
+  c.range("settle.max_time", s.settle.max_time, 0.0, 1e4, "s", true);
+  c.range("settle.kinetic_tolerance", s.settle.kinetic_tolerance, 0.0, 1.0, "", true);
+  c.range("watchdog.max_overlap", s.watchdog.max_overlap, 0.0, 1.0,
+          "(fraction of the smaller radius)", true);
+  c.range("watchdog.energy_growth", s.watchdog.energy_growth, 0.0, 1e6, "", true);
+  c.range("watchdog.speed_factor", s.watchdog.speed_factor, 1.0, 1e9, "");
+  if (errors.size() != before) return;  // consistency checks assume sane ranges
+
+  // Geometry.
+  const double d_max = s.grains.diameter + s.grains.diameter_spread;
+  if (s.channel.length < 3.0 * d_max) {
+    std::ostringstream a;
+    a << "at least three of the largest grains, 3 x " << d_max << " = " << 3.0 * d_max << " m";
+    c.fail("channel.length", num(s.channel.length), a.str());
+  }
+  const int per_layer = (s.grains.count + s.grains.layers - 1) / s.grains.layers;
+  if (per_layer * s.grains.diameter > s.channel.length) {
+    std::ostringstream a;
+    a << "a channel holding " << per_layer << " grains side by side per layer ("
+      << s.grains.count << " grains in " << s.grains.layers << " layers): at least "
+      << per_layer * s.grains.diameter << " m, or more grains.layers";
+    c.fail("channel.length", num(s.channel.length), a.str());
+  }
+  if (s.bottom.kind == BottomKind::glued_row) {
+    const double n = std::round(s.channel.length / s.bottom.diameter);
+    const double spacing = s.channel.length / n;
+    if (n < 3 || std::fabs(spacing - s.bottom.diameter) > 1e-3 * s.bottom.diameter) {
+      std::ostringstream a;
+      a << "a diameter that tiles channel.length with touching spheres (length / diameter an "
+           "integer >= 3 within 0.1%); here length / diameter = "
+        << s.channel.length / s.bottom.diameter;
+      c.fail("bottom.diameter", num(s.bottom.diameter), a.str());
+    }
+  }
+  if (s.bottom.kind == BottomKind::none && s.gravity.g > 0.0)
+    c.fail("bottom.kind", "\"none\"",
+           "\"glued_row\" or \"flat\" while gravity.g > 0 (without a bottom grains fall forever)");
+  if (s.drive.kind != DriveKind::none && s.bottom.kind == BottomKind::none)
+    c.fail("drive.kind", nlohmann::json(to_string(s.drive.kind)).dump(),
+           "\"none\" when bottom.kind is \"none\" (the drive acts through the bottom)");
+}
+
+}  // namespace granlab

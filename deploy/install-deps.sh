@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs every Debian package granlab needs. Idempotent: packages already present are skipped,
+# so a second run installs nothing.
+#   deploy/install-deps.sh          build + test dependencies
+#   deploy/install-deps.sh --bench  also the tools of bench/ (LAMMPS anchor, valgrind, wrk, hyperfine)
+set -euo pipefail
+
+build_pkgs=(
+  build-essential cmake ninja-build pkg-config python3
+  libboost-dev            # Boost 1.74: Asio + Beast (headers only)
+  nlohmann-json3-dev libeigen3-dev
+  libsqlite3-dev sqlite3 libsqlitecpp-dev
+  libcli11-dev libspdlog-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  curl
+)
+bench_pkgs=(lammps valgrind wrk hyperfine linux-perf)
+
+want=("${build_pkgs[@]}")
+for arg in "$@"; do
+  case $arg in
+    --bench) want+=("${bench_pkgs[@]}") ;;
+    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
+    *) echo "install-deps.sh: unknown option '$arg' (allowed: --bench)" >&2; exit 1 ;;
+  esac
+done
+
+missing=()
+for p in "${want[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#want[@]} packages present"
+  exit 0
+fi
+
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+echo "install-deps: installing ${missing[*]}"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,129 @@
+// granlab-sim: runs one scene with the engine and prints a JSON summary on stdout.
+// Exit status: 0 completed, 1 usage or I/O error, 2 scene refused, 3 stopped by a watchdog,
+// 4 cancelled (SIGINT/SIGTERM).
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "engine/engine_run.hpp"
+#include "engine/engine_version.hpp"
+#include "scene/field_error.hpp"
+#include "scene/scene_canonical.hpp"
+#include "scene/scene_json.hpp"
+#include "sim/csv_series_sink.hpp"
+#include "sim/grain_state_csv.hpp"
+
+namespace {
+
+std::atomic<bool> g_cancel{false};
+extern "C" void on_signal(int) { g_cancel.store(true); }
+
+std::string read_all(const std::string& path) {
+  if (path == "-") return {std::istreambuf_iterator<char>(std::cin), {}};
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace granlab;
+  CLI::App app{"granlab-sim: run one granlab scene (JSON, SI units) and print a JSON summary"};
+  std::string scene_path, series_path, state_path;
+  std::int64_t steps = -1;
+  bool no_settle = false, progress = false, canonical_only = false;
+  app.add_option("scene", scene_path, "scene file, or - for standard input")->required();
+  app.add_option("--series", series_path, "write the samples to this CSV file");
+  app.add_option("--steps", steps, "run exactly N steps of the driven phase")->check(CLI::PositiveNumber);
+  app.add_option("--initial-state", state_path,
+                 "start from these grains (CSV: x,y,radius[,vx,vy,w]) instead of the packing");
+  app.add_flag("--no-settle", no_settle, "with --initial-state: start the drive at once");
+  app.add_flag("--progress", progress, "progress lines on stderr");
+  app.add_flag("--canonical", canonical_only, "print the canonical scene and its hash, run nothing");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 1;
+  }
+
+  Scene scene;
+  try {
+    scene = parse_scene_text(read_all(scene_path));
+  } catch (const InvalidInput& e) {
+    std::cerr << "granlab-sim: scene refused:\n";
+    for (const auto& fe : e.errors()) std::cerr << "  " << fe.message() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "granlab-sim: " << e.what() << "\n";
+    return 1;
+  }
+  if (canonical_only) {
+    std::cout << nlohmann::json{{"scene", nlohmann::json::parse(canonical_text(scene))},
+                                {"scene_hash", scene_hash(scene)},
+                                {"engine_version", kEngineVersion}}
+                     .dump(2)
+              << "\n";
+    return 0;
+  }
+
+  RunControl control;
+  control.cancel = &g_cancel;
+  if (steps > 0) control.drive_steps = steps;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    if (!state_path.empty()) {
+      control.initial_state = read_grain_state_csv(state_path);
+      control.settle_initial_state = !no_settle;
+      if (int(control.initial_state->size()) != scene.grains.count)
+        throw InvalidInput({{"grains.count", std::to_string(scene.grains.count),
+                             "the number of grains in " + state_path + ": " +
+                                 std::to_string(control.initial_state->size())}});
+    }
+    if (progress) {
+      control.on_progress = [](const Progress& p) {
+        static double last = -1;
+        const double pct = 100.0 * double(p.steps_done) / p.steps_planned;
+        if (pct - last < 1.0 && pct < 100.0) return;
+        last = pct;
+        std::fprintf(stderr, "%s: %lld / %.0f steps (%.0f%%)\n", p.phase,
+                     static_cast<long long>(p.steps_done), p.steps_planned, pct);
+      };
+    }
+    std::unique_ptr<CsvSeriesSink> csv;
+    NullSampleSink null_sink;
+    if (!series_path.empty()) csv = std::make_unique<CsvSeriesSink>(series_path);
+    SampleSink& sink = csv ? static_cast<SampleSink&>(*csv) : null_sink;
+
+    const RunResult result = run_scene(scene, sink, control);
+    if (csv) csv->close();
+    nlohmann::json summary = to_json(result);
+    summary["scene_hash"] = scene_hash(scene);
+    summary["scene"] = nlohmann::json::parse(canonical_text(scene));
+    std::cout << summary.dump(2) << "\n";
+    if (result.status == RunStatus::watchdog) {
+      std::cerr << "granlab-sim: stopped by watchdog: " << result.watchdog->message << "\n";
+      return 3;
+    }
+    if (result.status == RunStatus::cancelled) {
+      std::cerr << "granlab-sim: cancelled\n";
+      return 4;
+    }
+    return 0;
+  } catch (const InvalidInput& e) {
+    std::cerr << "granlab-sim: refused:\n";
+    for (const auto& fe : e.errors()) std::cerr << "  " << fe.message() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "granlab-sim: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,204 @@
+// Every class of bad scene gets an error naming the field, the value and what is allowed.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "engine/run_parameters.hpp"
+#include "scene/field_error.hpp"
+#include "scene/scene_json.hpp"
+#include "scene_test_support.hpp"
+
+namespace granlab {
+namespace {
+
+using nlohmann::json;
+
+// The single error a patched scene produces.
+FieldError refusal(const json& patch) {
+  json j = test::ristow_at(0.03, 2.0);
+  if (!patch.is_null()) j.merge_patch(patch);
+  try {
+    parse_scene(j);
+  } catch (const InvalidInput& e) {
+    EXPECT_GE(e.errors().size(), 1u);
+    return e.errors().front();
+  }
+  ADD_FAILURE() << "scene was accepted: " << j.dump();
+  return {};
+}
+
+TEST(SceneParse, PresetGivesSpecValues) {
+  const Scene s = test::scene_with({});
+  EXPECT_EQ(s.grains.count, 342);
+  EXPECT_DOUBLE_EQ(s.grains.diameter, 0.56e-3);
+  EXPECT_DOUBLE_EQ(s.grains.diameter_spread, 0.04e-3);
+  EXPECT_DOUBLE_EQ(s.grains.density, 2500.0);
+  EXPECT_DOUBLE_EQ(s.channel.length, 0.1008);
+  EXPECT_EQ(s.bottom.kind, BottomKind::glued_row);
+  EXPECT_DOUBLE_EQ(s.bottom.diameter, 0.14e-3);
+  EXPECT_DOUBLE_EQ(s.contact.kn, 1e6);
+  EXPECT_DOUBLE_EQ(s.contact.restitution, 0.75);
+  EXPECT_DOUBLE_EQ(s.friction.mu, 0.10);
+  EXPECT_DOUBLE_EQ(s.friction.mu_wall, 0.13);
+  EXPECT_FALSE(s.friction.gamma_s.has_value());  // "max"
+  EXPECT_DOUBLE_EQ(s.gravity.g, 9.81);
+  EXPECT_EQ(s.integrator.kind, IntegratorKind::gear5);
+  EXPECT_DOUBLE_EQ(*s.integrator.steps_per_contact, 50.0);
+  EXPECT_DOUBLE_EQ(s.drive.amplitude, 0.03);
+  EXPECT_DOUBLE_EQ(s.drive.frequency, 2.0);
+}
+
+TEST(SceneParse, SpecUsefulNumbers) {
+  // SPEC section 3: m = 2.30e-7 kg, t_c = 1.07 us (grain-grain), 1.51 us (grain-bottom),
+  // 4.7e7 steps per simulated second at dt = t_c / 50.
+  const RunParameters p = derive_run_parameters(test::scene_with({}));
+  EXPECT_NEAR(p.mass_mean, 2.30e-7, 0.005e-7);
+  EXPECT_NEAR(p.t_contact, 1.07e-6, 0.005e-6);
+  EXPECT_NEAR(p.t_contact_bottom, 1.51e-6, 0.005e-6);
+  EXPECT_NEAR(1.0 / p.dt, 4.7e7, 0.05e7);
+  EXPECT_EQ(p.bottom_spheres, 720);
+}
+
+TEST(SceneParse, OverridesMerge) {
+  const Scene s = test::scene_with({{"contact", {{"kn", 1e4}}}, {"integrator", {{"dt", 1e-7}}}});
+  EXPECT_DOUBLE_EQ(s.contact.kn, 1e4);
+  EXPECT_DOUBLE_EQ(s.contact.restitution, 0.75);  // untouched sibling
+  EXPECT_FALSE(s.integrator.steps_per_contact.has_value());  // dt replaces the preset's
+  EXPECT_DOUBLE_EQ(*s.integrator.dt, 1e-7);
+}
+
+TEST(SceneParse, UnknownFieldRefused) {
+  const FieldError e = refusal({{"contact", {{"stiffness", 5}}}});
+  EXPECT_EQ(e.path, "contact.stiffness");
+  EXPECT_NE(e.allowed.find("no such field"), std::string::npos);
+  EXPECT_NE(e.allowed.find("kn"), std::string::npos);  // lists the known fields
+}
+
+TEST(SceneParse, UnknownTopLevelFieldRefused) {
+  EXPECT_EQ(refusal({{"colour", "red"}}).path, "colour");
+}
+
+TEST(SceneParse, WrongTypeRefused) {
+  const FieldError e = refusal({{"contact", {{"kn", "high"}}}});
+  EXPECT_EQ(e.path, "contact.kn");
+  EXPECT_EQ(e.value, "\"high\" (a string)");
+  EXPECT_NE(e.allowed.find("N/m"), std::string::npos);
+}
+
+TEST(SceneParse, OutOfRangeRefused) {
+  const FieldError e = refusal({{"drive", {{"frequency", -1.0}}}});
+  EXPECT_EQ(e.path, "drive.frequency");
+  EXPECT_EQ(e.value, "-1.0");
+  EXPECT_NE(e.allowed.find("Hz"), std::string::npos);
+  EXPECT_EQ(refusal({{"contact", {{"restitution", 1.5}}}}).path, "contact.restitution");
+  EXPECT_EQ(refusal({{"grains", {{"count", 0}}}}).path, "grains.count");
+  EXPECT_EQ(refusal({{"friction", {{"mu", -0.1}}}}).path, "friction.mu");
+}
+
+TEST(SceneParse, NonIntegerCountRefused) {
+  EXPECT_EQ(refusal({{"grains", {{"count", 3.5}}}}).path, "grains.count");
+}
+
+TEST(SceneParse, UnknownChoiceRefused) {
+  const FieldError e = refusal({{"integrator", {{"kind", "rk4"}}}});
+  EXPECT_EQ(e.path, "integrator.kind");
+  EXPECT_NE(e.allowed.find("\"gear5\""), std::string::npos);
+  EXPECT_NE(e.allowed.find("\"verlet\""), std::string::npos);
+}
+
+TEST(SceneParse, UnknownPresetRefused) {
+  const FieldError e = refusal({{"preset", "ristow1998"}});
+  EXPECT_EQ(e.path, "preset");
+  EXPECT_NE(e.allowed.find("ristow1997"), std::string::npos);
+}
+
+TEST(SceneParse, MissingDriveRefused) {
+  try {
+    parse_scene(json{{"preset", "ristow1997"}});
+    FAIL() << "accepted a scene without drive amplitude and frequency";
+  } catch (const InvalidInput& e) {
+    ASSERT_EQ(e.errors().size(), 2u);
+    EXPECT_EQ(e.errors()[0].path, "drive.amplitude");
+    EXPECT_EQ(e.errors()[0].value, "missing");
+    EXPECT_EQ(e.errors()[1].path, "drive.frequency");
+  }
+}
+
+TEST(SceneParse, GrainsMustFitTheChannel) {
+  const FieldError e = refusal({{"grains", {{"count", 400}}}});
+  EXPECT_EQ(e.path, "channel.length");
+  EXPECT_NE(e.allowed.find("200 grains side by side"), std::string::npos);
+}
+
+TEST(SceneParse, ChannelShorterThanThreeGrainsRefused) {
+  const FieldError e =
+      refusal({{"channel", {{"length", 1.5e-3}}}, {"grains", {{"count", 2}}},
+               {"bottom", {{"kind", "flat"}}}});
+  EXPECT_EQ(e.path, "channel.length");
+  EXPECT_NE(e.allowed.find("three of the largest grains"), std::string::npos);
+}
+
+TEST(SceneParse, BottomMustTileTheChannel) {
+  EXPECT_EQ(refusal({{"bottom", {{"diameter", 0.1008 / 100.5}}}}).path, "bottom.diameter");
+}
+
+TEST(SceneParse, TimeStepAboveStabilityBoundRefused) {
+  const FieldError e = refusal({{"integrator", {{"kind", "verlet"}, {"steps_per_contact", 1.5}}}});
+  EXPECT_EQ(e.path, "integrator.steps_per_contact");
+  EXPECT_NE(e.allowed.find("stability bound"), std::string::npos);
+}
+
+TEST(SceneParse, BothTimeStepFormsRefused) {
+  const FieldError e = refusal({{"integrator", {{"dt", 1e-8}, {"steps_per_contact", 50}}}});
+  EXPECT_EQ(e.path, "integrator.dt");
+  EXPECT_NE(e.allowed.find("not both"), std::string::npos);
+}
+
+TEST(SceneParse, TooSoftSpringRefused) {
+  const FieldError e = refusal({{"contact", {{"kn", 1e-3}}},
+                                {"integrator", {{"kind", "verlet"}, {"dt", 1e-4}}},
+                                {"run", {{"max_steps", 1e15}}}});
+  EXPECT_EQ(e.path, "contact.kn");
+  EXPECT_NE(e.allowed.find("stiffer spring"), std::string::npos);
+}
+
+TEST(SceneParse, TooManyStepsRefused) {
+  const FieldError e = refusal({{"run", {{"measured_cycles", 100000}}}});
+  EXPECT_EQ(e.path, "run.max_steps");
+}
+
+TEST(SceneParse, NoBottomWithGravityRefused) {
+  EXPECT_EQ(refusal({{"bottom", {{"kind", "none"}}}}).path, "bottom.kind");
+}
+
+TEST(SceneParse, HugeNumberIsNotFinite) {
+  EXPECT_THROW(parse_scene_text(R"({"drive": {"amplitude": 0.03, "frequency": 1e999}})"),
+               InvalidInput);
+}
+
+TEST(SceneParse, SyntaxErrorReported) {
+  try {
+    parse_scene_text("{\"drive\": ");
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(e.errors()[0].allowed.find("valid JSON"), std::string::npos);
+  }
+}
+
+TEST(SceneParse, NotAnObjectRefused) {
+  EXPECT_THROW(parse_scene(json::array()), InvalidInput);
+  EXPECT_EQ(refusal({{"drive", 3}}).path, "drive");
+}
+
+TEST(SceneParse, ManyErrorsReportedTogether) {
+  json j = test::ristow_at(-1.0, -2.0);
+  try {
+    parse_scene(j);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.errors().size(), 2u);
+  }
+}
+
+}  // namespace
+}  // namespace granlab
