@@ -27,7 +27,7 @@ add_library(granlab_common STATIC
 target_include_directories(granlab_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granlab_common PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen granlab_flags)
 # The engine's loops are the product: full optimisation whatever the build type.
-target_compile_options(granlab_common PRIVATE -O3)
+target_compile_options(granlab_common PRIVATE -O3 -fopenmp-simd)
 # GCC 12 reports a false -Wmaybe-uninitialized inside its own AVX-512 headers when Eigen's
 # eigenvalue solver is vectorised; the warning is about the compiler's header, not our code.
 set_source_files_properties(engine/stability_bound.cpp PROPERTIES COMPILE_OPTIONS

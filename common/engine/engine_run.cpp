@@ -123,7 +123,8 @@ class PhaseRunner {
     r_.drive_steps = sim_.step();
     r_.cycles = averager.cycles();
     // Only cycles that ran to their end count.
-    const int complete = int(std::floor(double(total) * p.dt * sc.drive.frequency + 1e-9));
+    // (total + 1/2) steps: a cycle that ends within half a step of the last one is complete.
+    const int complete = int(std::floor((double(total) + 0.5) * p.dt * sc.drive.frequency));
     const int first = std::min(sc.run.transient_cycles, complete);
     const int count = ctl_.drive_steps ? complete - first
                                        : std::min(sc.run.measured_cycles, complete - first);
@@ -155,7 +156,7 @@ RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl)
   r.effects = ctl.effects ? *ctl.effects : effects_for(scene);
   const std::vector<GrainInit> grains =
       ctl.initial_state ? *ctl.initial_state : initial_packing(scene);
-  Simulation sim(scene, r.effects, grains);
+  Simulation sim(scene, r.effects, grains, ctl.tuning);
   r.params = sim.parameters();
   PhaseRunner runner(sim, ctl, r);
   try {

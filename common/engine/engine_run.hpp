@@ -17,6 +17,7 @@
 #include "engine/initial_packing.hpp"
 #include "engine/run_parameters.hpp"
 #include "engine/sample.hpp"
+#include "engine/simulation.hpp"
 #include "engine/watchdog.hpp"
 #include "scene/scene.hpp"
 
@@ -35,6 +36,7 @@ struct RunControl {
   std::optional<std::vector<GrainInit>> initial_state;  // instead of the generated packing
   bool settle_initial_state = true;  // settle even a given state (skipped when it is at rest)
   std::optional<EffectSet> effects;  // instead of effects_for(scene)
+  EngineTuning tuning;               // speed only
 };
 
 enum class RunStatus { completed, cancelled, watchdog };

@@ -44,7 +44,6 @@ class ContactForceKernel final : public ForceKernel {
   explicit ContactForceKernel(const ForceParams& p) : p_(p) {}
 
   void compute(GrainState& s, const NeighborList& nl, ContactTally& tally) const override {
-    const std::size_t n = s.size();
     std::fill(s.fx.begin(), s.fx.end(), 0.0);
     std::fill(s.fy.begin(), s.fy.end(), 0.0);
     if constexpr (Rotation) std::fill(s.torque.begin(), s.torque.end(), 0.0);
@@ -53,95 +52,96 @@ class ContactForceKernel final : public ForceKernel {
 
     const double* x = s.x.data();
     const double* y = s.y.data();
-    const double* vx = s.vx.data();
-    const double* vy = s.vy.data();
-    [[maybe_unused]] const double* w = s.w.data();
     const double* r = s.radius.data();
-    [[maybe_unused]] const double* im = s.inv_mass.data();
-    double* fx = s.fx.data();
-    double* fy = s.fy.data();
-    [[maybe_unused]] double* tq = s.torque.data();
-
-    for (std::size_t i = 0; i < n; ++i) {
-      const double xi = x[i], yi = y[i], ri = r[i];
-      double fxi = 0.0, fyi = 0.0;
-      [[maybe_unused]] double tqi = 0.0;
-      for (std::uint32_t k = nl.first[i]; k < nl.first[i + 1]; ++k) {
-        const std::uint32_t j = nl.partner[k];
-        const double dx = xi - x[j] + nl.shift[k];
-        const double dy = yi - y[j];
-        const double rs = ri + r[j];
-        const double d2 = dx * dx + dy * dy;
-        if (d2 >= rs * rs) continue;
+    const std::uint32_t* pi = nl.pair_i.data();
+    const std::uint32_t* pj = nl.pair_j.data();
+    const double* shift = nl.pair_shift.data();
+    const std::size_t pairs = nl.pair_count();
+    // One flat loop: the rare contact is the only unpredictable branch.
+    for (std::size_t k = 0; k < pairs; ++k) {
+      const std::uint32_t i = pi[k], j = pj[k];
+      const double dx = x[i] - x[j] + shift[k];
+      const double dy = y[i] - y[j];
+      const double rs = r[i] + r[j];
+      const double d2 = dx * dx + dy * dy;
+      if (d2 < rs * rs) {
         ++contacts;
-        const double dist = std::sqrt(d2);
-        const double nx = dx / dist, ny = dy / dist;
-        const double overlap = rs - dist;
-        excess = std::max(excess, overlap - p_.overlap_limit * std::min(ri, r[j]));
-        const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
-        const double vn = dvx * nx + dvy * ny;
-        double fn = Law::normal(p_.law, overlap, vn, Law::pair_damping(p_.law, im[i] + im[j]));
-        if constexpr (Clip) fn = std::max(fn, 0.0);
-        double cx = fn * nx, cy = fn * ny;
-        if constexpr (FrictionGrain) {
-          // Tangent s = z x n; contact-point velocity includes the spins (SPEC section 3).
-          double vs = -dvx * ny + dvy * nx;
-          if constexpr (Rotation) vs -= ri * w[i] + r[j] * w[j];
-          const double ft = Law::tangential(vs, fn, p_.mu, p_.gamma_s);
-          cx -= ft * ny;
-          cy += ft * nx;
-          if constexpr (Rotation) {
-            tqi -= ri * ft;
-            tq[j] -= r[j] * ft;
-          }
-        }
-        fxi += cx;
-        fyi += cy;
-        fx[j] -= cx;
-        fy[j] -= cy;
+        grain_contact(s, i, j, dx, dy, d2, rs, excess);
       }
-      fx[i] += fxi;
-      fy[i] += fyi;
-      if constexpr (Rotation) tq[i] += tqi;
     }
-    if constexpr (Bottom != BottomKind::none) contacts += bottom_contacts(s, excess);
+    if constexpr (Bottom != BottomKind::none) contacts += bottom_contacts(s, nl, excess);
     tally.contacts = contacts;
     tally.overlap_excess = excess;
   }
 
  private:
-  // The bottom is at rest in the container frame and never moves: a glued sphere k sits at
-  // ((k + 1/2) spacing, 0) for every integer k, so no wrapping and no list is needed.
-  std::int64_t bottom_contacts(GrainState& s, double& excess) const {
+  void grain_contact(GrainState& s, std::uint32_t i, std::uint32_t j, double dx, double dy,
+                     double d2, double rs, double& excess) const {
+    const double dist = std::sqrt(d2);
+    const double nx = dx / dist, ny = dy / dist;
+    const double overlap = rs - dist;
+    const double ri = s.radius[i], rj = s.radius[j];
+    excess = std::max(excess, overlap - p_.overlap_limit * std::min(ri, rj));
+    const double dvx = s.vx[i] - s.vx[j], dvy = s.vy[i] - s.vy[j];
+    const double vn = dvx * nx + dvy * ny;
+    double fn = Law::normal(p_.law, overlap, vn,
+                            Law::pair_damping(p_.law, s.inv_mass[i] + s.inv_mass[j]));
+    if constexpr (Clip) fn = std::max(fn, 0.0);
+    double cx = fn * nx, cy = fn * ny;
+    if constexpr (FrictionGrain) {
+      // Tangent s = z x n; the contact-point velocity includes the spins (SPEC section 3).
+      double vs = -dvx * ny + dvy * nx;
+      if constexpr (Rotation) vs -= ri * s.w[i] + rj * s.w[j];
+      const double ft = Law::tangential(vs, fn, p_.mu, p_.gamma_s);
+      cx -= ft * ny;
+      cy += ft * nx;
+      if constexpr (Rotation) {
+        s.torque[i] -= ri * ft;
+        s.torque[j] -= rj * ft;
+      }
+    }
+    s.fx[i] += cx;
+    s.fy[i] += cy;
+    s.fx[j] -= cx;
+    s.fy[j] -= cy;
+  }
+
+  // The bottom is at rest in the container frame: candidates come from the list.
+  std::int64_t bottom_contacts(GrainState& s, const NeighborList& nl, double& excess) const {
     std::int64_t contacts = 0;
-    const std::size_t n = s.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const double ri = s.radius[i];
-      if constexpr (Bottom == BottomKind::glued_row) {
-        const double reach = ri + p_.bottom_radius;
-        if (s.y[i] >= reach) continue;
-        const double xi = s.x[i];
-        const double k_lo = std::ceil((xi - reach) / p_.bottom_spacing - 0.5);
-        const double k_hi = std::floor((xi + reach) / p_.bottom_spacing - 0.5);
-        for (double k = k_lo; k <= k_hi; k += 1.0) {
-          const double dx = xi - (k + 0.5) * p_.bottom_spacing;
-          const double dy = s.y[i];
-          const double d2 = dx * dx + dy * dy;
-          if (d2 >= reach * reach) continue;
+    const std::size_t m = nl.bottom_pair_count();
+    const std::uint32_t* bi = nl.bottom_i.data();
+    const double* x = s.x.data();
+    const double* y = s.y.data();
+    const double* r = s.radius.data();
+    if constexpr (Bottom == BottomKind::glued_row) {
+      const double* bx = nl.bottom_x.data();
+      const double rb = p_.bottom_radius;
+      for (std::size_t k = 0; k < m; ++k) {
+        const std::uint32_t i = bi[k];
+        const double dx = x[i] - bx[k], dy = y[i];
+        const double reach = r[i] + rb;
+        const double d2 = dx * dx + dy * dy;
+        if (d2 < reach * reach) {
+          ++contacts;
           const double dist = std::sqrt(d2);
-          contacts += wall_contact(s, i, dx / dist, dy / dist, reach - dist,
-                                   std::min(ri, p_.bottom_radius), excess);
+          wall_contact(s, i, dx / dist, dy / dist, reach - dist, std::min(r[i], rb), excess);
         }
-      } else {  // flat wall at y = 0
-        if (s.y[i] >= ri) continue;
-        contacts += wall_contact(s, i, 0.0, 1.0, ri - s.y[i], ri, excess);
+      }
+    } else {  // flat wall at y = 0
+      for (std::size_t k = 0; k < m; ++k) {
+        const std::uint32_t i = bi[k];
+        if (y[i] < r[i]) {
+          ++contacts;
+          wall_contact(s, i, 0.0, 1.0, r[i] - y[i], r[i], excess);
+        }
       }
     }
     return contacts;
   }
 
-  int wall_contact(GrainState& s, std::size_t i, double nx, double ny, double overlap,
-                   double r_small, double& excess) const {
+  void wall_contact(GrainState& s, std::size_t i, double nx, double ny, double overlap,
+                    double r_small, double& excess) const {
     excess = std::max(excess, overlap - p_.overlap_limit * r_small);
     const double vn = s.vx[i] * nx + s.vy[i] * ny;
     double fn = Law::normal(p_.law, overlap, vn, s.gamma_n_bottom[i]);
@@ -157,7 +157,6 @@ class ContactForceKernel final : public ForceKernel {
     }
     s.fx[i] += cx;
     s.fy[i] += cy;
-    return 1;
   }
 
   ForceParams p_;

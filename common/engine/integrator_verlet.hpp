@@ -18,36 +18,66 @@ class VelocityVerlet final : public Integrator {
   void prime(GrainState&, BodyAcceleration) override {}
 
   double predict(GrainState& s, BodyAcceleration a) override {
-    kick(s, a);
+    const std::size_t n = s.size();
+    double* __restrict x = s.x.data();
+    double* __restrict y = s.y.data();
+    double* __restrict vx = s.vx.data();
+    double* __restrict vy = s.vy.data();
+    const double* __restrict fx = s.fx.data();
+    const double* __restrict fy = s.fy.data();
+    const double* __restrict im = s.inv_mass.data();
+    const double half = half_, dt = dt_;  // locals: stores to the arrays cannot alias them
+    // An OpenMP simd reduction (-fopenmp-simd, no runtime): GCC vectorises a floating-point
+    // max only when told that the order of the comparisons does not matter.
     double max_v2 = 0.0;
-    const std::size_t n = s.size();
+#pragma omp simd reduction(max : max_v2)
     for (std::size_t i = 0; i < n; ++i) {
-      s.x[i] += dt_ * s.vx[i];
-      s.y[i] += dt_ * s.vy[i];
-      max_v2 = std::max(max_v2, s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
-    }
-    return dt_ * std::sqrt(max_v2);
-  }
-
-  double correct(GrainState& s, BodyAcceleration a) override {
-    kick(s, a);
-    return 0.0;
-  }
-
- private:
-  void kick(GrainState& s, BodyAcceleration a) const {
-    const std::size_t n = s.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      double ax = s.fx[i] * s.inv_mass[i], ay = s.fy[i] * s.inv_mass[i];
+      double ax = fx[i] * im[i], ay = fy[i] * im[i];
       if constexpr (BodyForce) {
         ax += a.ax;
         ay += a.ay;
       }
-      s.vx[i] += half_ * ax;
-      s.vy[i] += half_ * ay;
+      const double ux = vx[i] + half * ax, uy = vy[i] + half * ay;
+      vx[i] = ux;
+      vy[i] = uy;
+      x[i] += dt * ux;
+      y[i] += dt * uy;
+      const double v2 = ux * ux + uy * uy;
+      max_v2 = max_v2 > v2 ? max_v2 : v2;
     }
-    if constexpr (Rotation)
-      for (std::size_t i = 0; i < n; ++i) s.w[i] += half_ * s.torque[i] * s.inv_inertia[i];
+    if constexpr (Rotation) spin_kick(s);
+    return dt * std::sqrt(max_v2);
+  }
+
+  double correct(GrainState& s, BodyAcceleration a) override {
+    const std::size_t n = s.size();
+    double* __restrict vx = s.vx.data();
+    double* __restrict vy = s.vy.data();
+    const double* __restrict fx = s.fx.data();
+    const double* __restrict fy = s.fy.data();
+    const double* __restrict im = s.inv_mass.data();
+    const double half = half_;
+    for (std::size_t i = 0; i < n; ++i) {
+      double ax = fx[i] * im[i], ay = fy[i] * im[i];
+      if constexpr (BodyForce) {
+        ax += a.ax;
+        ay += a.ay;
+      }
+      vx[i] += half * ax;
+      vy[i] += half * ay;
+    }
+    if constexpr (Rotation) spin_kick(s);
+    return 0.0;
+  }
+
+ private:
+  void spin_kick(GrainState& s) const {
+    const std::size_t n = s.size();
+    double* __restrict w = s.w.data();
+    const double* __restrict tq = s.torque.data();
+    const double* __restrict ii = s.inv_inertia.data();
+    const double half = half_;
+    for (std::size_t i = 0; i < n; ++i) w[i] += half * tq[i] * ii[i];
   }
 
   double dt_, half_;

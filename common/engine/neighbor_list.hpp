@@ -1,49 +1,68 @@
-// Verlet list of grain pairs within 2 r_max + skin, periodic in x and unbounded in y: grains
-// are binned into columns of the channel and each column is sorted by height, so a layer
-// thrown arbitrarily high costs nothing more. Half list in CSR form (each pair once, stored
-// at its lower index) with the periodic image shift of each pair recorded at build time.
+// Candidate contacts, rebuilt only when some grain may have moved half a skin: grain pairs
+// within 2 r_max + skin, and grains within reach of the bottom with the glued spheres they may
+// touch. Periodic in x, unbounded in y: grains are binned into columns of the channel and
+// each column is sorted by height, so a layer thrown arbitrarily high costs nothing more.
+//
+// The lists are flat and sorted by (i, j): the force loop is one predictable loop, and the
+// order in which contacts are summed depends only on which grains touch, never on when the
+// list was built or on the skin. The skin is a pure speed knob, results do not depend on it.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "engine/grain_state.hpp"
+#include "scene/scene.hpp"
 
 namespace granlab {
 
+struct BottomGeometry {
+  BottomKind kind = BottomKind::none;
+  double radius = 0;   // glued spheres
+  double spacing = 0;  // centres at ((k + 1/2) spacing, 0), k any integer
+};
+
 class NeighborList {
  public:
-  void configure(double length, double radius_max, double skin);
+  void configure(double length, double radius_max, double skin, const BottomGeometry& bottom);
 
-  // Wraps x into [0, L) and rebuilds. Resets the travel budget.
-  void build(GrainState& state);
+  // Positions may be unwrapped (x outside [0, L)); each pair carries its image shift.
+  void build(const GrainState& state);
 
   // `max_step_displacement`: an upper bound on how far any grain moved this step.
   void add_travel(double max_step_displacement) { travelled_ += max_step_displacement; }
-  // Two grains each moved at most `travelled_`: the list is valid while 2 * travelled < skin.
+  // Two grains each moved at most `travelled_`: the lists hold while 2 travelled < skin.
   bool needs_rebuild() const { return 2.0 * travelled_ >= skin_; }
 
-  std::size_t pair_count() const { return partner.size(); }
+  std::size_t pair_count() const { return pair_i.size(); }
+  std::size_t bottom_pair_count() const { return bottom_i.size(); }
   std::int64_t builds() const { return builds_; }
   double skin() const { return skin_; }
 
-  std::vector<std::uint32_t> first;    // pairs of grain i: [first[i], first[i+1])
-  std::vector<std::uint32_t> partner;  // j > i in position order of the build
-  std::vector<double> shift;           // dx = x_i - x_j + shift
+  // Grain pairs, i < j: dx = x_i - x_j + pair_shift.
+  std::vector<std::uint32_t> pair_i, pair_j;
+  std::vector<double> pair_shift;
+  // Grain-bottom candidates: grain bottom_i with the glued sphere centred at (bottom_x, 0);
+  // for a flat wall only bottom_i is used.
+  std::vector<std::uint32_t> bottom_i;
+  std::vector<double> bottom_x;
 
  private:
-  void build_columns(const GrainState& s);
-  void build_all_pairs(const GrainState& s);
-  void push_pair(std::uint32_t i, std::uint32_t j, double shift_x);
+  void collect_pairs(const GrainState& s);
+  void collect_bottom(const GrainState& s);
 
   double length_ = 0, cutoff_ = 0, skin_ = 0;
-  int columns_ = 0;
+  int columns_ = 0;  // 0: channel too short for three columns, all pairs are tested
+  BottomGeometry bottom_;
   double travelled_ = 0;
   std::int64_t builds_ = 0;
-  // Scratch, kept to avoid reallocating.
+  struct Candidate {
+    std::uint64_t key;  // i << 32 | j
+    double shift;
+  };
+  std::vector<Candidate> candidates_;
+  std::vector<double> wrapped_x_;
   std::vector<std::uint32_t> order_, column_start_;
-  std::vector<std::vector<std::uint32_t>> by_grain_;
-  std::vector<std::vector<double>> shift_by_grain_;
 };
 
 }  // namespace granlab

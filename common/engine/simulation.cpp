@@ -6,7 +6,7 @@
 namespace granlab {
 
 Simulation::Simulation(const Scene& scene, const EffectSet& effects,
-                       const std::vector<GrainInit>& grains)
+                       const std::vector<GrainInit>& grains, const EngineTuning& tuning)
     : scene_(scene), params_(derive_run_parameters(scene)), effects_(effects) {
   force_params_.law.kn = scene.contact.kn;
   force_params_.law.damping_coef = 2.0 * params_.damping_ratio * std::sqrt(scene.contact.kn);
@@ -40,8 +40,8 @@ Simulation::Simulation(const Scene& scene, const EffectSet& effects,
                                    : params_.gamma_n_mean;
     r_max = std::max(r_max, g.radius);
   }
-  // Skin: a tenth of the largest radius; rebuilds are cheap, long lists are not.
-  neighbors_.configure(scene.channel.length, r_max, 0.1 * r_max);
+  BottomGeometry bottom{scene.bottom.kind, 0.5 * scene.bottom.diameter, params_.bottom_spacing};
+  neighbors_.configure(scene.channel.length, r_max, tuning.skin_fraction * r_max, bottom);
   forces_ = make_force_kernel(effects_, force_params_);
   integrator_ = make_integrator(effects_, params_.dt, n);
   restart();
@@ -58,17 +58,32 @@ BodyAcceleration Simulation::body_at(std::int64_t step) const {
 }
 
 void Simulation::restart() {
+  wrap_positions();
   neighbors_.build(state_);
   forces_->compute(state_, neighbors_, tally_);
   integrator_->prime(state_, body_at(step_));
+}
+
+void Simulation::wrap_positions() {
+  const double length = scene_.channel.length;
+  for (double& x : state_.x) {
+    x = std::fmod(x, length);
+    if (x < 0.0) x += length;
+  }
 }
 
 void Simulation::advance(std::int64_t steps) {
   BodyAcceleration a_now = body_at(step_);
   for (std::int64_t k = 0; k < steps; ++k) {
     neighbors_.add_travel(integrator_->predict(state_, a_now));
-    if (neighbors_.needs_rebuild()) neighbors_.build(state_);
     ++step_;
+    // Wrapping at fixed steps, not at rebuilds, keeps the results independent of the list.
+    if (step_ % kWrapInterval == 0) {
+      wrap_positions();
+      neighbors_.build(state_);
+    } else if (neighbors_.needs_rebuild()) {
+      neighbors_.build(state_);
+    }
     const BodyAcceleration a_next = body_at(step_);
     forces_->compute(state_, neighbors_, tally_);
     neighbors_.add_travel(integrator_->correct(state_, a_next));

@@ -24,10 +24,19 @@ struct BodyForceModel {
   double omega = 0;
 };
 
+// Knobs that change the speed, never the results (tests/determinism_test.cpp checks this).
+struct EngineTuning {
+  double skin_fraction = 0.1;  // neighbour-list skin, in units of the largest radius
+};
+
 class Simulation {
  public:
+  // Positions are wrapped into [0, L) every this many steps (bounded |x| keeps precision).
+  static constexpr std::int64_t kWrapInterval = 8192;
+
   // `effects` is normally effects_for(scene); tests may ask for more (e.g. friction with mu = 0).
-  Simulation(const Scene& scene, const EffectSet& effects, const std::vector<GrainInit>& grains);
+  Simulation(const Scene& scene, const EffectSet& effects, const std::vector<GrainInit>& grains,
+             const EngineTuning& tuning = {});
 
   const Scene& scene() const { return scene_; }
   const RunParameters& parameters() const { return params_; }
@@ -55,6 +64,7 @@ class Simulation {
 
  private:
   BodyAcceleration body_at(std::int64_t step) const;
+  void wrap_positions();
 
   Scene scene_;
   RunParameters params_;

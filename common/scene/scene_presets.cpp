@@ -23,7 +23,7 @@ const char* const kRistow1997 = R"({
   "integrator": {"kind": "gear5", "steps_per_contact": 50},
   "run": {"transient_cycles": 5, "measured_cycles": 10, "samples_per_cycle": 100,
           "max_steps": 2.0e10},
-  "settle": {"max_time": 1.0, "kinetic_tolerance": 1.0e-6},
+  "settle": {"max_time": 1.0, "kinetic_tolerance": 1.0e-4},
   "watchdog": {"max_overlap": 0.2, "energy_growth": 0.05, "speed_factor": 100.0}
 })";
 
