@@ -10,6 +10,8 @@ add_library(granlab_common STATIC
   scene/sha256.cpp
   engine/stability_bound.cpp
   engine/run_parameters.cpp
+  engine/dt_calibration.cpp
+  engine/binary_collision.cpp
   engine/effect_set.cpp
   engine/initial_packing.cpp
   engine/neighbor_list.cpp

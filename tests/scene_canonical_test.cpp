@@ -36,7 +36,7 @@ TEST(SceneCanonical, AnyChangeChangesTheHash) {
 TEST(SceneCanonical, SortedKeysAndDefaultsFilled) {
   const json c = json::parse(canonical_text(test::scene_with({})));
   EXPECT_EQ(c["friction"]["gamma_s"], "max");
-  EXPECT_EQ(c["integrator"]["steps_per_contact"], 50.0);
+  EXPECT_EQ(c["integrator"]["steps_per_contact"], "auto");
   EXPECT_FALSE(c["integrator"].contains("dt"));
   EXPECT_FALSE(c.contains("preset"));
   const std::string text = canonical_text(test::scene_with({}));

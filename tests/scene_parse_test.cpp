@@ -43,7 +43,7 @@ TEST(SceneParse, PresetGivesSpecValues) {
   EXPECT_FALSE(s.friction.gamma_s.has_value());  // "max"
   EXPECT_DOUBLE_EQ(s.gravity.g, 9.81);
   EXPECT_EQ(s.integrator.kind, IntegratorKind::gear5);
-  EXPECT_DOUBLE_EQ(*s.integrator.steps_per_contact, 50.0);
+  EXPECT_TRUE(s.integrator.auto_steps);  // dt chosen by measurement (dt_calibration.hpp)
   EXPECT_DOUBLE_EQ(s.drive.amplitude, 0.03);
   EXPECT_DOUBLE_EQ(s.drive.frequency, 2.0);
 }
@@ -51,7 +51,8 @@ TEST(SceneParse, PresetGivesSpecValues) {
 TEST(SceneParse, SpecUsefulNumbers) {
   // SPEC section 3: m = 2.30e-7 kg, t_c = 1.07 us (grain-grain), 1.51 us (grain-bottom),
   // 4.7e7 steps per simulated second at dt = t_c / 50.
-  const RunParameters p = derive_run_parameters(test::scene_with({}));
+  const RunParameters p =
+      derive_run_parameters(test::scene_with({{"integrator", {{"steps_per_contact", 50}}}}));
   EXPECT_NEAR(p.mass_mean, 2.30e-7, 0.005e-7);
   EXPECT_NEAR(p.t_contact, 1.07e-6, 0.005e-6);
   EXPECT_NEAR(p.t_contact_bottom, 1.51e-6, 0.005e-6);
@@ -146,6 +147,22 @@ TEST(SceneParse, TimeStepAboveStabilityBoundRefused) {
   const FieldError e = refusal({{"integrator", {{"kind", "verlet"}, {"steps_per_contact", 1.5}}}});
   EXPECT_EQ(e.path, "integrator.steps_per_contact");
   EXPECT_NE(e.allowed.find("stability bound"), std::string::npos);
+}
+
+TEST(SceneParse, AutoStepsAcceptsOnlyAuto) {
+  const FieldError e = refusal({{"integrator", {{"steps_per_contact", "fine"}}}});
+  EXPECT_EQ(e.path, "integrator.steps_per_contact");
+  EXPECT_NE(e.allowed.find("\"auto\""), std::string::npos);
+}
+
+TEST(SceneParse, AutoStepsFollowTheIntegrator) {
+  // Velocity Verlet at e_n = 0.75 needs about 50 steps per contact (SPEC section 4).
+  const RunParameters v =
+      derive_run_parameters(test::scene_with({{"integrator", {{"kind", "verlet"}}}}));
+  EXPECT_TRUE(v.dt_calibrated);
+  EXPECT_GE(v.steps_per_contact, 20.0);
+  EXPECT_LE(v.steps_per_contact, 100.0);
+  EXPECT_LE(v.dt, v.dt_stable);
 }
 
 TEST(SceneParse, BothTimeStepFormsRefused) {

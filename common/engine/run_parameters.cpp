@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/dt_calibration.hpp"
 #include "engine/stability_bound.hpp"
 #include "scene/field_error.hpp"
 
@@ -19,15 +20,38 @@ double sphere_mass(double diameter, double density) {
   return density * kPi * diameter * diameter * diameter / 6.0;
 }
 
-// Contacts on one disk of radius r_max by disks of radius r_min (the most a grain can have).
-double max_contacts(double r_min, double r_max) {
+// The most contacts one grain can have: as many of the smallest disks as fit around the
+// largest (six for equal disks), and never more than the other grains plus the bottom offers.
+double max_contacts(const Scene& s, double r_min, double r_max) {
   const double half_angle = std::asin(r_min / (r_max + r_min));
-  return std::max(kMaxContactsPerGrain, std::floor(kPi / half_angle));
+  const double geometric = std::max(kMaxContactsPerGrain, std::floor(kPi / half_angle));
+  const double bottom = s.bottom.kind == BottomKind::glued_row ? 2.0
+                        : s.bottom.kind == BottomKind::flat    ? 1.0
+                                                               : 0.0;
+  return std::min(geometric, double(s.grains.count - 1) + bottom);
 }
 
 std::string num(double x) { return nlohmann::json(x).dump(); }
 
 }  // namespace
+
+double contact_time(double kn, double zeta, double m_eff) {
+  const double w0 = std::sqrt(kn / m_eff);
+  return zeta < 1.0 ? kPi / (w0 * std::sqrt(1.0 - zeta * zeta)) : kPi / w0;
+}
+
+PairContact pair_contact(const Scene& s, double m_eff) {
+  const double kn = s.contact.kn;
+  const double zeta = damping_ratio_for(s.contact.restitution);
+  if (s.contact.damping == DampingModel::per_pair)
+    return {s.contact.restitution, contact_time(kn, zeta, m_eff)};
+  const double m_mean = s.grains.density * kPi * std::pow(s.grains.diameter, 3) / 6.0;
+  const double gamma = 2.0 * zeta * std::sqrt(kn * 0.5 * m_mean);
+  const double w0 = std::sqrt(kn / m_eff), eta = gamma / (2.0 * m_eff);
+  if (eta >= w0) return {0.0, kPi / w0};
+  const double t_c = kPi / std::sqrt(w0 * w0 - eta * eta);
+  return {std::exp(-eta * t_c), t_c};
+}
 
 double damping_ratio_for(double e) {
   if (e <= 0.0) return 1.0;
@@ -47,18 +71,20 @@ RunParameters derive_run_parameters(const Scene& s) {
   const double zeta = damping_ratio_for(s.contact.restitution);
   p.damping_ratio = zeta;
 
-  // Contact time of a linear spring-dashpot: pi / sqrt(w0^2 - eta^2), eta = zeta w0.
-  auto contact_time = [&](double m_eff) {
-    const double w0 = std::sqrt(kn / m_eff);
-    return zeta < 1.0 ? kPi / (w0 * std::sqrt(1.0 - zeta * zeta)) : kPi / w0;
-  };
   const double m_eff_mean = 0.5 * p.mass_mean;
   p.omega0_mean = std::sqrt(kn / m_eff_mean);
-  p.t_contact = contact_time(m_eff_mean);
-  p.t_contact_bottom = contact_time(p.mass_mean);
+  p.t_contact = contact_time(kn, zeta, m_eff_mean);
+  p.t_contact_bottom = contact_time(kn, zeta, p.mass_mean);
   p.gamma_n_mean = 2.0 * zeta * std::sqrt(kn * m_eff_mean);
 
-  p.dt = s.integrator.dt ? *s.integrator.dt : p.t_contact / *s.integrator.steps_per_contact;
+  if (s.integrator.dt) {
+    p.dt = *s.integrator.dt;
+  } else if (s.integrator.steps_per_contact) {
+    p.dt = p.t_contact / *s.integrator.steps_per_contact;
+  } else {
+    p.dt = p.t_contact / calibrated_steps_per_contact(s);  // NaN when nothing qualifies
+    p.dt_calibrated = true;
+  }
   p.steps_per_contact = p.t_contact / p.dt;
 
   p.period = 1.0 / s.drive.frequency;
@@ -71,7 +97,7 @@ RunParameters derive_run_parameters(const Scene& s) {
   p.planned_steps = double(p.settle_max_steps) + double(p.drive_steps);
 
   // Stiffest collective mode (Gershgorin over the contacts of the smallest grain).
-  const double z = max_contacts(0.5 * d_min, 0.5 * d_max);
+  const double z = std::max(1.0, max_contacts(s, 0.5 * d_min, 0.5 * d_max));
   const double omega_max = std::sqrt(2.0 * z * kn / p.mass_min);
   const double eta_max = s.contact.damping == DampingModel::per_pair
                              ? 2.0 * z * zeta * std::sqrt(kn / p.mass_min)
@@ -101,9 +127,17 @@ void check_feasible(const Scene& s) {
   const RunParameters p = derive_run_parameters(s);
   std::vector<FieldError> errors;
   const char* dt_field = s.integrator.dt ? "integrator.dt" : "integrator.steps_per_contact";
-  const std::string dt_value =
-      s.integrator.dt ? num(*s.integrator.dt) : num(*s.integrator.steps_per_contact);
-
+  const std::string dt_value = s.integrator.dt                  ? num(*s.integrator.dt)
+                               : s.integrator.steps_per_contact ? num(*s.integrator.steps_per_contact)
+                                                                : "\"auto\"";
+  if (p.dt_calibrated && !std::isfinite(p.dt)) {
+    std::ostringstream a;
+    a << "a number: no dt with up to " << kCalibrationMaxSteps << " steps per contact both "
+      << "reproduces e_n = " << s.contact.restitution << " within 1% and t_c within 2% and "
+      << "is stable for " << to_string(s.integrator.kind) << "; give steps_per_contact or dt";
+    errors.push_back({dt_field, dt_value, a.str()});
+    throw InvalidInput(std::move(errors));
+  }
   if (!(p.dt <= p.dt_stable)) {
     std::ostringstream a;
     a << "dt = " << p.dt << " s is above the stability bound " << p.dt_stable << " s of "

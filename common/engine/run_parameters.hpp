@@ -28,6 +28,7 @@ struct RunParameters {
   double dt = 0;
   double dt_stable = 0;       // the largest stable dt for this scene's stiffest modes
   double steps_per_contact = 0;  // t_contact / dt
+  bool dt_calibrated = false;     // chosen by "steps_per_contact": "auto"
   // Tangential damping.
   double gamma_s = 0;          // the value used, N s/m
   double gamma_s_cap = 0;      // the largest stable value
@@ -49,6 +50,17 @@ RunParameters derive_run_parameters(const Scene& scene);
 // Refuses (InvalidInput) a scene the engine cannot run faithfully: dt above the stability
 // bound, springs so soft the layer sinks into the bottom, more steps than run.max_steps.
 void check_feasible(const Scene& scene);
+
+// Duration of a contact of effective mass m_eff: pi / sqrt(w0^2 - eta^2), pi / w0 when e_n = 0.
+double contact_time(double kn, double damping_ratio, double m_eff);
+
+// What the scene's contact law gives a pair of effective mass m_eff (m_i against the bottom):
+// e_n itself with per-pair damping; with one mean-pair gamma_n, the pair's own restitution.
+struct PairContact {
+  double restitution = 0;
+  double duration = 0;  // s
+};
+PairContact pair_contact(const Scene& scene, double m_eff);
 
 // e_n -> zeta = -ln e / sqrt(pi^2 + ln^2 e); e_n = 0 is the critically damped limit zeta = 1.
 double damping_ratio_for(double restitution);

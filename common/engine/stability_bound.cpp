@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
+#include <tuple>
 
 #include <Eigen/Dense>
 
@@ -62,19 +65,41 @@ bool stable_for_modes(IntegratorKind kind, double h, double omega_max, double et
   return true;
 }
 
-double max_stable_step(IntegratorKind kind, double omega_max, double eta_max, double steps) {
-  const double scale = std::max(omega_max, eta_max);
-  if (scale <= 0.0) return INFINITY;
-  double lo = 0.0, hi = 1.0 / scale;
-  while (stable_for_modes(kind, hi, omega_max, eta_max, steps)) {
+namespace {
+
+// The bound in units of 1/scale, for modes normalised so that max(omega, eta) = 1.
+double normalised_bound(IntegratorKind kind, double omega, double eta, double steps) {
+  double lo = 0.0, hi = 1.0;
+  while (stable_for_modes(kind, hi, omega, eta, steps)) {
     lo = hi;
     hi *= 2.0;
   }
-  for (int it = 0; it < 60; ++it) {
+  for (int it = 0; it < 40; ++it) {  // 2^-40: far below any meaningful digit of dt
     const double mid = 0.5 * (lo + hi);
-    (stable_for_modes(kind, mid, omega_max, eta_max, steps) ? lo : hi) = mid;
+    (stable_for_modes(kind, mid, omega, eta, steps) ? lo : hi) = mid;
   }
   return lo;
+}
+
+}  // namespace
+
+double max_stable_step(IntegratorKind kind, double omega_max, double eta_max, double steps) {
+  const double scale = std::max(omega_max, eta_max);
+  if (scale <= 0.0) return INFINITY;
+  // Every scene of a sweep asks the same dimensionless question: remember the answers.
+  using Key = std::tuple<int, double, double, double>;
+  static std::mutex mutex;
+  static std::map<Key, double> memo;
+  const Key key{int(kind), omega_max / scale, eta_max / scale, steps};
+  {
+    std::lock_guard lock(mutex);
+    if (auto it = memo.find(key); it != memo.end()) return it->second / scale;
+  }
+  const double bound = normalised_bound(kind, omega_max / scale, eta_max / scale, steps);
+  std::lock_guard lock(mutex);
+  if (memo.size() > 10000) memo.clear();
+  memo.emplace(key, bound);
+  return bound / scale;
 }
 
 double max_stable_damping(IntegratorKind kind) {

@@ -66,7 +66,9 @@ struct GravitySpec {
 
 struct IntegratorSpec {
   IntegratorKind kind{};
-  // Exactly one of the two is set: dt = t_c / steps_per_contact, or dt in seconds.
+  // Exactly one rule: "auto" (the largest dt that reproduces the contact law, see
+  // engine/dt_calibration.hpp), dt = t_c / steps_per_contact, or dt in seconds.
+  bool auto_steps{};
   std::optional<double> steps_per_contact;
   std::optional<double> dt;
 };

@@ -108,12 +108,25 @@ Scene read_scene(const json& m, const std::string& preset, std::vector<FieldErro
     auto r = top.object("integrator");
     r.choice("kind", s.integrator.kind,
              {{"gear5", IntegratorKind::gear5}, {"verlet", IntegratorKind::verlet}});
-    r.optional_number("steps_per_contact", s.integrator.steps_per_contact, "dimensionless");
+    const json& io = m.is_object() && m.contains("integrator") ? m["integrator"] : json();
+    if (io.is_object() && io.contains("steps_per_contact") && io["steps_per_contact"].is_string()) {
+      std::string text;
+      r.string("steps_per_contact", text);
+      if (text == "auto")
+        s.integrator.auto_steps = true;
+      else
+        errors.push_back({r.path_of("steps_per_contact"), json(text).dump(),
+                          "\"auto\" or a number of steps per contact duration t_c"});
+    } else {
+      r.optional_number("steps_per_contact", s.integrator.steps_per_contact,
+                        "steps per contact duration t_c, or \"auto\"");
+    }
     r.optional_number("dt", s.integrator.dt, "s");
-    if (s.integrator.steps_per_contact && s.integrator.dt)
+    const bool per_contact = s.integrator.steps_per_contact || s.integrator.auto_steps;
+    if (per_contact && s.integrator.dt)
       errors.push_back({r.path_of("dt"), json(*s.integrator.dt).dump(),
                         "either integrator.dt or integrator.steps_per_contact, not both"});
-    if (!s.integrator.steps_per_contact && !s.integrator.dt && r.has("kind"))
+    if (!per_contact && !s.integrator.dt && r.has("kind"))
       errors.push_back({r.path_of("steps_per_contact"), "missing",
                         "integrator.steps_per_contact (dt = t_c / it) or integrator.dt (s)"});
     r.finish();
@@ -206,6 +219,7 @@ json scene_to_json(const Scene& s) {
   j["rotation"] = {{"enabled", s.rotation.enabled}};
   j["gravity"] = {{"g", s.gravity.g}};
   j["integrator"] = {{"kind", to_string(s.integrator.kind)}};
+  if (s.integrator.auto_steps) j["integrator"]["steps_per_contact"] = "auto";
   if (s.integrator.steps_per_contact)
     j["integrator"]["steps_per_contact"] = *s.integrator.steps_per_contact;
   if (s.integrator.dt) j["integrator"]["dt"] = *s.integrator.dt;

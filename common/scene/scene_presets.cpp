@@ -20,7 +20,7 @@ const char* const kRistow1997 = R"({
   "friction": {"mu": 0.10, "mu_wall": 0.13, "gamma_s": "max"},
   "rotation": {"enabled": true},
   "gravity": {"g": 9.81},
-  "integrator": {"kind": "gear5", "steps_per_contact": 50},
+  "integrator": {"kind": "gear5", "steps_per_contact": "auto"},
   "run": {"transient_cycles": 5, "measured_cycles": 10, "samples_per_cycle": 100,
           "max_steps": 2.0e10},
   "settle": {"max_time": 1.0, "kinetic_tolerance": 1.0e-4},

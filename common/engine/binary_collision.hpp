@@ -1,0 +1,26 @@
+// One head-on collision in free space, measured: the restitution coefficient (ratio of the
+// normal relative speeds after and before) and the contact duration, with the contact's start
+// and end interpolated between steps. Used to choose dt ("steps_per_contact": "auto") and by
+// the tests that hold the contact law to its closed form.
+#pragma once
+
+#include "scene/scene.hpp"
+
+namespace granlab {
+
+enum class CollisionPartner { grain, bottom };
+
+struct CollisionMeasurement {
+  double restitution = 0;
+  double duration = 0;    // s; infinite when the grains never separate (e_n = 0)
+  bool separated = false;
+};
+
+// Two grains of `radius` (or one against the scene's bottom), everything else from `scene`
+// (contact law, integrator, dt), without gravity or drive. v0: approach speed, m/s.
+// `phase` in [0, 1) shifts the moment of first touch by that fraction of a step: the error
+// of a fixed-step scheme depends on where within a step the contact begins.
+CollisionMeasurement measure_collision(const Scene& scene, double radius, CollisionPartner partner,
+                                       double phase = 0.0, double v0 = 0.1);
+
+}  // namespace granlab
