@@ -4,6 +4,7 @@ add_executable(granlab_tests
   scene_parse_test.cpp
   scene_canonical_test.cpp
   binary_collision_test.cpp
+  energy_conservation_test.cpp
 )
 target_link_libraries(granlab_tests PRIVATE granlab_common GTest::gtest_main granlab_flags)
 gtest_discover_tests(granlab_tests DISCOVERY_TIMEOUT 60)

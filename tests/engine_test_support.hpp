@@ -18,7 +18,7 @@ inline Scene free_scene(int count, const nlohmann::json& patch = nullptr) {
                       {"grains", {{"count", count}}},
                       {"gravity", {{"g", 0.0}}},
                       {"bottom", {{"kind", "none"}}},
-                      {"drive", {{"kind", "none"}, {"frequency", 1.0}}},
+                      {"drive", {{"kind", "none"}, {"frequency", 100.0}}},
                       {"run", {{"transient_cycles", 0}, {"measured_cycles", 1}}},
                       {"settle", {{"max_time", 0.01}}}};
   if (!patch.is_null()) j.merge_patch(patch);
