@@ -5,6 +5,10 @@ add_executable(granlab_tests
   scene_canonical_test.cpp
   binary_collision_test.cpp
   energy_conservation_test.cpp
+  motion_threshold_test.cpp
+  periodic_wrap_test.cpp
+  determinism_test.cpp
+  effect_kernel_test.cpp
 )
 target_link_libraries(granlab_tests PRIVATE granlab_common GTest::gtest_main granlab_flags)
 gtest_discover_tests(granlab_tests DISCOVERY_TIMEOUT 60)

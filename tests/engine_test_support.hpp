@@ -49,3 +49,21 @@ inline double spring_energy(const GrainState& s, double kn, double length) {
 }
 
 }  // namespace granlab::test
+
+namespace granlab::test {
+
+// A small shaken layer (60 grains, 2.016 cm channel) that settles in a few thousand steps
+// of soft springs: the full engine path at unit-test cost.
+inline Scene small_layer(const nlohmann::json& patch = nullptr) {
+  nlohmann::json j = {{"preset", "ristow1997"},
+                      {"grains", {{"count", 60}}},
+                      {"channel", {{"length", 0.02016}}},
+                      {"contact", {{"kn", 1e4}}},
+                      {"integrator", {{"kind", "verlet"}}},
+                      {"drive", {{"amplitude", 0.03}, {"frequency", 2.0}}},
+                      {"run", {{"transient_cycles", 0}, {"measured_cycles", 1}}}};
+  if (!patch.is_null()) j.merge_patch(patch);
+  return parse_scene(j);
+}
+
+}  // namespace granlab::test

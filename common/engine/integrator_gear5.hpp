@@ -5,7 +5,6 @@
 // derivatives of the spin are kept.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -21,10 +20,8 @@ class Gear5 final : public Integrator {
                           c4 = 1.0 / 6.0, c5 = 1.0 / 60.0;
 
   Gear5(double dt, std::size_t n) : h_(dt), inv_h_(1.0 / dt), h2_half_(0.5 * dt * dt) {
-    for (auto& v : dx_) v.assign(n, 0.0);
-    for (auto& v : dy_) v.assign(n, 0.0);
-    if constexpr (Rotation)
-      for (auto& v : dw_) v.assign(n, 0.0);
+    for (auto* d : {&dx_, &dy_, &dw_})
+      for (auto& v : *d) v.assign(d == &dw_ && !Rotation ? 0 : n, 0.0);
   }
 
   void prime(GrainState& s, BodyAcceleration a) override {
@@ -32,8 +29,8 @@ class Gear5 final : public Integrator {
     for (std::size_t i = 0; i < n; ++i) {
       dx_[0][i] = h_ * s.vx[i];
       dy_[0][i] = h_ * s.vy[i];
-      dx_[1][i] = h2_half_ * accel_x(s, i, a);
-      dy_[1][i] = h2_half_ * accel_y(s, i, a);
+      dx_[1][i] = h2_half_ * (s.fx[i] * s.inv_mass[i] + (BodyForce ? a.ax : 0.0));
+      dy_[1][i] = h2_half_ * (s.fy[i] * s.inv_mass[i] + (BodyForce ? a.ay : 0.0));
       for (int k = 2; k < 5; ++k) dx_[k][i] = dy_[k][i] = 0.0;
       if constexpr (Rotation) {
         dw_[0][i] = h_ * s.w[i];
@@ -44,79 +41,81 @@ class Gear5 final : public Integrator {
   }
 
   double predict(GrainState& s, BodyAcceleration) override {
-    const std::size_t n = s.size();
-    double max_d2 = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double ddx = predict_dof(s.x[i], dx_, i);
-      const double ddy = predict_dof(s.y[i], dy_, i);
-      s.vx[i] = dx_[0][i] * inv_h_;
-      s.vy[i] = dy_[0][i] * inv_h_;
-      max_d2 = std::max(max_d2, ddx * ddx + ddy * ddy);
-    }
-    if constexpr (Rotation) {
-      for (std::size_t i = 0; i < n; ++i) {
-        double unused = 0.0;
-        predict_dof(unused, dw_, i);
-        s.w[i] = dw_[0][i] * inv_h_;
-      }
-    }
-    return std::sqrt(max_d2);
+    const double moved_x = predict_dof(s.size(), s.x.data(), s.vx.data(), dx_);
+    const double moved_y = predict_dof(s.size(), s.y.data(), s.vy.data(), dy_);
+    if constexpr (Rotation) predict_dof(s.size(), nullptr, s.w.data(), dw_);
+    return std::sqrt(moved_x * moved_x + moved_y * moved_y);
   }
 
   double correct(GrainState& s, BodyAcceleration a) override {
-    const std::size_t n = s.size();
-    double max_d2 = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double ex = h2_half_ * accel_x(s, i, a) - dx_[1][i];
-      const double ey = h2_half_ * accel_y(s, i, a) - dy_[1][i];
-      s.x[i] += c0 * ex;
-      s.y[i] += c0 * ey;
-      correct_dof(dx_, i, ex);
-      correct_dof(dy_, i, ey);
-      s.vx[i] = dx_[0][i] * inv_h_;
-      s.vy[i] = dy_[0][i] * inv_h_;
-      max_d2 = std::max(max_d2, c0 * c0 * (ex * ex + ey * ey));
-    }
-    if constexpr (Rotation) {
-      for (std::size_t i = 0; i < n; ++i) {
-        const double ew = h2_half_ * s.torque[i] * s.inv_inertia[i] - dw_[1][i];
-        correct_dof(dw_, i, ew);
-        s.w[i] = dw_[0][i] * inv_h_;
-      }
-    }
-    return std::sqrt(max_d2);
+    const double* im = s.inv_mass.data();
+    const double moved_x = correct_dof(s.size(), s.x.data(), s.vx.data(), s.fx.data(), im,
+                                       BodyForce ? a.ax : 0.0, dx_);
+    const double moved_y = correct_dof(s.size(), s.y.data(), s.vy.data(), s.fy.data(), im,
+                                       BodyForce ? a.ay : 0.0, dy_);
+    if constexpr (Rotation)
+      correct_dof(s.size(), nullptr, s.w.data(), s.torque.data(), s.inv_inertia.data(), 0.0, dw_);
+    return std::sqrt(moved_x * moved_x + moved_y * moved_y);
   }
 
  private:
   using Derivatives = std::array<std::vector<double>, 5>;  // h x', h^2/2 x'', ... h^5/120 x^(5)
 
-  static double accel_x(const GrainState& s, std::size_t i, BodyAcceleration a) {
-    if constexpr (BodyForce) return s.fx[i] * s.inv_mass[i] + a.ax;
-    return s.fx[i] * s.inv_mass[i];
-  }
-  static double accel_y(const GrainState& s, std::size_t i, BodyAcceleration a) {
-    if constexpr (BodyForce) return s.fy[i] * s.inv_mass[i] + a.ay;
-    return s.fy[i] * s.inv_mass[i];
+  // Pascal triangle on one degree of freedom; returns the largest |change of x0|.
+  // x0 may be null (the spin's angle is not tracked); v receives x'.
+  double predict_dof(std::size_t n, double* __restrict x0, double* __restrict v, Derivatives& d) {
+    double* __restrict r1 = d[0].data();
+    double* __restrict r2 = d[1].data();
+    double* __restrict r3 = d[2].data();
+    double* __restrict r4 = d[3].data();
+    double* __restrict r5 = d[4].data();
+    const double inv_h = inv_h_;
+    double moved = 0.0;
+    if (x0) {
+#pragma omp simd reduction(max : moved)
+      for (std::size_t i = 0; i < n; ++i) {
+        const double step = r1[i] + r2[i] + r3[i] + r4[i] + r5[i];
+        x0[i] += step;
+        const double a = std::fabs(step);
+        moved = moved > a ? moved : a;
+      }
+    }
+#pragma omp simd
+    for (std::size_t i = 0; i < n; ++i) {
+      r1[i] += 2.0 * r2[i] + 3.0 * r3[i] + 4.0 * r4[i] + 5.0 * r5[i];
+      r2[i] += 3.0 * r3[i] + 6.0 * r4[i] + 10.0 * r5[i];
+      r3[i] += 4.0 * r4[i] + 10.0 * r5[i];
+      r4[i] += 5.0 * r5[i];
+      v[i] = r1[i] * inv_h;
+    }
+    return moved;
   }
 
-  // Pascal triangle; returns the displacement of x0.
-  static double predict_dof(double& x0, Derivatives& d, std::size_t i) {
-    const double r1 = d[0][i], r2 = d[1][i], r3 = d[2][i], r4 = d[3][i], r5 = d[4][i];
-    const double step = r1 + r2 + r3 + r4 + r5;
-    x0 += step;
-    d[0][i] = r1 + 2.0 * r2 + 3.0 * r3 + 4.0 * r4 + 5.0 * r5;
-    d[1][i] = r2 + 3.0 * r3 + 6.0 * r4 + 10.0 * r5;
-    d[2][i] = r3 + 4.0 * r4 + 10.0 * r5;
-    d[3][i] = r4 + 5.0 * r5;
-    return step;
-  }
-
-  static void correct_dof(Derivatives& d, std::size_t i, double e) {
-    d[0][i] += c1 * e;
-    d[1][i] += e;  // c2 = 1
-    d[2][i] += c3 * e;
-    d[3][i] += c4 * e;
-    d[4][i] += c5 * e;
+  // delta = h^2/2 (f / m + a) - r2, distributed with Gear's coefficients.
+  double correct_dof(std::size_t n, double* __restrict x0, double* __restrict v,
+                     const double* __restrict f, const double* __restrict inv_m, double body,
+                     Derivatives& d) {
+    double* __restrict r1 = d[0].data();
+    double* __restrict r2 = d[1].data();
+    double* __restrict r3 = d[2].data();
+    double* __restrict r4 = d[3].data();
+    double* __restrict r5 = d[4].data();
+    const double inv_h = inv_h_, h2_half = h2_half_;
+    double moved = 0.0;
+#pragma omp simd reduction(max : moved)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double e = h2_half * (f[i] * inv_m[i] + body) - r2[i];
+      if (x0) x0[i] += c0 * e;
+      r1[i] += c1 * e;
+      r2[i] += e;  // c2 = 1
+      r3[i] += c3 * e;
+      r4[i] += c4 * e;
+      r5[i] += c5 * e;
+      v[i] = r1[i] * inv_h;
+      const double a = std::fabs(c0 * e);
+      moved = moved > a ? moved : a;
+    }
+    return moved;
   }
 
   double h_, inv_h_, h2_half_;

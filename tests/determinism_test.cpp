@@ -1,0 +1,72 @@
+// The same canonical scene and seed give bit-identical samples, whatever else runs in the
+// process and however the speed knobs are set.
+#include <cstring>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "engine/engine_run.hpp"
+#include "engine_test_support.hpp"
+
+namespace granlab {
+namespace {
+
+class Recorder final : public SampleSink {
+ public:
+  void on_sample(const Sample& s) override { samples.push_back(s); }
+  std::vector<Sample> samples;
+};
+
+std::vector<Sample> series(const Scene& scene, EngineTuning tuning = {}) {
+  Recorder rec;
+  RunControl ctl;
+  ctl.drive_steps = 40000;
+  ctl.tuning = tuning;
+  const RunResult r = run_scene(scene, rec, ctl);
+  EXPECT_EQ(r.status, RunStatus::completed);
+  return rec.samples;
+}
+
+bool bitwise_equal(const std::vector<Sample>& a, const std::vector<Sample>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double va[] = {a[i].time, a[i].e_kin, a[i].t_gran, a[i].e_rot, a[i].y_mean};
+    const double vb[] = {b[i].time, b[i].e_kin, b[i].t_gran, b[i].e_rot, b[i].y_mean};
+    if (std::memcmp(va, vb, sizeof va) != 0 || a[i].contacts != b[i].contacts) return false;
+  }
+  return true;
+}
+
+TEST(Determinism, TwoRunsBitwiseEqual) {
+  const Scene s = test::small_layer({{"run", {{"samples_per_cycle", 1000}}}});
+  const auto a = series(s), b = series(s);
+  ASSERT_GT(a.size(), 10u);
+  EXPECT_TRUE(bitwise_equal(a, b));
+}
+
+TEST(Determinism, UnaffectedByConcurrentRuns) {
+  const Scene s = test::small_layer({{"run", {{"samples_per_cycle", 1000}}}});
+  const Scene other = test::small_layer({{"seed", 99}, {"drive", {{"frequency", 3.0}}}});
+  const auto alone = series(s);
+  std::vector<Sample> together;
+  std::thread t([&] { series(other); });
+  together = series(s);
+  t.join();
+  EXPECT_TRUE(bitwise_equal(alone, together));
+}
+
+TEST(Determinism, NeighbourSkinChangesNothing) {
+  const Scene s = test::small_layer({{"run", {{"samples_per_cycle", 1000}}}});
+  const auto a = series(s, {0.02}), b = series(s, {0.3});
+  EXPECT_TRUE(bitwise_equal(a, b));
+}
+
+TEST(Determinism, SeedChangesTheLayer) {
+  const auto a = series(test::small_layer({{"seed", 1}}));
+  const auto b = series(test::small_layer({{"seed", 2}}));
+  EXPECT_FALSE(bitwise_equal(a, b));
+}
+
+}  // namespace
+}  // namespace granlab
