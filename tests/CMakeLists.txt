@@ -9,6 +9,11 @@ add_executable(granlab_tests
   periodic_wrap_test.cpp
   determinism_test.cpp
   effect_kernel_test.cpp
+  watchdog_test.cpp
 )
 target_link_libraries(granlab_tests PRIVATE granlab_common GTest::gtest_main granlab_flags)
 gtest_discover_tests(granlab_tests DISCOVERY_TIMEOUT 60)
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME granlab_sim_cli
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/granlab_sim_cli_test.py ${CMAKE_BINARY_DIR})
