@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/effect_set.hpp"
 #include "engine/engine_run.hpp"
+#include "engine/initial_packing.hpp"
+#include "engine/simulation.hpp"
 #include "engine_test_support.hpp"
 
 namespace granlab {
@@ -60,6 +63,28 @@ TEST(Determinism, NeighbourSkinChangesNothing) {
   const Scene s = test::small_layer({{"run", {{"samples_per_cycle", 1000}}}});
   const auto a = series(s, {0.02}), b = series(s, {0.3});
   EXPECT_TRUE(bitwise_equal(a, b));
+}
+
+// advance(n) runs one step's correct() and the next step's predict() as one pass; advancing
+// step by step does not. Both must give the same bits, for each integrator.
+TEST(Determinism, FusedStepsEqualSingleSteps) {
+  for (const char* kind : {"verlet", "gear5"}) {
+    const Scene s = test::small_layer({{"integrator", {{"kind", kind}}}});
+    Simulation fused(s, effects_for(s), initial_packing(s));
+    Simulation single(s, effects_for(s), initial_packing(s));
+    for (auto* sim : {&fused, &single}) {
+      sim->set_body_force({0.0, -9.81, 0, 0, 0});
+      sim->restart();
+    }
+    fused.advance(20000);
+    for (int k = 0; k < 20000; ++k) single.advance(1);
+    EXPECT_EQ(0, std::memcmp(fused.state().x.data(), single.state().x.data(),
+                             s.grains.count * sizeof(double))) << kind;
+    EXPECT_EQ(0, std::memcmp(fused.state().vy.data(), single.state().vy.data(),
+                             s.grains.count * sizeof(double))) << kind;
+    EXPECT_EQ(0, std::memcmp(fused.state().w.data(), single.state().w.data(),
+                             s.grains.count * sizeof(double))) << kind;
+  }
 }
 
 TEST(Determinism, SeedChangesTheLayer) {

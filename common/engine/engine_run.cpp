@@ -73,6 +73,10 @@ class PhaseRunner {
     r_.settle_steps = sim_.step();
   }
 
+  void report_settled() {
+    if (ctl_.on_settled) ctl_.on_settled(sim_.state());
+  }
+
   void drive(SampleSink& sink) {
     const Scene& sc = sim_.scene();
     const RunParameters& p = r_.params;
@@ -161,6 +165,7 @@ RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl)
   PhaseRunner runner(sim, ctl, r);
   try {
     if (scene.gravity.g > 0.0 && (!ctl.initial_state || ctl.settle_initial_state)) runner.settle();
+    runner.report_settled();
     runner.drive(sink);
   } catch (const WatchdogTrip& t) {
     r.status = RunStatus::watchdog;

@@ -32,6 +32,8 @@ struct Progress {
 struct RunControl {
   const std::atomic<bool>* cancel = nullptr;  // checked every few thousand steps
   std::function<void(const Progress&)> on_progress;
+  // Called once with the grains at rest, after settling and before the drive's kick.
+  std::function<void(const GrainState&)> on_settled;
   std::optional<std::int64_t> drive_steps;  // run exactly this many driven steps
   std::optional<std::vector<GrainInit>> initial_state;  // instead of the generated packing
   bool settle_initial_state = true;  // settle even a given state (skipped when it is at rest)

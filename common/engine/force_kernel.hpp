@@ -31,7 +31,8 @@ struct ContactTally {
 class ForceKernel {
  public:
   virtual ~ForceKernel() = default;
-  // Overwrites fx, fy (and torque when rotation is on) with the contact forces.
+  // Adds the contact forces to fx, fy (and torque when rotation is on), which the caller has
+  // zeroed (Integrator::predict does it in passing).
   virtual void compute(GrainState& s, const NeighborList& nl, ContactTally& tally) const = 0;
 };
 
@@ -44,9 +45,6 @@ class ContactForceKernel final : public ForceKernel {
   explicit ContactForceKernel(const ForceParams& p) : p_(p) {}
 
   void compute(GrainState& s, const NeighborList& nl, ContactTally& tally) const override {
-    std::fill(s.fx.begin(), s.fx.end(), 0.0);
-    std::fill(s.fy.begin(), s.fy.end(), 0.0);
-    if constexpr (Rotation) std::fill(s.torque.begin(), s.torque.end(), 0.0);
     std::int64_t contacts = 0;
     double excess = tally.overlap_excess;
 

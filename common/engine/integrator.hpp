@@ -21,10 +21,18 @@ class Integrator {
   virtual ~Integrator() = default;
   // (Re)start from the current velocities and forces, e.g. at t = 0 or after the drive's kick.
   virtual void prime(GrainState& s, BodyAcceleration a_now) = 0;
+  // Moves the grains to the next step and leaves fx, fy, torque zeroed for the force kernel
+  // (zeroing here, where the forces are read for the last time, saves a pass over them).
   // Returns an upper bound on the distance any grain moved (for the neighbour list).
   virtual double predict(GrainState& s, BodyAcceleration a_now) = 0;
+  // Completes the step from the new forces; velocities are full-step values afterwards.
   virtual double correct(GrainState& s, BodyAcceleration a_next) = 0;
-  // Velocities in s.vx/vy/w are full-step values after correct().
+  // correct() of this step and predict() of the next in one pass where the scheme allows it;
+  // the same arithmetic in the same order, so the results are bitwise those of the two calls.
+  virtual double correct_and_predict(GrainState& s, BodyAcceleration a_next) {
+    const double moved = correct(s, a_next);
+    return moved + predict(s, a_next);
+  }
 };
 
 std::unique_ptr<Integrator> make_integrator(const EffectSet& effects, double dt, std::size_t n);

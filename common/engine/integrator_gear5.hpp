@@ -41,9 +41,9 @@ class Gear5 final : public Integrator {
   }
 
   double predict(GrainState& s, BodyAcceleration) override {
-    const double moved_x = predict_dof(s.size(), s.x.data(), s.vx.data(), dx_);
-    const double moved_y = predict_dof(s.size(), s.y.data(), s.vy.data(), dy_);
-    if constexpr (Rotation) predict_dof(s.size(), nullptr, s.w.data(), dw_);
+    const double moved_x = predict_dof(s.size(), s.x.data(), s.vx.data(), s.fx.data(), dx_);
+    const double moved_y = predict_dof(s.size(), s.y.data(), s.vy.data(), s.fy.data(), dy_);
+    if constexpr (Rotation) predict_dof(s.size(), nullptr, s.w.data(), s.torque.data(), dw_);
     return std::sqrt(moved_x * moved_x + moved_y * moved_y);
   }
 
@@ -58,12 +58,66 @@ class Gear5 final : public Integrator {
     return std::sqrt(moved_x * moved_x + moved_y * moved_y);
   }
 
+  double correct_and_predict(GrainState& s, BodyAcceleration a) override {
+    const double* im = s.inv_mass.data();
+    const Moved mx = correct_predict_dof(s.size(), s.x.data(), s.vx.data(), s.fx.data(), im,
+                                         BodyForce ? a.ax : 0.0, dx_);
+    const Moved my = correct_predict_dof(s.size(), s.y.data(), s.vy.data(), s.fy.data(), im,
+                                         BodyForce ? a.ay : 0.0, dy_);
+    if constexpr (Rotation)
+      correct_predict_dof(s.size(), nullptr, s.w.data(), s.torque.data(), s.inv_inertia.data(),
+                          0.0, dw_);
+    return std::sqrt(mx.corrected * mx.corrected + my.corrected * my.corrected) +
+           std::sqrt(mx.predicted * mx.predicted + my.predicted * my.predicted);
+  }
+
  private:
   using Derivatives = std::array<std::vector<double>, 5>;  // h x', h^2/2 x'', ... h^5/120 x^(5)
+  struct Moved {
+    double corrected = 0, predicted = 0;
+  };
+
+  // correct_dof followed by predict_dof in one pass, the same operations in the same order.
+  Moved correct_predict_dof(std::size_t n, double* __restrict x0, double* __restrict v,
+                            double* __restrict f, const double* __restrict inv_m, double body,
+                            Derivatives& d) {
+    double* __restrict r1 = d[0].data();
+    double* __restrict r2 = d[1].data();
+    double* __restrict r3 = d[2].data();
+    double* __restrict r4 = d[3].data();
+    double* __restrict r5 = d[4].data();
+    const double inv_h = inv_h_, h2_half = h2_half_;
+    double mc = 0.0, mp = 0.0;
+#pragma omp simd reduction(max : mc, mp)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double e = h2_half * (f[i] * inv_m[i] + body) - r2[i];
+      double q1 = r1[i] + c1 * e, q2 = r2[i] + e, q3 = r3[i] + c3 * e, q4 = r4[i] + c4 * e,
+             q5 = r5[i] + c5 * e;
+      const double ac = std::fabs(c0 * e);
+      mc = mc > ac ? mc : ac;
+      const double step = q1 + q2 + q3 + q4 + q5;
+      if (x0) x0[i] = (x0[i] + c0 * e) + step;
+      const double ap = std::fabs(step);
+      mp = mp > ap ? mp : ap;
+      q1 += 2.0 * q2 + 3.0 * q3 + 4.0 * q4 + 5.0 * q5;
+      q2 += 3.0 * q3 + 6.0 * q4 + 10.0 * q5;
+      q3 += 4.0 * q4 + 10.0 * q5;
+      q4 += 5.0 * q5;
+      r1[i] = q1;
+      r2[i] = q2;
+      r3[i] = q3;
+      r4[i] = q4;
+      r5[i] = q5;
+      v[i] = q1 * inv_h;
+      f[i] = 0.0;
+    }
+    return {mc, mp};
+  }
 
   // Pascal triangle on one degree of freedom; returns the largest |change of x0|.
-  // x0 may be null (the spin's angle is not tracked); v receives x'.
-  double predict_dof(std::size_t n, double* __restrict x0, double* __restrict v, Derivatives& d) {
+  // x0 may be null (the spin's angle is not tracked); v receives x'; the force f is zeroed.
+  double predict_dof(std::size_t n, double* __restrict x0, double* __restrict v,
+                     double* __restrict f, Derivatives& d) {
     double* __restrict r1 = d[0].data();
     double* __restrict r2 = d[1].data();
     double* __restrict r3 = d[2].data();
@@ -87,6 +141,7 @@ class Gear5 final : public Integrator {
       r3[i] += 4.0 * r4[i] + 10.0 * r5[i];
       r4[i] += 5.0 * r5[i];
       v[i] = r1[i] * inv_h;
+      f[i] = 0.0;
     }
     return moved;
   }

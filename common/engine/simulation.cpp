@@ -1,5 +1,6 @@
 #include "engine/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -60,6 +61,7 @@ BodyAcceleration Simulation::body_at(std::int64_t step) const {
 void Simulation::restart() {
   wrap_positions();
   neighbors_.build(state_);
+  for (auto* f : {&state_.fx, &state_.fy, &state_.torque}) std::fill(f->begin(), f->end(), 0.0);
   forces_->compute(state_, neighbors_, tally_);
   integrator_->prime(state_, body_at(step_));
 }
@@ -73,9 +75,9 @@ void Simulation::wrap_positions() {
 }
 
 void Simulation::advance(std::int64_t steps) {
-  BodyAcceleration a_now = body_at(step_);
+  if (steps <= 0) return;
+  neighbors_.add_travel(integrator_->predict(state_, body_at(step_)));
   for (std::int64_t k = 0; k < steps; ++k) {
-    neighbors_.add_travel(integrator_->predict(state_, a_now));
     ++step_;
     // Wrapping at fixed steps, not at rebuilds, keeps the results independent of the list.
     if (step_ % kWrapInterval == 0) {
@@ -86,8 +88,9 @@ void Simulation::advance(std::int64_t steps) {
     }
     const BodyAcceleration a_next = body_at(step_);
     forces_->compute(state_, neighbors_, tally_);
-    neighbors_.add_travel(integrator_->correct(state_, a_next));
-    a_now = a_next;
+    // The last step ends with full-step velocities; the others run into the next predict.
+    neighbors_.add_travel(k + 1 < steps ? integrator_->correct_and_predict(state_, a_next)
+                                        : integrator_->correct(state_, a_next));
   }
 }
 

@@ -1,6 +1,8 @@
 #include "sim/grain_state_csv.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -58,6 +60,19 @@ std::vector<GrainInit> read_grain_state_csv(const std::string& path) {
     grains.push_back(g);
   }
   return grains;
+}
+
+void write_grain_state_csv(const std::string& path, const GrainState& s, double length) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + path);
+  std::fputs("x,y,radius,vx,vy,w\n", f);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    double x = std::fmod(s.x[i], length);
+    if (x < 0) x += length;
+    std::fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", x, s.y[i], s.radius[i], s.vx[i],
+                 s.vy[i], s.w[i]);
+  }
+  if (std::fclose(f) != 0) throw std::runtime_error("writing " + path + " failed");
 }
 
 }  // namespace granlab

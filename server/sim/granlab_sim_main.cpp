@@ -36,7 +36,7 @@ std::string read_all(const std::string& path) {
 int main(int argc, char** argv) {
   using namespace granlab;
   CLI::App app{"granlab-sim: run one granlab scene (JSON, SI units) and print a JSON summary"};
-  std::string scene_path, series_path, state_path;
+  std::string scene_path, series_path, state_path, settled_path;
   std::int64_t steps = -1;
   bool no_settle = false, progress = false, canonical_only = false;
   app.add_option("scene", scene_path, "scene file, or - for standard input")->required();
@@ -45,6 +45,8 @@ int main(int argc, char** argv) {
   app.add_option("--initial-state", state_path,
                  "start from these grains (CSV: x,y,radius[,vx,vy,w]) instead of the packing");
   app.add_flag("--no-settle", no_settle, "with --initial-state: start the drive at once");
+  app.add_option("--save-settled", settled_path,
+                 "write the settled layer (CSV, as --initial-state reads it) before the drive");
   app.add_flag("--progress", progress, "progress lines on stderr");
   app.add_flag("--canonical", canonical_only, "print the canonical scene and its hash, run nothing");
   try {
@@ -96,6 +98,12 @@ int main(int argc, char** argv) {
         last = pct;
         std::fprintf(stderr, "%s: %lld / %.0f steps (%.0f%%)\n", p.phase,
                      static_cast<long long>(p.steps_done), p.steps_planned, pct);
+      };
+    }
+    if (!settled_path.empty()) {
+      const double length = scene.channel.length;
+      control.on_settled = [settled_path, length](const GrainState& st) {
+        write_grain_state_csv(settled_path, st, length);
       };
     }
     std::unique_ptr<CsvSeriesSink> csv;
