@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "engine/contact_law_linear.hpp"
 #include "engine/effect_set.hpp"
@@ -55,6 +56,7 @@ class ContactForceKernel final : public ForceKernel {
     const std::uint32_t* pj = nl.pair_j.data();
     const double* shift = nl.pair_shift.data();
     const std::size_t pairs = nl.pair_count();
+    const double* gamma = pair_damping(s, nl);
     // One flat loop: the rare contact is the only unpredictable branch.
     for (std::size_t k = 0; k < pairs; ++k) {
       const std::uint32_t i = pi[k], j = pj[k];
@@ -64,7 +66,7 @@ class ContactForceKernel final : public ForceKernel {
       const double d2 = dx * dx + dy * dy;
       if (d2 < rs * rs) {
         ++contacts;
-        grain_contact(s, i, j, dx, dy, d2, rs, excess);
+        grain_contact(s, i, j, dx, dy, d2, rs, gamma[k], excess);
       }
     }
     if constexpr (Bottom != BottomKind::none) contacts += bottom_contacts(s, nl, excess);
@@ -73,17 +75,31 @@ class ContactForceKernel final : public ForceKernel {
   }
 
  private:
+  // The pair's normal damping depends only on the two masses: computed once per list build
+  // (a square root and a division saved on every contact of every step).
+  const double* pair_damping(const GrainState& s, const NeighborList& nl) const {
+    if (&nl != cached_list_ || nl.builds() != cached_build_) {
+      cached_list_ = &nl;
+      cached_build_ = nl.builds();
+      pair_gamma_.resize(nl.pair_count());
+      for (std::size_t k = 0; k < nl.pair_count(); ++k)
+        pair_gamma_[k] =
+            Law::pair_damping(p_.law, s.inv_mass[nl.pair_i[k]] + s.inv_mass[nl.pair_j[k]]);
+    }
+    return pair_gamma_.data();
+  }
+
   void grain_contact(GrainState& s, std::uint32_t i, std::uint32_t j, double dx, double dy,
-                     double d2, double rs, double& excess) const {
+                     double d2, double rs, double gamma_n, double& excess) const {
     const double dist = std::sqrt(d2);
-    const double nx = dx / dist, ny = dy / dist;
+    const double inv_dist = 1.0 / dist;
+    const double nx = dx * inv_dist, ny = dy * inv_dist;
     const double overlap = rs - dist;
     const double ri = s.radius[i], rj = s.radius[j];
     excess = std::max(excess, overlap - p_.overlap_limit * std::min(ri, rj));
     const double dvx = s.vx[i] - s.vx[j], dvy = s.vy[i] - s.vy[j];
     const double vn = dvx * nx + dvy * ny;
-    double fn = Law::normal(p_.law, overlap, vn,
-                            Law::pair_damping(p_.law, s.inv_mass[i] + s.inv_mass[j]));
+    double fn = Law::normal(p_.law, overlap, vn, gamma_n);
     if constexpr (Clip) fn = std::max(fn, 0.0);
     double cx = fn * nx, cy = fn * ny;
     if constexpr (FrictionGrain) {
@@ -123,7 +139,9 @@ class ContactForceKernel final : public ForceKernel {
         if (d2 < reach * reach) {
           ++contacts;
           const double dist = std::sqrt(d2);
-          wall_contact(s, i, dx / dist, dy / dist, reach - dist, std::min(r[i], rb), excess);
+          const double inv_dist = 1.0 / dist;
+          wall_contact(s, i, dx * inv_dist, dy * inv_dist, reach - dist, std::min(r[i], rb),
+                       excess);
         }
       }
     } else {  // flat wall at y = 0
@@ -158,6 +176,9 @@ class ContactForceKernel final : public ForceKernel {
   }
 
   ForceParams p_;
+  mutable std::vector<double> pair_gamma_;
+  mutable const NeighborList* cached_list_ = nullptr;
+  mutable std::int64_t cached_build_ = -1;
 };
 
 }  // namespace granlab
