@@ -2,6 +2,7 @@
 // Exit status: 0 completed, 1 usage or I/O error, 2 scene refused, 3 stopped by a watchdog,
 // 4 cancelled (SIGINT/SIGTERM).
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -92,10 +93,12 @@ int main(int argc, char** argv) {
     }
     if (progress) {
       control.on_progress = [](const Progress& p) {
-        static double last = -1;
+        // At most one line every two seconds: readable in a terminal and in a log.
+        static auto last = std::chrono::steady_clock::time_point{};
+        const auto now = std::chrono::steady_clock::now();
         const double pct = 100.0 * double(p.steps_done) / p.steps_planned;
-        if (pct - last < 1.0 && pct < 100.0) return;
-        last = pct;
+        if (now - last < std::chrono::seconds(2) && pct < 100.0) return;
+        last = now;
         std::fprintf(stderr, "%s: %lld / %.0f steps (%.0f%%)\n", p.phase,
                      static_cast<long long>(p.steps_done), p.steps_planned, pct);
       };
