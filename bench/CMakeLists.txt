@@ -1,3 +1,6 @@
 # Benchmarks: speed is shown here, not by timed tests. Figures go to docs/PERFORMANCE.md.
 add_executable(effect_cost_bench effect_cost_bench.cpp)
 target_link_libraries(effect_cost_bench PRIVATE granlab_common benchmark::benchmark granlab_flags)
+
+add_executable(contact_law_table contact_law_table.cpp)
+target_link_libraries(contact_law_table PRIVATE granlab_common granlab_flags)

@@ -188,6 +188,25 @@ TEST(SceneParse, NoBottomWithGravityRefused) {
   EXPECT_EQ(refusal({{"bottom", {{"kind", "none"}}}}).path, "bottom.kind");
 }
 
+TEST(SceneParse, DriveWithoutBottomRefused) {
+  const FieldError e = refusal({{"bottom", {{"kind", "none"}}}, {"gravity", {{"g", 0.0}}}});
+  EXPECT_EQ(e.path, "drive.kind");
+}
+
+TEST(SceneParse, AmplitudeWithoutDriveRefused) {
+  const FieldError e = refusal({{"drive", {{"kind", "none"}}}});  // amplitude 0.03 still given
+  EXPECT_EQ(e.path, "drive.amplitude");
+  EXPECT_NE(e.allowed.find("\"none\""), std::string::npos);
+}
+
+TEST(SceneParse, MoreSamplesThanStepsRefused) {
+  const FieldError e = refusal({{"run", {{"samples_per_cycle", 1000000}}},
+                                {"integrator", {{"steps_per_contact", 100}}},
+                                {"drive", {{"frequency", 1000.0}}}});
+  EXPECT_EQ(e.path, "run.samples_per_cycle");
+  EXPECT_NE(e.allowed.find("one sample per step"), std::string::npos);
+}
+
 TEST(SceneParse, HugeNumberIsNotFinite) {
   EXPECT_THROW(parse_scene_text(R"({"drive": {"amplitude": 0.03, "frequency": 1e999}})"),
                InvalidInput);
