@@ -1,9 +1,11 @@
-// granlab: the command-line client. Exit codes: `granlab help exit-codes`.
+// granlab: the command-line client. Exit codes: 0 done, 1 usage or I/O error, 2 input refused
+// (each field named), 4 the data do not determine the result (the reason is printed).
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
 #include "engine/engine_version.hpp"
+#include "analyze_commands.hpp"
 #include "scene_commands.hpp"
 
 int main(int argc, char** argv) {
@@ -15,6 +17,7 @@ int main(int argc, char** argv) {
     std::cout << "granlab " << GRANLAB_VERSION << " (engine " << granlab::kEngineVersion << ")\n";
   });
   granlab::add_scene_commands(app, exit_code);
+  granlab::add_analyze_commands(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,8 +1,6 @@
 #include "scene_commands.hpp"
 
-#include <fstream>
 #include <iostream>
-#include <iterator>
 
 #include "engine/effect_set.hpp"
 #include "engine/engine_version.hpp"
@@ -10,6 +8,7 @@
 #include "scene/field_error.hpp"
 #include "scene/scene_canonical.hpp"
 #include "scene/scene_json.hpp"
+#include "input_text.hpp"
 
 namespace granlab {
 
@@ -19,13 +18,6 @@ struct SceneArgs {
   std::string path;
   bool json = false;
 };
-
-std::string read_all(const std::string& path) {
-  if (path == "-") return {std::istreambuf_iterator<char>(std::cin), {}};
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 nlohmann::json derived_json(const Scene& scene) {
   const RunParameters p = derive_run_parameters(scene);
@@ -46,7 +38,7 @@ nlohmann::json derived_json(const Scene& scene) {
 
 int check(const SceneArgs& a) {
   try {
-    const Scene scene = parse_scene_text(read_all(a.path));
+    const Scene scene = parse_scene_text(read_input_text(a.path));
     nlohmann::json out = {{"valid", true},
                           {"scene_hash", scene_hash(scene)},
                           {"engine_version", kEngineVersion},

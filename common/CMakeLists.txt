@@ -25,6 +25,17 @@ add_library(granlab_common STATIC
   engine/watchdog.cpp
   engine/engine_run.cpp
   analysis/cycle_averages.cpp
+  analysis/student_t.cpp
+  analysis/line_fit.cpp
+  analysis/frequency_series.cpp
+  analysis/critical_frequency.cpp
+  analysis/critical_exponent.cpp
+  analysis/power_law_onset.cpp
+  analysis/amplitude_scaling.cpp
+  analysis/hysteresis.cpp
+  analysis/next_frequency.cpp
+  analysis/csv_table.cpp
+  analysis/analysis_json.cpp
 )
 target_include_directories(granlab_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granlab_common PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen granlab_flags)
@@ -32,5 +43,6 @@ target_link_libraries(granlab_common PUBLIC nlohmann_json::nlohmann_json Eigen3:
 target_compile_options(granlab_common PRIVATE -O3 -fopenmp-simd)
 # GCC 12 reports a false -Wmaybe-uninitialized inside its own AVX-512 headers when Eigen's
 # eigenvalue solver is vectorised; the warning is about the compiler's header, not our code.
-set_source_files_properties(engine/stability_bound.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(engine/stability_bound.cpp analysis/line_fit.cpp
+  analysis/next_frequency.cpp PROPERTIES COMPILE_OPTIONS
   -Wno-maybe-uninitialized)

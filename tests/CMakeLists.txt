@@ -10,8 +10,13 @@ add_executable(granlab_tests
   determinism_test.cpp
   effect_kernel_test.cpp
   watchdog_test.cpp
+  critical_frequency_test.cpp
+  critical_exponent_test.cpp
+  analysis_coverage_test.cpp
+  amplitude_scaling_test.cpp
 )
 target_link_libraries(granlab_tests PRIVATE granlab_common GTest::gtest_main granlab_flags)
+target_compile_definitions(granlab_tests PRIVATE GRANLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(granlab_tests DISCOVERY_TIMEOUT 60)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

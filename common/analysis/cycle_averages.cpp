@@ -1,5 +1,6 @@
 #include "analysis/cycle_averages.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -46,11 +47,31 @@ Estimate mean_with_error(const std::vector<double>& v) {
   return e;
 }
 
+double lag1_autocorrelation(const std::vector<double>& v) {
+  const size_t n = v.size();
+  if (n < 2) return 0.0;
+  double mean = 0;
+  for (double x : v) mean += x;
+  mean /= double(n);
+  double c0 = 0, c1 = 0;
+  for (size_t i = 0; i < n; ++i) c0 += (v[i] - mean) * (v[i] - mean);
+  for (size_t i = 1; i < n; ++i) c1 += (v[i] - mean) * (v[i - 1] - mean);
+  return c0 > 0 ? c1 / c0 : 0.0;
+}
+
+Estimate mean_with_correlated_error(const std::vector<double>& v) {
+  Estimate e = mean_with_error(v);
+  if (v.size() < 4 || !std::isfinite(e.sigma)) return e;
+  const double rho = std::clamp(lag1_autocorrelation(v), 0.0, 0.95);
+  e.sigma *= std::sqrt((1.0 + rho) / (1.0 - rho));
+  return e;
+}
+
 Estimate CycleAverager::over(int first, int count, double CycleMean::*field) const {
   std::vector<double> values;
   for (int c = first; c < first + count && c < int(cycles_.size()); ++c)
     if (cycles_[c].samples > 0) values.push_back(cycles_[c].*field);
-  return mean_with_error(values);
+  return mean_with_correlated_error(values);
 }
 
 Estimate CycleAverager::e_kin(int first, int count) const {

@@ -1,5 +1,6 @@
 // E_kin and T_gran as the paper defines them: the sampled signals averaged over whole drive
-// cycles after a transient (SPEC section 5). The uncertainty is the cycle-to-cycle scatter.
+// cycles after a transient (SPEC section 5). The uncertainty is the cycle-to-cycle scatter,
+// corrected for correlation between consecutive cycles.
 #pragma once
 
 #include <vector>
@@ -28,7 +29,8 @@ class CycleAverager final : public SampleSink {
  public:
   void on_sample(const Sample& s) override;
   const std::vector<CycleMean>& cycles() const { return cycles_; }
-  // Mean over cycles [first, first + count) of the per-cycle means, with the standard error.
+  // Mean over cycles [first, first + count) of the per-cycle means, with the standard error
+  // (mean_with_correlated_error).
   Estimate e_kin(int first, int count) const;
   Estimate t_gran(int first, int count) const;
 
@@ -40,5 +42,14 @@ class CycleAverager final : public SampleSink {
 
 // Mean and standard error of independent values.
 Estimate mean_with_error(const std::vector<double>& values);
+
+// Mean and standard error of a sequence whose consecutive values may be correlated (cycle
+// means of a slowly relaxing layer): the independent-values error times
+// sqrt((1 + ρ)/(1 − ρ)), ρ the lag-1 autocorrelation (the AR(1) model's integrated
+// correlation), clamped to [0, 0.95]: anti-correlation never shrinks the error, and a nearly
+// frozen sequence is not credited with more than ~6 effective values per 40. Needs 4 values to
+// estimate ρ; fewer are treated as independent.
+Estimate mean_with_correlated_error(const std::vector<double>& values);
+double lag1_autocorrelation(const std::vector<double>& values);
 
 }  // namespace granlab

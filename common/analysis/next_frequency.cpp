@@ -1,0 +1,116 @@
+#include "analysis/next_frequency.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "scene/field_error.hpp"
+
+namespace granlab {
+namespace {
+
+bool far_from(const std::vector<double>& measured, double f, double spacing) {
+  return std::none_of(measured.begin(), measured.end(),
+                      [&](double m) { return std::abs(m - f) < spacing * m; });
+}
+
+// Points spread evenly (in log f) over [lo, hi], skipping what is measured.
+std::vector<FrequencySuggestion> spread(const std::vector<double>& measured, double lo,
+                                        double hi, int count, double spacing,
+                                        const std::string& why) {
+  std::vector<FrequencySuggestion> out;
+  std::vector<double> taken = measured;
+  for (int slots = count; int(out.size()) < count && slots <= 8 * count + 8; ++slots) {
+    out.clear();
+    taken = measured;
+    for (int i = 0; i < slots && int(out.size()) < count; ++i) {
+      const double f = slots == 1 ? std::sqrt(lo * hi)
+                                  : lo * std::pow(hi / lo, double(i) / double(slots - 1));
+      if (far_from(taken, f, spacing)) {
+        out.push_back({f, 0.0, why});
+        taken.push_back(f);
+      }
+    }
+  }
+  return out;
+}
+
+double fc_sigma_with(const Eigen::Matrix2d& fisher, double scale, double intercept,
+                     double slope) {
+  const Eigen::Matrix2d cov = fisher.inverse() * scale;
+  const double x0 = -intercept / slope;
+  const double v = (cov(0, 0) + 2 * x0 * cov(0, 1) + x0 * x0 * cov(1, 1)) / (slope * slope);
+  return std::sqrt(std::max(0.0, v));
+}
+
+}  // namespace
+
+std::vector<FrequencySuggestion> next_frequencies(const CriticalFrequency& r,
+                                                  const SearchRange& range, int count) {
+  if (!(range.f_low > 0.0 && range.f_high > range.f_low && std::isfinite(range.f_high)))
+    throw InvalidInput({{"range", std::to_string(range.f_low) + ".." + std::to_string(range.f_high),
+                         "0 < f_low < f_high (Hz)"}});
+  std::vector<double> measured;
+  for (const FrequencyPoint& p : r.series.points) measured.push_back(p.f);
+  const double sp = range.min_spacing;
+  if (count <= 0) return {};
+
+  if (!r.determinable) {
+    if (std::isfinite(r.above)) {  // no onset yet: go up
+      const double lo = std::min(range.f_high, r.above * (1 + 2 * sp));
+      return spread(measured, lo, range.f_high, count, sp,
+                    "no onset below " + std::to_string(r.above) + " Hz: look higher");
+    }
+    if (std::isfinite(r.below)) {  // every point fluid: go below the extrapolated root
+      const double root = std::isfinite(r.extrapolated) && r.extrapolated > 0 ? r.extrapolated
+                                                                              : range.f_low;
+      const double lo = std::max(range.f_low, root - 0.5 * (r.below - root));
+      const double hi = std::max(lo, std::min(r.below * (1 - 2 * sp), root));
+      return spread(measured, lo, hi, count, sp,
+                    "every point above onset: bracket f_c from below");
+    }
+    return spread(measured, range.f_low, range.f_high, count, sp,
+                  "too few points for a line: cover the range");
+  }
+
+  // Fisher matrix of the current line in units where the points' variance is 1 (scatter
+  // estimated) or their σ² (given), so a new point carries the typical weight.
+  const FrequencySeries& s = r.series;
+  Eigen::Matrix2d fisher = Eigen::Matrix2d::Zero();
+  std::vector<double> weights;
+  for (size_t i = size_t(r.first_above_onset); i < s.points.size(); ++i) {
+    const double w = s.has_sigma() ? 1.0 / (s.points[i].sigma * s.points[i].sigma) : 1.0;
+    const Eigen::Vector2d row(1.0, s.points[i].f);
+    fisher += w * row * row.transpose();
+    weights.push_back(w);
+  }
+  std::nth_element(weights.begin(), weights.begin() + long(weights.size() / 2), weights.end());
+  const double w_new = weights[weights.size() / 2];
+  const double lo = std::max(range.f_low, r.fc.value + 2.0 * r.sigma_total);
+  const double hi = std::min(range.f_high, r.fc.value * (1.0 + range.epsilon_max));
+  std::vector<FrequencySuggestion> out;
+  if (!(hi > lo)) return out;
+  for (int k = 0; k < count; ++k) {
+    double best_f = 0, best_sigma = INFINITY;
+    for (int i = 0; i <= 400; ++i) {
+      const double f = lo + (hi - lo) * i / 400.0;
+      if (!far_from(measured, f, sp)) continue;
+      const Eigen::Vector2d row(1.0, f);
+      const double sig = fc_sigma_with(fisher + w_new * row * row.transpose(), r.line.scale,
+                                       r.line.intercept, r.line.slope);
+      if (sig < best_sigma) { best_sigma = sig; best_f = f; }
+    }
+    if (!std::isfinite(best_sigma)) break;
+    const Eigen::Vector2d row(1.0, best_f);
+    fisher += w_new * row * row.transpose();
+    measured.push_back(best_f);
+    std::ostringstream why;
+    why.precision(3);
+    why << "reduces σ(f_c) from " << (out.empty() ? r.fc.sigma : out.back().predicted_sigma)
+        << " to " << best_sigma << " Hz (predicted)";
+    out.push_back({best_f, best_sigma, why.str()});
+  }
+  return out;
+}
+
+}  // namespace granlab
