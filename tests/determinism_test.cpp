@@ -65,6 +65,22 @@ TEST(Determinism, NeighbourSkinChangesNothing) {
   EXPECT_TRUE(bitwise_equal(a, b));
 }
 
+// Forces and integration run by ranges of grains (cache locality); the split must not change
+// a bit: one grain at a time, an odd split, and one range for the whole layer.
+TEST(Determinism, GrainRangeSplitChangesNothing) {
+  for (const char* kind : {"verlet", "gear5"}) {
+    const Scene s = test::small_layer(
+        {{"integrator", {{"kind", kind}}}, {"run", {{"samples_per_cycle", 1000}}}});
+    EngineTuning one, odd, whole;
+    one.grain_range = 1;
+    odd.grain_range = 7;
+    whole.grain_range = 1 << 20;
+    const auto a = series(s, whole);
+    EXPECT_TRUE(bitwise_equal(a, series(s, one))) << kind;
+    EXPECT_TRUE(bitwise_equal(a, series(s, odd))) << kind;
+  }
+}
+
 // advance(n) runs one step's correct() and the next step's predict() as one pass; advancing
 // step by step does not. Both must give the same bits, for each integrator.
 TEST(Determinism, FusedStepsEqualSingleSteps) {

@@ -33,8 +33,17 @@ class ForceKernel {
  public:
   virtual ~ForceKernel() = default;
   // Adds the contact forces to fx, fy (and torque when rotation is on), which the caller has
-  // zeroed (Integrator::predict does it in passing).
-  virtual void compute(GrainState& s, const NeighborList& nl, ContactTally& tally) const = 0;
+  // zeroed (Integrator::predict does it in passing). tally.contacts counts this evaluation.
+  void compute(GrainState& s, const NeighborList& nl, ContactTally& tally) const {
+    tally.contacts = 0;
+    compute_grains(s, nl, 0, s.size(), tally);
+  }
+  // The contacts of the pairs whose first grain is in [begin, end) and of those grains with
+  // the bottom; adds to tally.contacts. Since pairs have i < j, once the ranges below `end`
+  // are done, the forces on grains [0, end) are final: Simulation integrates them at once,
+  // while they are in cache, with the same sums in the same order as one whole pass.
+  virtual void compute_grains(GrainState& s, const NeighborList& nl, std::size_t begin,
+                              std::size_t end, ContactTally& tally) const = 0;
 };
 
 std::unique_ptr<ForceKernel> make_force_kernel(const EffectSet& effects, const ForceParams& p);
@@ -45,7 +54,8 @@ class ContactForceKernel final : public ForceKernel {
  public:
   explicit ContactForceKernel(const ForceParams& p) : p_(p) {}
 
-  void compute(GrainState& s, const NeighborList& nl, ContactTally& tally) const override {
+  void compute_grains(GrainState& s, const NeighborList& nl, std::size_t begin,
+                      std::size_t end, ContactTally& tally) const override {
     std::int64_t contacts = 0;
     double excess = tally.overlap_excess;
 
@@ -54,13 +64,14 @@ class ContactForceKernel final : public ForceKernel {
     const double* r = s.radius.data();
     const std::uint32_t* pi = nl.pair_i.data();
     const std::uint32_t* pj = nl.pair_j.data();
-    const double* shift = nl.pair_shift.data();
-    const std::size_t pairs = nl.pair_count();
+    const std::int8_t* image = nl.pair_image.data();
+    const double length = nl.length();
+    const std::size_t first = nl.pair_start[begin], last = nl.pair_start[end];
     const double* gamma = pair_damping(s, nl);
     // One flat loop: the rare contact is the only unpredictable branch.
-    for (std::size_t k = 0; k < pairs; ++k) {
+    for (std::size_t k = first; k < last; ++k) {
       const std::uint32_t i = pi[k], j = pj[k];
-      const double dx = x[i] - x[j] + shift[k];
+      const double dx = x[i] - x[j] + double(image[k]) * length;
       const double dy = y[i] - y[j];
       const double rs = r[i] + r[j];
       const double d2 = dx * dx + dy * dy;
@@ -69,8 +80,9 @@ class ContactForceKernel final : public ForceKernel {
         grain_contact(s, i, j, dx, dy, d2, rs, gamma[k], excess);
       }
     }
-    if constexpr (Bottom != BottomKind::none) contacts += bottom_contacts(s, nl, excess);
-    tally.contacts = contacts;
+    if constexpr (Bottom != BottomKind::none)
+      contacts += bottom_contacts(s, nl, nl.bottom_start[begin], nl.bottom_start[end], excess);
+    tally.contacts += contacts;
     tally.overlap_excess = excess;
   }
 
@@ -121,9 +133,9 @@ class ContactForceKernel final : public ForceKernel {
   }
 
   // The bottom is at rest in the container frame: candidates come from the list.
-  std::int64_t bottom_contacts(GrainState& s, const NeighborList& nl, double& excess) const {
+  std::int64_t bottom_contacts(GrainState& s, const NeighborList& nl, std::size_t first,
+                               std::size_t last, double& excess) const {
     std::int64_t contacts = 0;
-    const std::size_t m = nl.bottom_pair_count();
     const std::uint32_t* bi = nl.bottom_i.data();
     const double* x = s.x.data();
     const double* y = s.y.data();
@@ -131,7 +143,7 @@ class ContactForceKernel final : public ForceKernel {
     if constexpr (Bottom == BottomKind::glued_row) {
       const double* bx = nl.bottom_x.data();
       const double rb = p_.bottom_radius;
-      for (std::size_t k = 0; k < m; ++k) {
+      for (std::size_t k = first; k < last; ++k) {
         const std::uint32_t i = bi[k];
         const double dx = x[i] - bx[k], dy = y[i];
         const double reach = r[i] + rb;
@@ -145,7 +157,7 @@ class ContactForceKernel final : public ForceKernel {
         }
       }
     } else {  // flat wall at y = 0
-      for (std::size_t k = 0; k < m; ++k) {
+      for (std::size_t k = first; k < last; ++k) {
         const std::uint32_t i = bi[k];
         if (y[i] < r[i]) {
           ++contacts;

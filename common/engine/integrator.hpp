@@ -4,6 +4,8 @@
 // compiled with and without rotation and body force (make_integrator).
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <memory>
 
 #include "engine/effect_set.hpp"
@@ -16,6 +18,10 @@ struct BodyAcceleration {
   double ax = 0.0, ay = 0.0;
 };
 
+// Scheme-specific maxima of how far grains moved, gathered grain range by grain range and
+// turned into one bound by Integrator::travel(): the same bound as one pass over all grains.
+using TravelParts = std::array<double, 4>;
+
 class Integrator {
  public:
   virtual ~Integrator() = default;
@@ -25,13 +31,28 @@ class Integrator {
   // (zeroing here, where the forces are read for the last time, saves a pass over them).
   // Returns an upper bound on the distance any grain moved (for the neighbour list).
   virtual double predict(GrainState& s, BodyAcceleration a_now) = 0;
-  // Completes the step from the new forces; velocities are full-step values afterwards.
-  virtual double correct(GrainState& s, BodyAcceleration a_next) = 0;
-  // correct() of this step and predict() of the next in one pass where the scheme allows it;
-  // the same arithmetic in the same order, so the results are bitwise those of the two calls.
-  virtual double correct_and_predict(GrainState& s, BodyAcceleration a_next) {
-    const double moved = correct(s, a_next);
-    return moved + predict(s, a_next);
+  // Completes the step of grains [begin, end) from their new forces; velocities are full-step
+  // values afterwards. Grains are independent here, so any split into ranges gives the same
+  // bits as one pass.
+  virtual void correct_grains(GrainState& s, BodyAcceleration a_next, std::size_t begin,
+                              std::size_t end, TravelParts& moved) = 0;
+  // correct_grains() of this step and predict() of the next for grains [begin, end) in one
+  // pass: the same arithmetic in the same order, so the results are bitwise those of the two.
+  virtual void correct_and_predict_grains(GrainState& s, BodyAcceleration a_next,
+                                          std::size_t begin, std::size_t end,
+                                          TravelParts& moved) = 0;
+  // The distance bound from the gathered maxima.
+  virtual double travel(const TravelParts& moved) const = 0;
+
+  double correct(GrainState& s, BodyAcceleration a_next) {
+    TravelParts moved{};
+    correct_grains(s, a_next, 0, s.size(), moved);
+    return travel(moved);
+  }
+  double correct_and_predict(GrainState& s, BodyAcceleration a_next) {
+    TravelParts moved{};
+    correct_and_predict_grains(s, a_next, 0, s.size(), moved);
+    return travel(moved);
   }
 };
 

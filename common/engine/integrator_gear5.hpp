@@ -5,6 +5,7 @@
 // derivatives of the spin are kept.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -47,28 +48,37 @@ class Gear5 final : public Integrator {
     return std::sqrt(moved_x * moved_x + moved_y * moved_y);
   }
 
-  double correct(GrainState& s, BodyAcceleration a) override {
+  // moved: the largest corrector and predictor displacements, x and y apart, as one pass has.
+  void correct_grains(GrainState& s, BodyAcceleration a, std::size_t begin, std::size_t end,
+                      TravelParts& moved) override {
     const double* im = s.inv_mass.data();
-    const double moved_x = correct_dof(s.size(), s.x.data(), s.vx.data(), s.fx.data(), im,
-                                       BodyForce ? a.ax : 0.0, dx_);
-    const double moved_y = correct_dof(s.size(), s.y.data(), s.vy.data(), s.fy.data(), im,
-                                       BodyForce ? a.ay : 0.0, dy_);
+    moved[0] = std::max(moved[0], correct_dof(begin, end, s.x.data(), s.vx.data(), s.fx.data(),
+                                              im, BodyForce ? a.ax : 0.0, dx_));
+    moved[1] = std::max(moved[1], correct_dof(begin, end, s.y.data(), s.vy.data(), s.fy.data(),
+                                              im, BodyForce ? a.ay : 0.0, dy_));
     if constexpr (Rotation)
-      correct_dof(s.size(), nullptr, s.w.data(), s.torque.data(), s.inv_inertia.data(), 0.0, dw_);
-    return std::sqrt(moved_x * moved_x + moved_y * moved_y);
+      correct_dof(begin, end, nullptr, s.w.data(), s.torque.data(), s.inv_inertia.data(), 0.0,
+                  dw_);
   }
 
-  double correct_and_predict(GrainState& s, BodyAcceleration a) override {
+  void correct_and_predict_grains(GrainState& s, BodyAcceleration a, std::size_t begin,
+                                  std::size_t end, TravelParts& moved) override {
     const double* im = s.inv_mass.data();
-    const Moved mx = correct_predict_dof(s.size(), s.x.data(), s.vx.data(), s.fx.data(), im,
+    const Moved mx = correct_predict_dof(begin, end, s.x.data(), s.vx.data(), s.fx.data(), im,
                                          BodyForce ? a.ax : 0.0, dx_);
-    const Moved my = correct_predict_dof(s.size(), s.y.data(), s.vy.data(), s.fy.data(), im,
+    const Moved my = correct_predict_dof(begin, end, s.y.data(), s.vy.data(), s.fy.data(), im,
                                          BodyForce ? a.ay : 0.0, dy_);
     if constexpr (Rotation)
-      correct_predict_dof(s.size(), nullptr, s.w.data(), s.torque.data(), s.inv_inertia.data(),
-                          0.0, dw_);
-    return std::sqrt(mx.corrected * mx.corrected + my.corrected * my.corrected) +
-           std::sqrt(mx.predicted * mx.predicted + my.predicted * my.predicted);
+      correct_predict_dof(begin, end, nullptr, s.w.data(), s.torque.data(),
+                          s.inv_inertia.data(), 0.0, dw_);
+    moved[0] = std::max(moved[0], mx.corrected);
+    moved[1] = std::max(moved[1], my.corrected);
+    moved[2] = std::max(moved[2], mx.predicted);
+    moved[3] = std::max(moved[3], my.predicted);
+  }
+
+  double travel(const TravelParts& m) const override {
+    return std::sqrt(m[0] * m[0] + m[1] * m[1]) + std::sqrt(m[2] * m[2] + m[3] * m[3]);
   }
 
  private:
@@ -78,7 +88,7 @@ class Gear5 final : public Integrator {
   };
 
   // correct_dof followed by predict_dof in one pass, the same operations in the same order.
-  Moved correct_predict_dof(std::size_t n, double* __restrict x0, double* __restrict v,
+  Moved correct_predict_dof(std::size_t begin, std::size_t end, double* __restrict x0, double* __restrict v,
                             double* __restrict f, const double* __restrict inv_m, double body,
                             Derivatives& d) {
     double* __restrict r1 = d[0].data();
@@ -89,7 +99,7 @@ class Gear5 final : public Integrator {
     const double inv_h = inv_h_, h2_half = h2_half_;
     double mc = 0.0, mp = 0.0;
 #pragma omp simd reduction(max : mc, mp)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = begin; i < end; ++i) {
       const double e = h2_half * (f[i] * inv_m[i] + body) - r2[i];
       double q1 = r1[i] + c1 * e, q2 = r2[i] + e, q3 = r3[i] + c3 * e, q4 = r4[i] + c4 * e,
              q5 = r5[i] + c5 * e;
@@ -109,7 +119,7 @@ class Gear5 final : public Integrator {
       r4[i] = q4;
       r5[i] = q5;
       v[i] = q1 * inv_h;
-      f[i] = 0.0;
+      if (f[i] != 0.0) f[i] = 0.0;  // most grains touch nothing: keep their lines clean
     }
     return {mc, mp};
   }
@@ -141,13 +151,13 @@ class Gear5 final : public Integrator {
       r3[i] += 4.0 * r4[i] + 10.0 * r5[i];
       r4[i] += 5.0 * r5[i];
       v[i] = r1[i] * inv_h;
-      f[i] = 0.0;
+      if (f[i] != 0.0) f[i] = 0.0;  // most grains touch nothing: keep their lines clean
     }
     return moved;
   }
 
   // delta = h^2/2 (f / m + a) - r2, distributed with Gear's coefficients.
-  double correct_dof(std::size_t n, double* __restrict x0, double* __restrict v,
+  double correct_dof(std::size_t begin, std::size_t end, double* __restrict x0, double* __restrict v,
                      const double* __restrict f, const double* __restrict inv_m, double body,
                      Derivatives& d) {
     double* __restrict r1 = d[0].data();
@@ -158,7 +168,7 @@ class Gear5 final : public Integrator {
     const double inv_h = inv_h_, h2_half = h2_half_;
     double moved = 0.0;
 #pragma omp simd reduction(max : moved)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = begin; i < end; ++i) {
       const double e = h2_half * (f[i] * inv_m[i] + body) - r2[i];
       if (x0) x0[i] += c0 * e;
       r1[i] += c1 * e;

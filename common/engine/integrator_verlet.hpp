@@ -17,21 +17,29 @@ class VelocityVerlet final : public Integrator {
 
   void prime(GrainState&, BodyAcceleration) override {}
 
-  double predict(GrainState& s, BodyAcceleration a) override { return kick_drift<false>(s, a); }
-
-  double correct_and_predict(GrainState& s, BodyAcceleration a) override {
-    return kick_drift<true>(s, a);
+  double predict(GrainState& s, BodyAcceleration a) override {
+    TravelParts moved{};
+    kick_drift<false>(s, a, 0, s.size(), moved);
+    return travel(moved);
   }
 
-  double correct(GrainState& s, BodyAcceleration a) override {
-    const std::size_t n = s.size();
+  void correct_and_predict_grains(GrainState& s, BodyAcceleration a, std::size_t begin,
+                                  std::size_t end, TravelParts& moved) override {
+    kick_drift<true>(s, a, begin, end, moved);
+  }
+
+  // moved[0]: the largest |v|^2 after the drift's kick.
+  double travel(const TravelParts& moved) const override { return dt_ * std::sqrt(moved[0]); }
+
+  void correct_grains(GrainState& s, BodyAcceleration a, std::size_t begin, std::size_t end,
+                      TravelParts&) override {
     double* __restrict vx = s.vx.data();
     double* __restrict vy = s.vy.data();
     const double* __restrict fx = s.fx.data();
     const double* __restrict fy = s.fy.data();
     const double* __restrict im = s.inv_mass.data();
     const double half = half_;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = begin; i < end; ++i) {
       double ax = fx[i] * im[i], ay = fy[i] * im[i];
       if constexpr (BodyForce) {
         ax += a.ax;
@@ -40,15 +48,14 @@ class VelocityVerlet final : public Integrator {
       vx[i] += half * ax;
       vy[i] += half * ay;
     }
-    if constexpr (Rotation) spin_kick<false, false>(s);
-    return 0.0;
+    if constexpr (Rotation) spin_kick<false, false>(s, begin, end);
   }
 
  private:
   // [half kick: the previous step's correct()] half kick, drift, zero the forces.
   template <bool FinishPrevious>
-  double kick_drift(GrainState& s, BodyAcceleration a) {
-    const std::size_t n = s.size();
+  void kick_drift(GrainState& s, BodyAcceleration a, std::size_t begin, std::size_t end,
+                  TravelParts& moved) {
     double* __restrict x = s.x.data();
     double* __restrict y = s.y.data();
     double* __restrict vx = s.vx.data();
@@ -59,9 +66,9 @@ class VelocityVerlet final : public Integrator {
     const double half = half_, dt = dt_;  // locals: stores to the arrays cannot alias them
     // An OpenMP simd reduction (-fopenmp-simd, no runtime): GCC vectorises a floating-point
     // max only when told that the order of the comparisons does not matter.
-    double max_v2 = 0.0;
+    double max_v2 = moved[0];
 #pragma omp simd reduction(max : max_v2)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = begin; i < end; ++i) {
       double ax = fx[i] * im[i], ay = fy[i] * im[i];
       if constexpr (BodyForce) {
         ax += a.ax;
@@ -76,25 +83,28 @@ class VelocityVerlet final : public Integrator {
       uy += half * ay;
       vx[i] = ux;
       vy[i] = uy;
-      fx[i] = 0.0;
-      fy[i] = 0.0;
+      // Most grains of a shaken layer touch nothing: their forces are already zero, and not
+      // storing the zero keeps those cache lines clean (no write-back from a long layer).
+      if (fx[i] != 0.0) fx[i] = 0.0;
+      if (fy[i] != 0.0) fy[i] = 0.0;
       x[i] += dt * ux;
       y[i] += dt * uy;
       const double v2 = ux * ux + uy * uy;
       max_v2 = max_v2 > v2 ? max_v2 : v2;
     }
-    if constexpr (Rotation) spin_kick<FinishPrevious, true>(s);
-    return dt * std::sqrt(max_v2);
+    moved[0] = max_v2;
+    if constexpr (Rotation) spin_kick<FinishPrevious, true>(s, begin, end);
   }
 
   template <bool Twice, bool Zero>
-  void spin_kick(GrainState& s) const {
-    const std::size_t n = s.size();
+  void spin_kick(GrainState& s, std::size_t begin, std::size_t end) const {
     double* __restrict w = s.w.data();
     double* __restrict tq = s.torque.data();
     const double* __restrict ii = s.inv_inertia.data();
     const double half = half_;
-    for (std::size_t i = 0; i < n; ++i) {
+#pragma omp simd
+    for (std::size_t i = begin; i < end; ++i) {
+      if (tq[i] == 0.0) continue;  // no contact, no change: leave the lines clean
       double wi = w[i];
       if constexpr (Twice) wi += half * tq[i] * ii[i];
       wi += half * tq[i] * ii[i];

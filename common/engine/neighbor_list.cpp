@@ -19,8 +19,17 @@ void NeighborList::configure(double length, double radius_max, double skin,
 void NeighborList::build(const GrainState& s) {
   collect_pairs(s);
   collect_bottom(s);
+  index_starts(pair_i, s.size(), pair_start);
+  index_starts(bottom_i, s.size(), bottom_start);
   travelled_ = 0.0;
   ++builds_;
+}
+
+void NeighborList::index_starts(const std::vector<std::uint32_t>& first, std::size_t n,
+                                std::vector<std::uint32_t>& start) {
+  start.assign(n + 1, 0);
+  for (std::uint32_t g : first) ++start[g + 1];  // `first` is sorted by grain
+  for (std::size_t g = 0; g < n; ++g) start[g + 1] += start[g];
 }
 
 void NeighborList::collect_pairs(const GrainState& s) {
@@ -31,11 +40,11 @@ void NeighborList::collect_pairs(const GrainState& s) {
   auto consider = [&](std::uint32_t a, std::uint32_t b) {
     const std::uint32_t i = std::min(a, b), j = std::max(a, b);
     const double raw = s.x[i] - s.x[j];
-    const double shift = -length_ * std::round(raw / length_);
-    const double dx = raw + shift, dy = s.y[i] - s.y[j];
+    const double image = -std::round(raw / length_);  // (-k) L is bitwise -(k L)
+    const double dx = raw + image * length_, dy = s.y[i] - s.y[j];
     const double reach = s.radius[i] + s.radius[j] + skin_;  // this pair's own cutoff
     if (dx * dx + dy * dy < reach * reach)
-      candidates_.push_back({std::uint64_t(i) << 32 | j, shift});
+      candidates_.push_back({std::uint64_t(i) << 32 | j, std::int8_t(image)});
   };
 
   if (columns_ == 0) {
@@ -84,11 +93,11 @@ void NeighborList::collect_pairs(const GrainState& s) {
             [](const Candidate& a, const Candidate& b) { return a.key < b.key; });
   pair_i.resize(candidates_.size());
   pair_j.resize(candidates_.size());
-  pair_shift.resize(candidates_.size());
+  pair_image.resize(candidates_.size());
   for (std::size_t k = 0; k < candidates_.size(); ++k) {
     pair_i[k] = std::uint32_t(candidates_[k].key >> 32);
     pair_j[k] = std::uint32_t(candidates_[k].key & 0xffffffffu);
-    pair_shift[k] = candidates_[k].shift;
+    pair_image[k] = candidates_[k].image;
   }
 }
 

@@ -38,18 +38,26 @@ class NeighborList {
   std::size_t bottom_pair_count() const { return bottom_i.size(); }
   std::int64_t builds() const { return builds_; }
   double skin() const { return skin_; }
+  double length() const { return length_; }
 
-  // Grain pairs, i < j: dx = x_i - x_j + pair_shift.
+  // Grain pairs, i < j: dx = x_i - x_j + pair_image · L. The image is −1, 0 or +1 (positions
+  // are wrapped every few thousand steps); one byte instead of a double shift per pair, which
+  // matters when a long channel's lists stream from L3 every step.
   std::vector<std::uint32_t> pair_i, pair_j;
-  std::vector<double> pair_shift;
+  std::vector<std::int8_t> pair_image;
   // Grain-bottom candidates: grain bottom_i with the glued sphere centred at (bottom_x, 0);
   // for a flat wall only bottom_i is used.
   std::vector<std::uint32_t> bottom_i;
   std::vector<double> bottom_x;
+  // pair_start[g]: the first pair whose i >= g (size n + 1); bottom_start likewise. The pairs
+  // of grains [a, b) are [pair_start[a], pair_start[b]): the force loop can run by grain range.
+  std::vector<std::uint32_t> pair_start, bottom_start;
 
  private:
   void collect_pairs(const GrainState& s);
   void collect_bottom(const GrainState& s);
+  static void index_starts(const std::vector<std::uint32_t>& first, std::size_t n,
+                           std::vector<std::uint32_t>& start);
 
   double length_ = 0, cutoff_ = 0, skin_ = 0;
   int columns_ = 0;  // 0: channel too short for three columns, all pairs are tested
@@ -58,7 +66,7 @@ class NeighborList {
   std::int64_t builds_ = 0;
   struct Candidate {
     std::uint64_t key;  // i << 32 | j
-    double shift;
+    std::int8_t image;
   };
   std::vector<Candidate> candidates_;
   std::vector<double> wrapped_x_;

@@ -8,7 +8,10 @@ namespace granlab {
 
 Simulation::Simulation(const Scene& scene, const EffectSet& effects,
                        const std::vector<GrainInit>& grains, const EngineTuning& tuning)
-    : scene_(scene), params_(derive_run_parameters(scene)), effects_(effects) {
+    : scene_(scene),
+      params_(derive_run_parameters(scene)),
+      effects_(effects),
+      grain_range_(std::max<std::size_t>(1, tuning.grain_range)) {
   force_params_.law.kn = scene.contact.kn;
   force_params_.law.damping_coef = 2.0 * params_.damping_ratio * std::sqrt(scene.contact.kn);
   force_params_.law.gamma_n = params_.gamma_n_mean;
@@ -87,10 +90,23 @@ void Simulation::advance(std::int64_t steps) {
       neighbors_.build(state_);
     }
     const BodyAcceleration a_next = body_at(step_);
-    forces_->compute(state_, neighbors_, tally_);
-    // The last step ends with full-step velocities; the others run into the next predict.
-    neighbors_.add_travel(k + 1 < steps ? integrator_->correct_and_predict(state_, a_next)
-                                        : integrator_->correct(state_, a_next));
+    // Forces and integration by ranges of grains: a range's forces are final once its own
+    // pairs are done (pairs have i < j), so it is integrated while still in cache. A layer of
+    // 34,200 grains does not fit in L2; one pass per step instead of two keeps the cost per
+    // grain-step flat (docs/PERFORMANCE.md).
+    const bool last = k + 1 == steps;  // ends with full-step velocities, no predict
+    const std::size_t n = state_.size();
+    TravelParts moved{};
+    tally_.contacts = 0;
+    for (std::size_t begin = 0; begin < n; begin += grain_range_) {
+      const std::size_t end = std::min(n, begin + grain_range_);
+      forces_->compute_grains(state_, neighbors_, begin, end, tally_);
+      if (last)
+        integrator_->correct_grains(state_, a_next, begin, end, moved);
+      else
+        integrator_->correct_and_predict_grains(state_, a_next, begin, end, moved);
+    }
+    neighbors_.add_travel(integrator_->travel(moved));
   }
 }
 

@@ -27,6 +27,9 @@ struct BodyForceModel {
 // Knobs that change the speed, never the results (tests/determinism_test.cpp checks this).
 struct EngineTuning {
   double skin_fraction = 0.1;  // neighbour-list skin, in units of the largest radius
+  // Grains per force-and-integrate range: its state (~100 B a grain) stays in L1. Like the
+  // skin, a pure speed knob: any value gives the same bits.
+  std::size_t grain_range = 256;
 };
 
 class Simulation {
@@ -69,6 +72,7 @@ class Simulation {
   Scene scene_;
   RunParameters params_;
   EffectSet effects_;
+  std::size_t grain_range_;
   ForceParams force_params_;
   GrainState state_;
   NeighborList neighbors_;
