@@ -3,6 +3,9 @@
 # generated and settled by granlab, then one full shaken cycle (A0 = 3 cm, f = 2 Hz,
 # k_n = 1e4 N/m, velocity Verlet, dt = t_c/50) from the settled state.
 #   bench/grain_scaling.sh [BUILD_DIR] [REPEATS] [FACTORS...]   (default: ./build 1 1 10 100)
+# The sizes are interleaved within each repeat (342, 3420, 34200, 342, ...), so a change in the
+# machine's background load hits every size alike; the table gives medians and each repeat's
+# ratio to 342 grains, whose median is the figure to quote.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$top/build}
@@ -13,9 +16,8 @@ sim=$build/server/granlab-sim
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 dt=2.139092227e-07
 steps=$(python3 -c "print(round(1.0/(2.0*$dt)))")
-echo "| grains | channel (m) | steps/s | ns per grain-step | relative to 342 |"
-echo "|---:|---:|---:|---:|---:|"
-base=""
+median() { printf '%s\n' "$@" | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
+
 for n in "${factors[@]}"; do
   grains=$((342 * n)); length=$(python3 -c "print(round(0.1008 * $n, 6))")
   cat > "$work/s$n.json" <<JSON
@@ -23,14 +25,27 @@ for n in "${factors[@]}"; do
  "drive": {"amplitude": 0.03, "frequency": 2.0}, "contact": {"kn": 1e4},
  "integrator": {"kind": "verlet", "dt": $dt}}
 JSON
+  echo "settling $grains grains" >&2
   "$sim" "$work/s$n.json" --steps 1 --save-settled "$work/settled$n.csv" >/dev/null
-  best=()
-  for ((r = 1; r <= reps; ++r)); do
-    best+=("$("$sim" "$work/s$n.json" --initial-state "$work/settled$n.csv" --no-settle \
-      --steps "$steps" | python3 -c 'import json,sys; print(json.load(sys.stdin)["steps_per_second"])')")
+done
+
+declare -A ns ratio
+for ((r = 1; r <= reps; ++r)); do
+  base=""
+  for n in "${factors[@]}"; do
+    echo "repeat $r/$reps: $((342 * n)) grains, $steps steps" >&2
+    sps=$("$sim" "$work/s$n.json" --initial-state "$work/settled$n.csv" --no-settle \
+      --steps "$steps" | python3 -c 'import json,sys; print(json.load(sys.stdin)["steps_per_second"])')
+    v=$(python3 -c "print(f'{1e9/($sps*342*$n):.3f}')")
+    ns[$n]="${ns[$n]:-} $v"
+    [ -n "$base" ] || base=$v
+    ratio[$n]="${ratio[$n]:-} $(python3 -c "print(f'{$v/$base:.3f}')")"
   done
-  sps=$(printf '%s\n' "${best[@]}" | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}')
-  ns=$(python3 -c "print(f'{1e9/($sps*$grains):.3f}')")
-  [ -n "$base" ] || base=$ns
-  echo "| $grains | $length | $(python3 -c "print(round($sps))") | $ns | $(python3 -c "print(f'{$ns/$base:.3f}')") |"
+done
+echo "| grains | channel (m) | ns per grain-step (median) | relative to 342 (median of repeats) | all repeats: ns (ratio) |"
+echo "|---:|---:|---:|---:|---|"
+for n in "${factors[@]}"; do
+  read -r -a a <<<"${ns[$n]}"; read -r -a q <<<"${ratio[$n]}"
+  all=""; for ((k = 0; k < ${#a[@]}; ++k)); do all+="${a[$k]} (${q[$k]}) "; done
+  echo "| $((342 * n)) | $(python3 -c "print(round(0.1008 * $n, 6))") | $(median "${a[@]}") | $(median "${q[@]}") | $all|"
 done

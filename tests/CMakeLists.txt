@@ -22,3 +22,6 @@ gtest_discover_tests(granlab_tests DISCOVERY_TIMEOUT 60)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME granlab_sim_cli
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/granlab_sim_cli_test.py ${CMAKE_BINARY_DIR})
+add_test(NAME granlab_analyze_cli
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/granlab_analyze_cli_test.py
+          ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)

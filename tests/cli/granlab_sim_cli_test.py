@@ -8,16 +8,11 @@ import subprocess
 import sys
 import tempfile
 
+from cli_check import check, finish
+
 build = sys.argv[1]
 sim = os.path.join(build, "server", "granlab-sim")
 client = os.path.join(build, "client", "granlab")
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
 
 
 def run(args, stdin=None):
@@ -81,6 +76,4 @@ with tempfile.TemporaryDirectory() as tmp:
     check(r.returncode == 2 and errs and errs[0]["path"] == "contact.kn",
           "granlab scene check refuses with the field path")
 
-if failures:
-    print(f"{len(failures)} failure(s)")
-    sys.exit(1)
+finish()
