@@ -24,7 +24,9 @@ struct AnalyzeArgs {
   double grain_diameter = 0.56e-3, bottom_diameter = 0.14e-3;
 };
 
-CsvTable load(const std::string& path) { return CsvTable::parse(read_input_text(path), path); }
+CsvTable load(const std::string& path) {
+  return CsvTable::parse(read_input_text(path), path);
+}
 
 // The series of `name` (with `name_err` as sigma when present) against f_Hz.
 FrequencySeries series_of(const CsvTable& t, const std::string& name) {
@@ -73,8 +75,8 @@ int fc_command(const AnalyzeArgs& a) {
          << "  point selection moves f_c by up to " << r.selection_shift
          << " Hz; total σ = " << r.sigma_total << " Hz\n";
     for (const OnsetVariation& v : r.variations)
-      text << "    " << v.change << ": " << v.fc << " Hz (" << (v.shift >= 0 ? "+" : "")
-           << v.shift << ")\n";
+      text << "    " << v.change << ": " << v.fc << " Hz (" << (v.shift >= 0 ? "+" : "") << v.shift
+           << ")\n";
   } else {
     text << "f_c not determinable from T_gran: " << r.reason << "\n";
   }
@@ -92,7 +94,8 @@ int fc_command(const AnalyzeArgs& a) {
     const double lo = r.series.points.front().f / 2, hi = r.series.points.back().f * 2;
     const auto next = next_frequencies(r, {lo, hi}, a.next);
     out["next_frequencies"] = to_json(next);
-    for (const FrequencySuggestion& s : next) text << "  next: " << s.f << " Hz — " << s.why << "\n";
+    for (const FrequencySuggestion& s : next)
+      text << "  next: " << s.f << " Hz — " << s.why << "\n";
   }
   return finish(out, a.json, r.determinable, text.str());
 }
@@ -115,8 +118,9 @@ int exponent_command(const AnalyzeArgs& a) {
     all = all && r.determinable;
     if (r.determinable)
       text << "λ(" << q << ") = " << pm(r.exponent) << " (fit " << r.sigma_fit << ", from f_c "
-           << r.sigma_fc << "; 95 % " << r.ci95_low << " – " << r.ci95_high << ") over ε = "
-           << r.epsilon_low << " – " << r.epsilon_high << ", " << r.used.size() << " points\n";
+           << r.sigma_fc << "; 95 % " << r.ci95_low << " – " << r.ci95_high
+           << ") over ε = " << r.epsilon_low << " – " << r.epsilon_high << ", " << r.used.size()
+           << " points\n";
     else
       text << "λ(" << q << ") not determinable: " << r.reason << "\n";
   }
@@ -161,8 +165,8 @@ int scaling_command(const AnalyzeArgs& a) {
 }
 
 int hysteresis_command(const AnalyzeArgs& a) {
-  const Hysteresis h = hysteresis(series_of(load(a.file), a.column),
-                                  series_of(load(a.second_file), a.column));
+  const Hysteresis h =
+      hysteresis(series_of(load(a.file), a.column), series_of(load(a.second_file), a.column));
   const json out = to_json(h);
   return finish(out, a.json, h.determinable,
                 (h.determinable ? h.verdict : "not determinable: " + h.reason) + "\n");
@@ -191,35 +195,39 @@ int guarded(int (*command)(const AnalyzeArgs&), const AnalyzeArgs& a) {
 }  // namespace
 
 void add_analyze_commands(CLI::App& app, int& exit_code) {
-  auto* an = app.add_subcommand(
-      "analyze", "f_c, exponents, amplitude scaling and hysteresis from a CSV of measured "
-                 "points (exit 4: the data do not determine the result)");
+  auto* an =
+      app.add_subcommand("analyze",
+                         "f_c, exponents, amplitude scaling and hysteresis from a CSV of measured "
+                         "points (exit 4: the data do not determine the result)");
   an->require_subcommand(1);
   auto args = std::make_shared<AnalyzeArgs>();
   auto common = [&](CLI::App* c, int (*command)(const AnalyzeArgs&)) {
-    c->add_option("file", args->file, "CSV with a header row, or - for standard input")
-        ->required();
+    c->add_option("file", args->file, "CSV with a header row, or - for standard input")->required();
     c->add_flag("--json", args->json, "machine-readable output");
     c->callback([args, command, &exit_code] { exit_code = guarded(command, *args); });
     return c;
   };
-  auto* fc = common(an->add_subcommand("fc", "f_c from columns f_Hz, T_gran [T_gran_err]; "
-                                             "E_kin [E_kin_err] as a cross-check"),
+  auto* fc = common(an->add_subcommand("fc",
+                                       "f_c from columns f_Hz, T_gran [T_gran_err]; "
+                                       "E_kin [E_kin_err] as a cross-check"),
                     fc_command);
   fc->add_option("--next", args->next, "suggest this many frequencies to measure next");
-  auto* ex = common(an->add_subcommand("exponent", "λ of E_kin and T_gran (columns f_Hz, "
-                                                   "E_kin, T_gran, optional *_err)"),
+  auto* ex = common(an->add_subcommand("exponent",
+                                       "λ of E_kin and T_gran (columns f_Hz, "
+                                       "E_kin, T_gran, optional *_err)"),
                     exponent_command);
   ex->add_option("--fc", args->fc, "critical frequency (Hz)")->required();
   ex->add_option("--fc-sigma", args->fc_sigma, "its standard error (Hz), propagated");
-  auto* sc = common(an->add_subcommand("scaling", "f_c against A0 (columns A0_m or A0_cm, "
-                                                  "fc_Hz, optional fc_err_Hz)"),
+  auto* sc = common(an->add_subcommand("scaling",
+                                       "f_c against A0 (columns A0_m or A0_cm, "
+                                       "fc_Hz, optional fc_err_Hz)"),
                     scaling_command);
   sc->add_option("--curves", args->curves, "CSV of A0_m|A0_cm, f_Hz, E_kin: the collapse");
   sc->add_option("--grain-diameter", args->grain_diameter, "m (the pocket angle Θ)");
   sc->add_option("--bottom-diameter", args->bottom_diameter, "m (the pocket angle Θ)");
-  auto* hy = common(an->add_subcommand("hysteresis", "compare an increasing-f CSV with a "
-                                                     "decreasing-f CSV (needs *_err columns)"),
+  auto* hy = common(an->add_subcommand("hysteresis",
+                                       "compare an increasing-f CSV with a "
+                                       "decreasing-f CSV (needs *_err columns)"),
                     hysteresis_command);
   hy->add_option("second", args->second_file, "the decreasing-f CSV")->required();
   hy->add_option("--column", args->column, "T_gran or E_kin");

@@ -4,8 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "engine/engine_version.hpp"
 #include "analyze_commands.hpp"
+#include "engine/engine_version.hpp"
 #include "scene_commands.hpp"
 
 int main(int argc, char** argv) {

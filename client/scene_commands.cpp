@@ -5,10 +5,10 @@
 #include "engine/effect_set.hpp"
 #include "engine/engine_version.hpp"
 #include "engine/run_parameters.hpp"
+#include "input_text.hpp"
 #include "scene/field_error.hpp"
 #include "scene/scene_canonical.hpp"
 #include "scene/scene_json.hpp"
-#include "input_text.hpp"
 
 namespace granlab {
 

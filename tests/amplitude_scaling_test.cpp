@@ -142,8 +142,8 @@ TEST(NextFrequency, OpenSideIsExplored) {
   std::mt19937_64 rng(42);
   std::vector<double> high;
   for (int i = 0; i < 6; ++i) high.push_back(2.0 + 0.3 * i);
-  const auto below = next_frequencies(critical_frequency(test::synthetic_t_gran(t, high, rng, true)),
-                                      {0.5, 10.0}, 2);
+  const auto below = next_frequencies(
+      critical_frequency(test::synthetic_t_gran(t, high, rng, true)), {0.5, 10.0}, 2);
   ASSERT_FALSE(below.empty());
   for (const auto& s : below) EXPECT_LT(s.f, 2.0);
   std::vector<double> low{0.5, 0.6, 0.7, 0.8, 0.9};

@@ -22,8 +22,8 @@ void expect_honest(const Coverage& c, const char* what) {
   EXPECT_GE(c.determinable, kTrials * 95 / 100) << what;
   EXPECT_GE(c.fraction(), 0.90) << what;
   EXPECT_LE(c.fraction(), 0.99) << what;
-  ::testing::Test::RecordProperty(what, std::to_string(c.inside) + "/" +
-                                            std::to_string(c.determinable));
+  ::testing::Test::RecordProperty(what,
+                                  std::to_string(c.inside) + "/" + std::to_string(c.determinable));
 }
 
 Coverage fc_coverage(bool with_sigma) {

@@ -27,7 +27,8 @@ inline CsvTable reference_table(const std::string& file) {
 inline FrequencySeries reference_series(const std::string& file, const std::string& column) {
   const CsvTable t = reference_table(file);
   FrequencySeries s{column, {}};
-  for (size_t i = 0; i < t.rows(); ++i) s.points.push_back({t.column("f_Hz")[i], t.column(column)[i], 0});
+  for (size_t i = 0; i < t.rows(); ++i)
+    s.points.push_back({t.column("f_Hz")[i], t.column(column)[i], 0});
   return s;
 }
 
@@ -35,8 +36,8 @@ inline FrequencySeries reference_series(const std::string& file, const std::stri
 struct Truth {
   double fc = 1.4, slope = 3.6e-3, tail = 5e-5;
   double lambda = 1.25, amplitude = 0.05;
-  double noise_t = 1e-4;       // absolute, on T_gran
-  double noise_e = 0.03;       // relative, on E_kin
+  double noise_t = 1e-4;  // absolute, on T_gran
+  double noise_e = 0.03;  // relative, on E_kin
 };
 
 // Frequencies: a few below f_c and ε log-spaced from 0.03 to 2.5 above.

@@ -35,15 +35,19 @@ void expect_paper_exponents(const PaperExponents& p) {
   EXPECT_NEAR(p.t_gran.exponent.value, 1.0, 0.15);
   EXPECT_GE(p.e_kin.decades, 1.0);
   EXPECT_GT(p.e_kin.sigma_fc, 0.0);  // the uncertainty of f_c is propagated
-  ::testing::Test::RecordProperty(
-      "lambda", "E_kin " + std::to_string(p.e_kin.exponent.value) + " +- " +
-                    std::to_string(p.e_kin.exponent.sigma) + ", T_gran " +
-                    std::to_string(p.t_gran.exponent.value) + " +- " +
-                    std::to_string(p.t_gran.exponent.sigma));
+  ::testing::Test::RecordProperty("lambda", "E_kin " + std::to_string(p.e_kin.exponent.value) +
+                                                " +- " + std::to_string(p.e_kin.exponent.sigma) +
+                                                ", T_gran " +
+                                                std::to_string(p.t_gran.exponent.value) + " +- " +
+                                                std::to_string(p.t_gran.exponent.sigma));
 }
 
-TEST(CriticalExponent, PaperSevenCentimetres) { expect_paper_exponents(paper("7cm")); }
-TEST(CriticalExponent, PaperThreeCentimetres) { expect_paper_exponents(paper("3cm")); }
+TEST(CriticalExponent, PaperSevenCentimetres) {
+  expect_paper_exponents(paper("7cm"));
+}
+TEST(CriticalExponent, PaperThreeCentimetres) {
+  expect_paper_exponents(paper("3cm"));
+}
 
 TEST(CriticalExponent, SyntheticTruthRecovered) {
   test::Truth t;

@@ -42,7 +42,10 @@ TEST(CriticalFrequency, PaperDrawnLinesAgreeWithTheRootFoundHere) {
         std::pair{"fig4b_Tgran_linear_extrapolation_3cm.csv", "fig4b_Tgran_vs_f_A0_3cm.csv"}}) {
     const FrequencySeries drawn = test::reference_series(line_file, "T_gran");
     std::vector<double> f, y;
-    for (const FrequencyPoint& p : drawn.points) { f.push_back(p.f); y.push_back(p.value); }
+    for (const FrequencyPoint& p : drawn.points) {
+      f.push_back(p.f);
+      y.push_back(p.value);
+    }
     const Estimate root = fit_line(f, y, {}).root();
     EXPECT_NEAR(root.value, drawn.points.front().f, 0.005) << line_file;
     const CriticalFrequency r = paper_fc(points_file);
@@ -54,7 +57,8 @@ TEST(CriticalFrequency, PaperDrawnLinesAgreeWithTheRootFoundHere) {
 TEST(CriticalFrequency, SyntheticTruthRecovered) {
   test::Truth t;
   std::mt19937_64 rng(7);
-  const CriticalFrequency r = critical_frequency(test::synthetic_t_gran(t, test::sweep(t), rng, true));
+  const CriticalFrequency r =
+      critical_frequency(test::synthetic_t_gran(t, test::sweep(t), rng, true));
   ASSERT_TRUE(r.determinable) << r.reason;
   EXPECT_LT(std::abs(r.fc.value - t.fc), 3.0 * r.fc.sigma);
   EXPECT_EQ(r.first_above_onset, 4);  // exactly the points above f_c
@@ -138,12 +142,14 @@ TEST(CriticalFrequency, MixedErrorBarsRefused) {
 TEST(CriticalFrequency, SelectionVariationsReported) {
   test::Truth t;
   std::mt19937_64 rng(3);
-  const CriticalFrequency r = critical_frequency(test::synthetic_t_gran(t, test::sweep(t), rng, true));
+  const CriticalFrequency r =
+      critical_frequency(test::synthetic_t_gran(t, test::sweep(t), rng, true));
   ASSERT_TRUE(r.determinable);
   ASSERT_EQ(r.variations.size(), 3u);
   EXPECT_TRUE(r.variations[2].adds_point_below_onset);
   double max_shift = 0;
-  for (int i = 0; i < 2; ++i) max_shift = std::max(max_shift, std::abs(r.variations[size_t(i)].shift));
+  for (int i = 0; i < 2; ++i)
+    max_shift = std::max(max_shift, std::abs(r.variations[size_t(i)].shift));
   EXPECT_DOUBLE_EQ(r.selection_shift, max_shift);
   EXPECT_NEAR(r.sigma_total, std::hypot(r.fc.sigma, r.selection_shift), 1e-15);
 }

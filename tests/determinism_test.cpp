@@ -95,11 +95,14 @@ TEST(Determinism, FusedStepsEqualSingleSteps) {
     fused.advance(20000);
     for (int k = 0; k < 20000; ++k) single.advance(1);
     EXPECT_EQ(0, std::memcmp(fused.state().x.data(), single.state().x.data(),
-                             s.grains.count * sizeof(double))) << kind;
+                             s.grains.count * sizeof(double)))
+        << kind;
     EXPECT_EQ(0, std::memcmp(fused.state().vy.data(), single.state().vy.data(),
-                             s.grains.count * sizeof(double))) << kind;
+                             s.grains.count * sizeof(double)))
+        << kind;
     EXPECT_EQ(0, std::memcmp(fused.state().w.data(), single.state().w.data(),
-                             s.grains.count * sizeof(double))) << kind;
+                             s.grains.count * sizeof(double)))
+        << kind;
   }
 }
 

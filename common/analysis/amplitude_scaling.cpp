@@ -42,8 +42,8 @@ ConstantOverAmplitudes weighted_constant(std::vector<double> v, std::vector<doub
     // Birge scaling as in fit_line: the spread between amplitudes, if larger, sets the error.
     c.mean.sigma = std::sqrt(1.0 / sw * (c.dof > 0 ? std::max(1.0, chi2 / c.dof) : 1.0));
   } else {
-    c.mean.sigma = c.dof > 0 ? std::sqrt(chi2 / c.dof / sw)
-                             : std::numeric_limits<double>::quiet_NaN();
+    c.mean.sigma =
+        c.dof > 0 ? std::sqrt(chi2 / c.dof / sw) : std::numeric_limits<double>::quiet_NaN();
   }
   return c;
 }
@@ -94,8 +94,9 @@ AmplitudeScaling amplitude_scaling(std::vector<AmplitudePoint> pts, const Pocket
     if (p.fc_sigma > 0.0) ++with_sigma;
   }
   if (with_sigma != 0 && with_sigma != pts.size())
-    bad.push_back({"amplitudes[].fc_sigma", std::to_string(with_sigma) + " of " +
-                   std::to_string(pts.size()) + " given", "an error on every f_c or on none"});
+    bad.push_back({"amplitudes[].fc_sigma",
+                   std::to_string(with_sigma) + " of " + std::to_string(pts.size()) + " given",
+                   "an error on every f_c or on none"});
   std::sort(pts.begin(), pts.end(),
             [](const AmplitudePoint& a, const AmplitudePoint& b) { return a.a0 < b.a0; });
   for (size_t i = 1; i < pts.size(); ++i)
@@ -126,15 +127,15 @@ AmplitudeScaling amplitude_scaling(std::vector<AmplitudePoint> pts, const Pocket
   r.a0_fc2 = weighted_constant(c, sc);
   r.gamma_c = weighted_constant(gam, sgam);
   if (pts.size() < 3) {
-    r.reason = "a slope with an error needs at least 3 amplitudes; got " +
-               std::to_string(pts.size());
+    r.reason =
+        "a slope with an error needs at least 3 amplitudes; got " + std::to_string(pts.size());
     return r;
   }
   r.line = fit_line(x, y, sy);
   r.log_residuals = residuals(r.line, x, y);
   r.slope = {r.line.slope, std::sqrt(r.line.cov(1, 1)), int(pts.size())};
-  r.prefactor = {std::exp(r.line.intercept), std::exp(r.line.intercept) *
-                 std::sqrt(r.line.cov(0, 0)), int(pts.size())};
+  r.prefactor = {std::exp(r.line.intercept),
+                 std::exp(r.line.intercept) * std::sqrt(r.line.cov(0, 0)), int(pts.size())};
   r.determinable = true;
   return r;
 }
@@ -154,7 +155,10 @@ Collapse collapse_quality(const std::vector<AmplitudeCurve>& curves, const Pocke
       f.push_back(c.f[i]);
       e.push_back(c.e_kin[i]);
     }
-    xs.push_back(x); ys.push_back(y); fs.push_back(f); es.push_back(e);
+    xs.push_back(x);
+    ys.push_back(y);
+    fs.push_back(f);
+    es.push_back(e);
   }
   Collapse out;
   std::tie(out.rms_log_ratio, out.compared_points) = pairwise_log_rms(xs, ys);

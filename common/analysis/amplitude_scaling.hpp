@@ -43,9 +43,9 @@ struct ConstantOverAmplitudes {
 struct AmplitudeScaling {
   bool determinable = false;
   std::string reason;
-  Estimate slope;         // d log f_c / d log A0
-  Estimate prefactor;     // f_c at A0 = 1 m, from the fit
-  LineFit line;           // log f_c = log prefactor + slope log A0
+  Estimate slope;      // d log f_c / d log A0
+  Estimate prefactor;  // f_c at A0 = 1 m, from the fit
+  LineFit line;        // log f_c = log prefactor + slope log A0
   std::vector<double> log_residuals;
   ConstantOverAmplitudes a0_fc2;   // m/s²... in m·Hz²
   ConstantOverAmplitudes gamma_c;  // dimensionless

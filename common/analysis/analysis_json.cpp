@@ -7,9 +7,13 @@ namespace {
 
 using nlohmann::json;
 
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json number(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
 
-json estimate(const Estimate& e) { return {{"value", number(e.value)}, {"sigma", number(e.sigma)}}; }
+json estimate(const Estimate& e) {
+  return {{"value", number(e.value)}, {"sigma", number(e.sigma)}};
+}
 
 json points(const FrequencySeries& s) {
   json a = json::array();
@@ -64,8 +68,10 @@ json to_json(const CriticalFrequency& r) {
     j["residuals"] = r.residuals;
     j["variations"] = json::array();
     for (const OnsetVariation& v : r.variations)
-      j["variations"].push_back({{"change", v.change}, {"points", v.points},
-                                 {"fc", number(v.fc)}, {"shift", number(v.shift)},
+      j["variations"].push_back({{"change", v.change},
+                                 {"points", v.points},
+                                 {"fc", number(v.fc)},
+                                 {"shift", number(v.shift)},
                                  {"adds_point_below_onset", v.adds_point_below_onset}});
   } else {
     if (std::isfinite(r.extrapolated)) j["extrapolated_fc"] = r.extrapolated;
@@ -92,7 +98,9 @@ json to_json(const CriticalExponent& r) {
     j["used"] = json::array();
     for (size_t k = 0; k < r.used.size(); ++k) {
       const FrequencyPoint& p = r.series.points[size_t(r.used[k])];
-      j["used"].push_back({{"f", p.f}, {"epsilon", r.epsilon[k]}, {"value", p.value},
+      j["used"].push_back({{"f", p.f},
+                           {"epsilon", r.epsilon[k]},
+                           {"value", p.value},
                            {"log_residual", r.log_residuals[k]}});
     }
   }

@@ -56,8 +56,8 @@ CriticalExponent critical_exponent(const FrequencySeries& input, double fc, doub
       r.epsilon.push_back(eps);
     }
   }
-  const std::string window = "ε in [max(" + fmt(opt.fc_sigmas_excluded) + "·σ_fc/f_c = " +
-                             fmt(eps_floor) + ", smallest measured), " +
+  const std::string window = "ε in [max(" + fmt(opt.fc_sigmas_excluded) +
+                             "·σ_fc/f_c = " + fmt(eps_floor) + ", smallest measured), " +
                              fmt(opt.epsilon_max) + "] with " + r.quantity + " > 0";
   if (r.used.size() < 3) {
     r.reason = "a log–log line needs at least 3 points with " + window + "; got " +

@@ -26,7 +26,7 @@ struct CriticalExponent {
   std::string reason;
   Estimate exponent;  // sigma = sigma_fit ⊕ sigma_fc
   double sigma_fit = std::numeric_limits<double>::quiet_NaN();
-  double sigma_fc = std::numeric_limits<double>::quiet_NaN();  // from refits at f_c ± σ_fc
+  double sigma_fc = std::numeric_limits<double>::quiet_NaN();     // from refits at f_c ± σ_fc
   double at_fc_minus = std::numeric_limits<double>::quiet_NaN();  // λ refitted at f_c − σ
   double at_fc_plus = std::numeric_limits<double>::quiet_NaN();   // λ refitted at f_c + σ
   double ci95_low = std::numeric_limits<double>::quiet_NaN();
@@ -35,9 +35,9 @@ struct CriticalExponent {
   double fc = 0, fc_sigma = 0;
   double epsilon_low = 0, epsilon_high = 0;  // of the points used
   double decades = 0;
-  std::vector<int> used;  // indices into series (sorted by f)
+  std::vector<int> used;                       // indices into series (sorted by f)
   std::vector<double> epsilon, log_residuals;  // of the used points
-  LineFit line;           // log h = log amplitude + λ log ε
+  LineFit line;                                // log h = log amplitude + λ log ε
   FrequencySeries series;
 };
 

@@ -92,9 +92,10 @@ CriticalFrequency critical_frequency(const FrequencySeries& input, const OnsetOp
   for (const FrequencyPoint& p : s.points) r.residuals.push_back(p.value - r.line.at(p.f));
   r.fc = r.line.root();
   if (first == 0) {
-    r.reason = "every point lies on the rising line, none below onset, so f_c is not "
-               "bracketed: the line extrapolates to " + fmt(r.fc.value) + " Hz; measure below " +
-               fmt(s.points.front().f) + " Hz";
+    r.reason =
+        "every point lies on the rising line, none below onset, so f_c is not "
+        "bracketed: the line extrapolates to " +
+        fmt(r.fc.value) + " Hz; measure below " + fmt(s.points.front().f) + " Hz";
     r.extrapolated = r.fc.value;
     r.below = s.points.front().f;
     r.fc = Estimate{};
@@ -112,7 +113,8 @@ CriticalFrequency critical_frequency(const FrequencySeries& input, const OnsetOp
   add_variation(r, "with the highest point judged below onset", first - 1, n, true);
   r.selection_shift = 0.0;
   for (const OnsetVariation& v : r.variations)
-    if (!v.adds_point_below_onset) r.selection_shift = std::max(r.selection_shift, std::abs(v.shift));
+    if (!v.adds_point_below_onset)
+      r.selection_shift = std::max(r.selection_shift, std::abs(v.shift));
   r.sigma_total = std::hypot(r.fc.sigma, r.selection_shift);
   const double half = r.line.quantile95() * r.fc.sigma;
   r.ci95_low = r.fc.value - half;

@@ -17,7 +17,7 @@
 namespace granlab {
 
 struct OnsetOptions {
-  int min_points = 3;             // points above onset a line needs
+  int min_points = 3;  // points above onset a line needs
   // Prediction interval a point must fall in to join the line. 0.999, not 0.99: a series of
   // ~15 points above onset tested at 1 % each stops early in ~10 % of series, and those early
   // stops are the ones whose scatter estimate came out small (their error bars then lie).
@@ -30,7 +30,7 @@ struct OnsetVariation {
   int points = 0;
   double fc = std::numeric_limits<double>::quiet_NaN();
   double shift = std::numeric_limits<double>::quiet_NaN();  // fc − the result's fc
-  bool adds_point_below_onset = false;  // not counted in selection_shift
+  bool adds_point_below_onset = false;                      // not counted in selection_shift
 };
 
 struct CriticalFrequency {
@@ -39,18 +39,18 @@ struct CriticalFrequency {
   std::string reason;  // why not, when not determinable
   Estimate fc;         // sigma: from the fit (the statistical error)
   double selection_shift = std::numeric_limits<double>::quiet_NaN();  // max |shift| of subsets
-  double sigma_total = std::numeric_limits<double>::quiet_NaN();  // fit ⊕ selection
+  double sigma_total = std::numeric_limits<double>::quiet_NaN();      // fit ⊕ selection
   double ci95_low = std::numeric_limits<double>::quiet_NaN();
   double ci95_high = std::numeric_limits<double>::quiet_NaN();
   LineFit line;
-  FrequencySeries series;     // validated, sorted by f
-  int first_above_onset = 0;  // index of the lowest point on the line; the rest lie above it
+  FrequencySeries series;         // validated, sorted by f
+  int first_above_onset = 0;      // index of the lowest point on the line; the rest lie above it
   std::vector<double> residuals;  // of every point against the line (value − line)
   std::vector<OnsetVariation> variations;
   // When not determinable, what the data do say (NaN when they say nothing):
   double extrapolated = std::numeric_limits<double>::quiet_NaN();  // root of a line not bracketed
-  double below = std::numeric_limits<double>::quiet_NaN();  // f_c lies below this frequency
-  double above = std::numeric_limits<double>::quiet_NaN();  // f_c lies above this frequency
+  double below = std::numeric_limits<double>::quiet_NaN();         // f_c lies below this frequency
+  double above = std::numeric_limits<double>::quiet_NaN();         // f_c lies above this frequency
 };
 
 // Throws InvalidInput for malformed points (see validated()); every other case, including

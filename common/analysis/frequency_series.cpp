@@ -25,9 +25,7 @@ bool FrequencySeries::has_sigma() const {
 FrequencySeries validated(FrequencySeries s) {
   std::vector<FieldError> errors;
   const std::string& q = s.quantity;
-  auto at = [&](size_t i, const char* field) {
-    return q + "[" + std::to_string(i) + "]." + field;
-  };
+  auto at = [&](size_t i, const char* field) { return q + "[" + std::to_string(i) + "]." + field; };
   size_t with_sigma = 0;
   for (size_t i = 0; i < s.points.size(); ++i) {
     const FrequencyPoint& p = s.points[i];
@@ -42,11 +40,10 @@ FrequencySeries validated(FrequencySeries s) {
   if (with_sigma != 0 && with_sigma != s.points.size()) {
     for (size_t i = 0; i < s.points.size(); ++i)
       if (!(s.points[i].sigma > 0.0)) {
-        errors.push_back({at(i, "sigma"), num(s.points[i].sigma),
-                          "a standard error > 0 like the other points' (" +
-                              std::to_string(with_sigma) + " of " +
-                              std::to_string(s.points.size()) +
-                              " have one), or none on every point"});
+        errors.push_back(
+            {at(i, "sigma"), num(s.points[i].sigma),
+             "a standard error > 0 like the other points' (" + std::to_string(with_sigma) + " of " +
+                 std::to_string(s.points.size()) + " have one), or none on every point"});
         break;
       }
   }

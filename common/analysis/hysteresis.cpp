@@ -52,9 +52,9 @@ Hysteresis hysteresis(const FrequencySeries& up_in, const FrequencySeries& down_
   std::ostringstream v;
   v.precision(3);
   v << (h.hysteretic ? "hysteretic: " : "no hysteresis detected: ") << "largest difference "
-    << h.max_abs_z << " σ at f = " << h.f_at_max << " Hz, "
-    << (h.hysteretic ? "above" : "within") << " the 95 % threshold " << h.threshold << " σ for "
-    << h.points.size() << " compared frequencies";
+    << h.max_abs_z << " σ at f = " << h.f_at_max << " Hz, " << (h.hysteretic ? "above" : "within")
+    << " the 95 % threshold " << h.threshold << " σ for " << h.points.size()
+    << " compared frequencies";
   h.verdict = v.str();
   return h;
 }

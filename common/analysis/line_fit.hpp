@@ -13,8 +13,8 @@ namespace granlab {
 struct LineFit {
   double intercept = 0, slope = 0;
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();  // of (intercept, slope), scaled as below
-  double chi2 = 0;      // sum of squared residuals in units of sigma (or raw, sigma unknown)
-  int dof = 0;          // points − 2
+  double chi2 = 0;  // sum of squared residuals in units of sigma (or raw, sigma unknown)
+  int dof = 0;      // points − 2
   // true: no sigmas were given; the scatter s² = chi2/dof of the residuals stands in for them,
   // and intervals use Student's t with dof degrees of freedom.
   bool scatter_estimated = false;
@@ -23,9 +23,9 @@ struct LineFit {
   double scale = 1;
 
   double at(double x) const { return intercept + slope * x; }
-  double sigma_at(double x) const;        // standard error of the line's value at x
-  Estimate root() const;                  // x where the line is 0, delta-method sigma
-  double quantile95() const;              // half-width factor of a 95 % interval
+  double sigma_at(double x) const;  // standard error of the line's value at x
+  Estimate root() const;            // x where the line is 0, delta-method sigma
+  double quantile95() const;        // half-width factor of a 95 % interval
 };
 
 // sigma empty: scatter estimated from residuals. Needs at least 3 points (dof >= 1) and two

@@ -15,17 +15,16 @@ bool far_from(const std::vector<double>& measured, double f, double spacing) {
 }
 
 // Points spread evenly (in log f) over [lo, hi], skipping what is measured.
-std::vector<FrequencySuggestion> spread(const std::vector<double>& measured, double lo,
-                                        double hi, int count, double spacing,
-                                        const std::string& why) {
+std::vector<FrequencySuggestion> spread(const std::vector<double>& measured, double lo, double hi,
+                                        int count, double spacing, const std::string& why) {
   std::vector<FrequencySuggestion> out;
   std::vector<double> taken = measured;
   for (int slots = count; int(out.size()) < count && slots <= 8 * count + 8; ++slots) {
     out.clear();
     taken = measured;
     for (int i = 0; i < slots && int(out.size()) < count; ++i) {
-      const double f = slots == 1 ? std::sqrt(lo * hi)
-                                  : lo * std::pow(hi / lo, double(i) / double(slots - 1));
+      const double f =
+          slots == 1 ? std::sqrt(lo * hi) : lo * std::pow(hi / lo, double(i) / double(slots - 1));
       if (far_from(taken, f, spacing)) {
         out.push_back({f, 0.0, why});
         taken.push_back(f);
@@ -35,8 +34,7 @@ std::vector<FrequencySuggestion> spread(const std::vector<double>& measured, dou
   return out;
 }
 
-double fc_sigma_with(const Eigen::Matrix2d& fisher, double scale, double intercept,
-                     double slope) {
+double fc_sigma_with(const Eigen::Matrix2d& fisher, double scale, double intercept, double slope) {
   const Eigen::Matrix2d cov = fisher.inverse() * scale;
   const double x0 = -intercept / slope;
   const double v = (cov(0, 0) + 2 * x0 * cov(0, 1) + x0 * x0 * cov(1, 1)) / (slope * slope);
@@ -62,12 +60,11 @@ std::vector<FrequencySuggestion> next_frequencies(const CriticalFrequency& r,
                     "no onset below " + std::to_string(r.above) + " Hz: look higher");
     }
     if (std::isfinite(r.below)) {  // every point fluid: go below the extrapolated root
-      const double root = std::isfinite(r.extrapolated) && r.extrapolated > 0 ? r.extrapolated
-                                                                              : range.f_low;
+      const double root =
+          std::isfinite(r.extrapolated) && r.extrapolated > 0 ? r.extrapolated : range.f_low;
       const double lo = std::max(range.f_low, root - 0.5 * (r.below - root));
       const double hi = std::max(lo, std::min(r.below * (1 - 2 * sp), root));
-      return spread(measured, lo, hi, count, sp,
-                    "every point above onset: bracket f_c from below");
+      return spread(measured, lo, hi, count, sp, "every point above onset: bracket f_c from below");
     }
     return spread(measured, range.f_low, range.f_high, count, sp,
                   "too few points for a line: cover the range");
@@ -98,7 +95,10 @@ std::vector<FrequencySuggestion> next_frequencies(const CriticalFrequency& r,
       const Eigen::Vector2d row(1.0, f);
       const double sig = fc_sigma_with(fisher + w_new * row * row.transpose(), r.line.scale,
                                        r.line.intercept, r.line.slope);
-      if (sig < best_sigma) { best_sigma = sig; best_f = f; }
+      if (sig < best_sigma) {
+        best_sigma = sig;
+        best_f = f;
+      }
     }
     if (!std::isfinite(best_sigma)) break;
     const Eigen::Vector2d row(1.0, best_f);

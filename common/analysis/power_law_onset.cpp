@@ -24,8 +24,19 @@ double minimise(F fn, double a, double b) {
   double c = b - g * (b - a), d = a + g * (b - a);
   double fc = fn(c), fd = fn(d);
   for (int i = 0; i < 200 && b - a > 1e-12 * std::abs(b); ++i) {
-    if (fc < fd) { b = d; d = c; fd = fc; c = b - g * (b - a); fc = fn(c); }
-    else { a = c; c = d; fc = fd; d = a + g * (b - a); fd = fn(d); }
+    if (fc < fd) {
+      b = d;
+      d = c;
+      fd = fc;
+      c = b - g * (b - a);
+      fc = fn(c);
+    } else {
+      a = c;
+      c = d;
+      fc = fd;
+      d = a + g * (b - a);
+      fd = fn(d);
+    }
   }
   return 0.5 * (a + b);
 }

@@ -18,7 +18,7 @@ struct PowerLawOnset {
   std::string quantity;
   bool determinable = false;
   std::string reason;
-  Estimate fc;     // sigma: half the profile interval
+  Estimate fc;  // sigma: half the profile interval
   double fc_low = std::numeric_limits<double>::quiet_NaN();
   double fc_high = std::numeric_limits<double>::quiet_NaN();
   double exponent = std::numeric_limits<double>::quiet_NaN();

@@ -54,8 +54,8 @@ class ContactForceKernel final : public ForceKernel {
  public:
   explicit ContactForceKernel(const ForceParams& p) : p_(p) {}
 
-  void compute_grains(GrainState& s, const NeighborList& nl, std::size_t begin,
-                      std::size_t end, ContactTally& tally) const override {
+  void compute_grains(GrainState& s, const NeighborList& nl, std::size_t begin, std::size_t end,
+                      ContactTally& tally) const override {
     std::int64_t contacts = 0;
     double excess = tally.overlap_excess;
 

@@ -22,6 +22,11 @@ struct BodyAcceleration {
 // turned into one bound by Integrator::travel(): the same bound as one pass over all grains.
 using TravelParts = std::array<double, 4>;
 
+// From this many grains the state no longer fits in L2: the integrators then store a zero force
+// only where the force is non-zero, so idle grains' lines are never written back. Below it the
+// plain store is cheaper (no masks or branches). Both give the same bits.
+constexpr std::size_t kCleanStoreGrains = 4096;
+
 class Integrator {
  public:
   virtual ~Integrator() = default;
@@ -38,9 +43,8 @@ class Integrator {
                               std::size_t end, TravelParts& moved) = 0;
   // correct_grains() of this step and predict() of the next for grains [begin, end) in one
   // pass: the same arithmetic in the same order, so the results are bitwise those of the two.
-  virtual void correct_and_predict_grains(GrainState& s, BodyAcceleration a_next,
-                                          std::size_t begin, std::size_t end,
-                                          TravelParts& moved) = 0;
+  virtual void correct_and_predict_grains(GrainState& s, BodyAcceleration a_next, std::size_t begin,
+                                          std::size_t end, TravelParts& moved) = 0;
   // The distance bound from the gathered maxima.
   virtual double travel(const TravelParts& moved) const = 0;
 

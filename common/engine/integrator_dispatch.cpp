@@ -9,7 +9,7 @@ std::unique_ptr<Integrator> make_integrator(const EffectSet& e, double dt, std::
     return with_flag(e.body_force(), [&](auto body) -> std::unique_ptr<Integrator> {
       constexpr bool kRot = decltype(rot)::value, kBody = decltype(body)::value;
       if (e.integrator == IntegratorKind::gear5) return std::make_unique<Gear5<kRot, kBody>>(dt, n);
-      return std::make_unique<VelocityVerlet<kRot, kBody>>(dt);
+      return std::make_unique<VelocityVerlet<kRot, kBody>>(dt, n);
     });
   });
 }

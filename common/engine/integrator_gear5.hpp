@@ -17,8 +17,8 @@ namespace granlab {
 template <bool Rotation, bool BodyForce>
 class Gear5 final : public Integrator {
  public:
-  static constexpr double c0 = 3.0 / 20.0, c1 = 251.0 / 360.0, c3 = 11.0 / 18.0,
-                          c4 = 1.0 / 6.0, c5 = 1.0 / 60.0;
+  static constexpr double c0 = 3.0 / 20.0, c1 = 251.0 / 360.0, c3 = 11.0 / 18.0, c4 = 1.0 / 6.0,
+                          c5 = 1.0 / 60.0;
 
   Gear5(double dt, std::size_t n) : h_(dt), inv_h_(1.0 / dt), h2_half_(0.5 * dt * dt) {
     for (auto* d : {&dx_, &dy_, &dw_})
@@ -52,13 +52,12 @@ class Gear5 final : public Integrator {
   void correct_grains(GrainState& s, BodyAcceleration a, std::size_t begin, std::size_t end,
                       TravelParts& moved) override {
     const double* im = s.inv_mass.data();
-    moved[0] = std::max(moved[0], correct_dof(begin, end, s.x.data(), s.vx.data(), s.fx.data(),
-                                              im, BodyForce ? a.ax : 0.0, dx_));
-    moved[1] = std::max(moved[1], correct_dof(begin, end, s.y.data(), s.vy.data(), s.fy.data(),
-                                              im, BodyForce ? a.ay : 0.0, dy_));
+    moved[0] = std::max(moved[0], correct_dof(begin, end, s.x.data(), s.vx.data(), s.fx.data(), im,
+                                              BodyForce ? a.ax : 0.0, dx_));
+    moved[1] = std::max(moved[1], correct_dof(begin, end, s.y.data(), s.vy.data(), s.fy.data(), im,
+                                              BodyForce ? a.ay : 0.0, dy_));
     if constexpr (Rotation)
-      correct_dof(begin, end, nullptr, s.w.data(), s.torque.data(), s.inv_inertia.data(), 0.0,
-                  dw_);
+      correct_dof(begin, end, nullptr, s.w.data(), s.torque.data(), s.inv_inertia.data(), 0.0, dw_);
   }
 
   void correct_and_predict_grains(GrainState& s, BodyAcceleration a, std::size_t begin,
@@ -69,8 +68,8 @@ class Gear5 final : public Integrator {
     const Moved my = correct_predict_dof(begin, end, s.y.data(), s.vy.data(), s.fy.data(), im,
                                          BodyForce ? a.ay : 0.0, dy_);
     if constexpr (Rotation)
-      correct_predict_dof(begin, end, nullptr, s.w.data(), s.torque.data(),
-                          s.inv_inertia.data(), 0.0, dw_);
+      correct_predict_dof(begin, end, nullptr, s.w.data(), s.torque.data(), s.inv_inertia.data(),
+                          0.0, dw_);
     moved[0] = std::max(moved[0], mx.corrected);
     moved[1] = std::max(moved[1], my.corrected);
     moved[2] = std::max(moved[2], mx.predicted);
@@ -88,9 +87,9 @@ class Gear5 final : public Integrator {
   };
 
   // correct_dof followed by predict_dof in one pass, the same operations in the same order.
-  Moved correct_predict_dof(std::size_t begin, std::size_t end, double* __restrict x0, double* __restrict v,
-                            double* __restrict f, const double* __restrict inv_m, double body,
-                            Derivatives& d) {
+  Moved correct_predict_dof(std::size_t begin, std::size_t end, double* __restrict x0,
+                            double* __restrict v, double* __restrict f,
+                            const double* __restrict inv_m, double body, Derivatives& d) {
     double* __restrict r1 = d[0].data();
     double* __restrict r2 = d[1].data();
     double* __restrict r3 = d[2].data();
@@ -119,7 +118,7 @@ class Gear5 final : public Integrator {
       r4[i] = q4;
       r5[i] = q5;
       v[i] = q1 * inv_h;
-      if (f[i] != 0.0) f[i] = 0.0;  // most grains touch nothing: keep their lines clean
+      f[i] = 0.0;
     }
     return {mc, mp};
   }
@@ -151,15 +150,15 @@ class Gear5 final : public Integrator {
       r3[i] += 4.0 * r4[i] + 10.0 * r5[i];
       r4[i] += 5.0 * r5[i];
       v[i] = r1[i] * inv_h;
-      if (f[i] != 0.0) f[i] = 0.0;  // most grains touch nothing: keep their lines clean
+      f[i] = 0.0;
     }
     return moved;
   }
 
   // delta = h^2/2 (f / m + a) - r2, distributed with Gear's coefficients.
-  double correct_dof(std::size_t begin, std::size_t end, double* __restrict x0, double* __restrict v,
-                     const double* __restrict f, const double* __restrict inv_m, double body,
-                     Derivatives& d) {
+  double correct_dof(std::size_t begin, std::size_t end, double* __restrict x0,
+                     double* __restrict v, const double* __restrict f,
+                     const double* __restrict inv_m, double body, Derivatives& d) {
     double* __restrict r1 = d[0].data();
     double* __restrict r2 = d[1].data();
     double* __restrict r3 = d[2].data();

@@ -13,19 +13,26 @@ namespace granlab {
 template <bool Rotation, bool BodyForce>
 class VelocityVerlet final : public Integrator {
  public:
-  explicit VelocityVerlet(double dt) : dt_(dt), half_(0.5 * dt) {}
+  VelocityVerlet(double dt, std::size_t n)
+      : dt_(dt), half_(0.5 * dt), clean_(n >= kCleanStoreGrains) {}
 
   void prime(GrainState&, BodyAcceleration) override {}
 
   double predict(GrainState& s, BodyAcceleration a) override {
     TravelParts moved{};
-    kick_drift<false>(s, a, 0, s.size(), moved);
+    if (clean_)
+      kick_drift<false, true>(s, a, 0, s.size(), moved);
+    else
+      kick_drift<false, false>(s, a, 0, s.size(), moved);
     return travel(moved);
   }
 
   void correct_and_predict_grains(GrainState& s, BodyAcceleration a, std::size_t begin,
                                   std::size_t end, TravelParts& moved) override {
-    kick_drift<true>(s, a, begin, end, moved);
+    if (clean_)
+      kick_drift<true, true>(s, a, begin, end, moved);
+    else
+      kick_drift<true, false>(s, a, begin, end, moved);
   }
 
   // moved[0]: the largest |v|^2 after the drift's kick.
@@ -48,12 +55,17 @@ class VelocityVerlet final : public Integrator {
       vx[i] += half * ax;
       vy[i] += half * ay;
     }
-    if constexpr (Rotation) spin_kick<false, false>(s, begin, end);
+    if constexpr (Rotation) {
+      if (clean_)
+        spin_kick<false, false, true>(s, begin, end);
+      else
+        spin_kick<false, false, false>(s, begin, end);
+    }
   }
 
  private:
   // [half kick: the previous step's correct()] half kick, drift, zero the forces.
-  template <bool FinishPrevious>
+  template <bool FinishPrevious, bool Clean>
   void kick_drift(GrainState& s, BodyAcceleration a, std::size_t begin, std::size_t end,
                   TravelParts& moved) {
     double* __restrict x = s.x.data();
@@ -83,20 +95,23 @@ class VelocityVerlet final : public Integrator {
       uy += half * ay;
       vx[i] = ux;
       vy[i] = uy;
-      // Most grains of a shaken layer touch nothing: their forces are already zero, and not
-      // storing the zero keeps those cache lines clean (no write-back from a long layer).
-      if (fx[i] != 0.0) fx[i] = 0.0;
-      if (fy[i] != 0.0) fy[i] = 0.0;
+      if constexpr (Clean) {  // most grains touch nothing: their forces are already zero
+        if (fx[i] != 0.0) fx[i] = 0.0;
+        if (fy[i] != 0.0) fy[i] = 0.0;
+      } else {
+        fx[i] = 0.0;
+        fy[i] = 0.0;
+      }
       x[i] += dt * ux;
       y[i] += dt * uy;
       const double v2 = ux * ux + uy * uy;
       max_v2 = max_v2 > v2 ? max_v2 : v2;
     }
     moved[0] = max_v2;
-    if constexpr (Rotation) spin_kick<FinishPrevious, true>(s, begin, end);
+    if constexpr (Rotation) spin_kick<FinishPrevious, true, Clean>(s, begin, end);
   }
 
-  template <bool Twice, bool Zero>
+  template <bool Twice, bool Zero, bool Clean>
   void spin_kick(GrainState& s, std::size_t begin, std::size_t end) const {
     double* __restrict w = s.w.data();
     double* __restrict tq = s.torque.data();
@@ -104,7 +119,8 @@ class VelocityVerlet final : public Integrator {
     const double half = half_;
 #pragma omp simd
     for (std::size_t i = begin; i < end; ++i) {
-      if (tq[i] == 0.0) continue;  // no contact, no change: leave the lines clean
+      if constexpr (Clean)
+        if (tq[i] == 0.0) continue;  // no contact, no change: leave the lines clean
       double wi = w[i];
       if constexpr (Twice) wi += half * tq[i] * ii[i];
       wi += half * tq[i] * ii[i];
@@ -114,6 +130,7 @@ class VelocityVerlet final : public Integrator {
   }
 
   double dt_, half_;
+  bool clean_;  // n >= kCleanStoreGrains
 };
 
 }  // namespace granlab
