@@ -1,6 +1,7 @@
 // The same canonical scene and seed give bit-identical samples, whatever else runs in the
 // process and however the speed knobs are set.
 #include <cstring>
+#include <random>
 #include <thread>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "engine/effect_set.hpp"
 #include "engine/engine_run.hpp"
 #include "engine/initial_packing.hpp"
+#include "engine/integrator.hpp"
 #include "engine/simulation.hpp"
 #include "engine_test_support.hpp"
 
@@ -110,6 +112,49 @@ TEST(Determinism, SeedChangesTheLayer) {
   const auto a = series(test::small_layer({{"seed", 1}}));
   const auto b = series(test::small_layer({{"seed", 2}}));
   EXPECT_FALSE(bitwise_equal(a, b));
+}
+
+}  // namespace
+}  // namespace granlab
+
+namespace granlab {
+namespace {
+
+// Long layers (>= kCleanStoreGrains) store zero forces only where non-zero and fetch 1/m only
+// for grains in contact; the result must be the plain loop's, bit for bit. Most grains idle.
+TEST(Determinism, CleanStoresEqualPlainStores) {
+  const std::size_t n = kCleanStoreGrains + 17;
+  GrainState s;
+  s.resize(n);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    s.x[i] = u(rng);
+    s.y[i] = u(rng);
+    s.vx[i] = u(rng);
+    s.vy[i] = u(rng);
+    s.w[i] = u(rng);
+    s.inv_mass[i] = 1.0 + u(rng) * 0.5;
+    s.inv_inertia[i] = 2.0 + u(rng);
+    if (i % 7 == 0) {  // in contact
+      s.fx[i] = u(rng);
+      s.fy[i] = i % 14 == 0 ? 0.0 : u(rng);
+      s.torque[i] = u(rng);
+    }
+  }
+  EffectSet e;  // rotation, gravity and drive on
+  e.integrator = IntegratorKind::verlet;  // Gear keeps plain stores at every size
+  GrainState a = s, b = s;
+  auto clean = make_integrator(e, 1e-6, n);
+  auto plain = make_integrator(e, 1e-6, 1);  // built for a short layer: plain stores
+  TravelParts ma{}, mb{};
+  clean->correct_and_predict_grains(a, {0.1, -9.81}, 0, n, ma);
+  for (std::size_t i = 0; i < n; ++i)
+    plain->correct_and_predict_grains(b, {0.1, -9.81}, i, i + 1, mb);
+  for (auto field : {&GrainState::x, &GrainState::y, &GrainState::vx, &GrainState::vy,
+                     &GrainState::w, &GrainState::fx, &GrainState::fy, &GrainState::torque})
+    EXPECT_EQ(0, std::memcmp((a.*field).data(), (b.*field).data(), n * sizeof(double)));
+  EXPECT_EQ(clean->travel(ma), plain->travel(mb));
 }
 
 }  // namespace

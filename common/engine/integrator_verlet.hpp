@@ -81,7 +81,15 @@ class VelocityVerlet final : public Integrator {
     double max_v2 = moved[0];
 #pragma omp simd reduction(max : max_v2)
     for (std::size_t i = begin; i < end; ++i) {
-      double ax = fx[i] * im[i], ay = fy[i] * im[i];
+      double ax, ay;
+      if constexpr (Clean) {  // a masked load: 1/m is fetched only for grains in contact
+        const bool pushed = fx[i] != 0.0 || fy[i] != 0.0;
+        ax = pushed ? fx[i] * im[i] : 0.0;  // 0 · (1/m) is +0 too: the same bits
+        ay = pushed ? fy[i] * im[i] : 0.0;
+      } else {
+        ax = fx[i] * im[i];
+        ay = fy[i] * im[i];
+      }
       if constexpr (BodyForce) {
         ax += a.ax;
         ay += a.ay;
