@@ -9,6 +9,7 @@
 #include "analysis/analysis_json.hpp"
 #include "analysis/csv_table.hpp"
 #include "input_text.hpp"
+#include "refusal_output.hpp"
 #include "scene/field_error.hpp"
 
 namespace granlab {
@@ -176,16 +177,7 @@ int guarded(int (*command)(const AnalyzeArgs&), const AnalyzeArgs& a) {
   try {
     return command(a);
   } catch (const InvalidInput& e) {
-    if (a.json) {
-      json errs = json::array();
-      for (const auto& fe : e.errors())
-        errs.push_back({{"path", fe.path}, {"value", fe.value}, {"allowed", fe.allowed}});
-      std::cout << json{{"error", "input refused"}, {"errors", errs}}.dump(2) << "\n";
-    } else {
-      std::cerr << "input refused:\n";
-      for (const auto& fe : e.errors()) std::cerr << "  " << fe.message() << "\n";
-    }
-    return 2;
+    return report_refusal(e, a.json, {{"error", "input refused"}}, "input refused");
   } catch (const std::exception& e) {
     std::cerr << "granlab: " << e.what() << "\n";
     return 1;

@@ -6,6 +6,7 @@
 #include "engine/engine_version.hpp"
 #include "engine/run_parameters.hpp"
 #include "input_text.hpp"
+#include "refusal_output.hpp"
 #include "scene/field_error.hpp"
 #include "scene/scene_canonical.hpp"
 #include "scene/scene_json.hpp"
@@ -61,16 +62,7 @@ int check(const SceneArgs& a) {
     }
     return 0;
   } catch (const InvalidInput& e) {
-    if (a.json) {
-      nlohmann::json errs = nlohmann::json::array();
-      for (const auto& fe : e.errors())
-        errs.push_back({{"path", fe.path}, {"value", fe.value}, {"allowed", fe.allowed}});
-      std::cout << nlohmann::json{{"valid", false}, {"errors", errs}}.dump(2) << "\n";
-    } else {
-      std::cerr << "scene refused:\n";
-      for (const auto& fe : e.errors()) std::cerr << "  " << fe.message() << "\n";
-    }
-    return 2;
+    return report_refusal(e, a.json, {{"valid", false}}, "scene refused");
   } catch (const std::exception& e) {
     std::cerr << "granlab: " << e.what() << "\n";
     return 1;

@@ -2,21 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
+#include "analysis/number_text.hpp"
 #include "scene/field_error.hpp"
 
 namespace granlab {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
-
-std::string fmt(double v) {
-  std::ostringstream o;
-  o.precision(6);
-  o << v;
-  return o.str();
-}
 
 ConstantOverAmplitudes weighted_constant(std::vector<double> v, std::vector<double> s) {
   ConstantOverAmplitudes c;
@@ -86,11 +79,12 @@ AmplitudeScaling amplitude_scaling(std::vector<AmplitudePoint> pts, const Pocket
     const std::string at = "amplitudes[" + std::to_string(i) + "].";
     const AmplitudePoint& p = pts[i];
     if (!std::isfinite(p.a0) || p.a0 <= 0.0)
-      bad.push_back({at + "a0", fmt(p.a0), "a finite amplitude > 0 (m)"});
+      bad.push_back({at + "a0", number_text(p.a0, 6), "a finite amplitude > 0 (m)"});
     if (!std::isfinite(p.fc) || p.fc <= 0.0)
-      bad.push_back({at + "fc", fmt(p.fc), "a finite critical frequency > 0 (Hz)"});
+      bad.push_back({at + "fc", number_text(p.fc, 6), "a finite critical frequency > 0 (Hz)"});
     if (!std::isfinite(p.fc_sigma) || p.fc_sigma < 0.0)
-      bad.push_back({at + "fc_sigma", fmt(p.fc_sigma), "a finite standard error >= 0 (Hz)"});
+      bad.push_back(
+          {at + "fc_sigma", number_text(p.fc_sigma, 6), "a finite standard error >= 0 (Hz)"});
     if (p.fc_sigma > 0.0) ++with_sigma;
   }
   if (with_sigma != 0 && with_sigma != pts.size())
@@ -101,7 +95,7 @@ AmplitudeScaling amplitude_scaling(std::vector<AmplitudePoint> pts, const Pocket
             [](const AmplitudePoint& a, const AmplitudePoint& b) { return a.a0 < b.a0; });
   for (size_t i = 1; i < pts.size(); ++i)
     if (pts[i].a0 == pts[i - 1].a0)
-      bad.push_back({"amplitudes[].a0", fmt(pts[i].a0), "each amplitude once"});
+      bad.push_back({"amplitudes[].a0", number_text(pts[i].a0, 6), "each amplitude once"});
   if (!bad.empty()) throw InvalidInput(std::move(bad));
 
   AmplitudeScaling r;

@@ -2,19 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
+#include "analysis/number_text.hpp"
 #include "scene/field_error.hpp"
 
 namespace granlab {
 namespace {
-
-std::string fmt(double v) {
-  std::ostringstream o;
-  o.precision(4);
-  o << v;
-  return o.str();
-}
 
 // λ from the given points at a given f_c; NaN when a point falls at or below f_c.
 LineFit loglog_fit(const FrequencySeries& s, const std::vector<int>& used, double fc) {
@@ -36,9 +29,9 @@ CriticalExponent critical_exponent(const FrequencySeries& input, double fc, doub
                                    const ExponentOptions& opt) {
   std::vector<FieldError> bad;
   if (!std::isfinite(fc) || fc <= 0.0)
-    bad.push_back({"fc", fmt(fc), "a finite critical frequency > 0 (Hz)"});
+    bad.push_back({"fc", number_text(fc), "a finite critical frequency > 0 (Hz)"});
   if (!std::isfinite(fc_sigma) || fc_sigma < 0.0)
-    bad.push_back({"fc_sigma", fmt(fc_sigma), "a finite standard error >= 0 (Hz)"});
+    bad.push_back({"fc_sigma", number_text(fc_sigma), "a finite standard error >= 0 (Hz)"});
   if (!bad.empty()) throw InvalidInput(std::move(bad));
 
   CriticalExponent r;
@@ -56,9 +49,9 @@ CriticalExponent critical_exponent(const FrequencySeries& input, double fc, doub
       r.epsilon.push_back(eps);
     }
   }
-  const std::string window = "ε in [max(" + fmt(opt.fc_sigmas_excluded) +
-                             "·σ_fc/f_c = " + fmt(eps_floor) + ", smallest measured), " +
-                             fmt(opt.epsilon_max) + "] with " + r.quantity + " > 0";
+  const std::string window = "ε in [max(" + number_text(opt.fc_sigmas_excluded) +
+                             "·σ_fc/f_c = " + number_text(eps_floor) + ", smallest measured), " +
+                             number_text(opt.epsilon_max) + "] with " + r.quantity + " > 0";
   if (r.used.size() < 3) {
     r.reason = "a log–log line needs at least 3 points with " + window + "; got " +
                std::to_string(r.used.size());
@@ -68,9 +61,10 @@ CriticalExponent critical_exponent(const FrequencySeries& input, double fc, doub
   r.epsilon_high = r.epsilon.back();
   r.decades = std::log10(r.epsilon_high / r.epsilon_low);
   if (r.decades < opt.min_decades) {
-    r.reason = "the points with " + window + " span " + fmt(r.decades) +
-               " decades of ε; at least " + fmt(opt.min_decades) + " needed: measure closer to " +
-               "f_c (" + fmt(fc * (1.0 + r.epsilon_high / std::pow(10.0, opt.min_decades))) +
+    r.reason = "the points with " + window + " span " + number_text(r.decades) +
+               " decades of ε; at least " + number_text(opt.min_decades) +
+               " needed: measure closer to " + "f_c (" +
+               number_text(fc * (1.0 + r.epsilon_high / std::pow(10.0, opt.min_decades))) +
                " Hz or below)";
     return r;
   }
@@ -84,7 +78,8 @@ CriticalExponent critical_exponent(const FrequencySeries& input, double fc, doub
     r.at_fc_minus = loglog_fit(s, r.used, fc - fc_sigma).slope;
     r.at_fc_plus = loglog_fit(s, r.used, fc + fc_sigma).slope;
     if (!std::isfinite(r.at_fc_plus) || !std::isfinite(r.at_fc_minus)) {
-      r.reason = "f_c + σ_fc = " + fmt(fc + fc_sigma) + " Hz reaches the lowest point used; " +
+      r.reason = "f_c + σ_fc = " + number_text(fc + fc_sigma) +
+                 " Hz reaches the lowest point used; " +
                  "the exponent is not determined to within the uncertainty of f_c";
       return r;
     }

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
+#include "analysis/number_text.hpp"
 #include "analysis/student_t.hpp"
 
 namespace granlab {
@@ -26,13 +26,6 @@ Columns columns(const FrequencySeries& s, int first, int last) {  // points [fir
 LineFit fit_range(const FrequencySeries& s, int first, int last) {
   const Columns c = columns(s, first, last);
   return fit_line(c.f, c.y, c.sigma);
-}
-
-std::string fmt(double v) {
-  std::ostringstream o;
-  o.precision(4);
-  o << v;
-  return o.str();
 }
 
 // Whether point k is consistent with the line through the points above it.
@@ -78,8 +71,8 @@ CriticalFrequency critical_frequency(const FrequencySeries& input, const OnsetOp
   r.line = fit_range(s, first, n);
   if (!rises(r.line)) {
     r.reason = "no onset: " + r.quantity + " does not rise with f over the highest " +
-               std::to_string(n - first) + " points (slope " + fmt(r.line.slope) + " ± " +
-               fmt(std::sqrt(r.line.cov(1, 1))) + " per Hz); measure at higher frequencies";
+               std::to_string(n - first) + " points (slope " + number_text(r.line.slope) + " ± " +
+               number_text(std::sqrt(r.line.cov(1, 1))) + " per Hz); measure at higher frequencies";
     r.above = s.points.back().f;
     return r;
   }
@@ -95,7 +88,7 @@ CriticalFrequency critical_frequency(const FrequencySeries& input, const OnsetOp
     r.reason =
         "every point lies on the rising line, none below onset, so f_c is not "
         "bracketed: the line extrapolates to " +
-        fmt(r.fc.value) + " Hz; measure below " + fmt(s.points.front().f) + " Hz";
+        number_text(r.fc.value) + " Hz; measure below " + number_text(s.points.front().f) + " Hz";
     r.extrapolated = r.fc.value;
     r.below = s.points.front().f;
     r.fc = Estimate{};
@@ -103,7 +96,7 @@ CriticalFrequency critical_frequency(const FrequencySeries& input, const OnsetOp
   }
   if (!(r.fc.value > 0.0) || !std::isfinite(r.fc.sigma)) {
     r.reason = "the line through the points above onset does not cross zero at f > 0 (root " +
-               fmt(r.fc.value) + " Hz)";
+               number_text(r.fc.value) + " Hz)";
     r.fc = Estimate{};
     return r;
   }

@@ -2,21 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
+#include "analysis/number_text.hpp"
 #include "scene/field_error.hpp"
 
 namespace granlab {
-namespace {
-
-std::string num(double v) {
-  std::ostringstream o;
-  o.precision(10);
-  o << v;
-  return o.str();
-}
-
-}  // namespace
 
 bool FrequencySeries::has_sigma() const {
   return !points.empty() && points.front().sigma > 0.0;
@@ -30,18 +20,19 @@ FrequencySeries validated(FrequencySeries s) {
   for (size_t i = 0; i < s.points.size(); ++i) {
     const FrequencyPoint& p = s.points[i];
     if (!std::isfinite(p.f) || p.f <= 0.0)
-      errors.push_back({at(i, "f"), num(p.f), "a finite frequency > 0 (Hz)"});
+      errors.push_back({at(i, "f"), number_text(p.f, 10), "a finite frequency > 0 (Hz)"});
     if (!std::isfinite(p.value))
-      errors.push_back({at(i, "value"), num(p.value), "a finite number"});
+      errors.push_back({at(i, "value"), number_text(p.value, 10), "a finite number"});
     if (!std::isfinite(p.sigma) || p.sigma < 0.0)
-      errors.push_back({at(i, "sigma"), num(p.sigma), "a finite standard error >= 0 (0: none)"});
+      errors.push_back(
+          {at(i, "sigma"), number_text(p.sigma, 10), "a finite standard error >= 0 (0: none)"});
     if (p.sigma > 0.0) ++with_sigma;
   }
   if (with_sigma != 0 && with_sigma != s.points.size()) {
     for (size_t i = 0; i < s.points.size(); ++i)
       if (!(s.points[i].sigma > 0.0)) {
         errors.push_back(
-            {at(i, "sigma"), num(s.points[i].sigma),
+            {at(i, "sigma"), number_text(s.points[i].sigma, 10),
              "a standard error > 0 like the other points' (" + std::to_string(with_sigma) + " of " +
                  std::to_string(s.points.size()) + " have one), or none on every point"});
         break;
@@ -54,7 +45,7 @@ FrequencySeries validated(FrequencySeries s) {
                      [&](size_t a, size_t b) { return s.points[a].f < s.points[b].f; });
     for (size_t k = 1; k < order.size(); ++k)
       if (s.points[order[k]].f == s.points[order[k - 1]].f)
-        errors.push_back({at(order[k], "f"), num(s.points[order[k]].f),
+        errors.push_back({at(order[k], "f"), number_text(s.points[order[k]].f, 10),
                           "a frequency not already measured (" + at(order[k - 1], "f") +
                               " has it); average repeated runs into one point first"});
     FrequencySeries sorted{s.quantity, {}};
