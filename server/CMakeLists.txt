@@ -5,3 +5,38 @@ add_executable(granlab-sim
   sim/grain_state_csv.cpp)
 target_link_libraries(granlab-sim PRIVATE granlab_common CLI11::CLI11 granlab_flags)
 target_include_directories(granlab-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# granlabd's parts as a library, so tests link the store, the job logic and the API handler
+# without sockets. Beast is compiled in http_server.cpp only.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/daemon/http/openapi.json GRANLAB_OPENAPI_JSON)
+configure_file(daemon/http/openapi_document.cpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS daemon/http/openapi.json)
+find_package(SQLite3 REQUIRED)
+find_package(SQLiteCpp REQUIRED)
+find_package(spdlog REQUIRED)
+add_library(granlabd_core STATIC
+  daemon/daemon_config.cpp
+  daemon/store/database.cpp
+  daemon/store/schema.cpp
+  daemon/store/job_store.cpp
+  daemon/store/series_store.cpp
+  daemon/jobs/job_types.cpp
+  daemon/jobs/job_request.cpp
+  daemon/jobs/job_analysis.cpp
+  daemon/jobs/fc_search_plan.cpp
+  daemon/jobs/run_pool.cpp
+  daemon/jobs/job_service.cpp
+  daemon/http/request_target.cpp
+  daemon/http/problem_response.cpp
+  daemon/http/api_handler.cpp
+  daemon/http/run_series_response.cpp
+  daemon/http/metrics_text.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp)
+target_include_directories(granlabd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/daemon)
+target_link_libraries(granlabd_core PUBLIC granlab_common SQLiteCpp SQLite::SQLite3
+  spdlog::spdlog Threads::Threads granlab_flags)
+
+add_executable(granlabd daemon/granlabd_main.cpp daemon/http/http_server.cpp)
+target_link_libraries(granlabd PRIVATE granlabd_core Boost::headers CLI11::CLI11 granlab_flags)
+target_compile_definitions(granlabd PRIVATE GRANLAB_VERSION="${PROJECT_VERSION}")

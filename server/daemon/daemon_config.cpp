@@ -1,0 +1,73 @@
+#include "daemon_config.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <thread>
+
+#include "scene/field_error.hpp"
+#include "scene/json_object_reader.hpp"
+
+namespace granlab::daemon {
+
+int DaemonConfig::resolved_workers() const {
+  if (workers > 0) return workers;
+  return std::max(1, int(std::thread::hardware_concurrency()));
+}
+
+void apply_config_json(DaemonConfig& c, const nlohmann::json& j, const std::string& source) {
+  std::vector<FieldError> errors;
+  JsonObjectReader r(j, "", errors);
+  if (r.has("bind")) r.string("bind", c.bind);
+  if (r.has("port")) r.integer("port", c.port);
+  if (r.has("database")) r.string("database", c.database);
+  if (r.has("workers")) r.integer("workers", c.workers);
+  if (r.has("http_threads")) r.integer("http_threads", c.http_threads);
+  if (r.has("log_level")) r.string("log_level", c.log_level);
+  if (r.has("body_limit")) {
+    int bytes = 0;
+    r.integer("body_limit", bytes);
+    c.body_limit = std::size_t(std::max(0, bytes));
+  }
+  r.finish();
+  for (auto& e : errors) e.allowed += " (in " + source + ")";
+  if (!errors.empty()) throw InvalidInput(errors);
+}
+
+void apply_environment(DaemonConfig& c, const std::function<const char*(const char*)>& env) {
+  std::vector<FieldError> errors;
+  const auto integer = [&](const char* name, int& out) {
+    const char* v = env(name);
+    if (!v) return;
+    char* end = nullptr;
+    const long n = std::strtol(v, &end, 10);
+    if (*v == '\0' || *end != '\0')
+      errors.push_back({name, std::string("\"") + v + "\"", "an integer"});
+    else
+      out = int(n);
+  };
+  if (const char* v = env("GRANLAB_BIND")) c.bind = v;
+  if (const char* v = env("GRANLAB_DATABASE")) c.database = v;
+  integer("GRANLAB_PORT", c.port);
+  integer("GRANLAB_WORKERS", c.workers);
+  integer("GRANLAB_HTTP_THREADS", c.http_threads);
+  if (!errors.empty()) throw InvalidInput(errors);
+}
+
+void check_config(const DaemonConfig& c) {
+  std::vector<FieldError> errors;
+  if (c.port < 0 || c.port > 65535)
+    errors.push_back({"port", std::to_string(c.port), "0 (any free port) to 65535"});
+  if (c.workers < 0 || c.workers > 256)
+    errors.push_back({"workers", std::to_string(c.workers), "0 (one per core) to 256"});
+  if (c.http_threads < 1 || c.http_threads > 64)
+    errors.push_back({"http_threads", std::to_string(c.http_threads), "1 to 64"});
+  if (c.database.empty()) errors.push_back({"database", "\"\"", "a file path"});
+  if (c.body_limit < 1024)
+    errors.push_back({"body_limit", std::to_string(c.body_limit), "at least 1024 bytes"});
+  static const char* levels[] = {"trace", "debug", "info", "warn", "error"};
+  if (std::find(std::begin(levels), std::end(levels), c.log_level) == std::end(levels))
+    errors.push_back({"log_level", "\"" + c.log_level + "\"", "trace, debug, info, warn or error"});
+  if (!errors.empty()) throw InvalidInput(errors);
+}
+
+}  // namespace granlab::daemon

@@ -1,0 +1,124 @@
+// granlabd: the lab's simulation server. Takes jobs over JSON/HTTP, runs them on a pool of
+// engine threads, keeps everything in one SQLite file. SIGTERM/SIGINT: stop accepting, stop
+// the running engines at their next check, requeue their runs, exit 0.
+// Exit status: 0 clean stop, 1 could not start, 2 bad configuration.
+#include <csignal>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "daemon_config.hpp"
+#include "http/api_handler.hpp"
+#include "http/http_server.hpp"
+#include "jobs/job_service.hpp"
+#include "scene/field_error.hpp"
+#include "store/database.hpp"
+
+using namespace granlab;
+using namespace granlab::daemon;
+
+namespace {
+
+int refuse_config(const InvalidInput& e) {
+  std::cerr << "granlabd: configuration refused:\n";
+  for (const auto& fe : e.errors()) std::cerr << "  " << fe.message() << "\n";
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"granlabd: the granlab simulation server (JSON/HTTP API, see docs/api.md)"};
+  std::string config_path;
+  DaemonConfig flags;
+  app.add_option("--config", config_path, "JSON file with bind, port, database, workers, ...");
+  app.add_option("--bind", flags.bind, "address to listen on (default 127.0.0.1)");
+  app.add_option("--port", flags.port, "TCP port, 0 for any free one (default 8765)");
+  app.add_option("--database", flags.database, "SQLite file (default ./var/granlab.db)");
+  app.add_option("--workers", flags.workers, "engine threads, 0 = one per core (default)");
+  app.add_option("--http-threads", flags.http_threads, "HTTP I/O threads (default 2)");
+  app.add_option("--port-file", flags.port_file, "write the bound port to this file");
+  app.add_option("--log-level", flags.log_level, "trace, debug, info, warn, error");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  DaemonConfig config;
+  try {
+    if (!config_path.empty()) {
+      std::ifstream in(config_path);
+      if (!in) {
+        std::cerr << "granlabd: cannot read --config " << config_path << "\n";
+        return 2;
+      }
+      nlohmann::json j;
+      try {
+        j = nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
+      } catch (const nlohmann::json::exception& e) {
+        std::cerr << "granlabd: --config " << config_path << " is not JSON: " << e.what() << "\n";
+        return 2;
+      }
+      apply_config_json(config, j, config_path);
+    }
+    apply_environment(config, [](const char* n) { return std::getenv(n); });
+    if (app.count("--bind")) config.bind = flags.bind;
+    if (app.count("--port")) config.port = flags.port;
+    if (app.count("--database")) config.database = flags.database;
+    if (app.count("--workers")) config.workers = flags.workers;
+    if (app.count("--http-threads")) config.http_threads = flags.http_threads;
+    if (app.count("--port-file")) config.port_file = flags.port_file;
+    if (app.count("--log-level")) config.log_level = flags.log_level;
+    check_config(config);
+  } catch (const InvalidInput& e) {
+    return refuse_config(e);
+  }
+
+  auto logger = spdlog::stderr_logger_mt("granlabd");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e %l %v");
+  spdlog::set_level(spdlog::level::from_str(config.log_level));
+
+  // Block the stop signals in every thread; the main thread waits for them with sigwait.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  try {
+    Database db(config.database);
+    JobStore jobs(db);
+    SeriesStore series(db);
+    JobService service(jobs, series, config.resolved_workers());
+    ApiHandler api(service, jobs, series, db, {GRANLAB_VERSION, config.database});
+    HttpServerOptions http;
+    http.bind = config.bind;
+    http.port = std::uint16_t(config.port);
+    http.threads = config.http_threads;
+    http.body_limit = config.body_limit;
+    HttpServer server(http, [&api](const HttpRequest& r) { return api.handle(r); });
+    service.start();
+    server.start();
+    spdlog::info("granlabd {} listening on {}:{}, database {}, {} workers", GRANLAB_VERSION,
+                 config.bind, server.port(), config.database, service.workers());
+    if (!config.port_file.empty()) std::ofstream(config.port_file) << server.port() << "\n";
+
+    int sig = 0;
+    sigwait(&stop_signals, &sig);
+    spdlog::info("signal {}: stopping", sig == SIGTERM ? "SIGTERM" : "SIGINT");
+    server.stop();
+    service.shutdown();
+    spdlog::info("stopped cleanly");
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::error("cannot start: {}", e.what());
+    return 1;
+  }
+}

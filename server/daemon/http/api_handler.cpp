@@ -1,0 +1,274 @@
+#include "http/api_handler.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+
+#include "engine/engine_version.hpp"
+#include "http/openapi_document.hpp"
+#include "http/problem_response.hpp"
+#include "store/schema.hpp"
+
+namespace granlab::daemon {
+
+namespace {
+
+HttpResponse json_response(int status, const nlohmann::json& body) {
+  HttpResponse r;
+  r.status = status;
+  r.body = body.dump();
+  return r;
+}
+
+bool parse_id(const std::string& s, std::int64_t& out) {
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && p == s.data() + s.size() && out > 0;
+}
+
+// A query parameter as an integer in [lo, hi]; `fallback` when absent.
+std::optional<std::int64_t> int_param(const RequestTarget& t, const char* name, std::int64_t lo,
+                                      std::int64_t hi, std::int64_t fallback,
+                                      std::vector<FieldError>& errors) {
+  const auto it = t.query.find(name);
+  if (it == t.query.end()) return fallback;
+  std::int64_t v = 0;
+  const auto& s = it->second;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || p != s.data() + s.size() || v < lo || v > hi) {
+    errors.push_back({name, "\"" + s + "\"",
+                      "an integer from " + std::to_string(lo) + " to " + std::to_string(hi)});
+    return std::nullopt;
+  }
+  return v;
+}
+
+HttpResponse no_such(const char* what, std::int64_t id) {
+  return problem(404, std::string("no such ") + what,
+                 std::string("there is no ") + what + " " + std::to_string(id));
+}
+
+}  // namespace
+
+ApiHandler::ApiHandler(JobService& service, JobStore& jobs, SeriesStore& series, Database& db,
+                       ApiInfo info)
+    : service_(service), jobs_(jobs), series_(series), db_(db), info_(std::move(info)) {}
+
+const std::vector<ApiHandler::Route>& ApiHandler::routes() {
+  static const std::vector<Route> r = {
+      {"GET", "/v1/health"},           {"GET", "/metrics"},
+      {"GET", "/v1/openapi.json"},     {"POST", "/v1/jobs"},
+      {"GET", "/v1/jobs"},             {"GET", "/v1/jobs/{id}"},
+      {"POST", "/v1/jobs/{id}/cancel"}, {"GET", "/v1/jobs/{id}/result"},
+      {"GET", "/v1/jobs/{id}/runs"},    {"GET", "/v1/jobs/{id}/events"},
+      {"GET", "/v1/runs/{id}"},         {"GET", "/v1/runs/{id}/series"},
+  };
+  return r;
+}
+
+std::array<std::int64_t, 6> ApiHandler::responses_by_class() const {
+  std::array<std::int64_t, 6> out{};
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = responses_[i].load();
+  return out;
+}
+
+HttpResponse ApiHandler::handle(const HttpRequest& req) {
+  HttpResponse r;
+  try {
+    r = dispatch(req, parse_target(req.target));
+  } catch (const InvalidInput& e) {
+    r = validation_problem(422, "invalid input", e.errors());
+  } catch (const std::exception& e) {
+    r = problem(500, "internal error", e.what());
+  }
+  if (!r.retry_until) responses_[std::clamp(r.status / 100, 0, 5)]++;
+  return r;
+}
+
+HttpResponse ApiHandler::dispatch(const HttpRequest& req, const RequestTarget& t) {
+  // Match the path against the route patterns; {id} takes a positive integer.
+  std::vector<const char*> allowed;
+  for (const Route& route : routes()) {
+    const RequestTarget pattern = parse_target(route.pattern);
+    if (pattern.segments.size() != t.segments.size()) continue;
+    Params ids;
+    bool match = true;
+    for (std::size_t i = 0; i < t.segments.size() && match; ++i) {
+      if (pattern.segments[i] == "{id}") {
+        std::int64_t id = 0;
+        if (!parse_id(t.segments[i], id))
+          return problem(404, "not found",
+                         "'" + t.segments[i] + "' in " + t.path + " is not an id (a positive integer)");
+        ids.push_back(id);
+      } else {
+        match = pattern.segments[i] == t.segments[i];
+      }
+    }
+    if (!match) continue;
+    if (req.method != route.method) {
+      allowed.push_back(route.method);
+      continue;
+    }
+    const std::string p = route.pattern;
+    const std::int64_t id = ids.empty() ? 0 : ids[0];
+    if (p == "/v1/health") return health();
+    if (p == "/metrics") return metrics();
+    if (p == "/v1/openapi.json") return openapi();
+    if (p == "/v1/jobs") return req.method == "POST" ? submit(req) : list_jobs(t);
+    if (p == "/v1/jobs/{id}") return get_job(id);
+    if (p == "/v1/jobs/{id}/cancel") return cancel_job(id);
+    if (p == "/v1/jobs/{id}/result") return job_result(id);
+    if (p == "/v1/jobs/{id}/runs") return job_runs(id);
+    if (p == "/v1/jobs/{id}/events") return job_events(id, t, req.wait_expired);
+    if (p == "/v1/runs/{id}") return get_run(id);
+    if (p == "/v1/runs/{id}/series") return run_series(id, t);
+  }
+  if (!allowed.empty()) {
+    std::string list;
+    for (const char* m : allowed) list += (list.empty() ? "" : ", ") + std::string(m);
+    HttpResponse r = problem(405, "method not allowed", req.method + " " + t.path +
+                                                            " is not served; allowed: " + list);
+    r.headers.emplace_back("Allow", list);
+    return r;
+  }
+  return problem(404, "not found", "no endpoint " + t.path + " (see GET /v1/openapi.json)");
+}
+
+HttpResponse ApiHandler::health() {
+  bool db_ok = true;
+  std::string db_error;
+  try {
+    db_.read([](Connection& c) { c.prepared("SELECT 1").executeStep(); });
+  } catch (const std::exception& e) {
+    db_ok = false;
+    db_error = e.what();
+  }
+  const bool ready = db_ok && service_.workers() > 0;
+  nlohmann::json j = {{"live", true},
+                      {"ready", ready},
+                      {"version", info_.version},
+                      {"engine_version", kEngineVersion},
+                      {"schema_version", schema_version_latest()},
+                      {"database", info_.database},
+                      {"workers", service_.workers()}};
+  if (!db_ok) j["database_error"] = db_error;
+  return json_response(ready ? 200 : 503, j);
+}
+
+HttpResponse ApiHandler::openapi() { return json_response(200, openapi_document()); }
+
+HttpResponse ApiHandler::submit(const HttpRequest& req) {
+  if (!req.content_type.empty() && req.content_type.find("application/json") == std::string::npos)
+    return problem(415, "unsupported media type",
+                   "Content-Type is '" + req.content_type + "'; allowed: application/json");
+  nlohmann::json body;
+  try {
+    body = nlohmann::json::parse(req.body);
+  } catch (const nlohmann::json::exception& e) {
+    return validation_problem(400, "body is not JSON", {{"", "text that is not JSON", std::string("a JSON object (") + e.what() + ")"}});
+  }
+  const JobRecord job = service_.submit(body);
+  HttpResponse r = json_response(202, service_.job_json(job));
+  r.headers.emplace_back("Location", "/v1/jobs/" + std::to_string(job.id));
+  return r;
+}
+
+HttpResponse ApiHandler::list_jobs(const RequestTarget& t) {
+  std::vector<FieldError> errors;
+  JobFilter f;
+  if (auto it = t.query.find("state"); it != t.query.end()) {
+    f.state = job_state_from(it->second);
+    if (!f.state)
+      errors.push_back({"state", "\"" + it->second + "\"",
+                        "one of queued, running, succeeded, failed, cancelled"});
+  }
+  const auto limit = int_param(t, "limit", 1, 500, 50, errors);
+  const auto before = int_param(t, "before", 1, INT64_MAX, 0, errors);
+  for (const auto& [key, v] : t.query)
+    if (key != "state" && key != "limit" && key != "before")
+      errors.push_back({key, "\"" + v + "\"", "not a parameter here (state, limit, before)"});
+  if (!errors.empty()) return validation_problem(400, "bad query parameter", errors);
+  f.limit = int(*limit);
+  f.before_id = *before;
+  nlohmann::json list = nlohmann::json::array();
+  const auto jobs = jobs_.jobs(f);
+  for (const auto& j : jobs) list.push_back(service_.job_json(j));
+  nlohmann::json body = {{"jobs", list}};
+  if (int(jobs.size()) == f.limit) {
+    std::string next = "/v1/jobs?limit=" + std::to_string(f.limit) +
+                       "&before=" + std::to_string(jobs.back().id);
+    if (f.state) next += std::string("&state=") + to_string(*f.state);
+    body["next"] = next;
+  } else {
+    body["next"] = nullptr;
+  }
+  return json_response(200, body);
+}
+
+HttpResponse ApiHandler::get_job(std::int64_t id) {
+  const auto job = jobs_.job(id);
+  if (!job) return no_such("job", id);
+  return json_response(200, service_.job_json(*job));
+}
+
+HttpResponse ApiHandler::cancel_job(std::int64_t id) {
+  const auto job = service_.cancel(id);
+  if (!job) return no_such("job", id);
+  if (job->state != JobState::cancelled)
+    return problem(409, "job already ended",
+                   "job " + std::to_string(id) + " is " + to_string(job->state) +
+                       "; only queued or running jobs can be cancelled");
+  return json_response(200, service_.job_json(*job));
+}
+
+HttpResponse ApiHandler::job_result(std::int64_t id) {
+  const auto job = jobs_.job(id);
+  if (!job) return no_such("job", id);
+  const auto result = jobs_.result(id);
+  if (!result)
+    return problem(409, "no result",
+                   "job " + std::to_string(id) + " is " + to_string(job->state) +
+                       (job->error.empty() ? "" : " (" + job->error + ")") +
+                       "; a result exists once its runs have been analysed");
+  nlohmann::json body = *result;
+  body["job_id"] = id;
+  body["state"] = to_string(job->state);
+  return json_response(200, body);
+}
+
+HttpResponse ApiHandler::job_runs(std::int64_t id) {
+  if (!jobs_.job(id)) return no_such("job", id);
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& r : jobs_.runs(id)) list.push_back(to_json(r));
+  return json_response(200, {{"job_id", id}, {"runs", list}});
+}
+
+HttpResponse ApiHandler::job_events(std::int64_t id, const RequestTarget& t, bool wait_expired) {
+  std::vector<FieldError> errors;
+  const auto after = int_param(t, "after", 0, INT64_MAX, 0, errors);
+  const auto wait = int_param(t, "wait", 0, 60, 0, errors);
+  if (!errors.empty()) return validation_problem(400, "bad query parameter", errors);
+  const auto job = jobs_.job(id);
+  if (!job) return no_such("job", id);
+  const auto events = jobs_.events(id, *after);
+  if (events.empty() && *wait > 0 && !wait_expired && !is_terminal(job->state)) {
+    HttpResponse r;
+    r.retry_until = std::chrono::steady_clock::now() + std::chrono::seconds(*wait);
+    return r;
+  }
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& e : events) list.push_back(to_json(e));
+  return json_response(200, {{"job", service_.job_json(*job)},
+                             {"events", list},
+                             {"last_event_id", events.empty() ? *after : events.back().id}});
+}
+
+HttpResponse ApiHandler::get_run(std::int64_t id) {
+  const auto run = jobs_.run(id);
+  if (!run) return no_such("run", id);
+  nlohmann::json j = to_json(*run);
+  j["scene"] = nlohmann::json::parse(run->scene);
+  j["summary"] = run->summary;
+  return json_response(200, j);
+}
+
+}  // namespace granlab::daemon

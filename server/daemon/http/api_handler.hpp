@@ -1,0 +1,61 @@
+// The application behind the HTTP API (/v1, JSON): routes a plain request to its handler
+// and returns a plain response. No sockets and no Beast here, so every endpoint is tested
+// by calling handle() (tests/api_handler_test.cpp).
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "http/http_message.hpp"
+#include "http/request_target.hpp"
+#include "jobs/job_service.hpp"
+
+namespace granlab::daemon {
+
+struct ApiInfo {
+  std::string version;  // granlabd's
+  std::string database;
+};
+
+class ApiHandler {
+ public:
+  ApiHandler(JobService& service, JobStore& jobs, SeriesStore& series, Database& db, ApiInfo info);
+
+  HttpResponse handle(const HttpRequest& request);
+
+  struct Route {
+    const char* method;
+    const char* pattern;  // "/v1/jobs/{id}"
+  };
+  static const std::vector<Route>& routes();
+
+  // Responses by status class since start (index 2 = 2xx ...), for /metrics.
+  std::array<std::int64_t, 6> responses_by_class() const;
+
+ private:
+  using Params = std::vector<std::int64_t>;  // the {id}s of the matched pattern
+  HttpResponse dispatch(const HttpRequest& req, const RequestTarget& t);
+  HttpResponse health();
+  HttpResponse metrics();
+  HttpResponse openapi();
+  HttpResponse submit(const HttpRequest& req);
+  HttpResponse list_jobs(const RequestTarget& t);
+  HttpResponse get_job(std::int64_t id);
+  HttpResponse cancel_job(std::int64_t id);
+  HttpResponse job_result(std::int64_t id);
+  HttpResponse job_runs(std::int64_t id);
+  HttpResponse job_events(std::int64_t id, const RequestTarget& t, bool wait_expired);
+  HttpResponse get_run(std::int64_t id);
+  HttpResponse run_series(std::int64_t id, const RequestTarget& t);
+
+  JobService& service_;
+  JobStore& jobs_;
+  SeriesStore& series_;
+  Database& db_;
+  ApiInfo info_;
+  std::array<std::atomic<std::int64_t>, 6> responses_{};
+};
+
+}  // namespace granlab::daemon

@@ -1,0 +1,187 @@
+#include "http/http_server.hpp"
+
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include <boost/asio/dispatch.hpp>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <boost/asio/strand.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <spdlog/spdlog.h>
+
+namespace granlab::daemon {
+
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+namespace http = beast::http;
+using tcp = asio::ip::tcp;
+
+namespace {
+
+// One connection: read, handle, write, repeat while keep-alive. All on one strand.
+class Session : public std::enable_shared_from_this<Session> {
+ public:
+  Session(tcp::socket socket, const HttpServer::Handler& handler, const HttpServerOptions& opt)
+      : stream_(std::move(socket)), timer_(stream_.get_executor()), handler_(handler), opt_(opt) {}
+
+  void run() {
+    asio::dispatch(stream_.get_executor(), [self = shared_from_this()] { self->read(); });
+  }
+
+ private:
+  void read() {
+    parser_.emplace();
+    parser_->body_limit(opt_.body_limit);
+    stream_.expires_after(std::chrono::seconds(opt_.read_timeout_seconds));
+    http::async_read(stream_, buffer_, *parser_,
+                     [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                       self->on_read(ec);
+                     });
+  }
+
+  void on_read(beast::error_code ec) {
+    if (ec == http::error::end_of_stream) return close();
+    if (ec == http::error::body_limit) {
+      HttpResponse r;
+      r.status = 413;
+      r.content_type = "application/problem+json";
+      r.body = R"({"type":"https://granlab.invalid/problems/body-too-large","title":"body too large","status":413,"detail":"the request body exceeds )" +
+               std::to_string(opt_.body_limit) + R"( bytes"})";
+      keep_alive_ = false;
+      return write(r);
+    }
+    if (ec) return;  // timeout or reset: the stream closes with the session
+    const auto& msg = parser_->get();
+    request_.method = std::string(msg.method_string());
+    request_.target = std::string(msg.target());
+    request_.content_type = std::string(msg[http::field::content_type]);
+    request_.body = msg.body();
+    request_.wait_expired = false;
+    keep_alive_ = msg.keep_alive();
+    version_ = msg.version();
+    deadline_.reset();
+    respond();
+  }
+
+  void respond() {
+    HttpResponse r = handler_(request_);
+    if (r.retry_until) {
+      // A long poll: ask again every 100 ms until the first answer's deadline.
+      if (!deadline_) deadline_ = r.retry_until;
+      if (std::chrono::steady_clock::now() >= *deadline_) request_.wait_expired = true;
+      timer_.expires_after(std::chrono::milliseconds(request_.wait_expired ? 0 : 100));
+      timer_.async_wait([self = shared_from_this()](beast::error_code ec) {
+        if (!ec) self->respond();
+      });
+      return;
+    }
+    write(r);
+  }
+
+  void write(const HttpResponse& r) {
+    auto res = std::make_shared<http::response<http::string_body>>();
+    res->version(version_);
+    res->result(static_cast<http::status>(r.status));
+    res->set(http::field::server, "granlabd");
+    res->set(http::field::content_type, r.content_type);
+    for (const auto& [k, v] : r.headers) res->set(k, v);
+    res->keep_alive(keep_alive_);
+    res->body() = r.body;
+    res->prepare_payload();
+    stream_.expires_after(std::chrono::seconds(opt_.read_timeout_seconds));
+    http::async_write(stream_, *res,
+                      [self = shared_from_this(), res](beast::error_code ec, std::size_t) {
+                        if (ec) return;
+                        if (!self->keep_alive_) return self->close();
+                        self->read();
+                      });
+  }
+
+  void close() {
+    beast::error_code ec;
+    stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
+  }
+
+  beast::tcp_stream stream_;
+  asio::steady_timer timer_;
+  beast::flat_buffer buffer_;
+  std::optional<http::request_parser<http::string_body>> parser_;
+  const HttpServer::Handler& handler_;
+  const HttpServerOptions& opt_;
+  HttpRequest request_;
+  bool keep_alive_ = true;
+  unsigned version_ = 11;
+  std::optional<std::chrono::steady_clock::time_point> deadline_;
+};
+
+}  // namespace
+
+struct HttpServer::Impl {
+  HttpServerOptions opt;
+  Handler handler;
+  asio::io_context ioc;
+  tcp::acceptor acceptor{asio::make_strand(ioc)};
+  std::vector<std::thread> threads;
+  bool stopped = false;
+
+  void accept() {
+    acceptor.async_accept(asio::make_strand(ioc), [this](beast::error_code ec, tcp::socket s) {
+      if (ec == asio::error::operation_aborted || !acceptor.is_open()) return;
+      if (ec) {
+        // Out of file descriptors and the like: log and keep accepting.
+        spdlog::warn("accept failed: {}", ec.message());
+      } else {
+        std::make_shared<Session>(std::move(s), handler, opt)->run();
+      }
+      accept();
+    });
+  }
+};
+
+HttpServer::HttpServer(const HttpServerOptions& options, Handler handler)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->opt = options;
+  impl_->handler = std::move(handler);
+  beast::error_code ec;
+  const auto address = asio::ip::make_address(options.bind, ec);
+  if (ec) throw std::runtime_error("bind address '" + options.bind + "': " + ec.message());
+  const tcp::endpoint ep(address, options.port);
+  auto& a = impl_->acceptor;
+  a.open(ep.protocol(), ec);
+  if (!ec) a.set_option(asio::socket_base::reuse_address(true), ec);
+  if (!ec) a.bind(ep, ec);
+  if (!ec) a.listen(asio::socket_base::max_listen_connections, ec);
+  if (ec)
+    throw std::runtime_error("cannot listen on " + options.bind + ":" +
+                             std::to_string(options.port) + ": " + ec.message());
+}
+
+HttpServer::~HttpServer() { stop(); }
+
+std::uint16_t HttpServer::port() const { return impl_->acceptor.local_endpoint().port(); }
+
+void HttpServer::start() {
+  impl_->accept();
+  for (int i = 0; i < std::max(1, impl_->opt.threads); ++i)
+    impl_->threads.emplace_back([this] { impl_->ioc.run(); });
+}
+
+void HttpServer::stop() {
+  if (impl_->stopped) return;
+  impl_->stopped = true;
+  asio::post(impl_->acceptor.get_executor(), [this] {
+    beast::error_code ec;
+    impl_->acceptor.close(ec);
+  });
+  // Replies being written get a moment; then the I/O threads end.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  impl_->ioc.stop();
+  for (auto& t : impl_->threads)
+    if (t.joinable()) t.join();
+}
+
+}  // namespace granlab::daemon

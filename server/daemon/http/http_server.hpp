@@ -1,0 +1,38 @@
+// The HTTP/1.1 server: a listener that accepts connections and a session per connection that
+// reads a request, asks the API handler, and writes the reply (keep-alive, body limit, read
+// and write timeouts). Beast lives only in http_server.cpp; this header is Beast-free.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "http/http_message.hpp"
+
+namespace granlab::daemon {
+
+struct HttpServerOptions {
+  std::string bind = "127.0.0.1";
+  std::uint16_t port = 8765;  // 0: an ephemeral port (see HttpServer::port)
+  int threads = 2;
+  std::size_t body_limit = 1 << 20;  // bytes
+  int read_timeout_seconds = 30;
+};
+
+class HttpServer {
+ public:
+  using Handler = std::function<HttpResponse(const HttpRequest&)>;
+  // Binds and listens at once (throws std::runtime_error naming the address when it can't).
+  HttpServer(const HttpServerOptions& options, Handler handler);
+  ~HttpServer();
+  std::uint16_t port() const;  // the bound port
+  void start();                // the I/O threads
+  void stop();                 // stop accepting; replies in flight get a moment to finish
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace granlab::daemon

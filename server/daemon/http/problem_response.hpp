@@ -1,0 +1,17 @@
+// Errors as RFC 9457 problem details (application/problem+json). Validation problems carry
+// every bad field with its path, the value given and what is allowed.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "http/http_message.hpp"
+#include "scene/field_error.hpp"
+
+namespace granlab::daemon {
+
+HttpResponse problem(int status, const std::string& title, const std::string& detail);
+HttpResponse validation_problem(int status, const std::string& title,
+                                const std::vector<FieldError>& errors);
+
+}  // namespace granlab::daemon

@@ -1,0 +1,93 @@
+// GET /v1/runs/{id}/series: a run's samples as JSON columns or CSV. A run served from the
+// cache has no samples of its own: the series is the source run's, and says so.
+#include <cstdio>
+#include <sstream>
+
+#include "http/api_handler.hpp"
+#include "http/problem_response.hpp"
+
+namespace granlab::daemon {
+
+namespace {
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+}  // namespace
+
+HttpResponse ApiHandler::run_series(std::int64_t id, const RequestTarget& t) {
+  std::vector<FieldError> errors;
+  SeriesQuery q;
+  std::string format = "json";
+  const auto& known = series_columns();
+  std::string known_list;
+  for (const auto& c : known) known_list += (known_list.empty() ? "" : ",") + c;
+  for (const auto& [key, v] : t.query) {
+    if (key == "quantity") {
+      for (const auto& c : split_list(v)) {
+        if (std::find(known.begin(), known.end(), c) == known.end())
+          errors.push_back({"quantity", "\"" + c + "\"", "a comma-separated list of " + known_list});
+        else
+          q.columns.push_back(c);
+      }
+    } else if (key == "every") {
+      char* end = nullptr;
+      const long long n = std::strtoll(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 1 || n > 1000000000)
+        errors.push_back({"every", "\"" + v + "\"", "an integer >= 1 (every N-th sample)"});
+      else
+        q.every = n;
+    } else if (key == "format") {
+      if (v != "json" && v != "csv")
+        errors.push_back({"format", "\"" + v + "\"", "json or csv"});
+      format = v;
+    } else {
+      errors.push_back({key, "\"" + v + "\"", "not a parameter here (quantity, every, format)"});
+    }
+  }
+  if (!errors.empty()) return validation_problem(400, "bad query parameter", errors);
+  if (q.columns.empty()) q.columns = {"time", "e_kin", "t_gran"};
+
+  const auto run = jobs_.run(id);
+  if (!run) return problem(404, "no such run", "there is no run " + std::to_string(id));
+  q.run_id = run->cached_from.value_or(run->id);
+  const SeriesTable table = series_.read(q);
+
+  HttpResponse r;
+  if (format == "csv") {
+    r.content_type = "text/csv";
+    std::string out;
+    for (std::size_t i = 0; i < table.columns.size(); ++i) out += (i ? "," : "") + table.columns[i];
+    out += '\n';
+    char buf[32];
+    for (const auto& row : table.rows) {
+      for (std::size_t i = 0; i < row.size(); ++i) {
+        std::snprintf(buf, sizeof buf, i ? ",%.17g" : "%.17g", row[i]);
+        out += buf;
+      }
+      out += '\n';
+    }
+    r.body = std::move(out);
+  } else {
+    nlohmann::json cols = nlohmann::json::object();
+    for (std::size_t i = 0; i < table.columns.size(); ++i) {
+      nlohmann::json c = nlohmann::json::array();
+      for (const auto& row : table.rows) c.push_back(row[i]);
+      cols[table.columns[i]] = std::move(c);
+    }
+    r.body = nlohmann::json{{"run_id", run->id},
+                            {"source_run_id", q.run_id},
+                            {"every", q.every},
+                            {"count", table.rows.size()},
+                            {"columns", cols}}
+                 .dump();
+  }
+  if (q.run_id != run->id) r.headers.emplace_back("X-Granlab-Source-Run", std::to_string(q.run_id));
+  return r;
+}
+
+}  // namespace granlab::daemon

@@ -1,0 +1,123 @@
+#include "jobs/fc_search_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "analysis/amplitude_scaling.hpp"
+#include "analysis/next_frequency.hpp"
+#include "analysis/number_text.hpp"
+#include "jobs/job_analysis.hpp"
+#include "scene/field_error.hpp"
+
+namespace granlab::daemon {
+
+namespace {
+constexpr double kPi = 3.141592653589793;
+
+bool near_measured(double f, const std::vector<RunRecord>& runs, double rel) {
+  return std::any_of(runs.begin(), runs.end(), [&](const RunRecord& r) {
+    return std::abs(r.frequency - f) <= rel * f;
+  });
+}
+}  // namespace
+
+double force_balance_frequency(const Scene& s, double amplitude) {
+  double tan_theta = 0;
+  if (s.bottom.kind == BottomKind::glued_row) {
+    PocketGeometry geo;
+    geo.grain_diameter = s.grains.diameter;
+    geo.bottom_diameter = s.bottom.diameter;
+    tan_theta = std::tan(geo.theta());
+  } else if (s.bottom.kind == BottomKind::flat) {
+    tan_theta = s.friction.mu_wall;
+  }
+  if (s.bottom.kind == BottomKind::none)
+    throw InvalidInput({{"scene.bottom.kind", "\"none\"",
+                         "\"glued_row\" or \"flat\": an f_c search needs a bottom to shake the "
+                         "layer"}});
+  if (!(tan_theta > 0))
+    throw InvalidInput({{"scene.friction.mu_wall", number_text(s.friction.mu_wall),
+                         "a value > 0 on a flat bottom: without wall friction the layer never "
+                         "locks to the bottom, so there is no onset to search"}});
+  if (!(s.gravity.g > 0))
+    throw InvalidInput({{"scene.gravity.g", number_text(s.gravity.g),
+                         "a value > 0: the onset balances the drive against gravity"}});
+  return std::sqrt(s.gravity.g * tan_theta / amplitude) / (2 * kPi);
+}
+
+std::vector<double> initial_frequencies(double f0) {
+  // Below the estimate the layer is solid (T_gran ~ 0); above, T_gran rises linearly. The
+  // line needs points above onset, the bracket a few below.
+  std::vector<double> f;
+  for (double x : {0.8, 0.9, 1.0, 1.1, 1.25, 1.45, 1.7, 2.0}) f.push_back(x * f0);
+  return f;
+}
+
+FcSearchStep next_fc_search_step(const JobRequest& req, const std::vector<RunRecord>& runs,
+                                 int batch) {
+  FcSearchStep step;
+  const int failed = int(std::count_if(runs.begin(), runs.end(), [](const RunRecord& r) {
+    return r.state == RunState::failed;
+  }));
+  const bool exponent_phase = std::any_of(runs.begin(), runs.end(), [](const RunRecord& r) {
+    return r.purpose == RunPurpose::exponent;
+  });
+  const AmplitudeAnalysis a = analyze_amplitude(runs, req.amplitude);
+  const CriticalFrequency& cf = a.fc;
+  const double rel = cf.determinable ? cf.sigma_total / cf.fc.value : INFINITY;
+  step.converged = cf.determinable && rel <= req.tolerance;
+
+  if (exponent_phase) {
+    step.finished = true;
+    step.message = step.converged ? "exponent points done" : "exponent points done; f_c moved";
+    return step;
+  }
+  if (step.converged) {
+    // Points above f_c, log-spaced in ε from where ε stops being mostly σ(f_c) up to 3.
+    const double fc = cf.fc.value;
+    const double eps_lo = std::max(0.05, 2.5 * rel);
+    const int n = req.exponent_points;
+    for (int i = 0; i < n; ++i) {
+      const double eps = n == 1 ? 3.0 : eps_lo * std::pow(3.0 / eps_lo, double(i) / (n - 1));
+      const double f = fc * (1 + eps);
+      if (!near_measured(f, runs, 0.03)) step.frequencies.push_back(f);
+    }
+    step.purpose = RunPurpose::exponent;
+    step.message = "f_c = " + number_text(fc) + " ± " + number_text(cf.sigma_total) + " Hz (" +
+                   number_text(100 * rel) + " %), within the tolerance; adding " +
+                   std::to_string(step.frequencies.size()) + " points for the exponents";
+    if (step.frequencies.empty()) step.finished = true;
+    return step;
+  }
+  const int remaining = req.max_runs - int(runs.size());
+  if (remaining <= 0) {
+    step.finished = true;
+    step.message = "stopped after " + std::to_string(runs.size()) + " runs (max_runs) " +
+                   (cf.determinable ? "at σ(f_c)/f_c = " + number_text(100 * rel) + " %"
+                                    : std::string("without a determinable f_c: ") + cf.reason);
+    return step;
+  }
+  SearchRange range;
+  double lo = INFINITY, hi = 0;
+  for (const RunRecord& r : runs) lo = std::min(lo, r.frequency), hi = std::max(hi, r.frequency);
+  range.f_low = lo / 3;
+  range.f_high = hi * 3;
+  const auto suggestions = next_frequencies(cf, range, std::min(batch, remaining));
+  for (const auto& s : suggestions)
+    if (!near_measured(s.f, runs, 0.005)) step.frequencies.push_back(s.f);
+  if (step.frequencies.empty()) {
+    step.finished = true;
+    step.message = "no frequency left that would reduce σ(f_c)" +
+                   (cf.determinable ? " (at " + number_text(100 * rel) + " %)" : std::string());
+    return step;
+  }
+  step.message = (cf.determinable ? "f_c = " + number_text(cf.fc.value) + " ± " +
+                                        number_text(cf.sigma_total) + " Hz (" +
+                                        number_text(100 * rel) + " %)"
+                                  : "f_c not yet determinable (" + cf.reason + ")") +
+                 "; adding " + std::to_string(step.frequencies.size()) + " runs" +
+                 (failed ? " (" + std::to_string(failed) + " failed so far)" : "");
+  return step;
+}
+
+}  // namespace granlab::daemon

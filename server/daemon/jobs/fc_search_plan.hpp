@@ -1,0 +1,36 @@
+// The f_c search (one amplitude): the daemon picks the frequencies itself. It starts around
+// the force-balance estimate of SPEC section 6 (A0 ω² = g tan Θ), then asks the analysis where
+// a new point most reduces σ(f_c) until σ(f_c)/f_c is below the requested tolerance, then adds
+// points above f_c, log-spaced in ε up to 3, for the exponent fit.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "jobs/job_request.hpp"
+#include "jobs/job_types.hpp"
+#include "scene/scene.hpp"
+
+namespace granlab::daemon {
+
+// f at which A0 ω²/g = tan Θ: Θ the pocket angle between glued spheres, or atan(μ_wall) on a
+// flat bottom. Throws InvalidInput when the scene has no such onset (no bottom, no gravity).
+double force_balance_frequency(const Scene& scene, double amplitude);
+
+// The first frequencies: a bracket around the estimate, denser near it.
+std::vector<double> initial_frequencies(double f_estimate);
+
+struct FcSearchStep {
+  bool finished = false;
+  bool converged = false;  // σ(f_c)/f_c reached the tolerance
+  std::string message;     // for the job's events
+  std::vector<double> frequencies;
+  RunPurpose purpose = RunPurpose::search;
+};
+
+// What to do once every run of the job so far has ended. `batch`: how many runs to add at a
+// time (the number of workers keeps them all busy).
+FcSearchStep next_fc_search_step(const JobRequest& request, const std::vector<RunRecord>& runs,
+                                 int batch);
+
+}  // namespace granlab::daemon

@@ -1,0 +1,131 @@
+#include "jobs/job_analysis.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <set>
+
+#include "analysis/amplitude_scaling.hpp"
+#include "analysis/analysis_json.hpp"
+
+namespace granlab::daemon {
+
+namespace {
+
+nlohmann::json value_sigma(double value, double sigma) {
+  return {{"value", value}, {"sigma", std::isfinite(sigma) ? nlohmann::json(sigma) : nullptr}};
+}
+
+// Seconds since the epoch of an ISO 8601 UTC time written by utc_now(); NaN if empty.
+double seconds_of(const std::string& t) {
+  if (t.size() < 23) return std::nan("");
+  std::tm tm{};
+  tm.tm_year = std::stoi(t.substr(0, 4)) - 1900;
+  tm.tm_mon = std::stoi(t.substr(5, 2)) - 1;
+  tm.tm_mday = std::stoi(t.substr(8, 2));
+  tm.tm_hour = std::stoi(t.substr(11, 2));
+  tm.tm_min = std::stoi(t.substr(14, 2));
+  tm.tm_sec = std::stoi(t.substr(17, 2));
+  return double(timegm(&tm)) + std::stoi(t.substr(20, 3)) / 1000.0;
+}
+
+}  // namespace
+
+FrequencySeries series_of(const std::vector<RunRecord>& runs, double amplitude, bool t_gran) {
+  FrequencySeries s;
+  s.quantity = t_gran ? "T_gran" : "E_kin";
+  bool all_sigma = true;
+  for (const RunRecord& r : runs) {
+    if (r.state != RunState::succeeded || r.amplitude != amplitude) continue;
+    const Estimate& e = t_gran ? r.t_gran : r.e_kin;
+    if (e.count == 0) continue;
+    // Two runs at one frequency (a repeated point): keep the first.
+    if (std::any_of(s.points.begin(), s.points.end(),
+                    [&](const FrequencyPoint& p) { return p.f == r.frequency; }))
+      continue;
+    all_sigma = all_sigma && std::isfinite(e.sigma) && e.sigma > 0;
+    s.points.push_back({r.frequency, e.value, std::isfinite(e.sigma) ? e.sigma : 0});
+  }
+  if (!all_sigma)
+    for (auto& p : s.points) p.sigma = 0;
+  return validated(std::move(s));
+}
+
+AmplitudeAnalysis analyze_amplitude(const std::vector<RunRecord>& runs, double amplitude) {
+  AmplitudeAnalysis a;
+  a.amplitude = amplitude;
+  const FrequencySeries t = series_of(runs, amplitude, true);
+  a.runs = int(t.points.size());
+  a.fc = critical_frequency(t);
+  if (a.fc.determinable) {
+    const double sigma = std::isfinite(a.fc.sigma_total) ? a.fc.sigma_total : a.fc.fc.sigma;
+    a.t_gran = critical_exponent(t, a.fc.fc.value, sigma);
+    a.e_kin = critical_exponent(series_of(runs, amplitude, false), a.fc.fc.value, sigma);
+  }
+  return a;
+}
+
+nlohmann::json job_cost(const std::vector<RunRecord>& runs) {
+  double cpu = 0, first = INFINITY, last = -INFINITY;
+  std::int64_t steps = 0, cached = 0;
+  for (const RunRecord& r : runs) {
+    cpu += r.cpu_seconds;
+    steps += r.steps;
+    if (r.cached_from) ++cached;
+    const double s = seconds_of(r.started), f = seconds_of(r.finished);
+    if (std::isfinite(s)) first = std::min(first, s);
+    if (std::isfinite(f)) last = std::max(last, f);
+  }
+  return {{"cpu_seconds", cpu},
+          {"wall_seconds", last > first ? last - first : 0.0},
+          {"steps", steps},
+          {"runs", runs.size()},
+          {"cached_runs", cached}};
+}
+
+nlohmann::json job_result(JobKind kind, const Scene& scene, const std::vector<RunRecord>& runs) {
+  nlohmann::json result = {{"kind", to_string(kind)}, {"cost", job_cost(runs)}};
+  if (kind == JobKind::run) {
+    const RunRecord& r = runs.front();
+    result["run"] = to_json(r);
+    return result;
+  }
+  std::set<double> amplitudes;
+  for (const RunRecord& r : runs) amplitudes.insert(r.amplitude);
+  std::vector<AmplitudePoint> scaling_points;
+  nlohmann::json per = nlohmann::json::array();
+  for (double a0 : amplitudes) {
+    const AmplitudeAnalysis a = analyze_amplitude(runs, a0);
+    nlohmann::json j = {{"amplitude", a0}, {"points", a.runs}};
+    if (a.fc.determinable) {
+      j["fc"] = value_sigma(a.fc.fc.value, a.fc.sigma_total);
+      scaling_points.push_back({a0, a.fc.fc.value, a.fc.sigma_total});
+    } else {
+      j["fc"] = nullptr;
+    }
+    nlohmann::json ex = nlohmann::json::object();
+    for (const auto& [name, e] : {std::pair{"e_kin", &a.e_kin}, std::pair{"t_gran", &a.t_gran}})
+      ex[name] = (*e && (*e)->determinable)
+                     ? value_sigma((*e)->exponent.value, (*e)->exponent.sigma)
+                     : nlohmann::json(nullptr);
+    j["exponents"] = ex;
+    j["analysis"] = {{"fc", to_json(a.fc)}};
+    if (a.e_kin) j["analysis"]["exponent_e_kin"] = to_json(*a.e_kin);
+    if (a.t_gran) j["analysis"]["exponent_t_gran"] = to_json(*a.t_gran);
+    per.push_back(std::move(j));
+  }
+  result["amplitudes"] = per;
+  if (scaling_points.size() >= 2) {
+    PocketGeometry geo;
+    geo.grain_diameter = scene.grains.diameter;
+    geo.bottom_diameter = scene.bottom.kind == BottomKind::glued_row ? scene.bottom.diameter : 0;
+    geo.g = scene.gravity.g;
+    result["scaling"] = to_json(amplitude_scaling(scaling_points, geo));
+  } else {
+    result["scaling"] = nullptr;
+  }
+  return result;
+}
+
+}  // namespace granlab::daemon

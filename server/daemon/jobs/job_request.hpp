@@ -1,0 +1,39 @@
+// The body of POST /v1/jobs, read strictly: every problem is a FieldError with its path
+// ("scene.drive.frequency", "frequencies[2]"), and the scene is checked by the engine's own
+// validator and feasibility rules (parse_scene, check_feasible), not by a second copy here.
+#pragma once
+
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "jobs/job_types.hpp"
+#include "scene/scene.hpp"
+
+namespace granlab::daemon {
+
+struct JobLimits {
+  int max_runs_per_job = 2000;
+};
+
+struct JobRequest {
+  JobKind kind = JobKind::run;
+  nlohmann::json scene;  // canonical JSON of the scene as given (drive fields are overridden)
+  // sweep
+  std::vector<double> amplitudes, frequencies;
+  // fc_search
+  double amplitude = 0;
+  double tolerance = 0.02;  // relative σ(f_c)/f_c to reach
+  int max_runs = 40;
+  int exponent_points = 6;  // runs added above f_c for the exponent fit
+};
+
+JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits = {});
+nlohmann::json to_json(const JobRequest& r);  // the stored, canonical form of the request
+
+// The scene of one run: the job's scene driven at (amplitude, frequency), checked for
+// feasibility. Throws InvalidInput with paths under `path_prefix`.
+NewRun plan_run(const JobRequest& r, double amplitude, double frequency, RunPurpose purpose,
+                const std::string& path_prefix = "scene.");
+
+}  // namespace granlab::daemon

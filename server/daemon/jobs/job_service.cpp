@@ -1,0 +1,317 @@
+#include "jobs/job_service.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "engine/engine_run.hpp"
+#include "engine/engine_version.hpp"
+#include "jobs/fc_search_plan.hpp"
+#include "jobs/job_analysis.hpp"
+#include "scene/field_error.hpp"
+#include "scene/scene_json.hpp"
+
+namespace granlab::daemon {
+
+namespace {
+
+JobRequest stored_request(const JobRecord& job) {
+  // The stored request was accepted once; reading it again cannot fail unless the scene
+  // rules changed, and then the job fails with that reason.
+  return parse_job_request(job.request);
+}
+
+std::string describe_run(const RunRecord& r) {
+  return "run " + std::to_string(r.id) + " (A0 = " + nlohmann::json(r.amplitude).dump() +
+         " m, f = " + nlohmann::json(r.frequency).dump() + " Hz)";
+}
+
+}  // namespace
+
+JobService::JobService(JobStore& jobs, SeriesStore& series, int workers, JobLimits limits)
+    : jobs_(jobs),
+      series_(series),
+      limits_(limits),
+      pool_(workers, [this](const RunTask& t, const std::atomic<bool>& c) { execute(t, c); }) {}
+
+JobService::~JobService() { shutdown(); }
+
+void JobService::start() {
+  const int requeued = jobs_.requeue_interrupted();
+  if (requeued) spdlog::info("requeued {} runs a previous granlabd left running", requeued);
+  for (const JobRecord& job : jobs_.unfinished_jobs()) {
+    const auto runs = jobs_.runs(job.id);
+    std::vector<RunRecord> queued;
+    for (const auto& r : runs)
+      if (r.state == RunState::queued) queued.push_back(r);
+    spdlog::info("job={} resumed: {} of {} runs queued", job.id, queued.size(), runs.size());
+    if (queued.empty())
+      after_run(job.id);  // stopped between its last run and the decision on it
+    else
+      queue_runs(queued);
+  }
+}
+
+JobRecord JobService::submit(const nlohmann::json& body) {
+  const JobRequest req = parse_job_request(body, limits_);
+  std::vector<NewRun> runs;
+  switch (req.kind) {
+    case JobKind::run:
+      runs.push_back(plan_run(req, req.scene["drive"]["amplitude"], req.scene["drive"]["frequency"],
+                              RunPurpose::point));
+      break;
+    case JobKind::sweep:
+      for (double a : req.amplitudes)
+        for (double f : req.frequencies) runs.push_back(plan_run(req, a, f, RunPurpose::point));
+      break;
+    case JobKind::fc_search: {
+      const double f0 = force_balance_frequency(parse_scene(req.scene), req.amplitude);
+      for (double f : initial_frequencies(f0))
+        runs.push_back(plan_run(req, req.amplitude, f, RunPurpose::search));
+      break;
+    }
+  }
+  const JobRecord job = jobs_.create_job(req.kind, to_json(req), runs);
+  spdlog::info("job={} accepted: {} with {} runs", job.id, to_string(job.kind), runs.size());
+  queue_runs(jobs_.runs(job.id));
+  return job;
+}
+
+void JobService::queue_runs(const std::vector<RunRecord>& runs) {
+  for (const auto& r : runs) pool_.push({r.id, r.job_id});
+}
+
+std::optional<JobRecord> JobService::cancel(std::int64_t job_id) {
+  std::lock_guard plan(plan_mutex_);
+  if (!jobs_.job(job_id)) return std::nullopt;
+  if (jobs_.cancel_job(job_id, "cancelled by request")) {
+    pool_.cancel_job(job_id);
+    spdlog::info("job={} cancelled", job_id);
+  }
+  return jobs_.job(job_id);
+}
+
+void JobService::shutdown() {
+  if (pool_.stopping()) return;
+  spdlog::info("stopping workers: running engines stop at their next check");
+  pool_.stop();
+}
+
+void JobService::execute(const RunTask& task, const std::atomic<bool>& cancel) {
+  const auto run = jobs_.run(task.run_id);
+  if (!run || run->state != RunState::queued) return;  // cancelled while it waited
+  if (auto cached = jobs_.cached_run(run->scene_hash, run->engine_version)) {
+    if (!jobs_.reuse_run(run->id, *cached)) return;
+    spdlog::info("job={} run={} served from the stored result of run {}", run->job_id, run->id,
+                 cached->id);
+    after_run(run->job_id);
+    return;
+  }
+  {
+    std::lock_guard lock(live_mutex_);
+    const auto it = in_flight_.find(run->scene_hash);
+    if (it != in_flight_.end()) {
+      it->second.push_back(task);
+      return;  // requeued when the identical run ends
+    }
+    in_flight_[run->scene_hash];
+  }
+  // Whatever happens to this run, the runs that waited for it go back to the queue: they
+  // take its result, or simulate themselves when it produced none.
+  struct ReleaseWaiters {
+    JobService& s;
+    const std::string& hash;
+    ~ReleaseWaiters() {
+      std::vector<RunTask> waiting;
+      {
+        std::lock_guard lock(s.live_mutex_);
+        waiting = std::move(s.in_flight_[hash]);
+        s.in_flight_.erase(hash);
+      }
+      for (const auto& t : waiting) s.pool_.push(t);
+    }
+  } release{*this, run->scene_hash};
+  try {
+    jobs_.start_run(run->id);
+  } catch (const std::exception&) {
+    return;  // cancelled between the two reads
+  }
+  spdlog::info("job={} run={} started: A0 = {} m, f = {} Hz, {:.3g} steps planned", run->job_id,
+               run->id, run->amplitude, run->frequency, run->planned_steps);
+  {
+    std::lock_guard lock(live_mutex_);
+    live_[run->id] = {run->job_id, 0, std::chrono::steady_clock::now()};
+  }
+  RunOutcome out;
+  std::int64_t counted = 0;
+  try {
+    const Scene scene = parse_scene_text(run->scene);
+    StoreSampleSink sink(series_, run->id);
+    RunControl control;
+    control.cancel = &cancel;
+    control.on_progress = [&](const Progress& p) {
+      steps_total_ += p.steps_done - counted;
+      counted = p.steps_done;
+      std::lock_guard lock(live_mutex_);
+      live_[run->id].steps_done = double(p.steps_done);
+    };
+    const RunResult res = run_scene(scene, sink, control);
+    sink.flush();
+    out.steps = res.settle_steps + res.drive_steps;
+    steps_total_ += out.steps - counted;
+    out.cpu_seconds = res.cpu_seconds;
+    out.wall_seconds = res.wall_seconds;
+    out.summary = to_json(res);
+    out.cycles = res.cycles;
+    out.e_kin = res.e_kin;
+    out.t_gran = res.t_gran;
+    if (res.wall_seconds > 0) measured_rate_ = double(out.steps) / res.wall_seconds;
+    switch (res.status) {
+      case RunStatus::completed:
+        out.state = RunState::succeeded;
+        break;
+      case RunStatus::cancelled:
+        out.state = RunState::cancelled;
+        break;
+      case RunStatus::watchdog:
+        out.state = RunState::failed;
+        out.error = "stopped by the watchdog: " + res.watchdog->message;
+        break;
+    }
+  } catch (const std::exception& e) {
+    out.state = RunState::failed;
+    out.error = std::string("engine error: ") + e.what();
+  }
+  {
+    std::lock_guard lock(live_mutex_);
+    live_.erase(run->id);
+  }
+  if (out.state == RunState::cancelled && pool_.stopping()) {
+    jobs_.requeue_run(run->id, "granlabd stopped while it ran");
+    spdlog::info("job={} run={} interrupted by shutdown; requeued", run->job_id, run->id);
+    return;
+  }
+  jobs_.finish_run(run->id, out);
+  spdlog::info("job={} run={} {}{}{} ({} steps, {:.1f} s)", run->job_id, run->id,
+               to_string(out.state), out.error.empty() ? "" : ": ", out.error, out.steps,
+               out.wall_seconds);
+  after_run(run->job_id);
+}
+
+void JobService::after_run(std::int64_t job_id) {
+  std::lock_guard plan(plan_mutex_);
+  const auto job = jobs_.job(job_id);
+  if (!job || is_terminal(job->state)) return;
+  const auto runs = jobs_.runs(job_id);
+  for (const auto& r : runs)
+    if (r.state == RunState::queued || r.state == RunState::running) return;
+  try {
+    const JobRequest req = stored_request(*job);
+    if (job->kind == JobKind::fc_search) {
+      const FcSearchStep step = next_fc_search_step(req, runs, std::max(2, pool_.workers()));
+      if (!step.finished) {
+        std::vector<NewRun> more;
+        for (double f : step.frequencies)
+          more.push_back(plan_run(req, req.amplitude, f, step.purpose));
+        spdlog::info("job={} {}", job_id, step.message);
+        queue_runs(jobs_.add_runs(job_id, more));
+        return;
+      }
+      nlohmann::json result = job_result(job->kind, parse_scene(req.scene), runs);
+      result["search"] = {{"converged", step.converged},
+                          {"tolerance", req.tolerance},
+                          {"message", step.message},
+                          {"force_balance_estimate",
+                           force_balance_frequency(parse_scene(req.scene), req.amplitude)}};
+      const auto state = step.converged ? JobState::succeeded : JobState::failed;
+      jobs_.finish_job(job_id, state, step.converged ? "" : "f_c search did not converge: " + step.message,
+                       result);
+      spdlog::info("job={} {}: {}", job_id, to_string(state), step.message);
+      return;
+    }
+    finish(*job, req, runs);
+  } catch (const std::exception& e) {
+    jobs_.finish_job(job_id, JobState::failed, std::string("could not plan or analyse: ") + e.what(),
+                     std::nullopt);
+    spdlog::error("job={} failed: {}", job_id, e.what());
+  }
+}
+
+void JobService::finish(const JobRecord& job, const JobRequest& req,
+                        const std::vector<RunRecord>& runs) {
+  std::string error;
+  int failed = 0;
+  for (const auto& r : runs)
+    if (r.state == RunState::failed) {
+      if (!failed++) error = describe_run(r) + " failed: " + r.error;
+    }
+  if (failed > 1) error += " (and " + std::to_string(failed - 1) + " more)";
+  const bool any_succeeded = std::any_of(runs.begin(), runs.end(), [](const RunRecord& r) {
+    return r.state == RunState::succeeded;
+  });
+  std::optional<nlohmann::json> result;
+  if (any_succeeded) result = job_result(job.kind, parse_scene(req.scene), runs);
+  const auto state = failed ? JobState::failed : JobState::succeeded;
+  jobs_.finish_job(job.id, state, error, result);
+  spdlog::info("job={} {}{}{}", job.id, to_string(state), error.empty() ? "" : ": ", error);
+}
+
+JobProgress JobService::progress(const JobRecord& job) {
+  const RunTotals t = jobs_.run_totals(job.id);
+  JobProgress p;
+  p.runs_done = t.ended;
+  p.runs_planned = t.runs;
+  p.runs_cached = t.cached;
+  double running_steps = 0;
+  {
+    std::lock_guard lock(live_mutex_);
+    for (const auto& [id, live] : live_)
+      if (live.job_id == job.id) running_steps += live.steps_done;
+  }
+  p.steps_done = double(t.steps_ended) + running_steps;
+  p.steps_planned = double(t.steps_ended) + t.steps_open;
+  const double rate = measured_rate_.load();
+  if (!is_terminal(job.state) && rate > 0) {
+    const int open = t.runs - t.ended;
+    const double lanes = std::max(1, std::min(open, pool_.workers()));
+    p.eta_seconds = std::max(0.0, p.steps_planned - p.steps_done) / (rate * lanes);
+  }
+  p.more_runs_possible = job.kind == JobKind::fc_search && !is_terminal(job.state);
+  return p;
+}
+
+nlohmann::json JobService::job_json(const JobRecord& job) {
+  const JobProgress p = progress(job);
+  nlohmann::json j = {{"id", job.id},
+                      {"kind", to_string(job.kind)},
+                      {"state", to_string(job.state)},
+                      {"created", job.created},
+                      {"updated", job.updated},
+                      {"progress",
+                       {{"runs_done", p.runs_done},
+                        {"runs_planned", p.runs_planned},
+                        {"runs_cached", p.runs_cached},
+                        {"steps_done", p.steps_done},
+                        {"steps_planned", p.steps_planned},
+                        {"eta_seconds", p.eta_seconds ? nlohmann::json(*p.eta_seconds) : nullptr},
+                        {"more_runs_possible", p.more_runs_possible}}},
+                      {"request", job.request}};
+  if (job.state == JobState::failed) j["error"] = job.error;
+  return j;
+}
+
+ServiceCounters JobService::counters() const {
+  ServiceCounters c;
+  c.workers = pool_.workers();
+  c.busy_workers = pool_.busy();
+  c.queued_runs = pool_.queued();
+  c.busy_seconds = pool_.busy_seconds();
+  c.steps_total = steps_total_.load();
+  const auto now = std::chrono::steady_clock::now();
+  std::lock_guard lock(live_mutex_);
+  for (const auto& [id, live] : live_) {
+    const double s = std::chrono::duration<double>(now - live.started).count();
+    if (s > 0) c.steps_per_second += live.steps_done / s;
+  }
+  return c;
+}
+
+}  // namespace granlab::daemon

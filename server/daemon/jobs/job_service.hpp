@@ -1,0 +1,85 @@
+// The daemon's job logic: accepts jobs, turns them into runs on the worker pool, records every
+// step in the store, and when a job's runs have all ended decides what comes next — more runs
+// (an f_c search), or the analysis and the final state, committed together.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+#include <unordered_map>
+
+#include <nlohmann/json.hpp>
+
+#include "jobs/job_request.hpp"
+#include "jobs/run_pool.hpp"
+#include "store/job_store.hpp"
+#include "store/series_store.hpp"
+
+namespace granlab::daemon {
+
+struct JobProgress {
+  int runs_done = 0, runs_planned = 0, runs_cached = 0;
+  double steps_done = 0, steps_planned = 0;
+  std::optional<double> eta_seconds;  // from the measured speed; none before any is measured
+  bool more_runs_possible = false;    // an f_c search may still add runs
+};
+
+struct ServiceCounters {
+  int workers = 0, busy_workers = 0;
+  std::size_t queued_runs = 0;
+  double busy_seconds = 0;
+  double steps_per_second = 0;  // summed over the running engines, now
+  std::int64_t steps_total = 0;  // engine steps since start
+};
+
+class JobService {
+ public:
+  JobService(JobStore& jobs, SeriesStore& series, int workers, JobLimits limits = {});
+  ~JobService();
+
+  // Requeues what a previous process left running and resumes every unfinished job.
+  void start();
+  // Validates and stores the job, queues its runs. Throws InvalidInput.
+  JobRecord submit(const nlohmann::json& body);
+  // false when there is no such job; the record tells whether it was already over.
+  std::optional<JobRecord> cancel(std::int64_t job_id);
+  // Stops the workers; running engines stop at their next check, their runs go back to queued.
+  void shutdown();
+
+  JobProgress progress(const JobRecord& job);
+  nlohmann::json job_json(const JobRecord& job);  // the API's job body, with progress
+  ServiceCounters counters() const;
+  int workers() const { return pool_.workers(); }
+
+ private:
+  void execute(const RunTask& task, const std::atomic<bool>& cancel);
+  void after_run(std::int64_t job_id);
+  void finish(const JobRecord& job, const JobRequest& req, const std::vector<RunRecord>& runs);
+  void queue_runs(const std::vector<RunRecord>& runs);
+
+  JobStore& jobs_;
+  SeriesStore& series_;
+  JobLimits limits_;
+  std::mutex plan_mutex_;  // one job decision at a time: two runs ending together plan once
+
+  struct LiveRun {
+    std::int64_t job_id = 0;
+    double steps_done = 0;
+    std::chrono::steady_clock::time_point started;
+  };
+  mutable std::mutex live_mutex_;
+  std::unordered_map<std::int64_t, LiveRun> live_;  // running engines, by run id
+  // Scenes being simulated now, by hash, with the runs of the same scene waiting for them:
+  // a second identical run waits and then takes the stored result instead of simulating.
+  std::unordered_map<std::string, std::vector<RunTask>> in_flight_;
+  std::atomic<std::int64_t> steps_total_{0};
+  std::atomic<double> measured_rate_{0};  // steps/s of one engine, last finished run
+
+  RunPool pool_;  // last: its threads use everything above
+};
+
+}  // namespace granlab::daemon

@@ -1,0 +1,86 @@
+#include "jobs/job_types.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+
+namespace granlab::daemon {
+
+namespace {
+constexpr const char* kKinds[] = {"run", "sweep", "fc_search"};
+constexpr const char* kStates[] = {"queued", "running", "succeeded", "failed", "cancelled"};
+constexpr const char* kPurposes[] = {"point", "search", "exponent"};
+
+template <typename E, std::size_t N>
+std::optional<E> from_names(std::string_view s, const char* const (&names)[N]) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (s == names[i]) return static_cast<E>(i);
+  return std::nullopt;
+}
+
+nlohmann::json estimate_json(const Estimate& e) {
+  if (e.count == 0) return nullptr;
+  return {{"value", e.value}, {"sigma", std::isfinite(e.sigma) ? nlohmann::json(e.sigma) : nullptr}};
+}
+}  // namespace
+
+const char* to_string(JobKind k) { return kKinds[static_cast<int>(k)]; }
+const char* to_string(JobState s) { return kStates[static_cast<int>(s)]; }
+const char* to_string(RunPurpose p) { return kPurposes[static_cast<int>(p)]; }
+std::optional<JobKind> job_kind_from(std::string_view s) { return from_names<JobKind>(s, kKinds); }
+std::optional<JobState> job_state_from(std::string_view s) {
+  return from_names<JobState>(s, kStates);
+}
+std::optional<RunPurpose> run_purpose_from(std::string_view s) {
+  return from_names<RunPurpose>(s, kPurposes);
+}
+
+bool is_terminal(JobState s) {
+  return s == JobState::succeeded || s == JobState::failed || s == JobState::cancelled;
+}
+
+nlohmann::json to_json(const RunRecord& r) {
+  nlohmann::json j = {{"id", r.id},
+                      {"job_id", r.job_id},
+                      {"amplitude", r.amplitude},
+                      {"frequency", r.frequency},
+                      {"purpose", to_string(r.purpose)},
+                      {"state", to_string(r.state)},
+                      {"scene_hash", r.scene_hash},
+                      {"engine_version", r.engine_version},
+                      {"cached", r.cached_from.has_value()},
+                      {"cached_from", r.cached_from ? nlohmann::json(*r.cached_from) : nullptr},
+                      {"e_kin", estimate_json(r.e_kin)},
+                      {"t_gran", estimate_json(r.t_gran)},
+                      {"cost",
+                       {{"steps", r.steps},
+                        {"planned_steps", r.planned_steps},
+                        {"cpu_seconds", r.cpu_seconds},
+                        {"wall_seconds", r.wall_seconds}}},
+                      {"created", r.created},
+                      {"started", r.started.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.started)},
+                      {"finished", r.finished.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.finished)}};
+  if (!r.error.empty()) j["error"] = r.error;
+  return j;
+}
+
+nlohmann::json to_json(const JobEvent& e) {
+  return {{"id", e.id}, {"job_id", e.job_id}, {"time", e.time}, {"state", to_string(e.state)},
+          {"message", e.message}};
+}
+
+std::string utc_now() {
+  const auto now = std::chrono::system_clock::now();
+  const std::time_t t = std::chrono::system_clock::to_time_t(now);
+  const auto ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900,
+                tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec, int(ms));
+  return buf;
+}
+
+}  // namespace granlab::daemon

@@ -1,0 +1,63 @@
+// The engine workers: a fixed pool of threads taking runs from one FIFO queue. Only these
+// threads run engines; HTTP threads only enqueue and read. Each running run has its own
+// cancel flag, which the engine polls every few thousand steps.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <unordered_map>
+#include <vector>
+
+namespace granlab::daemon {
+
+struct RunTask {
+  std::int64_t run_id = 0, job_id = 0;
+};
+
+class RunPool {
+ public:
+  // execute(task, cancel) runs on a worker thread; `cancel` turns true on cancel or stop().
+  using Execute = std::function<void(const RunTask&, const std::atomic<bool>& cancel)>;
+  RunPool(int workers, Execute execute);
+  ~RunPool();
+  RunPool(const RunPool&) = delete;
+  RunPool& operator=(const RunPool&) = delete;
+
+  void push(const RunTask& task);
+  // Drops the job's queued runs and raises the cancel flag of its running ones.
+  void cancel_job(std::int64_t job_id);
+  // Stops taking runs, cancels the running ones and waits for their workers to return.
+  void stop();
+  bool stopping() const { return stopping_.load(); }
+
+  int workers() const { return int(threads_.size()); }
+  std::size_t queued() const;
+  int busy() const { return busy_.load(); }
+  double busy_seconds() const;  // summed over workers since start
+
+ private:
+  void work();
+
+  Execute execute_;
+  mutable std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<RunTask> queue_;
+  struct Running {
+    std::int64_t job_id;
+    std::shared_ptr<std::atomic<bool>> cancel;
+  };
+  std::unordered_map<std::int64_t, Running> running_;  // by run id
+  std::atomic<bool> stopping_{false};
+  std::atomic<int> busy_{0};
+  std::atomic<std::int64_t> busy_ns_{0};
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace granlab::daemon

@@ -1,0 +1,82 @@
+#include "store/database.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "store/schema.hpp"
+
+namespace granlab::daemon {
+
+Connection::Connection(const std::string& path, bool writer)
+    : db_(path, writer ? SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE : SQLite::OPEN_READONLY) {
+  // A reader may meet the writer's checkpoint; wait rather than fail.
+  db_.setBusyTimeout(10000);
+  if (writer) {
+    db_.exec("PRAGMA journal_mode = WAL");
+    // In WAL mode NORMAL is durable against process crashes (a power loss can drop the last
+    // commits, never corrupt the file): the trade every service on SQLite makes.
+    db_.exec("PRAGMA synchronous = NORMAL");
+  }
+  db_.exec("PRAGMA foreign_keys = ON");
+}
+
+SQLite::Statement& Connection::prepared(const std::string& sql) {
+  auto it = statements_.find(sql);
+  if (it == statements_.end())
+    it = statements_.emplace(sql, std::make_unique<SQLite::Statement>(db_, sql)).first;
+  SQLite::Statement& s = *it->second;
+  s.reset();
+  s.clearBindings();
+  return s;
+}
+
+void Connection::release() {
+  for (auto& [sql, s] : statements_) s->reset();
+}
+
+Database::Transaction::Transaction(Connection& conn) : c(conn) {
+  c.prepared("BEGIN IMMEDIATE").exec();
+}
+void Database::Transaction::commit() {
+  c.release();
+  c.prepared("COMMIT").exec();
+  done = true;
+}
+Database::Transaction::~Transaction() {
+  if (done) return;
+  try {
+    c.release();
+    c.prepared("ROLLBACK").exec();
+  } catch (...) {
+    // Rollback fails only when SQLite already rolled back on its own (e.g. a full disk).
+  }
+}
+
+Database::Lease::Lease(Database& db) : d(db) {
+  {
+    std::lock_guard lock(d.pool_mutex_);
+    if (!d.idle_readers_.empty()) {
+      connection = std::move(d.idle_readers_.back());
+      d.idle_readers_.pop_back();
+    }
+  }
+  if (!connection) connection = std::make_unique<Connection>(d.path_, false);
+}
+Database::Lease::~Lease() {
+  connection->release();
+  std::lock_guard lock(d.pool_mutex_);
+  d.idle_readers_.push_back(std::move(connection));
+}
+
+Database::Database(std::string path) : path_(std::move(path)) {
+  const auto dir = std::filesystem::path(path_).parent_path();
+  try {
+    if (!dir.empty()) std::filesystem::create_directories(dir);
+    writer_ = std::make_unique<Connection>(path_, true);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot open database " + path_ + ": " + e.what());
+  }
+  migrate(writer_->db(), path_);
+}
+
+}  // namespace granlab::daemon

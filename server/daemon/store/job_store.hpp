@@ -1,0 +1,74 @@
+// Jobs, runs, events and results in the database. Every state change writes its job_events
+// row in the same transaction; a job's result and its final state are one transaction, so a
+// reader never sees `succeeded` without the result.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "jobs/job_types.hpp"
+#include "store/database.hpp"
+
+namespace granlab::daemon {
+
+struct JobFilter {
+  std::optional<JobState> state;
+  std::int64_t before_id = 0;  // only jobs with id < this (0: no bound): newest first
+  int limit = 50;
+};
+
+// What a job's progress is computed from, in one cheap query.
+struct RunTotals {
+  int runs = 0, ended = 0, cached = 0;
+  std::int64_t steps_ended = 0;  // steps of the runs that ended
+  double steps_open = 0;         // planned steps of the runs not yet ended
+};
+
+class JobStore {
+ public:
+  explicit JobStore(Database& db) : db_(db) {}
+
+  // A new queued job with its first runs.
+  JobRecord create_job(JobKind kind, const nlohmann::json& request,
+                       const std::vector<NewRun>& runs);
+  std::vector<RunRecord> add_runs(std::int64_t job_id, const std::vector<NewRun>& runs);
+
+  // Run queued -> running (and its job queued -> running on its first run). Drops samples a
+  // previous, interrupted attempt left.
+  void start_run(std::int64_t run_id);
+  void finish_run(std::int64_t run_id, const RunOutcome& outcome);
+  // The queued run takes the stored result of `source` (same scene hash and engine
+  // version); false when it was no longer queued (cancelled meanwhile).
+  bool reuse_run(std::int64_t run_id, const RunRecord& source);
+  // Running -> queued: the daemon stopped while the engine ran.
+  void requeue_run(std::int64_t run_id, const std::string& why);
+
+  void set_job_state(std::int64_t job_id, JobState state, const std::string& message);
+  // Final state, error, result and event in one transaction.
+  void finish_job(std::int64_t job_id, JobState state, const std::string& error,
+                  const std::optional<nlohmann::json>& result);
+  // Cancels the job and every run not yet finished; returns false if it had already ended.
+  bool cancel_job(std::int64_t job_id, const std::string& message);
+
+  // At start: runs and jobs a previous process left running go back to queued.
+  int requeue_interrupted();
+
+  std::optional<JobRecord> job(std::int64_t id);
+  std::vector<JobRecord> jobs(const JobFilter& filter);
+  std::vector<JobRecord> unfinished_jobs();  // queued or running, oldest first
+  std::optional<RunRecord> run(std::int64_t id);
+  std::vector<RunRecord> runs(std::int64_t job_id);
+  std::optional<RunRecord> cached_run(const std::string& scene_hash, int engine_version);
+  RunTotals run_totals(std::int64_t job_id);
+  std::vector<JobEvent> events(std::int64_t job_id, std::int64_t after_id = 0);
+  std::optional<nlohmann::json> result(std::int64_t job_id);
+  std::map<std::string, std::int64_t> count_runs_by_state();
+  std::map<std::string, std::int64_t> count_jobs_by_state();
+
+ private:
+  Database& db_;
+};
+
+}  // namespace granlab::daemon

@@ -1,0 +1,128 @@
+#include "store/schema.hpp"
+
+#include <stdexcept>
+
+#include <SQLiteCpp/Statement.h>
+#include <SQLiteCpp/Transaction.h>
+
+namespace granlab::daemon {
+
+namespace {
+
+// Never edit an entry once released: add a new one.
+const char* const kMigrations[] = {
+    // 1: jobs, their events, runs, series, cycle averages, results.
+    R"sql(
+CREATE TABLE jobs (
+  id INTEGER PRIMARY KEY,
+  kind TEXT NOT NULL CHECK (kind IN ('run', 'sweep', 'fc_search')),
+  state TEXT NOT NULL
+    CHECK (state IN ('queued', 'running', 'succeeded', 'failed', 'cancelled')),
+  request TEXT NOT NULL,
+  error TEXT NOT NULL DEFAULT '',
+  created TEXT NOT NULL,
+  updated TEXT NOT NULL
+);
+CREATE INDEX jobs_by_state ON jobs (state, id);
+
+CREATE TABLE job_events (
+  id INTEGER PRIMARY KEY,
+  job_id INTEGER NOT NULL REFERENCES jobs (id),
+  time TEXT NOT NULL,
+  state TEXT NOT NULL,
+  message TEXT NOT NULL
+);
+CREATE INDEX job_events_by_job ON job_events (job_id, id);
+
+CREATE TABLE runs (
+  id INTEGER PRIMARY KEY,
+  job_id INTEGER NOT NULL REFERENCES jobs (id),
+  amplitude REAL NOT NULL,
+  frequency REAL NOT NULL,
+  purpose TEXT NOT NULL CHECK (purpose IN ('point', 'search', 'exponent')),
+  state TEXT NOT NULL
+    CHECK (state IN ('queued', 'running', 'succeeded', 'failed', 'cancelled')),
+  error TEXT NOT NULL DEFAULT '',
+  scene TEXT NOT NULL,
+  scene_hash TEXT NOT NULL,
+  engine_version INTEGER NOT NULL,
+  cached_from INTEGER REFERENCES runs (id),
+  e_kin REAL, e_kin_sigma REAL, e_kin_count INTEGER NOT NULL DEFAULT 0,
+  t_gran REAL, t_gran_sigma REAL, t_gran_count INTEGER NOT NULL DEFAULT 0,
+  steps INTEGER NOT NULL DEFAULT 0,
+  planned_steps REAL NOT NULL,
+  cpu_seconds REAL NOT NULL DEFAULT 0,
+  wall_seconds REAL NOT NULL DEFAULT 0,
+  summary TEXT,
+  created TEXT NOT NULL,
+  started TEXT NOT NULL DEFAULT '',
+  finished TEXT NOT NULL DEFAULT ''
+);
+CREATE INDEX runs_by_job ON runs (job_id, id);
+CREATE INDEX runs_by_state ON runs (state, id);
+CREATE INDEX runs_by_scene ON runs (scene_hash, engine_version, state);
+
+-- One row per sample, as the engine wrote it: scripts query this table directly.
+CREATE TABLE samples (
+  run_id INTEGER NOT NULL REFERENCES runs (id),
+  step INTEGER NOT NULL,
+  time REAL NOT NULL,
+  cycle INTEGER NOT NULL,
+  e_kin REAL NOT NULL,
+  t_gran REAL NOT NULL,
+  e_rot REAL NOT NULL,
+  vx_mean REAL NOT NULL,
+  vy_mean REAL NOT NULL,
+  y_mean REAL NOT NULL,
+  contacts INTEGER NOT NULL,
+  PRIMARY KEY (run_id, step)
+) WITHOUT ROWID;
+
+CREATE TABLE cycle_averages (
+  run_id INTEGER NOT NULL REFERENCES runs (id),
+  cycle INTEGER NOT NULL,
+  samples INTEGER NOT NULL,
+  e_kin REAL NOT NULL,
+  t_gran REAL NOT NULL,
+  PRIMARY KEY (run_id, cycle)
+) WITHOUT ROWID;
+
+CREATE TABLE results (
+  job_id INTEGER PRIMARY KEY REFERENCES jobs (id),
+  result TEXT NOT NULL,
+  created TEXT NOT NULL
+);
+)sql",
+};
+
+constexpr int kLatest = int(sizeof kMigrations / sizeof kMigrations[0]);
+
+}  // namespace
+
+int schema_version_latest() { return kLatest; }
+
+int schema_version(SQLite::Database& db) {
+  if (!db.tableExists("schema_version")) return 0;
+  SQLite::Statement q(db, "SELECT version FROM schema_version");
+  return q.executeStep() ? q.getColumn(0).getInt() : 0;
+}
+
+void migrate(SQLite::Database& db, const std::string& path) {
+  db.exec("CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL)");
+  const int have = schema_version(db);
+  if (have > kLatest)
+    throw std::runtime_error("database " + path + " has schema version " + std::to_string(have) +
+                             ", newer than this granlabd's " + std::to_string(kLatest) +
+                             ": run a newer granlabd, or give another --database");
+  for (int v = have; v < kLatest; ++v) {
+    SQLite::Transaction tx(db);
+    db.exec(kMigrations[v]);
+    db.exec("DELETE FROM schema_version");
+    SQLite::Statement set(db, "INSERT INTO schema_version (version) VALUES (?)");
+    set.bind(1, v + 1);
+    set.exec();
+    tx.commit();
+  }
+}
+
+}  // namespace granlab::daemon

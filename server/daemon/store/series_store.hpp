@@ -1,0 +1,55 @@
+// The sampled time series: one `samples` row per engine sample, appended in batches (one
+// transaction per batch: SQLite's cost is per commit, not per row), and read back by run.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "engine/sample.hpp"
+#include "store/database.hpp"
+
+namespace granlab::daemon {
+
+// The columns a series query may ask for, in table order.
+const std::vector<std::string>& series_columns();
+
+struct SeriesQuery {
+  std::int64_t run_id = 0;
+  std::vector<std::string> columns;  // a subset of series_columns(); "step" always comes first
+  std::int64_t every = 1;            // every N-th sample
+};
+
+struct SeriesTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+
+class SeriesStore {
+ public:
+  explicit SeriesStore(Database& db) : db_(db) {}
+  void append(std::int64_t run_id, std::span<const Sample> samples);
+  SeriesTable read(const SeriesQuery& q);
+  std::int64_t count(std::int64_t run_id);
+
+ private:
+  Database& db_;
+};
+
+// A SampleSink that buffers the engine's samples and appends them in batches: the engine
+// thread pays one transaction per `batch` samples.
+class StoreSampleSink final : public SampleSink {
+ public:
+  StoreSampleSink(SeriesStore& store, std::int64_t run_id, std::size_t batch = 4096);
+  void on_sample(const Sample& s) override;
+  void flush();
+
+ private:
+  SeriesStore& store_;
+  std::int64_t run_id_;
+  std::size_t batch_;
+  std::vector<Sample> buffer_;
+};
+
+}  // namespace granlab::daemon
