@@ -25,3 +25,11 @@ add_test(NAME granlab_sim_cli
 add_test(NAME granlab_analyze_cli
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/granlab_analyze_cli_test.py
           ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# granlabd: store, worker pool, job logic and the API handler, without sockets.
+add_executable(granlabd_tests
+  daemon/job_store_test.cpp
+  daemon/run_pool_test.cpp
+  daemon/api_handler_test.cpp)
+target_link_libraries(granlabd_tests PRIVATE granlabd_core GTest::gtest_main granlab_flags)
+gtest_discover_tests(granlabd_tests DISCOVERY_TIMEOUT 60)

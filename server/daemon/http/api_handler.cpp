@@ -211,9 +211,9 @@ HttpResponse ApiHandler::get_job(std::int64_t id) {
 }
 
 HttpResponse ApiHandler::cancel_job(std::int64_t id) {
-  const auto job = service_.cancel(id);
+  const auto [job, cancelled_now] = service_.cancel(id);
   if (!job) return no_such("job", id);
-  if (job->state != JobState::cancelled)
+  if (!cancelled_now)
     return problem(409, "job already ended",
                    "job " + std::to_string(id) + " is " + to_string(job->state) +
                        "; only queued or running jobs can be cancelled");

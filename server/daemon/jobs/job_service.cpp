@@ -79,14 +79,17 @@ void JobService::queue_runs(const std::vector<RunRecord>& runs) {
   for (const auto& r : runs) pool_.push({r.id, r.job_id});
 }
 
-std::optional<JobRecord> JobService::cancel(std::int64_t job_id) {
+JobService::CancelOutcome JobService::cancel(std::int64_t job_id) {
   std::lock_guard plan(plan_mutex_);
-  if (!jobs_.job(job_id)) return std::nullopt;
-  if (jobs_.cancel_job(job_id, "cancelled by request")) {
+  CancelOutcome out;
+  if (!jobs_.job(job_id)) return out;
+  out.cancelled_now = jobs_.cancel_job(job_id, "cancelled by request");
+  if (out.cancelled_now) {
     pool_.cancel_job(job_id);
     spdlog::info("job={} cancelled", job_id);
   }
-  return jobs_.job(job_id);
+  out.job = jobs_.job(job_id);
+  return out;
 }
 
 void JobService::shutdown() {

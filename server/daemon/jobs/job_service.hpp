@@ -45,8 +45,11 @@ class JobService {
   void start();
   // Validates and stores the job, queues its runs. Throws InvalidInput.
   JobRecord submit(const nlohmann::json& body);
-  // false when there is no such job; the record tells whether it was already over.
-  std::optional<JobRecord> cancel(std::int64_t job_id);
+  struct CancelOutcome {
+    std::optional<JobRecord> job;  // none: no such job
+    bool cancelled_now = false;    // false: it had already ended
+  };
+  CancelOutcome cancel(std::int64_t job_id);
   // Stops the workers; running engines stop at their next check, their runs go back to queued.
   void shutdown();
 

@@ -1,0 +1,224 @@
+// The API without sockets: requests go straight to ApiHandler::handle, runs to a real
+// engine pool on small scenes.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "daemon_test_support.hpp"
+#include "http/api_handler.hpp"
+#include "http/openapi_document.hpp"
+
+namespace granlab::daemon {
+namespace {
+
+using nlohmann::json;
+
+struct Api {
+  test::TempDatabase tmp;
+  Database db{tmp.path()};
+  JobStore jobs{db};
+  SeriesStore series{db};
+  JobService service{jobs, series, 2};
+  ApiHandler api{service, jobs, series, db, {"test", tmp.path()}};
+  Api() { service.start(); }
+
+  HttpResponse call(const std::string& method, const std::string& target, const json& body = nullptr) {
+    HttpRequest r;
+    r.method = method;
+    r.target = target;
+    if (!body.is_null()) {
+      r.body = body.dump();
+      r.content_type = "application/json";
+    }
+    r.wait_expired = true;  // never park a long poll in these tests
+    return api.handle(r);
+  }
+  json get(const std::string& target) { return json::parse(call("GET", target).body); }
+  std::int64_t submit(const json& body) {
+    const auto r = call("POST", "/v1/jobs", body);
+    EXPECT_EQ(r.status, 202) << r.body;
+    return json::parse(r.body)["id"];
+  }
+  std::string state(std::int64_t id) { return get("/v1/jobs/" + std::to_string(id))["state"]; }
+  bool ended(std::int64_t id) {
+    const auto s = state(id);
+    return s == "succeeded" || s == "failed" || s == "cancelled";
+  }
+};
+
+TEST(OpenApi, DocumentsExactlyTheRoutesServed) {
+  std::set<std::string> served, documented;
+  for (const auto& r : ApiHandler::routes()) {
+    std::string m = r.method;
+    std::transform(m.begin(), m.end(), m.begin(), ::tolower);
+    served.insert(m + " " + r.pattern);
+  }
+  for (const auto& [path, item] : openapi_document()["paths"].items())
+    for (const auto& [method, op] : item.items()) {
+      documented.insert(method + " " + path);
+      EXPECT_TRUE(op.contains("responses")) << method << " " << path;
+    }
+  EXPECT_EQ(served, documented);
+}
+
+TEST(ApiHandler, RunJobLifecycle) {
+  Api a;
+  const auto post = a.call("POST", "/v1/jobs", {{"kind", "run"}, {"scene", test::small_scene()}});
+  ASSERT_EQ(post.status, 202) << post.body;
+  const json job = json::parse(post.body);
+  ASSERT_EQ(post.headers.at(0).first, "Location");
+  EXPECT_EQ(post.headers.at(0).second, "/v1/jobs/" + std::to_string(job["id"].get<int>()));
+  EXPECT_EQ(job["state"], "queued");
+  EXPECT_EQ(job["progress"]["runs_planned"], 1);
+  const std::int64_t id = job["id"];
+  ASSERT_TRUE(test::eventually([&] { return a.ended(id); }));
+  EXPECT_EQ(a.state(id), "succeeded");
+  const json result = a.get("/v1/jobs/" + std::to_string(id) + "/result");
+  EXPECT_GT(result["run"]["e_kin"]["value"].get<double>(), 0);
+  EXPECT_GT(result["cost"]["steps"].get<double>(), 0);
+  const json runs = a.get("/v1/jobs/" + std::to_string(id) + "/runs")["runs"];
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0]["cached"], false);
+  const std::int64_t run = runs[0]["id"];
+  const json series = a.get("/v1/runs/" + std::to_string(run) + "/series?quantity=e_kin,cycle&every=10");
+  EXPECT_EQ(series["count"], series["columns"]["step"].size());
+  EXPECT_GE(series["count"].get<int>(), 10);
+  const auto csv = a.call("GET", "/v1/runs/" + std::to_string(run) + "/series?format=csv");
+  EXPECT_EQ(csv.content_type, "text/csv");
+  EXPECT_EQ(csv.body.substr(0, csv.body.find('\n')), "step,time,e_kin,t_gran");
+  const json events = a.get("/v1/jobs/" + std::to_string(id) + "/events?after=0");
+  ASSERT_GE(events["events"].size(), 3u);
+  EXPECT_EQ(events["events"].back()["state"], "succeeded");
+  // Long poll after the last event of an ended job: answered at once, no new events.
+  const json again = a.get("/v1/jobs/" + std::to_string(id) + "/events?after=" +
+                           std::to_string(events["last_event_id"].get<int>()) + "&wait=5");
+  EXPECT_TRUE(again["events"].empty());
+}
+
+TEST(ApiHandler, IdenticalRunIsServedFromTheStore) {
+  Api a;
+  const json body = {{"kind", "run"}, {"scene", test::small_scene(2.5)}};
+  const auto first = a.submit(body);
+  const auto second = a.submit(body);  // submitted while the first may still be running
+  ASSERT_TRUE(test::eventually([&] { return a.ended(first) && a.ended(second); }));
+  const json r1 = a.get("/v1/jobs/" + std::to_string(first) + "/runs")["runs"][0];
+  const json r2 = a.get("/v1/jobs/" + std::to_string(second) + "/runs")["runs"][0];
+  EXPECT_EQ(r1["cached"], false);
+  EXPECT_EQ(r2["cached"], true);
+  EXPECT_EQ(r2["cached_from"], r1["id"]);
+  EXPECT_EQ(r2["e_kin"], r1["e_kin"]);
+  EXPECT_EQ(r2["cost"]["steps"], 0);
+  // The cached run's series is the original's.
+  const auto s = a.call("GET", "/v1/runs/" + std::to_string(r2["id"].get<int>()) + "/series");
+  EXPECT_EQ(json::parse(s.body)["source_run_id"], r1["id"]);
+}
+
+TEST(ApiHandler, SweepResultHasFcPerAmplitudeOrSaysWhyNot) {
+  Api a;
+  const auto id = a.submit({{"kind", "sweep"},
+                            {"scene", test::small_scene()},
+                            {"amplitudes", {0.03}},
+                            {"frequencies", {1.5, 2.0, 2.5}}});
+  ASSERT_TRUE(test::eventually([&] { return a.ended(id); }, 60));
+  EXPECT_EQ(a.state(id), "succeeded");
+  const json r = a.get("/v1/jobs/" + std::to_string(id) + "/result");
+  ASSERT_EQ(r["amplitudes"].size(), 1u);
+  const json& amp = r["amplitudes"][0];
+  EXPECT_EQ(amp["points"], 3);
+  // Three points of one measured cycle each: either an f_c with a sigma, or the reason.
+  if (amp["fc"].is_null()) {
+    EXPECT_FALSE(amp["analysis"]["fc"]["reason"].get<std::string>().empty());
+  } else {
+    EXPECT_TRUE(amp["fc"].contains("sigma"));
+  }
+  EXPECT_EQ(r["cost"]["runs"], 3);
+  EXPECT_TRUE(r["scaling"].is_null());
+}
+
+TEST(ApiHandler, BadBodiesNameTheField) {
+  Api a;
+  auto r = a.call("POST", "/v1/jobs",
+                  {{"kind", "sweep"}, {"scene", test::small_scene()}, {"amplitudes", {0.03}},
+                   {"frequencies", {1.0, -2.0}}, {"colour", "red"}});
+  EXPECT_EQ(r.status, 422);
+  EXPECT_EQ(r.content_type, "application/problem+json");
+  json p = json::parse(r.body);
+  std::set<std::string> paths;
+  for (const auto& e : p["errors"]) paths.insert(e["path"]);
+  EXPECT_TRUE(paths.count("frequencies[1]")) << r.body;
+  EXPECT_TRUE(paths.count("colour")) << r.body;
+
+  r = a.call("POST", "/v1/jobs", {{"kind", "run"}, {"scene", {{"preset", "ristow1997"}, {"drive", {{"amplitude", 0.03}, {"frequency", -1}}}}}});
+  EXPECT_EQ(r.status, 422);
+  EXPECT_NE(r.body.find("scene.drive.frequency"), std::string::npos) << r.body;
+
+  r = a.call("POST", "/v1/jobs", {{"kind", "fc_search"}, {"scene", test::small_scene()},
+                                  {"amplitude", 0.03}, {"tolerance", 2}});
+  EXPECT_EQ(r.status, 422);
+  EXPECT_NE(r.body.find("\"path\":\"tolerance\""), std::string::npos) << r.body;
+
+  HttpRequest raw;
+  raw.method = "POST";
+  raw.target = "/v1/jobs";
+  raw.body = "{not json";
+  EXPECT_EQ(a.api.handle(raw).status, 400);
+  raw.content_type = "text/plain";
+  raw.body = "{}";
+  EXPECT_EQ(a.api.handle(raw).status, 415);
+  EXPECT_TRUE(a.jobs.jobs({}).empty());  // nothing refused was stored
+}
+
+TEST(ApiHandler, UnknownPathsMethodsAndIds) {
+  Api a;
+  EXPECT_EQ(a.call("GET", "/v1/nothing").status, 404);
+  EXPECT_EQ(a.call("GET", "/v1/jobs/77").status, 404);
+  EXPECT_EQ(a.call("GET", "/v1/jobs/abc").status, 404);
+  const auto r = a.call("DELETE", "/v1/jobs/1");
+  EXPECT_EQ(r.status, 405);
+  EXPECT_EQ(r.headers.at(0), (std::pair<std::string, std::string>{"Allow", "GET"}));
+  EXPECT_EQ(a.call("GET", "/v1/jobs?state=sleeping").status, 400);
+  EXPECT_EQ(a.call("GET", "/v1/jobs?limit=0").status, 400);
+  EXPECT_EQ(a.call("GET", "/v1/runs/1/series?quantity=colour").status, 400);
+  EXPECT_EQ(a.call("GET", "/v1/health").status, 200);
+  const auto m = a.call("GET", "/metrics");
+  EXPECT_NE(m.body.find("granlab_workers 2"), std::string::npos) << m.body;
+  EXPECT_NE(m.body.find("granlab_queue_runs 0"), std::string::npos) << m.body;
+}
+
+TEST(ApiHandler, ListIsPaginatedNewestFirst) {
+  Api a;
+  for (int i = 0; i < 5; ++i)
+    a.submit({{"kind", "run"}, {"scene", test::small_scene(2.0 + 0.1 * i)}});
+  json page = a.get("/v1/jobs?limit=2");
+  ASSERT_EQ(page["jobs"].size(), 2u);
+  EXPECT_EQ(page["jobs"][0]["id"], 5);
+  EXPECT_EQ(page["jobs"][1]["id"], 4);
+  std::set<int> seen;
+  for (;;) {
+    for (const auto& j : page["jobs"]) EXPECT_TRUE(seen.insert(j["id"].get<int>()).second);
+    if (page["next"].is_null()) break;
+    page = a.get(page["next"]);
+  }
+  EXPECT_EQ(seen, (std::set<int>{1, 2, 3, 4, 5}));
+}
+
+TEST(ApiHandler, CancelStopsARunningEngineWithinASecond) {
+  Api a;
+  json scene = test::small_scene();
+  scene["run"]["measured_cycles"] = 400;  // minutes of work
+  const auto id = a.submit({{"kind", "run"}, {"scene", scene}});
+  ASSERT_TRUE(test::eventually([&] { return a.state(id) == "running"; }));
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = a.call("POST", "/v1/jobs/" + std::to_string(id) + "/cancel");
+  ASSERT_EQ(r.status, 200) << r.body;
+  ASSERT_TRUE(test::eventually([&] { return a.service.counters().busy_workers == 0; }, 5));
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0);
+  EXPECT_EQ(a.state(id), "cancelled");
+  EXPECT_EQ(a.call("POST", "/v1/jobs/" + std::to_string(id) + "/cancel").status, 409);
+  const json run = a.get("/v1/jobs/" + std::to_string(id) + "/runs")["runs"][0];
+  EXPECT_EQ(run["state"], "cancelled");
+  EXPECT_EQ(a.call("GET", "/v1/jobs/" + std::to_string(id) + "/result").status, 409);
+}
+
+}  // namespace
+}  // namespace granlab::daemon

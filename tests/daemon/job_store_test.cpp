@@ -1,0 +1,220 @@
+// The store's invariants: every state change has its event; a result and its final state
+// commit together; a failed transaction leaves nothing behind; restarts requeue.
+#include <gtest/gtest.h>
+
+#include <SQLiteCpp/Database.h>
+
+#include "daemon_test_support.hpp"
+#include "store/job_store.hpp"
+#include "store/schema.hpp"
+#include "store/series_store.hpp"
+
+namespace granlab::daemon {
+namespace {
+
+NewRun new_run(double f) {
+  NewRun n;
+  n.amplitude = 0.03;
+  n.frequency = f;
+  n.scene = "{}";
+  n.scene_hash = "hash-" + std::to_string(f);
+  n.planned_steps = 1000;
+  return n;
+}
+
+// Invariant: a job's state is the state of its newest event, and results exist exactly for
+// jobs that ended with one.
+void expect_consistent(JobStore& store, Database& db) {
+  for (const auto& j : store.jobs({})) {
+    const auto events = store.events(j.id);
+    ASSERT_FALSE(events.empty()) << "job " << j.id;
+    EXPECT_EQ(events.back().state, j.state) << "job " << j.id;
+    if (j.state == JobState::succeeded) {
+      EXPECT_TRUE(store.result(j.id)) << "job " << j.id;
+    }
+  }
+  (void)db;
+}
+
+TEST(JobStore, CreateStartFinishWritesOneEventPerChange) {
+  test::TempDatabase tmp;
+  Database db(tmp.path());
+  JobStore store(db);
+  const JobRecord job = store.create_job(JobKind::sweep, {{"kind", "sweep"}}, {new_run(1), new_run(2)});
+  auto runs = store.runs(job.id);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(store.job(job.id)->state, JobState::queued);
+  store.start_run(runs[0].id);
+  EXPECT_EQ(store.job(job.id)->state, JobState::running);
+  store.start_run(runs[1].id);  // the job is already running: no second "running" event
+  RunOutcome o;
+  o.e_kin = {1e-9, 1e-10, 3};
+  o.t_gran = {2e-10, 0, 1};
+  o.steps = 500;
+  o.cycles = {{0, 10, 1e-9, 2e-10}, {1, 10, 1.1e-9, 2.1e-10}};
+  store.finish_run(runs[0].id, o);
+  store.finish_run(runs[1].id, o);
+  store.finish_job(job.id, JobState::succeeded, "", nlohmann::json{{"answer", 42}});
+  const auto events = store.events(job.id);
+  ASSERT_EQ(events.size(), 3u);
+  EXPECT_EQ(events[0].state, JobState::queued);
+  EXPECT_EQ(events[1].state, JobState::running);
+  EXPECT_EQ(events[2].state, JobState::succeeded);
+  EXPECT_EQ((*store.result(job.id))["answer"], 42);
+  const auto r0 = *store.run(runs[0].id);
+  EXPECT_EQ(r0.state, RunState::succeeded);
+  EXPECT_DOUBLE_EQ(r0.e_kin.value, 1e-9);
+  EXPECT_DOUBLE_EQ(r0.e_kin.sigma, 1e-10);
+  EXPECT_EQ(r0.e_kin.count, 3);
+  EXPECT_EQ(r0.steps, 500);
+  const RunTotals t = store.run_totals(job.id);
+  EXPECT_EQ(t.runs, 2);
+  EXPECT_EQ(t.ended, 2);
+  EXPECT_EQ(t.steps_ended, 1000);
+  expect_consistent(store, db);
+}
+
+TEST(JobStore, FailedTransactionsLeaveNothingHalfWritten) {
+  test::TempDatabase tmp;
+  Database db(tmp.path());
+  JobStore store(db);
+  const JobRecord kept = store.create_job(JobKind::run, {{"kind", "run"}}, {new_run(1)});
+  // A fault after the job row is written: neither the job nor its runs may remain.
+  db.set_fault_hook([](const char* p) {
+    if (std::string(p) == "create_job:inserted") throw std::runtime_error("injected");
+  });
+  EXPECT_THROW(store.create_job(JobKind::run, {{"kind", "run"}}, {new_run(2)}), std::runtime_error);
+  EXPECT_EQ(store.jobs({}).size(), 1u);
+  // A fault between writing the result and the state: the job stays as it was, no result.
+  db.set_fault_hook([](const char* p) {
+    if (std::string(p) == "finish_job:result_written") throw std::runtime_error("injected");
+  });
+  EXPECT_THROW(store.finish_job(kept.id, JobState::succeeded, "", nlohmann::json{{"x", 1}}),
+               std::runtime_error);
+  EXPECT_EQ(store.job(kept.id)->state, JobState::queued);
+  EXPECT_FALSE(store.result(kept.id));
+  // A fault after the run's row is updated: its cycle averages must not appear either.
+  const auto run = store.runs(kept.id)[0];
+  store.start_run(run.id);
+  db.set_fault_hook([](const char* p) {
+    if (std::string(p) == "finish_run:updated") throw std::runtime_error("injected");
+  });
+  RunOutcome o;
+  o.cycles = {{0, 5, 1, 1}};
+  EXPECT_THROW(store.finish_run(run.id, o), std::runtime_error);
+  EXPECT_EQ(store.run(run.id)->state, RunState::running);
+  db.set_fault_hook({});
+  // Nothing stored before the faults was lost, and the store still works.
+  store.finish_run(run.id, o);
+  store.finish_job(kept.id, JobState::succeeded, "", nlohmann::json{{"x", 2}});
+  EXPECT_EQ((*store.result(kept.id))["x"], 2);
+  expect_consistent(store, db);
+}
+
+TEST(JobStore, RestartRequeuesRunningRunsAndJobs) {
+  test::TempDatabase tmp;
+  std::int64_t job_id = 0, run_id = 0;
+  {
+    Database db(tmp.path());
+    JobStore store(db);
+    job_id = store.create_job(JobKind::run, {{"kind", "run"}}, {new_run(1)}).id;
+    run_id = store.runs(job_id)[0].id;
+    store.start_run(run_id);
+    SeriesStore series(db);
+    series.append(run_id, std::vector<Sample>{{1, 0.1, 0, 1, 1, 0, 0, 0, 0, 3}});
+  }  // the "process" ends with the run running
+  Database db(tmp.path());
+  JobStore store(db);
+  EXPECT_EQ(store.requeue_interrupted(), 1);
+  EXPECT_EQ(store.job(job_id)->state, JobState::queued);
+  EXPECT_EQ(store.run(run_id)->state, RunState::queued);
+  EXPECT_EQ(store.events(job_id).back().message, "requeued: granlabd restarted while it ran");
+  // The restarted run starts from scratch: the interrupted attempt's samples are dropped.
+  store.start_run(run_id);
+  SeriesStore series(db);
+  EXPECT_EQ(series.count(run_id), 0);
+  expect_consistent(store, db);
+}
+
+TEST(JobStore, CancelEndsQueuedAndRunningRunsOnce) {
+  test::TempDatabase tmp;
+  Database db(tmp.path());
+  JobStore store(db);
+  const auto id = store.create_job(JobKind::sweep, {{"kind", "sweep"}}, {new_run(1), new_run(2)}).id;
+  store.start_run(store.runs(id)[0].id);
+  EXPECT_TRUE(store.cancel_job(id, "cancelled by request"));
+  EXPECT_FALSE(store.cancel_job(id, "again"));
+  for (const auto& r : store.runs(id)) EXPECT_EQ(r.state, RunState::cancelled);
+  EXPECT_EQ(store.job(id)->state, JobState::cancelled);
+  expect_consistent(store, db);
+}
+
+TEST(JobStore, CacheFindsOnlySucceededOriginalRuns) {
+  test::TempDatabase tmp;
+  Database db(tmp.path());
+  JobStore store(db);
+  const auto id = store.create_job(JobKind::run, {{"kind", "run"}}, {new_run(1)}).id;
+  const auto run = store.runs(id)[0];
+  EXPECT_FALSE(store.cached_run(run.scene_hash, run.engine_version));
+  store.start_run(run.id);
+  RunOutcome o;
+  o.e_kin = {3, 0.1, 4};
+  store.finish_run(run.id, o);
+  const auto hit = store.cached_run(run.scene_hash, run.engine_version);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->id, run.id);
+  EXPECT_FALSE(store.cached_run(run.scene_hash, run.engine_version + 1));
+  const auto id2 = store.create_job(JobKind::run, {{"kind", "run"}}, {new_run(1)}).id;
+  const auto copy = store.runs(id2)[0];
+  ASSERT_TRUE(store.reuse_run(copy.id, *hit));
+  const auto reused = *store.run(copy.id);
+  EXPECT_EQ(reused.cached_from, run.id);
+  EXPECT_DOUBLE_EQ(reused.e_kin.value, 3);
+  EXPECT_EQ(store.cached_run(run.scene_hash, run.engine_version)->id, run.id);
+}
+
+TEST(Schema, NewerDatabaseIsRefusedWithItsVersion) {
+  test::TempDatabase tmp;
+  { Database db(tmp.path()); }
+  {
+    SQLite::Database raw(tmp.path(), SQLite::OPEN_READWRITE);
+    EXPECT_EQ(schema_version(raw), schema_version_latest());
+    raw.exec("UPDATE schema_version SET version = 99");
+  }
+  try {
+    Database db(tmp.path());
+    FAIL() << "a newer schema was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("schema version 99"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SeriesStore, AppendsInBatchesAndReadsEveryNth) {
+  test::TempDatabase tmp;
+  Database db(tmp.path());
+  JobStore store(db);
+  SeriesStore series(db);
+  const auto id = store.create_job(JobKind::run, {{"kind", "run"}}, {new_run(1)}).id;
+  const auto run_id = store.runs(id)[0].id;
+  {
+    StoreSampleSink sink(series, run_id, 7);
+    for (int i = 0; i < 50; ++i) {
+      Sample s;
+      s.step = i * 10;
+      s.e_kin = i;
+      s.t_gran = 2.0 * i;
+      sink.on_sample(s);
+    }
+    sink.flush();
+  }
+  EXPECT_EQ(series.count(run_id), 50);
+  const SeriesTable t = series.read({run_id, {"t_gran"}, 5});
+  ASSERT_EQ(t.columns, (std::vector<std::string>{"step", "t_gran"}));
+  ASSERT_EQ(t.rows.size(), 10u);
+  EXPECT_DOUBLE_EQ(t.rows[3][0], 150);
+  EXPECT_DOUBLE_EQ(t.rows[3][1], 30);
+  EXPECT_THROW(series.read({run_id, {"e_kin; DROP TABLE runs"}, 1}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace granlab::daemon
