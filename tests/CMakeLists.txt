@@ -33,3 +33,7 @@ add_executable(granlabd_tests
   daemon/api_handler_test.cpp)
 target_link_libraries(granlabd_tests PRIVATE granlabd_core GTest::gtest_main granlab_flags)
 gtest_discover_tests(granlabd_tests DISCOVERY_TIMEOUT 60)
+add_test(NAME granlabd_integration
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/granlabd_integration_test.py
+          ${CMAKE_BINARY_DIR})
+set_tests_properties(granlabd_integration PROPERTIES TIMEOUT 600)

@@ -18,7 +18,13 @@ constexpr std::int64_t kCheckEvery = 16384;
 
 struct Cancelled {};
 
-double cpu_now() { return double(std::clock()) / CLOCKS_PER_SEC; }
+// This thread's CPU time: the daemon runs several engines in one process, and std::clock()
+// would charge each run with all of them.
+double cpu_now() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 
 class PhaseRunner {
  public:

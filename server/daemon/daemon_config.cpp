@@ -28,7 +28,14 @@ void apply_config_json(DaemonConfig& c, const nlohmann::json& j, const std::stri
     r.integer("body_limit", bytes);
     c.body_limit = std::size_t(std::max(0, bytes));
   }
-  r.finish();
+  static const char* known[] = {"bind", "port", "database", "workers", "http_threads", "log_level",
+                                "body_limit"};
+  if (j.is_object())
+    for (const auto& [key, value] : j.items())
+      if (std::find(std::begin(known), std::end(known), key) == std::end(known))
+        errors.push_back({key, value.dump(),
+                          "no such setting (known: bind, port, database, workers, http_threads, "
+                          "log_level, body_limit)"});
   for (auto& e : errors) e.allowed += " (in " + source + ")";
   if (!errors.empty()) throw InvalidInput(errors);
 }
