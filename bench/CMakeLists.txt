@@ -4,3 +4,6 @@ target_link_libraries(effect_cost_bench PRIVATE granlab_common benchmark::benchm
 
 add_executable(contact_law_table contact_law_table.cpp)
 target_link_libraries(contact_law_table PRIVATE granlab_common granlab_flags)
+
+add_executable(series_store_bench series_store_bench.cpp)
+target_link_libraries(series_store_bench PRIVATE granlabd_core benchmark::benchmark granlab_flags)

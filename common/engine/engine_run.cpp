@@ -79,6 +79,14 @@ class PhaseRunner {
     r_.settle_steps = sim_.step();
   }
 
+  // After a cancel or a watchdog: the steps the interrupted phase did count too.
+  void record_interrupted() {
+    if (in_drive_)
+      r_.drive_steps = sim_.step();
+    else
+      r_.settle_steps = sim_.step();
+  }
+
   void report_settled() {
     if (ctl_.on_settled) ctl_.on_settled(sim_.state());
   }
@@ -101,6 +109,7 @@ class PhaseRunner {
     sim_.set_body_force(body);
     sim_.reset_clock();
     sim_.restart();
+    in_drive_ = true;
     Watchdog wd(sim_, sc.drive.kind != DriveKind::none, "drive");
 
     const std::int64_t total = ctl_.drive_steps ? *ctl_.drive_steps : p.drive_steps;
@@ -146,6 +155,7 @@ class PhaseRunner {
   Simulation& sim_;
   const RunControl& ctl_;
   RunResult& r_;
+  bool in_drive_ = false;
 };
 
 }  // namespace
@@ -176,8 +186,10 @@ RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl)
   } catch (const WatchdogTrip& t) {
     r.status = RunStatus::watchdog;
     r.watchdog = t.diagnostic();
+    runner.record_interrupted();
   } catch (const Cancelled&) {
     r.status = RunStatus::cancelled;
+    runner.record_interrupted();
   }
   r.neighbor_builds = sim.neighbors().builds();
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

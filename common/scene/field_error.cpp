@@ -3,7 +3,7 @@
 namespace granlab {
 
 std::string FieldError::message() const {
-  std::string m = path.empty() ? std::string("scene") : path;
+  std::string m = path.empty() ? std::string("input") : path;
   m += ": got " + value + "; allowed: " + allowed;
   return m;
 }

@@ -20,10 +20,7 @@ HttpResponse json_response(int status, const nlohmann::json& body) {
   return r;
 }
 
-bool parse_id(const std::string& s, std::int64_t& out) {
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && p == s.data() + s.size() && out > 0;
-}
+bool parse_id(const std::string& s, std::int64_t& out) { return parse_integer(s, out) && out > 0; }
 
 // A query parameter as an integer in [lo, hi]; `fallback` when absent.
 std::optional<std::int64_t> int_param(const RequestTarget& t, const char* name, std::int64_t lo,
@@ -33,8 +30,7 @@ std::optional<std::int64_t> int_param(const RequestTarget& t, const char* name, 
   if (it == t.query.end()) return fallback;
   std::int64_t v = 0;
   const auto& s = it->second;
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size() || v < lo || v > hi) {
+  if (!parse_integer(s, v) || v < lo || v > hi) {
     errors.push_back({name, "\"" + s + "\"",
                       "an integer from " + std::to_string(lo) + " to " + std::to_string(hi)});
     return std::nullopt;
@@ -246,6 +242,9 @@ HttpResponse ApiHandler::job_events(std::int64_t id, const RequestTarget& t, boo
   std::vector<FieldError> errors;
   const auto after = int_param(t, "after", 0, INT64_MAX, 0, errors);
   const auto wait = int_param(t, "wait", 0, 60, 0, errors);
+  for (const auto& [key, v] : t.query)
+    if (key != "after" && key != "wait")
+      errors.push_back({key, "\"" + v + "\"", "not a parameter here (after, wait)"});
   if (!errors.empty()) return validation_problem(400, "bad query parameter", errors);
   const auto job = jobs_.job(id);
   if (!job) return no_such("job", id);

@@ -1,5 +1,7 @@
 #include "http/request_target.hpp"
 
+#include <charconv>
+
 namespace granlab::daemon {
 
 std::string percent_decode(std::string_view s) {
@@ -28,6 +30,11 @@ std::string percent_decode(std::string_view s) {
     }
   }
   return out;
+}
+
+bool parse_integer(std::string_view s, std::int64_t& out) {
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return !s.empty() && ec == std::errc() && p == s.data() + s.size();
 }
 
 RequestTarget parse_target(std::string_view target) {

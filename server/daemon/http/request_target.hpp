@@ -1,6 +1,7 @@
 // The path segments and query parameters of a request target ("/v1/jobs/3?state=running").
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <string_view>
@@ -16,5 +17,7 @@ struct RequestTarget {
 
 RequestTarget parse_target(std::string_view target);
 std::string percent_decode(std::string_view s);
+// Strict: digits only (an optional leading '-'), nothing before or after.
+bool parse_integer(std::string_view s, std::int64_t& out);
 
 }  // namespace granlab::daemon

@@ -35,9 +35,8 @@ HttpResponse ApiHandler::run_series(std::int64_t id, const RequestTarget& t) {
           q.columns.push_back(c);
       }
     } else if (key == "every") {
-      char* end = nullptr;
-      const long long n = std::strtoll(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || n < 1 || n > 1000000000)
+      std::int64_t n = 0;
+      if (!parse_integer(v, n) || n < 1 || n > 1000000000)
         errors.push_back({"every", "\"" + v + "\"", "an integer >= 1 (every N-th sample)"});
       else
         q.every = n;
@@ -75,8 +74,12 @@ HttpResponse ApiHandler::run_series(std::int64_t id, const RequestTarget& t) {
   } else {
     nlohmann::json cols = nlohmann::json::object();
     for (std::size_t i = 0; i < table.columns.size(); ++i) {
+      // Counts stay integers in JSON ("step": 120, not 120.0).
+      const bool integral = table.columns[i] == "step" || table.columns[i] == "cycle" ||
+                            table.columns[i] == "contacts";
       nlohmann::json c = nlohmann::json::array();
-      for (const auto& row : table.rows) c.push_back(row[i]);
+      for (const auto& row : table.rows)
+        c.push_back(integral ? nlohmann::json(std::int64_t(row[i])) : nlohmann::json(row[i]));
       cols[table.columns[i]] = std::move(c);
     }
     r.body = nlohmann::json{{"run_id", run->id},

@@ -69,7 +69,8 @@ FcSearchStep next_fc_search_step(const JobRequest& req, const std::vector<RunRec
 
   if (exponent_phase) {
     step.finished = true;
-    step.message = step.converged ? "exponent points done" : "exponent points done; f_c moved";
+    step.message = "f_c = " + number_text(cf.fc.value) + " ± " + number_text(cf.sigma_total) +
+                   " Hz (" + number_text(100 * rel) + " %); exponent points done";
     return step;
   }
   if (step.converged) {

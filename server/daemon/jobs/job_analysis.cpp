@@ -32,12 +32,14 @@ double seconds_of(const std::string& t) {
 
 }  // namespace
 
-FrequencySeries series_of(const std::vector<RunRecord>& runs, double amplitude, bool t_gran) {
+FrequencySeries series_of(const std::vector<RunRecord>& runs, double amplitude, bool t_gran,
+                          bool exponent_points) {
   FrequencySeries s;
   s.quantity = t_gran ? "T_gran" : "E_kin";
   bool all_sigma = true;
   for (const RunRecord& r : runs) {
     if (r.state != RunState::succeeded || r.amplitude != amplitude) continue;
+    if (!exponent_points && r.purpose == RunPurpose::exponent) continue;
     const Estimate& e = t_gran ? r.t_gran : r.e_kin;
     if (e.count == 0) continue;
     // Two runs at one frequency (a repeated point): keep the first.
@@ -57,7 +59,7 @@ AmplitudeAnalysis analyze_amplitude(const std::vector<RunRecord>& runs, double a
   a.amplitude = amplitude;
   const FrequencySeries t = series_of(runs, amplitude, true);
   a.runs = int(t.points.size());
-  a.fc = critical_frequency(t);
+  a.fc = critical_frequency(series_of(runs, amplitude, true, false));
   if (a.fc.determinable) {
     const double sigma = std::isfinite(a.fc.sigma_total) ? a.fc.sigma_total : a.fc.fc.sigma;
     a.t_gran = critical_exponent(t, a.fc.fc.value, sigma);

@@ -24,8 +24,12 @@ struct AmplitudeAnalysis {
 
 // The succeeded runs of one amplitude (others ignored) as the T_gran or E_kin series. Error
 // bars are used only when every run has one (a run of one measured cycle has none).
-FrequencySeries series_of(const std::vector<RunRecord>& runs, double amplitude, bool t_gran);
+// `exponent_points`: include the runs an f_c search added for the exponent fit.
+FrequencySeries series_of(const std::vector<RunRecord>& runs, double amplitude, bool t_gran,
+                          bool exponent_points = true);
 
+// f_c is fitted to every run but those added for the exponents: the f_c a search reports is
+// the one whose tolerance it checked. The exponents use all runs.
 AmplitudeAnalysis analyze_amplitude(const std::vector<RunRecord>& runs, double amplitude);
 
 // The whole result body: {"amplitudes": [...], "scaling": ..., "cost": ...}.

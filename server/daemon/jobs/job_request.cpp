@@ -70,7 +70,23 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
     errors.push_back({"scene", "missing", "a scene object (see docs/scene.md), e.g. {\"preset\": \"ristow1997\"}"});
   } else {
     try {
-      r.scene = scene_to_json(parse_scene(body["scene"]));
+      // A sweep or a search sets the drive itself: a scene without amplitude or frequency is
+      // complete for it (the first planned point fills them in for validation).
+      nlohmann::json scene = body["scene"];
+      if (r.kind != JobKind::run && scene.is_object()) {
+        const auto first = [&](const char* key) -> nlohmann::json {
+          if (body.contains(key) && body[key].is_array() && !body[key].empty()) return body[key][0];
+          if (r.kind == JobKind::fc_search && std::string(key) == "amplitudes" &&
+              body.contains("amplitude"))
+            return body["amplitude"];
+          return 1.0;  // checked again, with the real values, by plan_run
+        };
+        auto& drive = scene["drive"];
+        if (!drive.is_object()) drive = nlohmann::json::object();
+        if (!drive.contains("amplitude")) drive["amplitude"] = first("amplitudes");
+        if (!drive.contains("frequency")) drive["frequency"] = first("frequencies");
+      }
+      r.scene = scene_to_json(parse_scene(scene));
     } catch (const InvalidInput& e) {
       for (auto& fe : prefixed(e, "scene.", "")) errors.push_back(fe);
     }

@@ -151,15 +151,15 @@ void JobService::execute(const RunTask& task, const std::atomic<bool>& cancel) {
     RunControl control;
     control.cancel = &cancel;
     control.on_progress = [&](const Progress& p) {
-      steps_total_ += p.steps_done - counted;
-      counted = p.steps_done;
+      steps_total_ += std::max<std::int64_t>(0, p.steps_done - counted);
+      counted = std::max(counted, p.steps_done);
       std::lock_guard lock(live_mutex_);
       live_[run->id].steps_done = double(p.steps_done);
     };
     const RunResult res = run_scene(scene, sink, control);
     sink.flush();
     out.steps = res.settle_steps + res.drive_steps;
-    steps_total_ += out.steps - counted;
+    steps_total_ += std::max<std::int64_t>(0, out.steps - counted);
     out.cpu_seconds = res.cpu_seconds;
     out.wall_seconds = res.wall_seconds;
     out.summary = to_json(res);
@@ -215,7 +215,7 @@ void JobService::after_run(std::int64_t job_id) {
         for (double f : step.frequencies)
           more.push_back(plan_run(req, req.amplitude, f, step.purpose));
         spdlog::info("job={} {}", job_id, step.message);
-        queue_runs(jobs_.add_runs(job_id, more));
+        queue_runs(jobs_.add_runs(job_id, more, step.message));
         return;
       }
       nlohmann::json result = job_result(job->kind, parse_scene(req.scene), runs);

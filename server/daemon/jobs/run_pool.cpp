@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <chrono>
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 namespace granlab::daemon {
 
 RunPool::RunPool(int workers, Execute execute) : execute_(std::move(execute)) {
@@ -45,6 +49,9 @@ std::size_t RunPool::queued() const {
 double RunPool::busy_seconds() const { return double(busy_ns_.load()) * 1e-9; }
 
 void RunPool::work() {
+  // Engines are batch work: below the HTTP threads in the scheduler, so a server whose every
+  // worker computes still answers at once. Linux applies nice per thread.
+  setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), kWorkerNice);
   for (;;) {
     RunTask task;
     std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);

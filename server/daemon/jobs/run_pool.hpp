@@ -23,6 +23,7 @@ struct RunTask {
 
 class RunPool {
  public:
+  static constexpr int kWorkerNice = 10;
   // execute(task, cancel) runs on a worker thread; `cancel` turns true on cancel or stop().
   using Execute = std::function<void(const RunTask&, const std::atomic<bool>& cancel)>;
   RunPool(int workers, Execute execute);

@@ -164,12 +164,13 @@ JobRecord JobStore::create_job(JobKind kind, const nlohmann::json& request,
   });
 }
 
-std::vector<RunRecord> JobStore::add_runs(std::int64_t job_id, const std::vector<NewRun>& runs) {
+std::vector<RunRecord> JobStore::add_runs(std::int64_t job_id, const std::vector<NewRun>& runs,
+                                          const std::string& why) {
   return db_.write([&](Connection& c) {
     const std::string now = utc_now();
     auto out = insert_runs(c, job_id, runs, now);
     const auto state = job_state_of(c, job_id).value_or(JobState::running);
-    add_event(c, job_id, state, "planned " + std::to_string(runs.size()) + " more runs", now);
+    add_event(c, job_id, state, why, now);
     return out;
   });
 }

@@ -33,7 +33,9 @@ class JobStore {
   // A new queued job with its first runs.
   JobRecord create_job(JobKind kind, const nlohmann::json& request,
                        const std::vector<NewRun>& runs);
-  std::vector<RunRecord> add_runs(std::int64_t job_id, const std::vector<NewRun>& runs);
+  // More runs for a job that is under way; `why` goes into the job's events.
+  std::vector<RunRecord> add_runs(std::int64_t job_id, const std::vector<NewRun>& runs,
+                                  const std::string& why);
 
   // Run queued -> running (and its job queued -> running on its first run). Drops samples a
   // previous, interrupted attempt left.

@@ -11,25 +11,50 @@ const std::vector<std::string>& series_columns() {
   return cols;
 }
 
+namespace {
+
+// Rows per INSERT statement: one statement execution per row costs more than the row itself.
+constexpr std::size_t kRowsPerInsert = 64;
+constexpr int kColumns = 11;
+
+std::string insert_sql(std::size_t rows) {
+  std::string sql =
+      "INSERT INTO samples (run_id, step, time, cycle, e_kin, t_gran, e_rot, vx_mean, vy_mean, "
+      "y_mean, contacts) VALUES ";
+  for (std::size_t i = 0; i < rows; ++i) sql += i ? ", (?,?,?,?,?,?,?,?,?,?,?)" : "(?,?,?,?,?,?,?,?,?,?,?)";
+  return sql;
+}
+
+void bind_sample(SQLite::Statement& q, int base, std::int64_t run_id, const Sample& s) {
+  q.bind(base + 1, run_id);
+  q.bind(base + 2, s.step);
+  q.bind(base + 3, s.time);
+  q.bind(base + 4, s.cycle);
+  q.bind(base + 5, s.e_kin);
+  q.bind(base + 6, s.t_gran);
+  q.bind(base + 7, s.e_rot);
+  q.bind(base + 8, s.vx_mean);
+  q.bind(base + 9, s.vy_mean);
+  q.bind(base + 10, s.y_mean);
+  q.bind(base + 11, s.contacts);
+}
+
+}  // namespace
+
 void SeriesStore::append(std::int64_t run_id, std::span<const Sample> samples) {
   if (samples.empty()) return;
+  static const std::string many = insert_sql(kRowsPerInsert), one = insert_sql(1);
   db_.write([&](Connection& c) {
-    auto& q = c.prepared(
-        "INSERT OR REPLACE INTO samples (run_id, step, time, cycle, e_kin, t_gran, e_rot, "
-        "vx_mean, vy_mean, y_mean, contacts) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-    for (const Sample& s : samples) {
-      q.reset();
-      q.bind(1, run_id);
-      q.bind(2, s.step);
-      q.bind(3, s.time);
-      q.bind(4, s.cycle);
-      q.bind(5, s.e_kin);
-      q.bind(6, s.t_gran);
-      q.bind(7, s.e_rot);
-      q.bind(8, s.vx_mean);
-      q.bind(9, s.vy_mean);
-      q.bind(10, s.y_mean);
-      q.bind(11, s.contacts);
+    std::size_t i = 0;
+    for (; i + kRowsPerInsert <= samples.size(); i += kRowsPerInsert) {
+      auto& q = c.prepared(many);
+      for (std::size_t k = 0; k < kRowsPerInsert; ++k)
+        bind_sample(q, int(k) * kColumns, run_id, samples[i + k]);
+      q.exec();
+    }
+    for (; i < samples.size(); ++i) {
+      auto& q = c.prepared(one);
+      bind_sample(q, 0, run_id, samples[i]);
       q.exec();
     }
   });
