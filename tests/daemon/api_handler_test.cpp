@@ -101,13 +101,16 @@ TEST(ApiHandler, IdenticalRunIsServedFromTheStore) {
   const auto first = a.submit(body);
   const auto second = a.submit(body);  // submitted while the first may still be running
   ASSERT_TRUE(test::eventually([&] { return a.ended(first) && a.ended(second); }));
-  const json r1 = a.get("/v1/jobs/" + std::to_string(first) + "/runs")["runs"][0];
-  const json r2 = a.get("/v1/jobs/" + std::to_string(second) + "/runs")["runs"][0];
+  json r1 = a.get("/v1/jobs/" + std::to_string(first) + "/runs")["runs"][0];
+  json r2 = a.get("/v1/jobs/" + std::to_string(second) + "/runs")["runs"][0];
+  // Two workers: either run may have started first; exactly one was simulated.
+  if (r1["cached"] == true) std::swap(r1, r2);
   EXPECT_EQ(r1["cached"], false);
   EXPECT_EQ(r2["cached"], true);
   EXPECT_EQ(r2["cached_from"], r1["id"]);
   EXPECT_EQ(r2["e_kin"], r1["e_kin"]);
   EXPECT_EQ(r2["cost"]["steps"], 0);
+  EXPECT_GT(r1["cost"]["steps"].get<double>(), 0);
   // The cached run's series is the original's.
   const auto s = a.call("GET", "/v1/runs/" + std::to_string(r2["id"].get<int>()) + "/series");
   EXPECT_EQ(json::parse(s.body)["source_run_id"], r1["id"]);

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# GET /v1/jobs/{id} under wrk on loopback: requests/s and latency with the workers idle, then
+# with every worker running an engine. Repeats each case and prints every figure and medians.
+#   bench/http_bench.sh [BUILD_DIR] [REPEATS] [SECONDS] [CONNECTIONS]
+set -euo pipefail
+build=${1:-build}
+repeats=${2:-3}
+seconds=${3:-10}
+conns=${4:-32}
+command -v wrk >/dev/null || { echo "http_bench: wrk missing (deploy/install-deps.sh --bench)" >&2; exit 1; }
+dir=$(mktemp -d)
+"$build/server/granlabd" --port 0 --port-file "$dir/port" --database "$dir/db.sqlite" \
+  --workers 2 --http-threads 2 --log-level warn 2>"$dir/log" &
+pid=$!
+trap 'kill $pid 2>/dev/null; wait $pid 2>/dev/null; rm -rf "$dir"' EXIT
+for _ in $(seq 100); do [ -s "$dir/port" ] && break; sleep 0.05; done
+url=http://127.0.0.1:$(cat "$dir/port")
+scene() {  # a small layer; $1 = frequency, $2 = measured cycles
+  echo "{\"preset\":\"ristow1997\",\"grains\":{\"count\":60},\"channel\":{\"length\":0.02016},\"contact\":{\"kn\":1e4},\"integrator\":{\"kind\":\"verlet\"},\"drive\":{\"amplitude\":0.03,\"frequency\":$1},\"run\":{\"transient_cycles\":0,\"measured_cycles\":$2}}"
+}
+post() { curl -sf -X POST "$url/v1/jobs" -H 'Content-Type: application/json' -d "$1" >/dev/null; }
+post "{\"kind\":\"run\",\"scene\":$(scene 2.0 1)}"
+until curl -sf "$url/v1/jobs/1" | grep -q '"state":"succeeded"'; do sleep 0.2; done
+
+run_wrk() {  # prints: requests/s p50_ms p99_ms
+  wrk -t1 -c"$conns" -d"${seconds}s" --latency "$url/v1/jobs/1" | awk '
+    /Requests\/sec/ {rps=$2}
+    /^ +50%/ {p50=$2} /^ +99%/ {p99=$2}
+    function ms(x) { if (x ~ /us$/) return x/1000; if (x ~ /ms$/) return x+0; if (x ~ /s$/) return x*1000; return x }
+    END {printf "%.0f %.2f %.2f\n", rps, ms(p50), ms(p99)}'
+}
+median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
+busy() { curl -sf "$url/metrics" | awk '$1=="granlab_workers_busy" {print $2}'; }
+
+echo "wrk -t1 -c$conns -d${seconds}s GET /v1/jobs/1, $repeats repeats; granlabd --workers 2 --http-threads 2"
+declare -A rps p99
+for phase in idle busy; do
+  if [ $phase = busy ]; then
+    # Two long runs keep both workers computing for the whole measurement.
+    post "{\"kind\":\"run\",\"scene\":$(scene 2.01 4000)}"
+    post "{\"kind\":\"run\",\"scene\":$(scene 2.02 4000)}"
+    until [ "$(busy)" = 2 ]; do sleep 0.1; done
+  fi
+  for r in $(seq "$repeats"); do
+    read -r q p50 p <<<"$(run_wrk)"
+    echo "  $phase repeat $r: $q requests/s, p50 $p50 ms, p99 $p ms, workers busy after: $(busy)"
+    rps[$phase]+="$q "
+    p99[$phase]+="$p "
+  done
+done
+echo
+printf "%-6s %14s %12s\n" phase "median req/s" "median p99"
+for phase in idle busy; do
+  printf "%-6s %14s %9s ms\n" $phase "$(tr ' ' '\n' <<<"${rps[$phase]}" | grep . | median)" \
+    "$(tr ' ' '\n' <<<"${p99[$phase]}" | grep . | median)"
+done
