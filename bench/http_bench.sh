@@ -22,8 +22,8 @@ post() { curl -sf -X POST "$url/v1/jobs" -H 'Content-Type: application/json' -d 
 post "{\"kind\":\"run\",\"scene\":$(scene 2.0 1)}"
 until curl -sf "$url/v1/jobs/1" | grep -q '"state":"succeeded"'; do sleep 0.2; done
 
-run_wrk() {  # prints: requests/s p50_ms p99_ms
-  wrk -t1 -c"$conns" -d"${seconds}s" --latency "$url/v1/jobs/1" | awk '
+run_wrk() {  # $1 = job id; prints: requests/s p50_ms p99_ms
+  wrk -t1 -c"$conns" -d"${seconds}s" --latency "$url/v1/jobs/$1" | awk '
     /Requests\/sec/ {rps=$2}
     /^ +50%/ {p50=$2} /^ +99%/ {p99=$2}
     function ms(x) { if (x ~ /us$/) return x/1000; if (x ~ /ms$/) return x+0; if (x ~ /s$/) return x*1000; return x }
@@ -32,17 +32,22 @@ run_wrk() {  # prints: requests/s p50_ms p99_ms
 median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
 busy() { curl -sf "$url/metrics" | awk '$1=="granlab_workers_busy" {print $2}'; }
 
-echo "wrk -t1 -c$conns -d${seconds}s GET /v1/jobs/1, $repeats repeats; granlabd --workers 2 --http-threads 2"
+echo "wrk -t1 -c$conns -d${seconds}s, $repeats repeats; granlabd --workers 2 --http-threads 2"
+echo "  idle: GET /v1/jobs/1 (ended) with the workers idle"
+echo "  busy: GET /v1/jobs/1 (ended) while both workers run an engine"
+echo "  live: GET /v1/jobs/2 (running: progress computed per request) while both run"
 declare -A rps p99
-for phase in idle busy; do
+for phase in idle busy live; do
   if [ $phase = busy ]; then
     # Two long runs keep both workers computing for the whole measurement.
     post "{\"kind\":\"run\",\"scene\":$(scene 2.01 4000)}"
     post "{\"kind\":\"run\",\"scene\":$(scene 2.02 4000)}"
     until [ "$(busy)" = 2 ]; do sleep 0.1; done
   fi
+  job=1
+  [ $phase = live ] && job=2
   for r in $(seq "$repeats"); do
-    read -r q p50 p <<<"$(run_wrk)"
+    read -r q p50 p <<<"$(run_wrk $job)"
     echo "  $phase repeat $r: $q requests/s, p50 $p50 ms, p99 $p ms, workers busy after: $(busy)"
     rps[$phase]+="$q "
     p99[$phase]+="$p "
@@ -50,7 +55,7 @@ for phase in idle busy; do
 done
 echo
 printf "%-6s %14s %12s\n" phase "median req/s" "median p99"
-for phase in idle busy; do
+for phase in idle busy live; do
   printf "%-6s %14s %9s ms\n" $phase "$(tr ' ' '\n' <<<"${rps[$phase]}" | grep . | median)" \
     "$(tr ' ' '\n' <<<"${p99[$phase]}" | grep . | median)"
 done

@@ -163,7 +163,7 @@ HttpResponse ApiHandler::submit(const HttpRequest& req) {
     return validation_problem(400, "body is not JSON", {{"", "text that is not JSON", std::string("a JSON object (") + e.what() + ")"}});
   }
   const JobRecord job = service_.submit(body);
-  HttpResponse r = json_response(202, service_.job_json(job));
+  HttpResponse r = json_response(202, service_.job_json_full(job));
   r.headers.emplace_back("Location", "/v1/jobs/" + std::to_string(job.id));
   return r;
 }
@@ -187,7 +187,7 @@ HttpResponse ApiHandler::list_jobs(const RequestTarget& t) {
   f.before_id = *before;
   nlohmann::json list = nlohmann::json::array();
   const auto jobs = jobs_.jobs(f);
-  for (const auto& j : jobs) list.push_back(service_.job_json(j));
+  for (const auto& j : jobs) list.push_back(service_.job_json_full(j));
   nlohmann::json body = {{"jobs", list}};
   if (int(jobs.size()) == f.limit) {
     std::string next = "/v1/jobs?limit=" + std::to_string(f.limit) +
@@ -201,9 +201,24 @@ HttpResponse ApiHandler::list_jobs(const RequestTarget& t) {
 }
 
 HttpResponse ApiHandler::get_job(std::int64_t id) {
+  HttpResponse r;
+  {
+    std::lock_guard lock(ended_mutex_);
+    if (const auto it = ended_jobs_.find(id); it != ended_jobs_.end()) {
+      r.body = it->second;
+      return r;
+    }
+  }
   const auto job = jobs_.job(id);
   if (!job) return no_such("job", id);
-  return json_response(200, service_.job_json(*job));
+  r.body = service_.job_text(*job);
+  if (is_terminal(job->state)) {
+    // An ended job never changes again: its body is kept, up to a bound.
+    std::lock_guard lock(ended_mutex_);
+    if (ended_jobs_.size() >= kEndedJobsKept) ended_jobs_.clear();
+    ended_jobs_.emplace(id, r.body);
+  }
+  return r;
 }
 
 HttpResponse ApiHandler::cancel_job(std::int64_t id) {
@@ -213,7 +228,7 @@ HttpResponse ApiHandler::cancel_job(std::int64_t id) {
     return problem(409, "job already ended",
                    "job " + std::to_string(id) + " is " + to_string(job->state) +
                        "; only queued or running jobs can be cancelled");
-  return json_response(200, service_.job_json(*job));
+  return json_response(200, service_.job_json_full(*job));
 }
 
 HttpResponse ApiHandler::job_result(std::int64_t id) {
@@ -256,7 +271,7 @@ HttpResponse ApiHandler::job_events(std::int64_t id, const RequestTarget& t, boo
   }
   nlohmann::json list = nlohmann::json::array();
   for (const auto& e : events) list.push_back(to_json(e));
-  return json_response(200, {{"job", service_.job_json(*job)},
+  return json_response(200, {{"job", service_.job_json_full(*job)},
                              {"events", list},
                              {"last_event_id", events.empty() ? *after : events.back().id}});
 }

@@ -5,6 +5,8 @@
 
 #include <array>
 #include <atomic>
+#include <mutex>
+#include <unordered_map>
 #include <string>
 #include <vector>
 
@@ -56,6 +58,9 @@ class ApiHandler {
   Database& db_;
   ApiInfo info_;
   std::array<std::atomic<std::int64_t>, 6> responses_{};
+  static constexpr std::size_t kEndedJobsKept = 4096;
+  std::mutex ended_mutex_;
+  std::unordered_map<std::int64_t, std::string> ended_jobs_;  // bodies of ended jobs
 };
 
 }  // namespace granlab::daemon

@@ -16,7 +16,7 @@ namespace {
 JobRequest stored_request(const JobRecord& job) {
   // The stored request was accepted once; reading it again cannot fail unless the scene
   // rules changed, and then the job fails with that reason.
-  return parse_job_request(job.request);
+  return parse_job_request(nlohmann::json::parse(job.request));
 }
 
 std::string describe_run(const RunRecord& r) {
@@ -295,10 +295,26 @@ nlohmann::json JobService::job_json(const JobRecord& job) {
                         {"steps_done", p.steps_done},
                         {"steps_planned", p.steps_planned},
                         {"eta_seconds", p.eta_seconds ? nlohmann::json(*p.eta_seconds) : nullptr},
-                        {"more_runs_possible", p.more_runs_possible}}},
-                      {"request", job.request}};
+                        {"more_runs_possible", p.more_runs_possible}}}};
   if (job.state == JobState::failed) j["error"] = job.error;
   return j;
+}
+
+nlohmann::json JobService::job_json_full(const JobRecord& job) {
+  nlohmann::json j = job_json(job);
+  j["request"] = nlohmann::json::parse(job.request);
+  return j;
+}
+
+std::string JobService::job_text(const JobRecord& job) {
+  // The request (a whole scene) is spliced in as stored: parsing and re-serialising it was
+  // most of the cost of GET /v1/jobs/{id}.
+  std::string text = job_json(job).dump();
+  text.pop_back();  // the closing brace
+  text += ",\"request\":";
+  text += job.request;
+  text += '}';
+  return text;
 }
 
 ServiceCounters JobService::counters() const {

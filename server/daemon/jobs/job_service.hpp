@@ -54,7 +54,9 @@ class JobService {
   void shutdown();
 
   JobProgress progress(const JobRecord& job);
-  nlohmann::json job_json(const JobRecord& job);  // the API's job body, with progress
+  nlohmann::json job_json(const JobRecord& job);  // the API's job body without the request
+  std::string job_text(const JobRecord& job);     // the whole job body, request included
+  nlohmann::json job_json_full(const JobRecord& job);  // the same as JSON
   ServiceCounters counters() const;
   int workers() const { return pool_.workers(); }
 

@@ -34,7 +34,9 @@ struct JobRecord {
   std::int64_t id = 0;
   JobKind kind = JobKind::run;
   JobState state = JobState::queued;
-  nlohmann::json request;  // the accepted body, its scene in canonical form
+  // The accepted body, its scene in canonical form, as stored JSON text: parsed only by the
+  // planner, copied verbatim into API responses.
+  std::string request;
   std::string error;       // why it failed ("" unless failed)
   std::string created, updated;  // ISO 8601 UTC
 };

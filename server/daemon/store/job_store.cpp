@@ -40,7 +40,7 @@ JobRecord read_job(SQLite::Statement& q) {
   j.id = q.getColumn(0).getInt64();
   j.kind = job_kind_from(q.getColumn(1).getString()).value_or(JobKind::run);
   j.state = job_state_from(q.getColumn(2).getString()).value_or(JobState::failed);
-  j.request = nlohmann::json::parse(q.getColumn(3).getString());
+  j.request = q.getColumn(3).getString();
   j.error = q.getColumn(4).getString();
   j.created = q.getColumn(5).getString();
   j.updated = q.getColumn(6).getString();
@@ -146,12 +146,12 @@ JobRecord JobStore::create_job(JobKind kind, const nlohmann::json& request,
   return db_.write([&](Connection& c) {
     JobRecord j;
     j.kind = kind;
-    j.request = request;
+    j.request = request.dump();
     j.created = j.updated = utc_now();
     auto& q = c.prepared(
         "INSERT INTO jobs (kind, state, request, created, updated) VALUES (?, 'queued', ?, ?, ?)");
     q.bind(1, to_string(kind));
-    q.bind(2, request.dump());
+    q.bind(2, j.request);
     q.bind(3, j.created);
     q.bind(4, j.updated);
     q.exec();
