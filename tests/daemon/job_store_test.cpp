@@ -121,7 +121,7 @@ TEST(JobStore, RestartRequeuesRunningRunsAndJobs) {
     run_id = store.runs(job_id)[0].id;
     store.start_run(run_id);
     SeriesStore series(db);
-    series.append(run_id, std::vector<Sample>{{1, 0.1, 0, 1, 1, 0, 0, 0, 0, 3}});
+    series.append(run_id, 0, std::vector<Sample>{{1, 0.1, 0, 1, 1, 0, 0, 0, 0, 3}});
   }  // the "process" ends with the run running
   Database db(tmp.path());
   JobStore store(db);

@@ -35,8 +35,23 @@ SQLite::Statement& Connection::prepared(const std::string& sql) {
   return s;
 }
 
+void Connection::Finalize::operator()(sqlite3_stmt* s) const { sqlite3_finalize(s); }
+
+sqlite3_stmt* Connection::raw_statement(const std::string& sql) {
+  auto it = raw_statements_.find(sql);
+  if (it == raw_statements_.end()) {
+    sqlite3_stmt* s = nullptr;
+    if (sqlite3_prepare_v3(db_.getHandle(), sql.c_str(), int(sql.size()), SQLITE_PREPARE_PERSISTENT,
+                           &s, nullptr) != SQLITE_OK)
+      throw std::runtime_error(std::string("prepare: ") + sqlite3_errmsg(db_.getHandle()));
+    it = raw_statements_.emplace(sql, std::unique_ptr<sqlite3_stmt, Finalize>(s)).first;
+  }
+  return it->second.get();
+}
+
 void Connection::release() {
   for (auto& [sql, s] : statements_) s->reset();
+  for (auto& [sql, s] : raw_statements_) sqlite3_reset(s.get());
 }
 
 Database::Transaction::Transaction(Connection& conn) : c(conn) {

@@ -13,6 +13,7 @@
 
 #include <SQLiteCpp/Database.h>
 #include <SQLiteCpp/Statement.h>
+#include <sqlite3.h>
 
 namespace granlab::daemon {
 
@@ -22,6 +23,9 @@ class Connection {
   // The statement for this SQL text, reset and with its bindings cleared.
   SQLite::Statement& prepared(const std::string& sql);
   SQLite::Database& db() { return db_; }
+  // The bare sqlite3 statement for hot loops (the samples insert): SQLiteCpp's per-call
+  // checks cost a fifth of a row. Reset by the caller; finalized with the connection.
+  sqlite3_stmt* raw_statement(const std::string& sql);
   // Resets every statement: a statement stepped but not reset keeps its read transaction
   // open, and the connection would go on seeing that old snapshot.
   void release();
@@ -29,6 +33,10 @@ class Connection {
  private:
   SQLite::Database db_;
   std::unordered_map<std::string, std::unique_ptr<SQLite::Statement>> statements_;
+  struct Finalize {
+    void operator()(sqlite3_stmt* s) const;
+  };
+  std::unordered_map<std::string, std::unique_ptr<sqlite3_stmt, Finalize>> raw_statements_;
 };
 
 // Test hook: called at named points inside write transactions; a test makes it throw to

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "engine/engine_version.hpp"
+#include "store/series_store.hpp"
 
 namespace granlab::daemon {
 
@@ -178,8 +179,9 @@ std::vector<RunRecord> JobStore::add_runs(std::int64_t job_id, const std::vector
 void JobStore::start_run(std::int64_t run_id) {
   db_.write([&](Connection& c) {
     const std::string now = utc_now();
-    auto& del = c.prepared("DELETE FROM samples WHERE run_id = ?");
-    del.bind(1, run_id);
+    auto& del = c.prepared("DELETE FROM samples WHERE id BETWEEN ? AND ?");
+    del.bind(1, sample_id(run_id, 0));
+    del.bind(2, sample_id(run_id, kMaxSamplesPerRun - 1));
     del.exec();
     auto& del2 = c.prepared("DELETE FROM cycle_averages WHERE run_id = ?");
     del2.bind(1, run_id);

@@ -62,9 +62,13 @@ CREATE INDEX runs_by_job ON runs (job_id, id);
 CREATE INDEX runs_by_state ON runs (state, id);
 CREATE INDEX runs_by_scene ON runs (scene_hash, engine_version, state);
 
--- One row per sample, as the engine wrote it: scripts query this table directly.
+-- One row per sample, as the engine wrote it: scripts query this table directly. The rowid
+-- is run_id * 2^32 + the sample's index in its run, so a run's samples are one contiguous
+-- range: appends are SQLite's fast rowid appends and reads are range scans. (No foreign
+-- key: checking one per row cost a lookup per sample; runs are never deleted.)
 CREATE TABLE samples (
-  run_id INTEGER NOT NULL REFERENCES runs (id),
+  id INTEGER PRIMARY KEY,
+  run_id INTEGER NOT NULL,
   step INTEGER NOT NULL,
   time REAL NOT NULL,
   cycle INTEGER NOT NULL,
@@ -74,9 +78,8 @@ CREATE TABLE samples (
   vx_mean REAL NOT NULL,
   vy_mean REAL NOT NULL,
   y_mean REAL NOT NULL,
-  contacts INTEGER NOT NULL,
-  PRIMARY KEY (run_id, step)
-) WITHOUT ROWID;
+  contacts INTEGER NOT NULL
+);
 
 CREATE TABLE cycle_averages (
   run_id INTEGER NOT NULL REFERENCES runs (id),

@@ -11,51 +11,33 @@ const std::vector<std::string>& series_columns() {
   return cols;
 }
 
-namespace {
-
-// Rows per INSERT statement: one statement execution per row costs more than the row itself.
-constexpr std::size_t kRowsPerInsert = 64;
-constexpr int kColumns = 11;
-
-std::string insert_sql(std::size_t rows) {
-  std::string sql =
-      "INSERT INTO samples (run_id, step, time, cycle, e_kin, t_gran, e_rot, vx_mean, vy_mean, "
-      "y_mean, contacts) VALUES ";
-  for (std::size_t i = 0; i < rows; ++i) sql += i ? ", (?,?,?,?,?,?,?,?,?,?,?)" : "(?,?,?,?,?,?,?,?,?,?,?)";
-  return sql;
-}
-
-void bind_sample(SQLite::Statement& q, int base, std::int64_t run_id, const Sample& s) {
-  q.bind(base + 1, run_id);
-  q.bind(base + 2, s.step);
-  q.bind(base + 3, s.time);
-  q.bind(base + 4, s.cycle);
-  q.bind(base + 5, s.e_kin);
-  q.bind(base + 6, s.t_gran);
-  q.bind(base + 7, s.e_rot);
-  q.bind(base + 8, s.vx_mean);
-  q.bind(base + 9, s.vy_mean);
-  q.bind(base + 10, s.y_mean);
-  q.bind(base + 11, s.contacts);
-}
-
-}  // namespace
-
-void SeriesStore::append(std::int64_t run_id, std::span<const Sample> samples) {
+void SeriesStore::append(std::int64_t run_id, std::int64_t first, std::span<const Sample> samples) {
   if (samples.empty()) return;
-  static const std::string many = insert_sql(kRowsPerInsert), one = insert_sql(1);
+  if (first + std::int64_t(samples.size()) > kMaxSamplesPerRun)
+    throw std::runtime_error("run " + std::to_string(run_id) + " has more than 2^32 samples");
   db_.write([&](Connection& c) {
-    std::size_t i = 0;
-    for (; i + kRowsPerInsert <= samples.size(); i += kRowsPerInsert) {
-      auto& q = c.prepared(many);
-      for (std::size_t k = 0; k < kRowsPerInsert; ++k)
-        bind_sample(q, int(k) * kColumns, run_id, samples[i + k]);
-      q.exec();
-    }
-    for (; i < samples.size(); ++i) {
-      auto& q = c.prepared(one);
-      bind_sample(q, 0, run_id, samples[i]);
-      q.exec();
+    sqlite3_stmt* q = c.raw_statement(
+        "INSERT INTO samples (id, run_id, step, time, cycle, e_kin, t_gran, e_rot, vx_mean, "
+        "vy_mean, y_mean, contacts) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    std::int64_t id = sample_id(run_id, first);
+    for (const Sample& s : samples) {
+      sqlite3_bind_int64(q, 1, id++);
+      sqlite3_bind_int64(q, 2, run_id);
+      sqlite3_bind_int64(q, 3, s.step);
+      sqlite3_bind_double(q, 4, s.time);
+      sqlite3_bind_int(q, 5, s.cycle);
+      sqlite3_bind_double(q, 6, s.e_kin);
+      sqlite3_bind_double(q, 7, s.t_gran);
+      sqlite3_bind_double(q, 8, s.e_rot);
+      sqlite3_bind_double(q, 9, s.vx_mean);
+      sqlite3_bind_double(q, 10, s.vy_mean);
+      sqlite3_bind_double(q, 11, s.y_mean);
+      sqlite3_bind_int64(q, 12, s.contacts);
+      const int rc = sqlite3_step(q);
+      sqlite3_reset(q);
+      if (rc != SQLITE_DONE)
+        throw std::runtime_error("storing samples of run " + std::to_string(run_id) + ": " +
+                                 sqlite3_errmsg(c.db().getHandle()));
     }
   });
 }
@@ -74,10 +56,11 @@ SeriesTable SeriesStore::read(const SeriesQuery& query) {
       throw std::invalid_argument("unknown series column " + t.columns[i]);
     sql += (i ? ", " : "") + t.columns[i];
   }
-  sql += " FROM samples WHERE run_id = ? ORDER BY step";
+  sql += " FROM samples WHERE id BETWEEN ? AND ? ORDER BY id";
   db_.read([&](Connection& c) {
     auto& q = c.prepared(sql);
-    q.bind(1, query.run_id);
+    q.bind(1, sample_id(query.run_id, 0));
+    q.bind(2, sample_id(query.run_id, kMaxSamplesPerRun - 1));
     std::int64_t k = 0;
     const int n = int(t.columns.size());
     while (q.executeStep()) {
@@ -92,8 +75,9 @@ SeriesTable SeriesStore::read(const SeriesQuery& query) {
 
 std::int64_t SeriesStore::count(std::int64_t run_id) {
   return db_.read([&](Connection& c) {
-    auto& q = c.prepared("SELECT count(*) FROM samples WHERE run_id = ?");
-    q.bind(1, run_id);
+    auto& q = c.prepared("SELECT count(*) FROM samples WHERE id BETWEEN ? AND ?");
+    q.bind(1, sample_id(run_id, 0));
+    q.bind(2, sample_id(run_id, kMaxSamplesPerRun - 1));
     q.executeStep();
     return q.getColumn(0).getInt64();
   });
@@ -110,7 +94,8 @@ void StoreSampleSink::on_sample(const Sample& s) {
 }
 
 void StoreSampleSink::flush() {
-  store_.append(run_id_, buffer_);
+  store_.append(run_id_, written_, buffer_);
+  written_ += std::int64_t(buffer_.size());
   buffer_.clear();
 }
 

@@ -12,6 +12,12 @@
 
 namespace granlab::daemon {
 
+// A sample's rowid: its run's range, then its index in the run.
+inline constexpr std::int64_t kMaxSamplesPerRun = std::int64_t(1) << 32;
+inline std::int64_t sample_id(std::int64_t run_id, std::int64_t index) {
+  return run_id * kMaxSamplesPerRun + index;
+}
+
 // The columns a series query may ask for, in table order.
 const std::vector<std::string>& series_columns();
 
@@ -29,7 +35,8 @@ struct SeriesTable {
 class SeriesStore {
  public:
   explicit SeriesStore(Database& db) : db_(db) {}
-  void append(std::int64_t run_id, std::span<const Sample> samples);
+  // `first`: the index in the run of samples[0] (the sink counts them).
+  void append(std::int64_t run_id, std::int64_t first, std::span<const Sample> samples);
   SeriesTable read(const SeriesQuery& q);
   std::int64_t count(std::int64_t run_id);
 
@@ -50,6 +57,7 @@ class StoreSampleSink final : public SampleSink {
   std::int64_t run_id_;
   std::size_t batch_;
   std::vector<Sample> buffer_;
+  std::int64_t written_ = 0;
 };
 
 }  // namespace granlab::daemon
