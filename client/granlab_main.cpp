@@ -1,11 +1,12 @@
-// granlab: the command-line client. Exit codes: 0 done, 1 usage or I/O error, 2 input refused
-// (each field named), 4 the data do not determine the result (the reason is printed).
+// granlab: the command-line client. Exit codes: `granlab help exit-codes` (client/exit_codes.hpp
+// for the commands that talk to granlabd; analyze and scene: 2 refused, 4 not determinable).
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
 #include "analyze_commands.hpp"
 #include "engine/engine_version.hpp"
+#include "job_commands.hpp"
 #include "scene_commands.hpp"
 
 int main(int argc, char** argv) {
@@ -18,6 +19,8 @@ int main(int argc, char** argv) {
   });
   granlab::add_scene_commands(app, exit_code);
   granlab::add_analyze_commands(app, exit_code);
+  granlab::client::add_job_commands(app, exit_code);
+  granlab::client::add_result_commands(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

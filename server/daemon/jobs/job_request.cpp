@@ -86,7 +86,9 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
         if (!drive.contains("amplitude")) drive["amplitude"] = first("amplitudes");
         if (!drive.contains("frequency")) drive["frequency"] = first("frequencies");
       }
-      r.scene = scene_to_json(parse_scene(scene));
+      const Scene parsed = parse_scene(scene);
+      r.scene = scene_to_json(parsed);
+      r.preset = parsed.preset;
     } catch (const InvalidInput& e) {
       for (auto& fe : prefixed(e, "scene.", "")) errors.push_back(fe);
     }
@@ -131,7 +133,8 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
   }
   // Fields the kind does not take are refused by name rather than silently ignored.
   for (const auto& [key, value] : body.items()) {
-    static const std::vector<std::string> common = {"kind", "scene"};
+    // "preset" is what to_json() stores beside the scene; a stored request reads back.
+    static const std::vector<std::string> common = {"kind", "scene", "preset"};
     std::vector<std::string> allowed = common;
     if (r.kind == JobKind::sweep) allowed.insert(allowed.end(), {"amplitudes", "frequencies"});
     if (r.kind == JobKind::fc_search)
@@ -168,7 +171,7 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
 }
 
 nlohmann::json to_json(const JobRequest& r) {
-  nlohmann::json j = {{"kind", to_string(r.kind)}, {"scene", r.scene}};
+  nlohmann::json j = {{"kind", to_string(r.kind)}, {"scene", r.scene}, {"preset", r.preset}};
   if (r.kind == JobKind::sweep) {
     j["amplitudes"] = r.amplitudes;
     j["frequencies"] = r.frequencies;

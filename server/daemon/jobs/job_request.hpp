@@ -19,6 +19,7 @@ struct JobLimits {
 struct JobRequest {
   JobKind kind = JobKind::run;
   nlohmann::json scene;  // canonical JSON of the scene as given (drive fields are overridden)
+  std::string preset;    // the preset the scene started from (not part of its identity)
   // sweep
   std::vector<double> amplitudes, frequencies;
   // fc_search

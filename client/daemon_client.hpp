@@ -1,0 +1,49 @@
+// Talking to granlabd: where it is (--server > GRANLAB_SERVER > ~/.config/granlab/config.json
+// > http://127.0.0.1:8765) and one HTTP/1.1 request at a time. Beast stays in the .cpp.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace granlab::client {
+
+struct ServerAddress {
+  std::string host = "127.0.0.1";
+  std::string port = "8765";
+  std::string url() const { return "http://" + host + ":" + port; }
+};
+
+// Throws std::invalid_argument naming the source when the address is not http://HOST[:PORT].
+ServerAddress resolve_server(const std::string& flag);
+ServerAddress parse_server_url(const std::string& url, const std::string& source);
+
+struct ApiReply {
+  int status = 0;
+  std::string content_type;
+  std::string body;
+  nlohmann::json json() const;  // the body parsed (throws on a non-JSON body)
+  bool ok() const { return status >= 200 && status < 300; }
+};
+
+// No daemon answers at the address: one clear line, and how to start one.
+class DaemonUnreachable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class DaemonClient {
+ public:
+  explicit DaemonClient(ServerAddress address, int timeout_seconds = 90);
+  ApiReply get(const std::string& target);
+  ApiReply post(const std::string& target, const nlohmann::json& body);
+  const ServerAddress& address() const { return address_; }
+
+ private:
+  ApiReply send(const std::string& method, const std::string& target, const std::string& body);
+  ServerAddress address_;
+  int timeout_seconds_;
+};
+
+}  // namespace granlab::client

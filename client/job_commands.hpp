@@ -1,0 +1,12 @@
+// The commands that talk to granlabd: submit, fc, jobs, show, watch, wait, cancel, result,
+// series, server status. Every one takes --json (the API's own JSON) and --server.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace granlab::client {
+
+void add_job_commands(CLI::App& app, int& exit_code);
+void add_result_commands(CLI::App& app, int& exit_code);
+
+}  // namespace granlab::client

@@ -1,0 +1,203 @@
+// granlab result, series, server status, help exit-codes.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "job_commands.hpp"
+#include "daemon_client.hpp"
+#include "exit_codes.hpp"
+#include "paper_values.hpp"
+#include "server_reply_output.hpp"
+
+namespace granlab::client {
+
+namespace {
+
+std::string pm(const nlohmann::json& v, int digits = 3) {
+  if (v.is_null()) return "not determinable";
+  char buf[64];
+  if (v["sigma"].is_null())
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v["value"].get<double>());
+  else
+    std::snprintf(buf, sizeof buf, "%.*f ± %.*f", digits, v["value"].get<double>(), digits,
+                  v["sigma"].get<double>());
+  return buf;
+}
+
+std::string paper(const std::optional<PaperValue>& p) {
+  if (!p) return "";
+  char buf[64];
+  if (p->sigma)
+    std::snprintf(buf, sizeof buf, "%.2f ± %.2f", p->value, *p->sigma);
+  else
+    std::snprintf(buf, sizeof buf, "%.2f", p->value);
+  return buf;
+}
+
+void print_result(const nlohmann::json& r, const nlohmann::json& job) {
+  const bool ristow = job["request"].value("preset", "") == "ristow1997";
+  std::cout << "job " << r["job_id"] << " (" << r["kind"].get<std::string>() << "): "
+            << r["state"].get<std::string>() << "\n";
+  if (r.contains("run")) {
+    const auto& run = r["run"];
+    std::cout << "  E_kin  " << pm(run["e_kin"], 6) << " J\n  T_gran " << pm(run["t_gran"], 6) << " J\n";
+  }
+  if (r.contains("amplitudes")) {
+    // λ is two bytes in UTF-8: one more column of printf width keeps the header aligned.
+    std::printf("\n  %-8s %6s  %-22s %-23s %-23s\n", "A0", "points", "f_c (Hz)", "λ(E_kin)", "λ(T_gran)");
+    for (const auto& a : r["amplitudes"]) {
+      const double a0 = a["amplitude"];
+      char amp[32];
+      std::snprintf(amp, sizeof amp, "%.3g cm", a0 * 100);
+      std::printf("  %-8s %6d  %-22s %-22s %-22s\n", amp, a["points"].get<int>(), pm(a["fc"]).c_str(),
+                  pm(a["exponents"]["e_kin"]).c_str(), pm(a["exponents"]["t_gran"]).c_str());
+      if (ristow)
+        std::printf("  %-8s %6s  %-22s %-22s %-22s\n", "paper", "", paper(paper_fc(a0)).c_str(),
+                    paper(kPaperLambdaEkin).c_str(), paper(kPaperLambdaTgran).c_str());
+      if (a["fc"].is_null())
+        std::cout << "           f_c: " << a["analysis"]["fc"].value("reason", "") << "\n";
+    }
+  }
+  if (r.contains("scaling") && !r["scaling"].is_null()) {
+    const auto& s = r["scaling"];
+    std::cout << "\n  scaling: d ln f_c / d ln A0 = " << (s.contains("slope") ? pm(s["slope"]) : "?");
+    if (ristow) std::cout << "   (paper: " << kPaperScalingSlope << ", Γ'_c ≈ " << kPaperGammaC << ")";
+    std::cout << "\n";
+  }
+  if (r.contains("search")) {
+    const auto& s = r["search"];
+    std::cout << "\n  search: " << s["message"].get<std::string>() << " (tolerance "
+              << 100 * s["tolerance"].get<double>() << " %, force-balance estimate "
+              << pm({{"value", s["force_balance_estimate"]}, {"sigma", nullptr}}) << " Hz)\n";
+  }
+  const auto& c = r["cost"];
+  std::printf("\n  cost: %d runs (%d from the cache), %.3g steps, %.1f s CPU, %.1f s wall\n",
+              c["runs"].get<int>(), c["cached_runs"].get<int>(), c["steps"].get<double>(),
+              c["cpu_seconds"].get<double>(), c["wall_seconds"].get<double>());
+}
+
+}  // namespace
+
+void add_result_commands(CLI::App& app, int& exit_code) {
+  {
+    auto* cmd = app.add_subcommand("result", "a job's result: f_c, exponents, scaling, cost");
+    auto server = std::make_shared<std::string>();
+    auto json = std::make_shared<bool>(false);
+    auto id = std::make_shared<long long>(0);
+    cmd->add_option("id", *id, "job id")->required();
+    cmd->add_option("--server", *server, "granlabd address");
+    cmd->add_flag("--json", *json, "print the API's JSON");
+    cmd->callback([&exit_code, server, json, id] {
+      try {
+        DaemonClient client(resolve_server(*server));
+        const auto r = client.get("/v1/jobs/" + std::to_string(*id) + "/result");
+        if (!r.ok()) {
+          exit_code = report_server_refusal(r, "no result");
+          return;
+        }
+        const auto result = r.json();
+        if (*json) {
+          std::cout << result.dump(2) << "\n";
+        } else {
+          const auto job = client.get("/v1/jobs/" + std::to_string(*id)).json();
+          print_result(result, job);
+        }
+        exit_code = result["state"] == "succeeded" ? kExitOk : kExitJobFailed;
+      } catch (const std::exception& e) {
+        std::cerr << "granlab: " << e.what() << "\n";
+        exit_code = kExitError;
+      }
+    });
+  }
+  {
+    auto* cmd = app.add_subcommand("series", "a run's time series, for scripts and spreadsheets");
+    auto server = std::make_shared<std::string>();
+    auto id = std::make_shared<long long>(0);
+    auto quantity = std::make_shared<std::string>("time,e_kin,t_gran");
+    auto format = std::make_shared<std::string>("csv");
+    auto every = std::make_shared<long long>(1);
+    cmd->add_option("run", *id, "run id (see GET /v1/jobs/{id}/runs)")->required();
+    cmd->add_option("--quantity", *quantity, "comma-separated columns (default time,e_kin,t_gran)");
+    cmd->add_option("--format", *format, "csv (default) or json");
+    cmd->add_option("--every", *every, "every N-th sample");
+    cmd->add_option("--server", *server, "granlabd address");
+    cmd->callback([&exit_code, server, id, quantity, format, every] {
+      try {
+        DaemonClient client(resolve_server(*server));
+        const auto r = client.get("/v1/runs/" + std::to_string(*id) + "/series?quantity=" + *quantity +
+                                  "&format=" + *format + "&every=" + std::to_string(*every));
+        if (!r.ok()) {
+          exit_code = report_server_refusal(r, "no series");
+          return;
+        }
+        std::cout << r.body << (r.body.empty() || r.body.back() == '\n' ? "" : "\n");
+        exit_code = kExitOk;
+      } catch (const std::exception& e) {
+        std::cerr << "granlab: " << e.what() << "\n";
+        exit_code = kExitError;
+      }
+    });
+  }
+  {
+    auto* server_cmd = app.add_subcommand("server", "the daemon itself");
+    server_cmd->require_subcommand(1);
+    auto* cmd = server_cmd->add_subcommand("status", "health, version, workers, queue");
+    auto server = std::make_shared<std::string>();
+    auto json = std::make_shared<bool>(false);
+    cmd->add_option("--server", *server, "granlabd address");
+    cmd->add_flag("--json", *json, "print the API's JSON");
+    cmd->callback([&exit_code, server, json] {
+      try {
+        DaemonClient client(resolve_server(*server));
+        const auto r = client.get("/v1/health");
+        const auto h = r.json();
+        if (*json) {
+          std::cout << h.dump(2) << "\n";
+        } else {
+          const std::string metrics = client.get("/metrics").body;
+          const auto value = [&](const std::string& name) {
+            const auto at = metrics.find("\n" + name + " ");
+            return at == std::string::npos ? std::string("?")
+                                           : metrics.substr(at + name.size() + 2,
+                                                            metrics.find('\n', at + 1) - at - name.size() - 2);
+          };
+          std::cout << "granlabd " << h["version"].get<std::string>() << " at " << client.address().url()
+                    << ": " << (h["ready"].get<bool>() ? "ready" : "NOT ready") << "\n  engine version "
+                    << h["engine_version"] << ", database " << h["database"].get<std::string>()
+                    << "\n  workers " << h["workers"] << " (" << value("granlab_workers_busy")
+                    << " busy), queue " << value("granlab_queue_runs") << " runs\n";
+        }
+        exit_code = r.ok() ? kExitOk : kExitError;
+      } catch (const std::exception& e) {
+        std::cerr << "granlab: " << e.what() << "\n";
+        exit_code = kExitError;
+      }
+    });
+  }
+  {
+    auto* help = app.add_subcommand("help", "help on a topic: exit-codes");
+    auto topic = std::make_shared<std::string>();
+    help->add_option("topic", *topic, "exit-codes")->required();
+    help->callback([&exit_code, topic] {
+      if (*topic != "exit-codes") {
+        std::cerr << "granlab help: unknown topic '" << *topic << "' (allowed: exit-codes)\n";
+        exit_code = kExitError;
+        return;
+      }
+      std::cout << "Commands that talk to granlabd (submit, fc, jobs, show, watch, wait, cancel,\n"
+                   "result, series, server):\n"
+                   "  0  ok (for watch, wait, submit --wait: the job succeeded)\n"
+                   "  1  error: usage, input refused (each field named), no daemon, I/O\n"
+                   "  2  the job was cancelled\n"
+                   "  3  wait --timeout ran out\n"
+                   "  4  the server refused the credentials\n"
+                   "  5  the job failed (its error is printed)\n"
+                   "granlab analyze and granlab scene:\n"
+                   "  0  done   1  usage or I/O error   2  input refused   4  not determinable\n";
+      exit_code = kExitOk;
+    });
+  }
+}
+
+}  // namespace granlab::client
