@@ -36,7 +36,7 @@ std::string paper(const std::optional<PaperValue>& p) {
 }
 
 void print_result(const nlohmann::json& r, const nlohmann::json& job) {
-  const bool ristow = job["request"].value("preset", "") == "ristow1997";
+  const bool ristow = job["request"].value("preset", "").rfind("ristow1997", 0) == 0;
   std::cout << "job " << r["job_id"] << " (" << r["kind"].get<std::string>() << "): "
             << r["state"].get<std::string>() << "\n";
   if (r.contains("run")) {

@@ -27,13 +27,28 @@ const char* const kRistow1997 = R"({
   "watchdog": {"max_overlap": 0.2, "energy_growth": 0.05, "speed_factor": 100.0}
 })";
 
+// The same layer made cheap enough for a first look (the quickstart's f_c search in minutes
+// on 2 cores): springs 100x softer (t_c 10x longer, 10x fewer steps), velocity Verlet, one
+// transient and three measured cycles. Its accuracy against the full preset is measured in
+// docs/VALIDATION.md, not assumed.
+nlohmann::json quick_variant() {
+  nlohmann::json j = nlohmann::json::parse(kRistow1997);
+  j["contact"]["kn"] = 1.0e4;
+  j["integrator"]["kind"] = "verlet";
+  j["run"]["transient_cycles"] = 1;
+  j["run"]["measured_cycles"] = 3;
+  return j;
+}
+
 }  // namespace
 
-std::vector<std::string> preset_names() { return {"ristow1997"}; }
+std::vector<std::string> preset_names() { return {"ristow1997", "ristow1997_quick"}; }
 
 nlohmann::json preset_json(std::string_view name) {
   if (name == "ristow1997") return nlohmann::json::parse(kRistow1997);
-  throw InvalidInput({{"preset", nlohmann::json(std::string(name)).dump(), "\"ristow1997\""}});
+  if (name == "ristow1997_quick") return quick_variant();
+  throw InvalidInput({{"preset", nlohmann::json(std::string(name)).dump(),
+                       "\"ristow1997\" or \"ristow1997_quick\""}});
 }
 
 }  // namespace granlab
