@@ -18,7 +18,10 @@ if "$granlab" server status >/dev/null 2>&1; then
   echo "quickstart: using the granlabd already running at http://127.0.0.1:8765"
 else
   # Started from $top so the default database ./var/granlab.db is $top/var/granlab.db.
-  (cd "$top" && nohup "$build/server/granlabd" >>"$var/granlabd.log" 2>&1 & echo $! >"$var/granlabd.pid")
+  pushd "$top" >/dev/null
+  nohup "$build/server/granlabd" >>"$var/granlabd.log" 2>&1 &
+  echo $! >"$var/granlabd.pid"
+  popd >/dev/null
   for _ in $(seq 100); do "$granlab" server status >/dev/null 2>&1 && break; sleep 0.1; done
   echo "quickstart: started granlabd (pid $(cat "$var/granlabd.pid"), log $var/granlabd.log)"
 fi

@@ -212,7 +212,7 @@ HttpResponse ApiHandler::get_job(std::int64_t id) {
   const auto job = jobs_.job(id);
   if (!job) return no_such("job", id);
   r.body = service_.job_text(*job);
-  if (is_terminal(job->state)) {
+  if (is_terminal(job->state) && !service_.has_running_engine(id)) {
     // An ended job never changes again: its body is kept, up to a bound.
     std::lock_guard lock(ended_mutex_);
     if (ended_jobs_.size() >= kEndedJobsKept) ended_jobs_.clear();

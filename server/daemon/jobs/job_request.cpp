@@ -71,20 +71,14 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
   } else {
     try {
       // A sweep or a search sets the drive itself: a scene without amplitude or frequency is
-      // complete for it (the first planned point fills them in for validation).
+      // complete for it. Fixed placeholders fill the gap; every planned point is checked with
+      // its real values by plan_run, and bad values are reported once, under their own names.
       nlohmann::json scene = body["scene"];
       if (r.kind != JobKind::run && scene.is_object()) {
-        const auto first = [&](const char* key) -> nlohmann::json {
-          if (body.contains(key) && body[key].is_array() && !body[key].empty()) return body[key][0];
-          if (r.kind == JobKind::fc_search && std::string(key) == "amplitudes" &&
-              body.contains("amplitude"))
-            return body["amplitude"];
-          return 1.0;  // checked again, with the real values, by plan_run
-        };
         auto& drive = scene["drive"];
         if (!drive.is_object()) drive = nlohmann::json::object();
-        if (!drive.contains("amplitude")) drive["amplitude"] = first("amplitudes");
-        if (!drive.contains("frequency")) drive["frequency"] = first("frequencies");
+        if (!drive.contains("amplitude")) drive["amplitude"] = 0.03;
+        if (!drive.contains("frequency")) drive["frequency"] = 1.0;
       }
       const Scene parsed = parse_scene(scene);
       r.scene = scene_to_json(parsed);

@@ -225,8 +225,9 @@ void JobService::after_run(std::int64_t job_id) {
                           {"force_balance_estimate",
                            force_balance_frequency(parse_scene(req.scene), req.amplitude)}};
       const auto state = step.converged ? JobState::succeeded : JobState::failed;
-      jobs_.finish_job(job_id, state, step.converged ? "" : "f_c search did not converge: " + step.message,
-                       result);
+      jobs_.finish_job(job_id, state,
+                       step.converged ? "" : "f_c search did not converge: " + step.message, result,
+                       std::string(to_string(state)) + ": " + step.message);
       spdlog::info("job={} {}: {}", job_id, to_string(state), step.message);
       return;
     }
@@ -263,15 +264,24 @@ JobProgress JobService::progress(const JobRecord& job) {
   p.runs_done = t.ended;
   p.runs_planned = t.runs;
   p.runs_cached = t.cached;
-  double running_steps = 0;
+  double running_steps = 0, live_rate = 0;
+  int live_engines = 0;
   {
+    const auto now = std::chrono::steady_clock::now();
     std::lock_guard lock(live_mutex_);
-    for (const auto& [id, live] : live_)
+    for (const auto& [id, live] : live_) {
       if (live.job_id == job.id) running_steps += live.steps_done;
+      const double s = std::chrono::duration<double>(now - live.started).count();
+      if (s > 1 && live.steps_done > 0) live_rate += live.steps_done / s, ++live_engines;
+    }
   }
   p.steps_done = double(t.steps_ended) + running_steps;
-  p.steps_planned = double(t.steps_ended) + t.steps_open;
-  const double rate = measured_rate_.load();
+  // A cancelled run still stopping has left the plan but not yet reported its steps.
+  p.steps_planned = std::max(double(t.steps_ended) + t.steps_open, p.steps_done);
+  // Steps per second of one engine: the last finished run's, or until one has finished, the
+  // mean of the running ones.
+  double rate = measured_rate_.load();
+  if (rate <= 0 && live_engines > 0) rate = live_rate / live_engines;
   if (!is_terminal(job.state) && rate > 0) {
     const int open = t.runs - t.ended;
     const double lanes = std::max(1, std::min(open, pool_.workers()));
@@ -315,6 +325,13 @@ std::string JobService::job_text(const JobRecord& job) {
   text += job.request;
   text += '}';
   return text;
+}
+
+bool JobService::has_running_engine(std::int64_t job_id) const {
+  std::lock_guard lock(live_mutex_);
+  for (const auto& [id, live] : live_)
+    if (live.job_id == job_id) return true;
+  return false;
 }
 
 ServiceCounters JobService::counters() const {

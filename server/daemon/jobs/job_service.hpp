@@ -58,6 +58,7 @@ class JobService {
   std::string job_text(const JobRecord& job);     // the whole job body, request included
   nlohmann::json job_json_full(const JobRecord& job);  // the same as JSON
   ServiceCounters counters() const;
+  bool has_running_engine(std::int64_t job_id) const;  // e.g. still stopping after a cancel
   int workers() const { return pool_.workers(); }
 
  private:

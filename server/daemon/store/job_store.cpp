@@ -286,7 +286,7 @@ void JobStore::set_job_state(std::int64_t job_id, JobState state, const std::str
 }
 
 void JobStore::finish_job(std::int64_t job_id, JobState state, const std::string& error,
-                          const std::optional<nlohmann::json>& result) {
+                          const std::optional<nlohmann::json>& result, const std::string& message) {
   db_.write([&](Connection& c) {
     const std::string now = utc_now();
     if (result) {
@@ -299,7 +299,9 @@ void JobStore::finish_job(std::int64_t job_id, JobState state, const std::string
     }
     db_.fault_point("finish_job:result_written");
     update_job(c, job_id, state, error, now);
-    add_event(c, job_id, state, error.empty() ? std::string(to_string(state)) : error, now);
+    add_event(c, job_id, state,
+              !message.empty() ? message : error.empty() ? std::string(to_string(state)) : error,
+              now);
   });
 }
 

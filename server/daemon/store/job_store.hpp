@@ -48,9 +48,10 @@ class JobStore {
   void requeue_run(std::int64_t run_id, const std::string& why);
 
   void set_job_state(std::int64_t job_id, JobState state, const std::string& message);
-  // Final state, error, result and event in one transaction.
+  // Final state, error, result and event in one transaction. The event says `message`, or
+  // the error, or the state.
   void finish_job(std::int64_t job_id, JobState state, const std::string& error,
-                  const std::optional<nlohmann::json>& result);
+                  const std::optional<nlohmann::json>& result, const std::string& message = "");
   // Cancels the job and every run not yet finished; returns false if it had already ended.
   bool cancel_job(std::int64_t job_id, const std::string& message);
 
