@@ -43,3 +43,8 @@ add_test(NAME granlabd_integration
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/granlabd_integration_test.py
           ${CMAKE_BINARY_DIR})
 set_tests_properties(granlabd_integration PROPERTIES TIMEOUT 600)
+
+# Long physics checks: `ctest -L slow`, not in CI; results in docs/VALIDATION.md.
+add_test(NAME fc_stiffness_check
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/physics/fc_stiffness_check.py ${CMAKE_BINARY_DIR})
+set_tests_properties(fc_stiffness_check PROPERTIES LABELS slow TIMEOUT 21600)

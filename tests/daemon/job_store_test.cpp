@@ -56,10 +56,13 @@ TEST(JobStore, CreateStartFinishWritesOneEventPerChange) {
   store.finish_run(runs[1].id, o);
   store.finish_job(job.id, JobState::succeeded, "", nlohmann::json{{"answer", 42}});
   const auto events = store.events(job.id);
-  ASSERT_EQ(events.size(), 3u);
+  // queued, running (first run started), one per run ended, succeeded.
+  ASSERT_EQ(events.size(), 5u);
   EXPECT_EQ(events[0].state, JobState::queued);
   EXPECT_EQ(events[1].state, JobState::running);
-  EXPECT_EQ(events[2].state, JobState::succeeded);
+  EXPECT_EQ(events[2].message.substr(0, 6), "run " + std::to_string(runs[0].id) + " ");
+  EXPECT_NE(events[2].message.find("succeeded: T_gran = "), std::string::npos) << events[2].message;
+  EXPECT_EQ(events[4].state, JobState::succeeded);
   EXPECT_EQ((*store.result(job.id))["answer"], 42);
   const auto r0 = *store.run(runs[0].id);
   EXPECT_EQ(r0.state, RunState::succeeded);

@@ -52,7 +52,8 @@ def lifecycle(d):
     check(status == 200 and r.getheader("Content-Type") == "text/csv" and csv.startswith("step,time,e_kin,t_gran\n"),
           "series as CSV")
     events = db.execute("SELECT state FROM job_events WHERE job_id = ? ORDER BY id", (job_id,)).fetchall()
-    check([e[0] for e in events] == ["queued", "running", "succeeded"], f"job_events: {events}")
+    check([e[0] for e in events] == ["queued", "running", "running", "succeeded"],
+          f"job_events (accepted, started, run ended, succeeded): {events}")
     db.close()
 
 

@@ -209,7 +209,8 @@ void JobStore::finish_run(std::int64_t run_id, const RunOutcome& o) {
     auto& q = c.prepared(
         "UPDATE runs SET state = ?, error = ?, e_kin = ?, e_kin_sigma = ?, e_kin_count = ?, "
         "t_gran = ?, t_gran_sigma = ?, t_gran_count = ?, steps = ?, cpu_seconds = ?, "
-        "wall_seconds = ?, summary = ?, finished = ? WHERE id = ?");
+        "wall_seconds = ?, summary = ?, finished = ? WHERE id = ? "
+        "RETURNING job_id, frequency");
     q.bind(1, to_string(o.state));
     q.bind(2, o.error);
     bind_estimate(q, 3, o.e_kin);
@@ -223,8 +224,19 @@ void JobStore::finish_run(std::int64_t run_id, const RunOutcome& o) {
       q.bind(12, o.summary.dump());
     q.bind(13, utc_now());
     q.bind(14, run_id);
-    if (q.exec() != 1) throw std::runtime_error("no run " + std::to_string(run_id));
+    if (!q.executeStep()) throw std::runtime_error("no run " + std::to_string(run_id));
+    const std::int64_t job_id = q.getColumn(0).getInt64();
+    const double frequency = q.getColumn(1).getDouble();
+    while (q.executeStep()) {
+    }
     db_.fault_point("finish_run:updated");
+    // The job's events tell each run's end too: what `granlab watch` shows as it happens.
+    std::string what = "run " + std::to_string(run_id) + " (f = " + nlohmann::json(frequency).dump() +
+                       " Hz) " + to_string(o.state);
+    if (o.state == RunState::succeeded && o.t_gran.count > 0)
+      what += ": T_gran = " + nlohmann::json(o.t_gran.value).dump() + " J";
+    if (!o.error.empty()) what += ": " + o.error;
+    add_event(c, job_id, job_state_of(c, job_id).value_or(JobState::running), what, utc_now());
     for (const CycleMean& m : o.cycles) {
       auto& ins = c.prepared(
           "INSERT INTO cycle_averages (run_id, cycle, samples, e_kin, t_gran) VALUES (?, ?, ?, ?, "
