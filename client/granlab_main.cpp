@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   granlab::add_analyze_commands(app, exit_code);
   granlab::client::add_job_commands(app, exit_code);
   granlab::client::add_result_commands(app, exit_code);
+  granlab::client::add_plot_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

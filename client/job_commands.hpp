@@ -8,5 +8,6 @@ namespace granlab::client {
 
 void add_job_commands(CLI::App& app, int& exit_code);
 void add_result_commands(CLI::App& app, int& exit_code);
+void add_plot_command(CLI::App& app, int& exit_code);
 
 }  // namespace granlab::client

@@ -13,6 +13,7 @@ build_pkgs=(
   libcli11-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   curl
+  gnuplot-nox             # granlab plot
 )
 bench_pkgs=(lammps valgrind wrk hyperfine linux-perf)
 

@@ -36,11 +36,13 @@ rc=$?
 set -e
 echo
 "$granlab" result "$job" || true
+"$granlab" plot "$job" -o "$var/quickstart_fc.png" || true
 cat <<TXT
 
 The paper (Ristow 1997) finds f_c = 1.4 Hz at A0 = 3 cm from T_gran, and the exponents
 1.25 ± 0.15 (E_kin) and 1.0 ± 0.15 (T_gran). How the quick preset compares with the full one:
-docs/VALIDATION.md. More: granlab jobs, granlab result $job --json, docs/api.md.
+docs/VALIDATION.md. The plot: $var/quickstart_fc.png.
+More: granlab jobs, granlab result $job --json, docs/api.md, docs/cli.md.
 granlabd keeps running (database $var/granlab.db); stop it with:
   kill \$(cat $var/granlabd.pid)
 TXT

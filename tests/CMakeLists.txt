@@ -36,6 +36,9 @@ gtest_discover_tests(granlabd_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME granlab_daemon_cli
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/granlab_daemon_cli_test.py ${CMAKE_BINARY_DIR})
 set_tests_properties(granlab_daemon_cli PROPERTIES TIMEOUT 600)
+add_test(NAME cli_reference
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_reference.py ${CMAKE_BINARY_DIR}
+          ${CMAKE_SOURCE_DIR}/docs/cli.md)
 add_test(NAME client_examples
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/client_examples_test.py ${CMAKE_BINARY_DIR})
 set_tests_properties(client_examples PROPERTIES TIMEOUT 600)

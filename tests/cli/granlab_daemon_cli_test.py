@@ -55,6 +55,13 @@ try:
     check(rc == 0 and "f_c (Hz)" in out and "paper" in out and "λ(E_kin)" in out and "cost:" in out,
           "result table with the paper's values for ristow1997")
 
+    for ext in ("png", "svg"):
+        path = os.path.join(tmp, f"sweep.{ext}")
+        rc, _, err = run("plot", str(sweep_id), "-o", path, *server)
+        check(rc == 0 and os.path.getsize(path) > 5000, f"plot -o sweep.{ext}: exit {rc}, {os.path.getsize(path) if os.path.exists(path) else 0} bytes")
+    rc, _, err = run("plot", str(sweep_id), "-o", os.path.join(tmp, "x.jpg"), *server)
+    check(rc == 1 and ".png or .svg" in err, "plot refuses other formats by name")
+
     rc, out, _ = run("series", str(run_id), "--quantity", "e_kin,t_gran", "--every", "10", *server)
     lines = out.strip().splitlines()
     check(rc == 0 and lines[0] == "step,e_kin,t_gran" and len(lines) > 5, f"series CSV: {len(lines)} lines")

@@ -1,0 +1,169 @@
+// granlab plot ID -o FILE.png|svg: the job's points with what the analysis made of them —
+// E_kin and T_gran against f with the fitted T_gran line and f_c marked, the log–log fits of
+// the exponents, and f_c against A0 when there are several amplitudes. Drawn by gnuplot
+// (Debian's gnuplot-nox, installed by deploy/install-deps.sh) from data files it is given.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <memory>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "daemon_client.hpp"
+#include "exit_codes.hpp"
+#include "job_commands.hpp"
+#include "server_reply_output.hpp"
+
+namespace granlab::client {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Every number in the script at full precision: std::to_string's six decimals turn 1e-10 J
+// into 0.
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+double sigma_or_zero(const nlohmann::json& e) {
+  return e.is_null() || e["sigma"].is_null() ? 0.0 : e["sigma"].get<double>();
+}
+
+// Returns the gnuplot script; writes the data files it reads into `dir`.
+std::string plot_script(const nlohmann::json& result, const nlohmann::json& runs,
+                        const fs::path& dir, const std::string& out) {
+  const bool svg = out.size() > 4 && out.substr(out.size() - 4) == ".svg";
+  const auto& amps = result["amplitudes"];
+  const bool scaling = amps.size() >= 2;
+  std::string s;
+  s += svg ? "set terminal svg size 1400,500 dynamic font 'sans,11'\n"
+           : "set terminal pngcairo size 1400,500 font 'sans,10'\n";
+  s += "set output '" + out + "'\n";
+  s += "set multiplot layout 1," + std::to_string(scaling ? 3 : 2) + " title 'granlab job " +
+       std::to_string(result["job_id"].get<long long>()) + "'\n";
+  s += "set termoption noenhanced\nset key top left\nset grid\n";
+  std::string p1, p2;
+  int k = 0;
+  for (const auto& a : amps) {
+    const double a0 = a["amplitude"];
+    const std::string tag = std::to_string(k++);
+    const std::string label = std::to_string(int(std::lround(a0 * 1000))) + " mm";
+    std::ofstream pts(dir / ("points" + tag + ".dat"));
+    for (const auto& r : runs)
+      if (r["state"] == "succeeded" && r["amplitude"].get<double>() == a0)
+        pts << r["frequency"].get<double>() << " " << r["e_kin"]["value"].get<double>() << " "
+            << sigma_or_zero(r["e_kin"]) << " " << r["t_gran"]["value"].get<double>() << " "
+            << sigma_or_zero(r["t_gran"]) << "\n";
+    p1 += std::string(p1.empty() ? "plot " : ", ") + "'" + (dir / ("points" + tag + ".dat")).string() +
+          "' using 1:4:5 with yerrorbars pt 7 title 'T_gran, A0 = " + label + "'";
+    p1 += ", '' using 1:2:3 axes x1y2 with yerrorbars pt 6 title 'E_kin (right axis)'";
+    const auto& fc = a["analysis"]["fc"];
+    if (fc.value("determinable", false)) {
+      const double b = fc["line"]["slope"]["value"], c = fc["line"]["intercept"]["value"];
+      const double f0 = fc["fc"]["value"];
+      char fc_text[32];
+      std::snprintf(fc_text, sizeof fc_text, "%.3f", f0);
+      s += "set arrow from " + num(f0) + ", graph 0 to " + num(f0) +
+           ", graph 1 nohead dt 2 lc rgb 'red'\n";
+      s += "set label 'f_c = " + std::string(fc_text) + " Hz' at " + num(f0) +
+           ", graph 0.5 offset 0.5,0 tc rgb 'red'\n";
+      p1 += ", (x >= " + num(f0) + " ? " + num(c) + " + " + num(b) +
+            " * x : 1/0) with lines lw 2 title 'T_gran line'";
+    }
+    for (const auto& [key, name] : {std::pair{"exponent_e_kin", "E_kin"}, std::pair{"exponent_t_gran", "T_gran"}}) {
+      if (!a["analysis"].contains(key) || !a["analysis"][key].value("determinable", false)) continue;
+      const auto& e = a["analysis"][key];
+      const std::string file = (dir / (std::string(key) + tag + ".dat")).string();
+      std::ofstream ex(file);
+      for (const auto& u : e["used"]) ex << u["epsilon"].get<double>() << " " << u["value"].get<double>() << "\n";
+      const double lam = e["exponent"]["value"], amp = e["amplitude"]["value"];
+      char title[96];
+      std::snprintf(title, sizeof title, "%s, A0 = %s: λ = %.3f", name, label.c_str(), lam);
+      p2 += std::string(p2.empty() ? "plot " : ", ") + "'" + file + "' using 1:2 with points pt 7 title '" +
+            title + "', " + num(amp) + " * x**" + num(lam) + " with lines notitle";
+    }
+  }
+  s += "set xlabel 'f (Hz)'\nset ylabel 'T_gran (J)'\nset y2label 'E_kin (J)'\nset y2tics\nset ytics nomirror\n";
+  s += (p1.empty() ? "plot 0 notitle" : p1) + "\n";
+  s += "unset arrow\nunset label\nunset y2tics\nunset y2label\nset ytics mirror\n";
+  s += "set logscale xy\nset xlabel 'ε = (f − f_c)/f_c'\nset ylabel 'E_kin, T_gran (J)'\n";
+  s += (p2.empty() ? "set label 'no exponent determinable' at graph 0.3,0.5\nplot 1 notitle" : p2) + "\n";
+  if (scaling) {
+    std::ofstream sc(dir / "scaling.dat");
+    for (const auto& a : amps)
+      if (!a["fc"].is_null())
+        sc << a["amplitude"].get<double>() << " " << a["fc"]["value"].get<double>() << " "
+           << sigma_or_zero(a["fc"]) << "\n";
+    s += "set xlabel 'A0 (m)'\nset ylabel 'f_c (Hz)'\n";
+    s += "plot '" + (dir / "scaling.dat").string() +
+         "' using 1:2:3 with yerrorbars pt 7 title 'f_c', 0.24 * x**-0.5 dt 2 title 'slope −1/2 (guide)'\n";
+  }
+  s += "unset multiplot\n";
+  return s;
+}
+
+}  // namespace
+
+void add_plot_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("plot", "plot a job: points, f_c, exponent fits, scaling (needs gnuplot)");
+  auto server = std::make_shared<std::string>();
+  auto id = std::make_shared<long long>(0);
+  auto out = std::make_shared<std::string>();
+  cmd->add_option("id", *id, "job id (a sweep or an f_c search)")->required();
+  cmd->add_option("-o,--output", *out, "FILE.png or FILE.svg")->required();
+  cmd->add_option("--server", *server, "granlabd address");
+  cmd->callback([&exit_code, server, id, out] {
+    try {
+      if (!(out->size() > 4 && (out->substr(out->size() - 4) == ".png" || out->substr(out->size() - 4) == ".svg"))) {
+        std::cerr << "granlab: --output: got \"" << *out << "\"; allowed: a file name ending in .png or .svg\n";
+        exit_code = kExitError;
+        return;
+      }
+      DaemonClient client(resolve_server(*server));
+      const auto r = client.get("/v1/jobs/" + std::to_string(*id) + "/result");
+      if (!r.ok()) {
+        exit_code = report_server_refusal(r, "no result to plot");
+        return;
+      }
+      const auto result = r.json();
+      if (!result.contains("amplitudes")) {
+        std::cerr << "granlab: job " << *id << " is a single run: plot a sweep or an f_c search\n";
+        exit_code = kExitError;
+        return;
+      }
+      const auto runs = client.get("/v1/jobs/" + std::to_string(*id) + "/runs").json()["runs"];
+      const fs::path dir = fs::temp_directory_path() / ("granlab_plot_" + std::to_string(::getpid()));
+      fs::create_directories(dir);
+      const fs::path script = dir / "plot.gp";
+      std::ofstream(script) << plot_script(result, runs, dir, fs::absolute(*out).string());
+      const int rc = std::system(("gnuplot '" + script.string() + "' 2>'" + (dir / "gnuplot.err").string() + "'").c_str());
+      std::string err;
+      if (rc != 0) {
+        std::ifstream e(dir / "gnuplot.err");
+        err.assign(std::istreambuf_iterator<char>(e), {});
+      }
+      fs::remove_all(dir);
+      if (rc != 0) {
+        std::cerr << "granlab: gnuplot failed (exit " << WEXITSTATUS(rc) << ")"
+                  << (WEXITSTATUS(rc) == 127 ? ": gnuplot is not installed (deploy/install-deps.sh installs gnuplot-nox)" : "")
+                  << "\n" << err;
+        exit_code = kExitError;
+        return;
+      }
+      std::cerr << "wrote " << *out << "\n";
+      exit_code = kExitOk;
+    } catch (const std::exception& e) {
+      std::cerr << "granlab: " << e.what() << "\n";
+      exit_code = kExitError;
+    }
+  });
+}
+
+}  // namespace granlab::client
