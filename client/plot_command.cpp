@@ -116,10 +116,12 @@ void add_plot_command(CLI::App& app, int& exit_code) {
   auto server = std::make_shared<std::string>();
   auto id = std::make_shared<long long>(0);
   auto out = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  cmd->add_flag("--json", *json, "print {\"job_id\", \"file\"} on stdout when written");
   cmd->add_option("id", *id, "job id (a sweep or an f_c search)")->required();
   cmd->add_option("-o,--output", *out, "FILE.png or FILE.svg")->required();
   cmd->add_option("--server", *server, "granlabd address");
-  cmd->callback([&exit_code, server, id, out] {
+  cmd->callback([&exit_code, server, id, out, json] {
     try {
       if (!(out->size() > 4 && (out->substr(out->size() - 4) == ".png" || out->substr(out->size() - 4) == ".svg"))) {
         std::cerr << "granlab: --output: got \"" << *out << "\"; allowed: a file name ending in .png or .svg\n";
@@ -158,6 +160,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
         return;
       }
       std::cerr << "wrote " << *out << "\n";
+      if (*json) std::cout << nlohmann::json{{"job_id", *id}, {"file", fs::absolute(*out).string()}}.dump() << "\n";
       exit_code = kExitOk;
     } catch (const std::exception& e) {
       std::cerr << "granlab: " << e.what() << "\n";

@@ -117,13 +117,16 @@ void add_result_commands(CLI::App& app, int& exit_code) {
     auto quantity = std::make_shared<std::string>("time,e_kin,t_gran");
     auto format = std::make_shared<std::string>("csv");
     auto every = std::make_shared<long long>(1);
+    auto json = std::make_shared<bool>(false);
     cmd->add_option("run", *id, "run id (see GET /v1/jobs/{id}/runs)")->required();
+    cmd->add_flag("--json", *json, "the API's JSON (the same as --format json)");
     cmd->add_option("--quantity", *quantity, "comma-separated columns (default time,e_kin,t_gran)");
     cmd->add_option("--format", *format, "csv (default) or json");
     cmd->add_option("--every", *every, "every N-th sample");
     cmd->add_option("--server", *server, "granlabd address");
-    cmd->callback([&exit_code, server, id, quantity, format, every] {
+    cmd->callback([&exit_code, server, id, quantity, format, every, json] {
       try {
+        if (*json) *format = "json";
         DaemonClient client(resolve_server(*server));
         const auto r = client.get("/v1/runs/" + std::to_string(*id) + "/series?quantity=" + *quantity +
                                   "&format=" + *format + "&every=" + std::to_string(*every));

@@ -89,6 +89,15 @@ try:
     rc, _, err = run("cancel", long_id, *server)
     check(rc == 1 and "409" in err, f"cancel again: exit {rc}, the server's words: {err.strip().splitlines()[-1]}")
 
+    rc, out, err = run("fc", "--preset", "ristow1997_quick", "--set", "grains.count=60", "--set",
+                       "channel.length=0.02016", "--set", "run.transient_cycles=0", "--set",
+                       "run.measured_cycles=1", "--amplitude", "30mm", "--tolerance", "10%",
+                       "--max-runs", "12", "--wait", "--json", *server)
+    fc_job = json.loads(out)
+    check(fc_job["kind"] == "fc_search" and fc_job["request"]["amplitude"] == 0.03
+          and fc_job["request"]["tolerance"] == 0.1 and rc == (0 if fc_job["state"] == "succeeded" else 5),
+          f"fc --wait --json: {fc_job['state']}, exit {rc}, {fc_job['progress']['runs_done']} runs")
+
     rc, _, err = run("fc", "--amplitude", "3 parsecs", *server)
     check(rc == 1 and "--amplitude" in err and "parsecs" in err and "cm" in err, f"bad unit: {err.strip()}")
     rc, _, err = run("submit", scene_file, "--amplitude", "3cm", "--frequency", "-1", *server)
