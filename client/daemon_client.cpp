@@ -33,28 +33,56 @@ ServerAddress parse_server_url(const std::string& url, const std::string& source
   return a;
 }
 
-ServerAddress resolve_server(const std::string& flag) {
-  if (!flag.empty()) return parse_server_url(flag, "--server");
-  if (const char* env = std::getenv("GRANLAB_SERVER"); env && *env)
-    return parse_server_url(env, "GRANLAB_SERVER");
-  if (const char* home = std::getenv("HOME")) {
-    const auto path = std::filesystem::path(home) / ".config" / "granlab" / "config.json";
-    std::ifstream in(path);
-    if (in) {
-      nlohmann::json j;
-      try {
-        in >> j;
-      } catch (const nlohmann::json::exception& e) {
-        throw std::invalid_argument(path.string() + ": not JSON (" + e.what() + ")");
-      }
-      if (j.contains("server")) {
-        if (!j["server"].is_string())
-          throw std::invalid_argument(path.string() + ": \"server\" must be a string");
-        return parse_server_url(j["server"], path.string() + ": server");
-      }
-    }
+namespace {
+
+nlohmann::json user_config(std::string& path_text) {
+  const char* home = std::getenv("HOME");
+  if (!home) return nlohmann::json::object();
+  const auto path = std::filesystem::path(home) / ".config" / "granlab" / "config.json";
+  path_text = path.string();
+  std::ifstream in(path);
+  if (!in) return nlohmann::json::object();
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(path_text + ": not JSON (" + e.what() + ")");
   }
-  return {};
+  for (const char* key : {"server", "token_file"})
+    if (j.contains(key) && !j[key].is_string())
+      throw std::invalid_argument(path_text + ": \"" + key + "\" must be a string");
+  return j;
+}
+
+std::string read_token(const std::string& path, const std::string& source) {
+  std::ifstream in(path);
+  std::string token;
+  if (!in || !std::getline(in, token) || token.empty())
+    throw std::invalid_argument(source + ": cannot read a token from " + path);
+  return token;
+}
+
+}  // namespace
+
+ServerAddress resolve_server(const std::string& flag, const std::string& token_file) {
+  std::string config_path;
+  const nlohmann::json config = user_config(config_path);
+  ServerAddress a;
+  if (!flag.empty())
+    a = parse_server_url(flag, "--server");
+  else if (const char* env = std::getenv("GRANLAB_SERVER"); env && *env)
+    a = parse_server_url(env, "GRANLAB_SERVER");
+  else if (config.contains("server"))
+    a = parse_server_url(config["server"], config_path + ": server");
+  if (!token_file.empty())
+    a.token = read_token(token_file, "--token-file");
+  else if (const char* f = std::getenv("GRANLAB_TOKEN_FILE"); f && *f)
+    a.token = read_token(f, "GRANLAB_TOKEN_FILE");
+  else if (const char* t = std::getenv("GRANLAB_TOKEN"); t && *t)
+    a.token = t;
+  else if (config.contains("token_file"))
+    a.token = read_token(config["token_file"], config_path + ": token_file");
+  return a;
 }
 
 nlohmann::json ApiReply::json() const { return nlohmann::json::parse(body); }
@@ -85,6 +113,7 @@ ApiReply DaemonClient::send(const std::string& method, const std::string& target
   http::request<http::string_body> req{http::string_to_verb(method), target, 11};
   req.set(http::field::host, address_.host);
   req.set(http::field::user_agent, "granlab");
+  if (!address_.token.empty()) req.set(http::field::authorization, "Bearer " + address_.token);
   if (!body.empty()) {
     req.set(http::field::content_type, "application/json");
     req.body() = body;

@@ -12,11 +12,14 @@ namespace granlab::client {
 struct ServerAddress {
   std::string host = "127.0.0.1";
   std::string port = "8765";
+  std::string token;  // sent as "Authorization: Bearer <token>" when not empty
   std::string url() const { return "http://" + host + ":" + port; }
 };
 
 // Throws std::invalid_argument naming the source when the address is not http://HOST[:PORT].
-ServerAddress resolve_server(const std::string& flag);
+// The token, likewise: --token-file > GRANLAB_TOKEN_FILE > GRANLAB_TOKEN > "token_file" in
+// the config file (a file is preferred: a token in the environment shows in `ps e`).
+ServerAddress resolve_server(const std::string& flag, const std::string& token_file = "");
 ServerAddress parse_server_url(const std::string& url, const std::string& source);
 
 struct ApiReply {

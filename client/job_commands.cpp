@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "connection_options.hpp"
 #include "exit_codes.hpp"
 #include "input_text.hpp"
 #include "job_follow.hpp"
@@ -15,13 +16,12 @@ namespace granlab::client {
 namespace {
 
 struct Common {
-  std::string server;
+  ConnectionOptions connection;
   bool json = false;
 };
 
 void add_common(CLI::App* cmd, Common& c) {
-  cmd->add_option("--server", c.server, "granlabd address (default: GRANLAB_SERVER, "
-                                        "~/.config/granlab/config.json, http://127.0.0.1:8765)");
+  c.connection.add_to(cmd);
   cmd->add_flag("--json", c.json, "print the API's JSON");
 }
 
@@ -97,7 +97,7 @@ void add_scene_options(CLI::App* cmd, SceneOptions& s) {
 
 // Submits a job body; prints the id (or the job JSON) and follows it with --wait.
 int submit_body(const Common& c, const nlohmann::json& body, bool wait) {
-  DaemonClient client(resolve_server(c.server));
+  DaemonClient client(c.connection.resolve());
   const auto r = client.post("/v1/jobs", body);
   if (r.status != 202) return report_server_refusal(r, "job refused");
   const auto job = r.json();
@@ -188,7 +188,7 @@ void add_job_commands(CLI::App& app, int& exit_code) {
     cmd->add_option("--limit", *limit, "at most this many (default 20)");
     cmd->callback([&exit_code, c, state, limit] {
       guarded(exit_code, [&] {
-        DaemonClient client(resolve_server(c->server));
+        DaemonClient client(c->connection.resolve());
         std::string target = "/v1/jobs?limit=" + std::to_string(*limit);
         if (!state->empty()) target += "&state=" + *state;
         const auto r = client.get(target);
@@ -227,7 +227,7 @@ void add_job_commands(CLI::App& app, int& exit_code) {
     if (n == "wait" || n == "watch") cmd->add_option("--timeout", *timeout, "give up after 90s, 30m, 2h (exit 3)");
     cmd->callback([&exit_code, c, id, timeout, n] {
       guarded(exit_code, [&] {
-        DaemonClient client(resolve_server(c->server));
+        DaemonClient client(c->connection.resolve());
         const std::string path = "/v1/jobs/" + std::to_string(*id);
         if (n == "show" || n == "cancel") {
           const auto r = n == "show" ? client.get(path) : client.post(path + "/cancel", nlohmann::json::object());

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "daemon_client.hpp"
+#include "connection_options.hpp"
 #include "exit_codes.hpp"
 #include "job_commands.hpp"
 #include "server_reply_output.hpp"
@@ -113,14 +114,14 @@ std::string plot_script(const nlohmann::json& result, const nlohmann::json& runs
 
 void add_plot_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("plot", "plot a job: points, f_c, exponent fits, scaling (needs gnuplot)");
-  auto server = std::make_shared<std::string>();
+  auto server = std::make_shared<ConnectionOptions>();
   auto id = std::make_shared<long long>(0);
   auto out = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   cmd->add_flag("--json", *json, "print {\"job_id\", \"file\"} on stdout when written");
   cmd->add_option("id", *id, "job id (a sweep or an f_c search)")->required();
   cmd->add_option("-o,--output", *out, "FILE.png or FILE.svg")->required();
-  cmd->add_option("--server", *server, "granlabd address");
+  server->add_to(cmd);
   cmd->callback([&exit_code, server, id, out, json] {
     try {
       if (!(out->size() > 4 && (out->substr(out->size() - 4) == ".png" || out->substr(out->size() - 4) == ".svg"))) {
@@ -128,7 +129,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
         exit_code = kExitError;
         return;
       }
-      DaemonClient client(resolve_server(*server));
+      DaemonClient client(server->resolve());
       const auto r = client.get("/v1/jobs/" + std::to_string(*id) + "/result");
       if (!r.ok()) {
         exit_code = report_server_refusal(r, "no result to plot");

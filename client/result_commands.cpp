@@ -6,6 +6,7 @@
 
 #include "job_commands.hpp"
 #include "daemon_client.hpp"
+#include "connection_options.hpp"
 #include "exit_codes.hpp"
 #include "paper_values.hpp"
 #include "server_reply_output.hpp"
@@ -82,15 +83,15 @@ void print_result(const nlohmann::json& r, const nlohmann::json& job) {
 void add_result_commands(CLI::App& app, int& exit_code) {
   {
     auto* cmd = app.add_subcommand("result", "a job's result: f_c, exponents, scaling, cost");
-    auto server = std::make_shared<std::string>();
+    auto server = std::make_shared<ConnectionOptions>();
     auto json = std::make_shared<bool>(false);
     auto id = std::make_shared<long long>(0);
     cmd->add_option("id", *id, "job id")->required();
-    cmd->add_option("--server", *server, "granlabd address");
+    server->add_to(cmd);
     cmd->add_flag("--json", *json, "print the API's JSON");
     cmd->callback([&exit_code, server, json, id] {
       try {
-        DaemonClient client(resolve_server(*server));
+        DaemonClient client(server->resolve());
         const auto r = client.get("/v1/jobs/" + std::to_string(*id) + "/result");
         if (!r.ok()) {
           exit_code = report_server_refusal(r, "no result");
@@ -112,7 +113,7 @@ void add_result_commands(CLI::App& app, int& exit_code) {
   }
   {
     auto* cmd = app.add_subcommand("series", "a run's time series, for scripts and spreadsheets");
-    auto server = std::make_shared<std::string>();
+    auto server = std::make_shared<ConnectionOptions>();
     auto id = std::make_shared<long long>(0);
     auto quantity = std::make_shared<std::string>("time,e_kin,t_gran");
     auto format = std::make_shared<std::string>("csv");
@@ -123,11 +124,11 @@ void add_result_commands(CLI::App& app, int& exit_code) {
     cmd->add_option("--quantity", *quantity, "comma-separated columns (default time,e_kin,t_gran)");
     cmd->add_option("--format", *format, "csv (default) or json");
     cmd->add_option("--every", *every, "every N-th sample");
-    cmd->add_option("--server", *server, "granlabd address");
+    server->add_to(cmd);
     cmd->callback([&exit_code, server, id, quantity, format, every, json] {
       try {
         if (*json) *format = "json";
-        DaemonClient client(resolve_server(*server));
+        DaemonClient client(server->resolve());
         const auto r = client.get("/v1/runs/" + std::to_string(*id) + "/series?quantity=" + *quantity +
                                   "&format=" + *format + "&every=" + std::to_string(*every));
         if (!r.ok()) {
@@ -146,13 +147,13 @@ void add_result_commands(CLI::App& app, int& exit_code) {
     auto* server_cmd = app.add_subcommand("server", "the daemon itself");
     server_cmd->require_subcommand(1);
     auto* cmd = server_cmd->add_subcommand("status", "health, version, workers, queue");
-    auto server = std::make_shared<std::string>();
+    auto server = std::make_shared<ConnectionOptions>();
     auto json = std::make_shared<bool>(false);
-    cmd->add_option("--server", *server, "granlabd address");
+    server->add_to(cmd);
     cmd->add_flag("--json", *json, "print the API's JSON");
     cmd->callback([&exit_code, server, json] {
       try {
-        DaemonClient client(resolve_server(*server));
+        DaemonClient client(server->resolve());
         const auto r = client.get("/v1/health");
         const auto h = r.json();
         if (*json) {

@@ -23,19 +23,20 @@ void apply_config_json(DaemonConfig& c, const nlohmann::json& j, const std::stri
   if (r.has("workers")) r.integer("workers", c.workers);
   if (r.has("http_threads")) r.integer("http_threads", c.http_threads);
   if (r.has("log_level")) r.string("log_level", c.log_level);
+  if (r.has("token_file")) r.string("token_file", c.token_file);
   if (r.has("body_limit")) {
     int bytes = 0;
     r.integer("body_limit", bytes);
     c.body_limit = std::size_t(std::max(0, bytes));
   }
-  static const char* known[] = {"bind", "port", "database", "workers", "http_threads", "log_level",
-                                "body_limit"};
+  static const char* known[] = {"bind",      "port",       "database",  "workers",
+                                "http_threads", "log_level", "body_limit", "token_file"};
   if (j.is_object())
     for (const auto& [key, value] : j.items())
       if (std::find(std::begin(known), std::end(known), key) == std::end(known))
         errors.push_back({key, value.dump(),
                           "no such setting (known: bind, port, database, workers, http_threads, "
-                          "log_level, body_limit)"});
+                          "log_level, body_limit, token_file)"});
   for (auto& e : errors) e.allowed += " (in " + source + ")";
   if (!errors.empty()) throw InvalidInput(errors);
 }
@@ -54,6 +55,7 @@ void apply_environment(DaemonConfig& c, const std::function<const char*(const ch
   };
   if (const char* v = env("GRANLAB_BIND")) c.bind = v;
   if (const char* v = env("GRANLAB_DATABASE")) c.database = v;
+  if (const char* v = env("GRANLAB_TOKEN_FILE")) c.token_file = v;
   integer("GRANLAB_PORT", c.port);
   integer("GRANLAB_WORKERS", c.workers);
   integer("GRANLAB_HTTP_THREADS", c.http_threads);

@@ -1,6 +1,6 @@
 // granlabd's settings. Precedence, lowest first: built-in defaults (work on a laptop), the
 // JSON file of --config, the environment (GRANLAB_BIND, GRANLAB_PORT, GRANLAB_DATABASE,
-// GRANLAB_WORKERS, GRANLAB_HTTP_THREADS), then command-line flags.
+// GRANLAB_WORKERS, GRANLAB_HTTP_THREADS, GRANLAB_TOKEN_FILE), then command-line flags.
 #pragma once
 
 #include <cstdint>
@@ -21,6 +21,7 @@ struct DaemonConfig {
   std::size_t body_limit = 1 << 20;
   std::string port_file;  // write the bound port here once listening (tests, scripts)
   std::string log_level = "info";
+  std::string token_file;  // when set, clients must send its token (see ApiInfo::token)
 
   int resolved_workers() const;
 };

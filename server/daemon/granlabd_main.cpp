@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
   app.add_option("--http-threads", flags.http_threads, "HTTP I/O threads (default 2)");
   app.add_option("--port-file", flags.port_file, "write the bound port to this file");
   app.add_option("--log-level", flags.log_level, "trace, debug, info, warn, error");
+  app.add_option("--token-file", flags.token_file,
+                 "require the token in this file from every client (Authorization: Bearer)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -75,6 +77,7 @@ int main(int argc, char** argv) {
     if (app.count("--http-threads")) config.http_threads = flags.http_threads;
     if (app.count("--port-file")) config.port_file = flags.port_file;
     if (app.count("--log-level")) config.log_level = flags.log_level;
+    if (app.count("--token-file")) config.token_file = flags.token_file;
     check_config(config);
   } catch (const InvalidInput& e) {
     return refuse_config(e);
@@ -97,7 +100,14 @@ int main(int argc, char** argv) {
     JobStore jobs(db);
     SeriesStore series(db);
     JobService service(jobs, series, config.resolved_workers());
-    ApiHandler api(service, jobs, series, db, {GRANLAB_VERSION, config.database});
+    std::string token;
+    if (!config.token_file.empty()) {
+      std::ifstream in(config.token_file);
+      if (!in) throw std::runtime_error("cannot read --token-file " + config.token_file);
+      std::getline(in, token);
+      if (token.empty()) throw std::runtime_error("--token-file " + config.token_file + " is empty");
+    }
+    ApiHandler api(service, jobs, series, db, {GRANLAB_VERSION, config.database, token});
     HttpServerOptions http;
     http.bind = config.bind;
     http.port = std::uint16_t(config.port);

@@ -115,6 +115,21 @@ try:
     check(rc == 0 and "3  wait --timeout" in out, "help exit-codes")
 finally:
     d.stop()
+# A daemon that wants a token: without it exit 4, with --token-file or GRANLAB_TOKEN_FILE it works.
+token_file = os.path.join(tmp, "token")
+open(token_file, "w").write("lab-token-123\n")
+d2 = Daemon(build, extra_args=["--token-file", token_file]).start()
+server2 = ["--server", f"http://127.0.0.1:{d2.port}"]
+try:
+    rc, _, err = run("jobs", *server2)
+    check(rc == 4 and "401" in err, f"no token: exit {rc} (auth refused)")
+    rc, _, _ = run("jobs", "--token-file", token_file, *server2)
+    check(rc == 0, "--token-file: accepted")
+    rc, _, _ = run("jobs", *server2, env={"GRANLAB_TOKEN_FILE": token_file})
+    check(rc == 0, "GRANLAB_TOKEN_FILE: accepted")
+finally:
+    d2.stop()
+
 rc, _, err = run("jobs", *server)
 check(rc == 1 and "no granlabd at" in err and err.count("\n") == 1, f"a stopped daemon: one line: {err.strip()}")
 finish()

@@ -19,8 +19,10 @@ struct Api {
   JobStore jobs{db};
   SeriesStore series{db};
   JobService service{jobs, series, 2};
-  ApiHandler api{service, jobs, series, db, {"test", tmp.path()}};
-  Api() { service.start(); }
+  ApiHandler api;
+  explicit Api(std::string token = "") : api{service, jobs, series, db, {"test", tmp.path(), std::move(token)}} {
+    service.start();
+  }
 
   HttpResponse call(const std::string& method, const std::string& target, const json& body = nullptr) {
     HttpRequest r;
@@ -186,6 +188,25 @@ TEST(ApiHandler, UnknownPathsMethodsAndIds) {
   const auto m = a.call("GET", "/metrics");
   EXPECT_NE(m.body.find("granlab_workers 2"), std::string::npos) << m.body;
   EXPECT_NE(m.body.find("granlab_queue_runs 0"), std::string::npos) << m.body;
+}
+
+TEST(ApiHandler, TokenIsRequiredWhenConfigured) {
+  Api a("s3cret-token");
+  EXPECT_EQ(a.call("GET", "/v1/health").status, 200);  // liveness stays open to probes
+  EXPECT_EQ(a.call("GET", "/v1/openapi.json").status, 200);
+  HttpResponse r = a.call("GET", "/v1/jobs");
+  EXPECT_EQ(r.status, 401);
+  EXPECT_EQ(r.headers.at(0), (std::pair<std::string, std::string>{"WWW-Authenticate", "Bearer"}));
+  HttpRequest req;
+  req.method = "GET";
+  req.target = "/v1/jobs";
+  req.authorization = "Bearer s3cret-tokeX";
+  EXPECT_EQ(a.api.handle(req).status, 401);
+  req.authorization = "Bearer s3cret-token";
+  EXPECT_EQ(a.api.handle(req).status, 200);
+  req.target = "/metrics";
+  req.authorization = "";
+  EXPECT_EQ(a.api.handle(req).status, 401);
 }
 
 TEST(ApiHandler, ListIsPaginatedNewestFirst) {

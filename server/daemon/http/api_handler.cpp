@@ -80,7 +80,29 @@ HttpResponse ApiHandler::handle(const HttpRequest& req) {
   return r;
 }
 
+namespace {
+// Compares in a time that does not depend on where the texts differ (only on the length).
+bool same_secret(const std::string& given, const std::string& token) {
+  if (given.size() != token.size()) return false;
+  unsigned char diff = 0;
+  for (std::size_t i = 0; i < token.size(); ++i) diff |= (unsigned char)(given[i] ^ token[i]);
+  return diff == 0;
+}
+}  // namespace
+
 HttpResponse ApiHandler::dispatch(const HttpRequest& req, const RequestTarget& t) {
+  if (!info_.token.empty() && t.path != "/v1/health" && t.path != "/v1/openapi.json") {
+    const std::string prefix = "Bearer ";
+    const bool given = req.authorization.rfind(prefix, 0) == 0;
+    if (!given || !same_secret(req.authorization.substr(prefix.size()), info_.token)) {
+      HttpResponse r = problem(401, "unauthorized",
+                               given ? "the bearer token is not this server's"
+                                     : "this server needs \"Authorization: Bearer <token>\" "
+                                       "(granlab: --token-file or GRANLAB_TOKEN_FILE)");
+      r.headers.emplace_back("WWW-Authenticate", "Bearer");
+      return r;
+    }
+  }
   // Match the path against the route patterns; {id} takes a positive integer.
   std::vector<const char*> allowed;
   for (const Route& route : routes()) {

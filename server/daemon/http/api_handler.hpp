@@ -19,6 +19,9 @@ namespace granlab::daemon {
 struct ApiInfo {
   std::string version;  // granlabd's
   std::string database;
+  // When not empty, every request but GET /v1/health and /v1/openapi.json must carry
+  // "Authorization: Bearer <token>".
+  std::string token;
 };
 
 class ApiHandler {

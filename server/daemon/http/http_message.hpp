@@ -14,6 +14,7 @@ struct HttpRequest {
   std::string method;  // "GET", "POST", ...
   std::string target;  // path and query, as sent
   std::string content_type;
+  std::string authorization;  // the Authorization header, as sent
   std::string body;
   bool wait_expired = false;  // a long poll whose wait is over: answer now, even if empty
 };

@@ -59,6 +59,7 @@ class Session : public std::enable_shared_from_this<Session> {
     request_.method = std::string(msg.method_string());
     request_.target = std::string(msg.target());
     request_.content_type = std::string(msg[http::field::content_type]);
+    request_.authorization = std::string(msg[http::field::authorization]);
     request_.body = msg.body();
     request_.wait_expired = false;
     keep_alive_ = msg.keep_alive();

@@ -8,6 +8,7 @@ namespace {
 std::string type_for(int status) {
   switch (status) {
     case 400: return "https://granlab.invalid/problems/bad-request";
+    case 401: return "https://granlab.invalid/problems/unauthorized";
     case 404: return "https://granlab.invalid/problems/not-found";
     case 405: return "https://granlab.invalid/problems/method-not-allowed";
     case 409: return "https://granlab.invalid/problems/conflict";
