@@ -1,5 +1,6 @@
 #include "daemon_client.hpp"
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -86,6 +87,21 @@ ServerAddress resolve_server(const std::string& flag, const std::string& token_f
 }
 
 nlohmann::json ApiReply::json() const { return nlohmann::json::parse(body); }
+
+std::string url_encode(const std::string& s) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out;
+  for (unsigned char ch : s) {
+    if (std::isalnum(ch) || ch == '-' || ch == '_' || ch == '.' || ch == '~' || ch == ',') {
+      out += char(ch);
+    } else {
+      out += '%';
+      out += hex[ch >> 4];
+      out += hex[ch & 15];
+    }
+  }
+  return out;
+}
 
 DaemonClient::DaemonClient(ServerAddress address, int timeout_seconds)
     : address_(std::move(address)), timeout_seconds_(timeout_seconds) {}

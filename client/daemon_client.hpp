@@ -36,6 +36,20 @@ class DaemonUnreachable : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The server answered, but not with success (a command that cannot show the refusal in its
+// own words throws this; 401/403 map to the "auth refused" exit code).
+class ServerRefused : public std::runtime_error {
+ public:
+  ServerRefused(int status, const std::string& what) : std::runtime_error(what), status_(status) {}
+  int status() const { return status_; }
+
+ private:
+  int status_;
+};
+
+// Percent-encodes a query value (CLI input goes into URLs).
+std::string url_encode(const std::string& s);
+
 class DaemonClient {
  public:
   explicit DaemonClient(ServerAddress address, int timeout_seconds = 90);

@@ -34,6 +34,9 @@ void guarded(int& exit_code, Fn&& fn) {
     std::cerr << "granlab: refused:\n";
     for (const auto& fe : e.errors()) std::cerr << "  " << fe.message() << "\n";
     exit_code = kExitError;
+  } catch (const ServerRefused& e) {
+    std::cerr << "granlab: " << e.what() << "\n";
+    exit_code = e.status() == 401 || e.status() == 403 ? kExitAuth : kExitError;
   } catch (const DaemonUnreachable& e) {
     std::cerr << "granlab: " << e.what() << "\n";
     exit_code = kExitError;
@@ -190,7 +193,7 @@ void add_job_commands(CLI::App& app, int& exit_code) {
       guarded(exit_code, [&] {
         DaemonClient client(c->connection.resolve());
         std::string target = "/v1/jobs?limit=" + std::to_string(*limit);
-        if (!state->empty()) target += "&state=" + *state;
+        if (!state->empty()) target += "&state=" + url_encode(*state);
         const auto r = client.get(target);
         if (!r.ok()) return report_server_refusal(r, "cannot list jobs");
         const auto body = r.json();

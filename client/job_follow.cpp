@@ -73,8 +73,9 @@ std::optional<nlohmann::json> follow_job(DaemonClient& client, long long id, Fol
   for (;;) {
     const auto reply = client.get("/v1/jobs/" + std::to_string(id) + "/events?after=" +
                                   std::to_string(after) + "&wait=2");
-    if (!reply.ok()) throw std::runtime_error("following job " + std::to_string(id) + ": HTTP " +
-                                              std::to_string(reply.status) + " " + reply.body);
+    if (!reply.ok())
+      throw ServerRefused(reply.status, "following job " + std::to_string(id) + ": HTTP " +
+                                            std::to_string(reply.status) + " " + reply.body);
     const auto body = reply.json();
     job = body["job"];
     after = body["last_event_id"];

@@ -58,7 +58,8 @@ std::string plot_script(const nlohmann::json& result, const nlohmann::json& runs
     const std::string label = std::to_string(int(std::lround(a0 * 1000))) + " mm";
     std::ofstream pts(dir / ("points" + tag + ".dat"));
     for (const auto& r : runs)
-      if (r["state"] == "succeeded" && r["amplitude"].get<double>() == a0)
+      if (r["state"] == "succeeded" && r["amplitude"].get<double>() == a0 && !r["e_kin"].is_null() &&
+          !r["t_gran"].is_null())
         pts << r["frequency"].get<double>() << " " << r["e_kin"]["value"].get<double>() << " "
             << sigma_or_zero(r["e_kin"]) << " " << r["t_gran"]["value"].get<double>() << " "
             << sigma_or_zero(r["t_gran"]) << "\n";

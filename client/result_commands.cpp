@@ -129,8 +129,9 @@ void add_result_commands(CLI::App& app, int& exit_code) {
       try {
         if (*json) *format = "json";
         DaemonClient client(server->resolve());
-        const auto r = client.get("/v1/runs/" + std::to_string(*id) + "/series?quantity=" + *quantity +
-                                  "&format=" + *format + "&every=" + std::to_string(*every));
+        const auto r = client.get("/v1/runs/" + std::to_string(*id) + "/series?quantity=" +
+                                  url_encode(*quantity) + "&format=" + url_encode(*format) +
+                                  "&every=" + std::to_string(*every));
         if (!r.ok()) {
           exit_code = report_server_refusal(r, "no series");
           return;
@@ -156,10 +157,15 @@ void add_result_commands(CLI::App& app, int& exit_code) {
         DaemonClient client(server->resolve());
         const auto r = client.get("/v1/health");
         const auto h = r.json();
+        const auto m = client.get("/metrics");
+        if (m.status == 401 || m.status == 403) {
+          exit_code = report_server_refusal(m, "server status");
+          return;
+        }
         if (*json) {
           std::cout << h.dump(2) << "\n";
         } else {
-          const std::string metrics = client.get("/metrics").body;
+          const std::string metrics = m.body;
           const auto value = [&](const std::string& name) {
             const auto at = metrics.find("\n" + name + " ");
             return at == std::string::npos ? std::string("?")

@@ -48,8 +48,8 @@ void apply_environment(DaemonConfig& c, const std::function<const char*(const ch
     if (!v) return;
     char* end = nullptr;
     const long n = std::strtol(v, &end, 10);
-    if (*v == '\0' || *end != '\0')
-      errors.push_back({name, std::string("\"") + v + "\"", "an integer"});
+    if (*v == '\0' || *end != '\0' || n < -1000000 || n > 1000000)
+      errors.push_back({name, std::string("\"") + v + "\"", "an integer (see the setting's range)"});
     else
       out = int(n);
   };

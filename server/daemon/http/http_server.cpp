@@ -54,7 +54,19 @@ class Session : public std::enable_shared_from_this<Session> {
       keep_alive_ = false;
       return write(r);
     }
-    if (ec) return;  // timeout or reset: the stream closes with the session
+    if (ec == beast::error::timeout || ec == asio::error::connection_reset ||
+        ec == asio::error::eof || ec == asio::error::operation_aborted)
+      return;  // the stream closes with the session
+    if (ec) {
+      // A request Beast cannot parse (bad target, bad header): say so, then close.
+      HttpResponse r;
+      r.status = 400;
+      r.content_type = "application/problem+json";
+      r.body = R"({"type":"https://granlab.invalid/problems/bad-request","title":"malformed request","status":400,"detail":")" +
+               ec.message() + R"("})";
+      keep_alive_ = false;
+      return write(r);
+    }
     const auto& msg = parser_->get();
     request_.method = std::string(msg.method_string());
     request_.target = std::string(msg.target());
@@ -69,7 +81,18 @@ class Session : public std::enable_shared_from_this<Session> {
   }
 
   void respond() {
-    HttpResponse r = handler_(request_);
+    HttpResponse r;
+    try {
+      r = handler_(request_);
+    } catch (const std::exception& e) {
+      // The handler answers every error itself; this is the last line, so an I/O thread
+      // never dies of one.
+      spdlog::error("request {} {}: {}", request_.method, request_.target, e.what());
+      r = HttpResponse{};
+      r.status = 500;
+      r.content_type = "application/problem+json";
+      r.body = R"({"type":"about:blank","title":"internal error","status":500})";
+    }
     if (r.retry_until) {
       // A long poll: ask again every 100 ms until the first answer's deadline.
       if (!deadline_) deadline_ = r.retry_until;
@@ -126,6 +149,7 @@ struct HttpServer::Impl {
   Handler handler;
   asio::io_context ioc;
   tcp::acceptor acceptor{asio::make_strand(ioc)};
+  asio::steady_timer accept_backoff{acceptor.get_executor()};
   std::vector<std::thread> threads;
   bool stopped = false;
 
@@ -133,11 +157,16 @@ struct HttpServer::Impl {
     acceptor.async_accept(asio::make_strand(ioc), [this](beast::error_code ec, tcp::socket s) {
       if (ec == asio::error::operation_aborted || !acceptor.is_open()) return;
       if (ec) {
-        // Out of file descriptors and the like: log and keep accepting.
-        spdlog::warn("accept failed: {}", ec.message());
-      } else {
-        std::make_shared<Session>(std::move(s), handler, opt)->run();
+        // Out of file descriptors and the like: log, wait a little (not to spin a core on a
+        // condition that lasts), keep accepting.
+        spdlog::warn("accept failed: {}; retrying in 100 ms", ec.message());
+        accept_backoff.expires_after(std::chrono::milliseconds(100));
+        accept_backoff.async_wait([this](beast::error_code) {
+          if (acceptor.is_open()) accept();
+        });
+        return;
       }
+      std::make_shared<Session>(std::move(s), handler, opt)->run();
       accept();
     });
   }

@@ -29,7 +29,7 @@ HttpResponse problem(int status, const std::string& title, const std::string& de
                           {"title", title},
                           {"status", status},
                           {"detail", detail}}
-               .dump();
+               .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   return r;
 }
 
@@ -50,7 +50,7 @@ HttpResponse validation_problem(int status, const std::string& title,
                           {"status", status},
                           {"detail", detail},
                           {"errors", list}}
-               .dump();
+               .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   return r;
 }
 

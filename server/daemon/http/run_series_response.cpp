@@ -31,8 +31,8 @@ HttpResponse ApiHandler::run_series(std::int64_t id, const RequestTarget& t) {
       for (const auto& c : split_list(v)) {
         if (std::find(known.begin(), known.end(), c) == known.end())
           errors.push_back({"quantity", "\"" + c + "\"", "a comma-separated list of " + known_list});
-        else
-          q.columns.push_back(c);
+        else if (std::find(q.columns.begin(), q.columns.end(), c) == q.columns.end())
+          q.columns.push_back(c);  // each once: at most one prepared statement per column set
       }
     } else if (key == "every") {
       std::int64_t n = 0;

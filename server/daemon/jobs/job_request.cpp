@@ -121,8 +121,10 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
           exponent_points > 20)
         errors.push_back({"exponent_points", nlohmann::json(exponent_points).dump(),
                           "an integer from 0 to 20"});
-      r.max_runs = int(max_runs);
-      r.exponent_points = int(exponent_points);
+      if (errors.empty()) {  // converted only once known to be in range
+        r.max_runs = int(max_runs);
+        r.exponent_points = int(exponent_points);
+      }
       break;
   }
   // Fields the kind does not take are refused by name rather than silently ignored.

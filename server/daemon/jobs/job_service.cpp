@@ -99,15 +99,40 @@ void JobService::shutdown() {
 }
 
 void JobService::execute(const RunTask& task, const std::atomic<bool>& cancel) {
+  try {
+    run_task(task, cancel);
+  } catch (const std::exception& e) {
+    // The store failed (disk full, I/O error). Record the run as failed if it still can, so
+    // the job ends with the reason instead of waiting; else the next start requeues it.
+    spdlog::error("job={} run={}: storage error: {}", task.job_id, task.run_id, e.what());
+    try {
+      RunOutcome failed;
+      failed.state = RunState::failed;
+      failed.error = std::string("storage error: ") + e.what();
+      jobs_.finish_run(task.run_id, failed);
+      after_run(task.job_id);
+    } catch (const std::exception& again) {
+      spdlog::error("job={} run={} left for the next start to requeue: {}", task.job_id,
+                    task.run_id, again.what());
+    }
+  }
+}
+
+bool JobService::reuse_stored(const RunRecord& run) {
+  const auto cached = jobs_.cached_run(run.scene_hash, run.engine_version);
+  if (!cached) return false;
+  if (jobs_.reuse_run(run.id, *cached)) {
+    spdlog::info("job={} run={} served from the stored result of run {}", run.job_id, run.id,
+                 cached->id);
+    after_run(run.job_id);
+  }
+  return true;
+}
+
+void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) {
   const auto run = jobs_.run(task.run_id);
   if (!run || run->state != RunState::queued) return;  // cancelled while it waited
-  if (auto cached = jobs_.cached_run(run->scene_hash, run->engine_version)) {
-    if (!jobs_.reuse_run(run->id, *cached)) return;
-    spdlog::info("job={} run={} served from the stored result of run {}", run->job_id, run->id,
-                 cached->id);
-    after_run(run->job_id);
-    return;
-  }
+  if (reuse_stored(*run)) return;
   {
     std::lock_guard lock(live_mutex_);
     const auto it = in_flight_.find(run->scene_hash);
@@ -132,17 +157,25 @@ void JobService::execute(const RunTask& task, const std::atomic<bool>& cancel) {
       for (const auto& t : waiting) s.pool_.push(t);
     }
   } release{*this, run->scene_hash};
-  try {
-    jobs_.start_run(run->id);
-  } catch (const std::exception&) {
-    return;  // cancelled between the two reads
-  }
-  spdlog::info("job={} run={} started: A0 = {} m, f = {} Hz, {:.3g} steps planned", run->job_id,
-               run->id, run->amplitude, run->frequency, run->planned_steps);
+  // An identical run may have ended between the first look and the claim above.
+  if (reuse_stored(*run)) return;
+  // Live before it starts and until its end is stored: an ended job's body is kept only when
+  // no engine of it is live, so it never misses a stopping run's steps.
+  struct LiveEntry {
+    JobService& s;
+    std::int64_t id;
+    ~LiveEntry() {
+      std::lock_guard lock(s.live_mutex_);
+      s.live_.erase(id);
+    }
+  } live{*this, run->id};
   {
     std::lock_guard lock(live_mutex_);
     live_[run->id] = {run->job_id, 0, std::chrono::steady_clock::now()};
   }
+  if (!jobs_.start_run(run->id)) return;  // cancelled between the two reads
+  spdlog::info("job={} run={} started: A0 = {} m, f = {} Hz, {:.3g} steps planned", run->job_id,
+               run->id, run->amplitude, run->frequency, run->planned_steps);
   RunOutcome out;
   std::int64_t counted = 0;
   try {
@@ -183,10 +216,6 @@ void JobService::execute(const RunTask& task, const std::atomic<bool>& cancel) {
     out.state = RunState::failed;
     out.error = std::string("engine error: ") + e.what();
   }
-  {
-    std::lock_guard lock(live_mutex_);
-    live_.erase(run->id);
-  }
   if (out.state == RunState::cancelled && pool_.stopping()) {
     jobs_.requeue_run(run->id, "granlabd stopped while it ran");
     spdlog::info("job={} run={} interrupted by shutdown; requeued", run->job_id, run->id);
@@ -201,6 +230,14 @@ void JobService::execute(const RunTask& task, const std::atomic<bool>& cancel) {
 
 void JobService::after_run(std::int64_t job_id) {
   std::lock_guard plan(plan_mutex_);
+  try {
+    decide(job_id);
+  } catch (const std::exception& e) {
+    spdlog::error("job={}: cannot record its next step: {}", job_id, e.what());
+  }
+}
+
+void JobService::decide(std::int64_t job_id) {
   const auto job = jobs_.job(job_id);
   if (!job || is_terminal(job->state)) return;
   const auto runs = jobs_.runs(job_id);

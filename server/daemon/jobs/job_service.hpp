@@ -63,7 +63,10 @@ class JobService {
 
  private:
   void execute(const RunTask& task, const std::atomic<bool>& cancel);
-  void after_run(std::int64_t job_id);
+  void run_task(const RunTask& task, const std::atomic<bool>& cancel);
+  bool reuse_stored(const RunRecord& run);  // true: the run took (or lost) a stored result
+  void after_run(std::int64_t job_id);      // the job's next step, under plan_mutex_
+  void decide(std::int64_t job_id);
   void finish(const JobRecord& job, const JobRequest& req, const std::vector<RunRecord>& runs);
   void queue_runs(const std::vector<RunRecord>& runs);
 

@@ -50,7 +50,9 @@ sqlite3_stmt* Connection::raw_statement(const std::string& sql) {
 }
 
 void Connection::release() {
-  for (auto& [sql, s] : statements_) s->reset();
+  // tryReset: reset() throws when the statement's last step failed, and release() runs in
+  // destructors (a throw there would end the process).
+  for (auto& [sql, s] : statements_) s->tryReset();
   for (auto& [sql, s] : raw_statements_) sqlite3_reset(s.get());
 }
 
@@ -64,12 +66,10 @@ void Database::Transaction::commit() {
 }
 Database::Transaction::~Transaction() {
   if (done) return;
-  try {
-    c.release();
-    c.prepared("ROLLBACK").exec();
-  } catch (...) {
-    // Rollback fails only when SQLite already rolled back on its own (e.g. a full disk).
-  }
+  c.release();
+  // Whatever failed, the writer must leave the transaction, or every later BEGIN fails.
+  sqlite3* h = c.db().getHandle();
+  if (!sqlite3_get_autocommit(h)) sqlite3_exec(h, "ROLLBACK", nullptr, nullptr, nullptr);
 }
 
 Database::Lease::Lease(Database& db) : d(db) {

@@ -176,9 +176,19 @@ std::vector<RunRecord> JobStore::add_runs(std::int64_t job_id, const std::vector
   });
 }
 
-void JobStore::start_run(std::int64_t run_id) {
-  db_.write([&](Connection& c) {
+bool JobStore::start_run(std::int64_t run_id) {
+  return db_.write([&](Connection& c) {
     const std::string now = utc_now();
+    auto& q = c.prepared(
+        "UPDATE runs SET state = 'running', started = ? WHERE id = ? AND state = 'queued' "
+        "RETURNING job_id");
+    q.bind(1, now);
+    q.bind(2, run_id);
+    if (!q.executeStep()) return false;
+    const std::int64_t job_id = q.getColumn(0).getInt64();
+    while (q.executeStep()) {
+    }
+    // An interrupted earlier attempt may have left samples: the run starts from scratch.
     auto& del = c.prepared("DELETE FROM samples WHERE id BETWEEN ? AND ?");
     del.bind(1, sample_id(run_id, 0));
     del.bind(2, sample_id(run_id, kMaxSamplesPerRun - 1));
@@ -186,21 +196,12 @@ void JobStore::start_run(std::int64_t run_id) {
     auto& del2 = c.prepared("DELETE FROM cycle_averages WHERE run_id = ?");
     del2.bind(1, run_id);
     del2.exec();
-    auto& q = c.prepared(
-        "UPDATE runs SET state = 'running', started = ? WHERE id = ? AND state = 'queued' "
-        "RETURNING job_id");
-    q.bind(1, now);
-    q.bind(2, run_id);
-    if (!q.executeStep())
-      throw std::runtime_error("run " + std::to_string(run_id) + " is not queued");
-    const std::int64_t job_id = q.getColumn(0).getInt64();
-    while (q.executeStep()) {
-    }
     if (job_state_of(c, job_id) == JobState::queued) {
       update_job(c, job_id, JobState::running, "", now);
-      add_event(c, job_id, JobState::running, "first run started (run " + std::to_string(run_id) + ")",
-                now);
+      add_event(c, job_id, JobState::running,
+                "first run started (run " + std::to_string(run_id) + ")", now);
     }
+    return true;
   });
 }
 

@@ -39,7 +39,8 @@ class JobStore {
 
   // Run queued -> running (and its job queued -> running on its first run). Drops samples a
   // previous, interrupted attempt left.
-  void start_run(std::int64_t run_id);
+  // false when the run is no longer queued (cancelled meanwhile).
+  bool start_run(std::int64_t run_id);
   void finish_run(std::int64_t run_id, const RunOutcome& outcome);
   // The queued run takes the stored result of `source` (same scene hash and engine
   // version); false when it was no longer queued (cancelled meanwhile).

@@ -58,7 +58,9 @@ SeriesTable SeriesStore::read(const SeriesQuery& query) {
   }
   sql += " FROM samples WHERE id BETWEEN ? AND ? ORDER BY id";
   db_.read([&](Connection& c) {
-    auto& q = c.prepared(sql);
+    // Not cached: the column list comes from the request, and caching every combination a
+    // client asks for would grow each reader connection without bound.
+    SQLite::Statement q(c.db(), sql);
     q.bind(1, sample_id(query.run_id, 0));
     q.bind(2, sample_id(query.run_id, kMaxSamplesPerRun - 1));
     std::int64_t k = 0;
