@@ -20,6 +20,8 @@ add_library(granlabd_core STATIC
   daemon/store/database.cpp
   daemon/store/schema.cpp
   daemon/store/job_store.cpp
+  daemon/store/job_store_queries.cpp
+  daemon/store/job_rows.cpp
   daemon/store/series_store.cpp
   daemon/jobs/job_types.cpp
   daemon/jobs/job_request.cpp

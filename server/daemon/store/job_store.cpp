@@ -5,13 +5,12 @@
 #include <stdexcept>
 
 #include "engine/engine_version.hpp"
+#include "store/job_rows.hpp"
 #include "store/series_store.hpp"
 
 namespace granlab::daemon {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void add_event(Connection& c, std::int64_t job_id, JobState state, const std::string& message,
                const std::string& time) {
@@ -32,72 +31,6 @@ void update_job(Connection& c, std::int64_t job_id, JobState state, const std::s
   q.bind(3, time);
   q.bind(4, job_id);
   if (q.exec() != 1) throw std::runtime_error("no job " + std::to_string(job_id));
-}
-
-const char* const kJobColumns = "id, kind, state, request, error, created, updated";
-
-JobRecord read_job(SQLite::Statement& q) {
-  JobRecord j;
-  j.id = q.getColumn(0).getInt64();
-  j.kind = job_kind_from(q.getColumn(1).getString()).value_or(JobKind::run);
-  j.state = job_state_from(q.getColumn(2).getString()).value_or(JobState::failed);
-  j.request = q.getColumn(3).getString();
-  j.error = q.getColumn(4).getString();
-  j.created = q.getColumn(5).getString();
-  j.updated = q.getColumn(6).getString();
-  return j;
-}
-
-const char* const kRunColumns =
-    "id, job_id, amplitude, frequency, purpose, state, error, scene, scene_hash, "
-    "engine_version, cached_from, e_kin, e_kin_sigma, e_kin_count, t_gran, t_gran_sigma, "
-    "t_gran_count, steps, planned_steps, cpu_seconds, wall_seconds, summary, created, started, "
-    "finished";
-
-Estimate read_estimate(SQLite::Statement& q, int col) {
-  Estimate e;
-  e.count = q.getColumn(col + 2).getInt();
-  e.value = q.getColumn(col).isNull() ? 0 : q.getColumn(col).getDouble();
-  e.sigma = q.getColumn(col + 1).isNull() ? kNaN : q.getColumn(col + 1).getDouble();
-  return e;
-}
-
-RunRecord read_run(SQLite::Statement& q) {
-  RunRecord r;
-  r.id = q.getColumn(0).getInt64();
-  r.job_id = q.getColumn(1).getInt64();
-  r.amplitude = q.getColumn(2).getDouble();
-  r.frequency = q.getColumn(3).getDouble();
-  r.purpose = run_purpose_from(q.getColumn(4).getString()).value_or(RunPurpose::point);
-  r.state = job_state_from(q.getColumn(5).getString()).value_or(JobState::failed);
-  r.error = q.getColumn(6).getString();
-  r.scene = q.getColumn(7).getString();
-  r.scene_hash = q.getColumn(8).getString();
-  r.engine_version = q.getColumn(9).getInt();
-  if (!q.getColumn(10).isNull()) r.cached_from = q.getColumn(10).getInt64();
-  r.e_kin = read_estimate(q, 11);
-  r.t_gran = read_estimate(q, 14);
-  r.steps = q.getColumn(17).getInt64();
-  r.planned_steps = q.getColumn(18).getDouble();
-  r.cpu_seconds = q.getColumn(19).getDouble();
-  r.wall_seconds = q.getColumn(20).getDouble();
-  if (!q.getColumn(21).isNull()) r.summary = nlohmann::json::parse(q.getColumn(21).getString());
-  r.created = q.getColumn(22).getString();
-  r.started = q.getColumn(23).getString();
-  r.finished = q.getColumn(24).getString();
-  return r;
-}
-
-void bind_estimate(SQLite::Statement& q, int col, const Estimate& e) {
-  if (e.count > 0)
-    q.bind(col, e.value);
-  else
-    q.bind(col);
-  if (e.count > 0 && std::isfinite(e.sigma))
-    q.bind(col + 1, e.sigma);
-  else
-    q.bind(col + 1);
-  q.bind(col + 2, e.count);
 }
 
 std::vector<RunRecord> insert_runs(Connection& c, std::int64_t job_id,
@@ -214,8 +147,8 @@ void JobStore::finish_run(std::int64_t run_id, const RunOutcome& o) {
         "RETURNING job_id, frequency");
     q.bind(1, to_string(o.state));
     q.bind(2, o.error);
-    bind_estimate(q, 3, o.e_kin);
-    bind_estimate(q, 6, o.t_gran);
+    rows::bind_estimate(q, 3, o.e_kin);
+    rows::bind_estimate(q, 6, o.t_gran);
     q.bind(9, o.steps);
     q.bind(10, o.cpu_seconds);
     q.bind(11, o.wall_seconds);
@@ -265,8 +198,8 @@ bool JobStore::reuse_run(std::int64_t run_id, const RunRecord& src) {
         "e_kin_count = ?, t_gran = ?, t_gran_sigma = ?, t_gran_count = ?, summary = ?, "
         "started = ?, finished = ? WHERE id = ? AND state = 'queued'");
     q.bind(1, src.cached_from.value_or(src.id));
-    bind_estimate(q, 2, o.e_kin);
-    bind_estimate(q, 5, o.t_gran);
+    rows::bind_estimate(q, 2, o.e_kin);
+    rows::bind_estimate(q, 5, o.t_gran);
     q.bind(8, o.summary.dump());
     q.bind(9, now);
     q.bind(10, now);
@@ -350,141 +283,6 @@ int JobStore::requeue_interrupted() {
     }
     return n;
   });
-}
-
-std::optional<JobRecord> JobStore::job(std::int64_t id) {
-  return db_.read([&](Connection& c) -> std::optional<JobRecord> {
-    auto& q = c.prepared(std::string("SELECT ") + kJobColumns + " FROM jobs WHERE id = ?");
-    q.bind(1, id);
-    if (!q.executeStep()) return std::nullopt;
-    return read_job(q);
-  });
-}
-
-std::vector<JobRecord> JobStore::jobs(const JobFilter& f) {
-  return db_.read([&](Connection& c) {
-    std::string sql = std::string("SELECT ") + kJobColumns + " FROM jobs WHERE id < ?";
-    if (f.state) sql += " AND state = ?";
-    sql += " ORDER BY id DESC LIMIT ?";
-    auto& q = c.prepared(sql);
-    int k = 1;
-    q.bind(k++, f.before_id > 0 ? f.before_id : std::numeric_limits<std::int64_t>::max());
-    if (f.state) q.bind(k++, to_string(*f.state));
-    q.bind(k, f.limit);
-    std::vector<JobRecord> out;
-    while (q.executeStep()) out.push_back(read_job(q));
-    return out;
-  });
-}
-
-std::vector<JobRecord> JobStore::unfinished_jobs() {
-  return db_.read([&](Connection& c) {
-    auto& q = c.prepared(std::string("SELECT ") + kJobColumns +
-                         " FROM jobs WHERE state IN ('queued', 'running') ORDER BY id");
-    std::vector<JobRecord> out;
-    while (q.executeStep()) out.push_back(read_job(q));
-    return out;
-  });
-}
-
-std::optional<RunRecord> JobStore::run(std::int64_t id) {
-  return db_.read([&](Connection& c) -> std::optional<RunRecord> {
-    auto& q = c.prepared(std::string("SELECT ") + kRunColumns + " FROM runs WHERE id = ?");
-    q.bind(1, id);
-    if (!q.executeStep()) return std::nullopt;
-    return read_run(q);
-  });
-}
-
-std::vector<RunRecord> JobStore::runs(std::int64_t job_id) {
-  return db_.read([&](Connection& c) {
-    auto& q = c.prepared(std::string("SELECT ") + kRunColumns +
-                         " FROM runs WHERE job_id = ? ORDER BY id");
-    q.bind(1, job_id);
-    std::vector<RunRecord> out;
-    while (q.executeStep()) out.push_back(read_run(q));
-    return out;
-  });
-}
-
-std::optional<RunRecord> JobStore::cached_run(const std::string& hash, int engine_version) {
-  return db_.read([&](Connection& c) -> std::optional<RunRecord> {
-    auto& q = c.prepared(std::string("SELECT ") + kRunColumns +
-                         " FROM runs WHERE scene_hash = ? AND engine_version = ? AND state = "
-                         "'succeeded' AND cached_from IS NULL ORDER BY id LIMIT 1");
-    q.bind(1, hash);
-    q.bind(2, engine_version);
-    if (!q.executeStep()) return std::nullopt;
-    return read_run(q);
-  });
-}
-
-RunTotals JobStore::run_totals(std::int64_t job_id) {
-  return db_.read([&](Connection& c) {
-    auto& q = c.prepared(
-        "SELECT count(*), "
-        "coalesce(sum(state IN ('succeeded', 'failed', 'cancelled')), 0), "
-        "coalesce(sum(cached_from IS NOT NULL), 0), "
-        "coalesce(sum(CASE WHEN state IN ('succeeded', 'failed', 'cancelled') THEN steps END), 0), "
-        "coalesce(sum(CASE WHEN state IN ('queued', 'running') THEN planned_steps END), 0) "
-        "FROM runs WHERE job_id = ?");
-    q.bind(1, job_id);
-    q.executeStep();
-    RunTotals t;
-    t.runs = q.getColumn(0).getInt();
-    t.ended = q.getColumn(1).getInt();
-    t.cached = q.getColumn(2).getInt();
-    t.steps_ended = q.getColumn(3).getInt64();
-    t.steps_open = q.getColumn(4).getDouble();
-    return t;
-  });
-}
-
-std::vector<JobEvent> JobStore::events(std::int64_t job_id, std::int64_t after_id) {
-  return db_.read([&](Connection& c) {
-    auto& q = c.prepared(
-        "SELECT id, job_id, time, state, message FROM job_events WHERE job_id = ? AND id > ? "
-        "ORDER BY id");
-    q.bind(1, job_id);
-    q.bind(2, after_id);
-    std::vector<JobEvent> out;
-    while (q.executeStep()) {
-      JobEvent e;
-      e.id = q.getColumn(0).getInt64();
-      e.job_id = q.getColumn(1).getInt64();
-      e.time = q.getColumn(2).getString();
-      e.state = job_state_from(q.getColumn(3).getString()).value_or(JobState::failed);
-      e.message = q.getColumn(4).getString();
-      out.push_back(std::move(e));
-    }
-    return out;
-  });
-}
-
-std::optional<nlohmann::json> JobStore::result(std::int64_t job_id) {
-  return db_.read([&](Connection& c) -> std::optional<nlohmann::json> {
-    auto& q = c.prepared("SELECT result FROM results WHERE job_id = ?");
-    q.bind(1, job_id);
-    if (!q.executeStep()) return std::nullopt;
-    return nlohmann::json::parse(q.getColumn(0).getString());
-  });
-}
-
-namespace {
-std::map<std::string, std::int64_t> count_by_state(Connection& c, const std::string& table) {
-  auto& q = c.prepared("SELECT state, count(*) FROM " + table + " GROUP BY state");
-  std::map<std::string, std::int64_t> out;
-  for (const char* s : {"queued", "running", "succeeded", "failed", "cancelled"}) out[s] = 0;
-  while (q.executeStep()) out[q.getColumn(0).getString()] = q.getColumn(1).getInt64();
-  return out;
-}
-}  // namespace
-
-std::map<std::string, std::int64_t> JobStore::count_runs_by_state() {
-  return db_.read([&](Connection& c) { return count_by_state(c, "runs"); });
-}
-std::map<std::string, std::int64_t> JobStore::count_jobs_by_state() {
-  return db_.read([&](Connection& c) { return count_by_state(c, "jobs"); });
 }
 
 }  // namespace granlab::daemon

@@ -1,0 +1,73 @@
+#include "store/job_rows.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <SQLiteCpp/Column.h>
+
+namespace granlab::daemon::rows {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+Estimate read_estimate(SQLite::Statement& q, int col) {
+  Estimate e;
+  e.count = q.getColumn(col + 2).getInt();
+  e.value = q.getColumn(col).isNull() ? 0 : q.getColumn(col).getDouble();
+  e.sigma = q.getColumn(col + 1).isNull() ? kNaN : q.getColumn(col + 1).getDouble();
+  return e;
+}
+
+}  // namespace
+
+JobRecord read_job(SQLite::Statement& q) {
+  JobRecord j;
+  j.id = q.getColumn(0).getInt64();
+  j.kind = job_kind_from(q.getColumn(1).getString()).value_or(JobKind::run);
+  j.state = job_state_from(q.getColumn(2).getString()).value_or(JobState::failed);
+  j.request = q.getColumn(3).getString();
+  j.error = q.getColumn(4).getString();
+  j.created = q.getColumn(5).getString();
+  j.updated = q.getColumn(6).getString();
+  return j;
+}
+
+RunRecord read_run(SQLite::Statement& q) {
+  RunRecord r;
+  r.id = q.getColumn(0).getInt64();
+  r.job_id = q.getColumn(1).getInt64();
+  r.amplitude = q.getColumn(2).getDouble();
+  r.frequency = q.getColumn(3).getDouble();
+  r.purpose = run_purpose_from(q.getColumn(4).getString()).value_or(RunPurpose::point);
+  r.state = job_state_from(q.getColumn(5).getString()).value_or(JobState::failed);
+  r.error = q.getColumn(6).getString();
+  r.scene = q.getColumn(7).getString();
+  r.scene_hash = q.getColumn(8).getString();
+  r.engine_version = q.getColumn(9).getInt();
+  if (!q.getColumn(10).isNull()) r.cached_from = q.getColumn(10).getInt64();
+  r.e_kin = read_estimate(q, 11);
+  r.t_gran = read_estimate(q, 14);
+  r.steps = q.getColumn(17).getInt64();
+  r.planned_steps = q.getColumn(18).getDouble();
+  r.cpu_seconds = q.getColumn(19).getDouble();
+  r.wall_seconds = q.getColumn(20).getDouble();
+  if (!q.getColumn(21).isNull()) r.summary = nlohmann::json::parse(q.getColumn(21).getString());
+  r.created = q.getColumn(22).getString();
+  r.started = q.getColumn(23).getString();
+  r.finished = q.getColumn(24).getString();
+  return r;
+}
+
+void bind_estimate(SQLite::Statement& q, int col, const Estimate& e) {
+  if (e.count > 0)
+    q.bind(col, e.value);
+  else
+    q.bind(col);
+  if (e.count > 0 && std::isfinite(e.sigma))
+    q.bind(col + 1, e.sigma);
+  else
+    q.bind(col + 1);
+  q.bind(col + 2, e.count);
+}
+
+}  // namespace granlab::daemon::rows
