@@ -6,9 +6,9 @@
 //     --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <memory>
-#include <unistd.h>
 
 #include "engine/engine_run.hpp"
 #include "scene/scene_json.hpp"
@@ -58,8 +58,8 @@ void BM_Ingest(benchmark::State& state) {
     for (const auto& s : samples) sink.on_sample(s);
     sink.flush();
   }
-  state.counters["samples_per_s"] =
-      benchmark::Counter(double(kSamples) * double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["samples_per_s"] = benchmark::Counter(
+      double(kSamples) * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Ingest)->Arg(256)->Arg(4096)->Arg(32768)->Unit(benchmark::kMillisecond)->UseRealTime();
 

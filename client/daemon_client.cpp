@@ -28,7 +28,8 @@ ServerAddress parse_server_url(const std::string& url, const std::string& source
   const auto colon = rest.rfind(':');
   a.host = colon == std::string::npos ? rest : rest.substr(0, colon);
   if (colon != std::string::npos) a.port = rest.substr(colon + 1);
-  if (a.host.empty() || a.port.empty() || a.port.find_first_not_of("0123456789") != std::string::npos ||
+  if (a.host.empty() || a.port.empty() ||
+      a.port.find_first_not_of("0123456789") != std::string::npos ||
       rest.find('/') != std::string::npos)
     throw std::invalid_argument(source + ": got \"" + url + "\"; allowed: http://HOST[:PORT]");
   return a;
@@ -86,7 +87,9 @@ ServerAddress resolve_server(const std::string& flag, const std::string& token_f
   return a;
 }
 
-nlohmann::json ApiReply::json() const { return nlohmann::json::parse(body); }
+nlohmann::json ApiReply::json() const {
+  return nlohmann::json::parse(body);
+}
 
 std::string url_encode(const std::string& s) {
   static const char* hex = "0123456789ABCDEF";
@@ -106,7 +109,9 @@ std::string url_encode(const std::string& s) {
 DaemonClient::DaemonClient(ServerAddress address, int timeout_seconds)
     : address_(std::move(address)), timeout_seconds_(timeout_seconds) {}
 
-ApiReply DaemonClient::get(const std::string& target) { return send("GET", target, ""); }
+ApiReply DaemonClient::get(const std::string& target) {
+  return send("GET", target, "");
+}
 ApiReply DaemonClient::post(const std::string& target, const nlohmann::json& body) {
   return send("POST", target, body.dump());
 }
@@ -118,8 +123,7 @@ ApiReply DaemonClient::send(const std::string& method, const std::string& target
   beast::error_code ec;
   asio::ip::tcp::resolver resolver(ioc);
   const auto endpoints = resolver.resolve(address_.host, address_.port, ec);
-  if (ec)
-    throw DaemonUnreachable("cannot resolve " + address_.url() + ": " + ec.message());
+  if (ec) throw DaemonUnreachable("cannot resolve " + address_.url() + ": " + ec.message());
   stream.expires_after(std::chrono::seconds(5));
   stream.connect(endpoints, ec);
   if (ec)

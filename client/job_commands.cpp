@@ -82,7 +82,8 @@ struct SceneOptions {
       try {
         scene = nlohmann::json::parse(read_input_text(file));
       } catch (const nlohmann::json::exception& e) {
-        throw InvalidInput({{file, "text that is not JSON", std::string("a scene in JSON (") + e.what() + ")"}});
+        throw InvalidInput(
+            {{file, "text that is not JSON", std::string("a scene in JSON (") + e.what() + ")"}});
       }
     } else {
       scene["preset"] = preset.empty() ? "ristow1997" : preset;
@@ -94,7 +95,8 @@ struct SceneOptions {
 
 void add_scene_options(CLI::App* cmd, SceneOptions& s) {
   cmd->add_option("scene", s.file, "scene file (JSON), or - for standard input");
-  cmd->add_option("--preset", s.preset, "start from a preset instead of a file (default ristow1997)");
+  cmd->add_option("--preset", s.preset,
+                  "start from a preset instead of a file (default ristow1997)");
   cmd->add_option("--set", s.sets, "override a scene field: KEY=VALUE, e.g. contact.kn=1e4");
 }
 
@@ -112,7 +114,8 @@ int submit_body(const Common& c, const nlohmann::json& body, bool wait) {
       std::cout << id << "\n";
     return kExitOk;
   }
-  std::cerr << "job " << id << " accepted (" << client.address().url() << "/v1/jobs/" << id << ")\n";
+  std::cerr << "job " << id << " accepted (" << client.address().url() << "/v1/jobs/" << id
+            << ")\n";
   const auto done = follow_job(client, id, display_for_stderr());
   if (c.json)
     std::cout << done->dump(2) << "\n";
@@ -128,15 +131,19 @@ int submit_body(const Common& c, const nlohmann::json& body, bool wait) {
 void add_job_commands(CLI::App& app, int& exit_code) {
   // submit
   {
-    auto* cmd = app.add_subcommand("submit", "submit a run, or a sweep over amplitudes and frequencies");
+    auto* cmd =
+        app.add_subcommand("submit", "submit a run, or a sweep over amplitudes and frequencies");
     auto c = std::make_shared<Common>();
     auto s = std::make_shared<SceneOptions>();
-    auto amplitudes = std::make_shared<std::string>(), frequencies = std::make_shared<std::string>();
+    auto amplitudes = std::make_shared<std::string>(),
+         frequencies = std::make_shared<std::string>();
     auto wait = std::make_shared<bool>(false);
     add_common(cmd, *c);
     add_scene_options(cmd, *s);
-    cmd->add_option("--amplitude", *amplitudes, "sweep amplitudes A0: 3cm, 30mm, 0.03, or a list 3cm,7cm");
-    cmd->add_option("--frequency", *frequencies, "sweep frequencies: FROM:TO:COUNT (1.0:3.0:15) or a list");
+    cmd->add_option("--amplitude", *amplitudes,
+                    "sweep amplitudes A0: 3cm, 30mm, 0.03, or a list 3cm,7cm");
+    cmd->add_option("--frequency", *frequencies,
+                    "sweep frequencies: FROM:TO:COUNT (1.0:3.0:15) or a list");
     cmd->add_flag("--wait", *wait, "follow the job until it ends");
     cmd->callback([&exit_code, c, s, amplitudes, frequencies, wait] {
       guarded(exit_code, [&] {
@@ -157,10 +164,12 @@ void add_job_commands(CLI::App& app, int& exit_code) {
   }
   // fc
   {
-    auto* cmd = app.add_subcommand("fc", "search the critical frequency f_c at one amplitude (adaptive)");
+    auto* cmd =
+        app.add_subcommand("fc", "search the critical frequency f_c at one amplitude (adaptive)");
     auto c = std::make_shared<Common>();
     auto s = std::make_shared<SceneOptions>();
-    auto amplitude = std::make_shared<std::string>(), tolerance = std::make_shared<std::string>("2%");
+    auto amplitude = std::make_shared<std::string>(),
+         tolerance = std::make_shared<std::string>("2%");
     auto max_runs = std::make_shared<int>(40);
     auto wait = std::make_shared<bool>(false);
     add_common(cmd, *c);
@@ -187,7 +196,8 @@ void add_job_commands(CLI::App& app, int& exit_code) {
     auto state = std::make_shared<std::string>();
     auto limit = std::make_shared<int>(20);
     add_common(cmd, *c);
-    cmd->add_option("--state", *state, "only jobs in this state (queued, running, succeeded, failed, cancelled)");
+    cmd->add_option("--state", *state,
+                    "only jobs in this state (queued, running, succeeded, failed, cancelled)");
     cmd->add_option("--limit", *limit, "at most this many (default 20)");
     cmd->callback([&exit_code, c, state, limit] {
       guarded(exit_code, [&] {
@@ -227,36 +237,42 @@ void add_job_commands(CLI::App& app, int& exit_code) {
     auto timeout = std::make_shared<std::string>();
     add_common(cmd, *c);
     cmd->add_option("id", *id, "job id")->required();
-    if (n == "wait" || n == "watch") cmd->add_option("--timeout", *timeout, "give up after 90s, 30m, 2h (exit 3)");
+    if (n == "wait" || n == "watch")
+      cmd->add_option("--timeout", *timeout, "give up after 90s, 30m, 2h (exit 3)");
     cmd->callback([&exit_code, c, id, timeout, n] {
       guarded(exit_code, [&] {
         DaemonClient client(c->connection.resolve());
         const std::string path = "/v1/jobs/" + std::to_string(*id);
         if (n == "show" || n == "cancel") {
-          const auto r = n == "show" ? client.get(path) : client.post(path + "/cancel", nlohmann::json::object());
+          const auto r = n == "show" ? client.get(path)
+                                     : client.post(path + "/cancel", nlohmann::json::object());
           if (!r.ok()) return report_server_refusal(r, n == "show" ? "no job" : "cannot cancel");
           const auto job = r.json();
           if (c->json) {
             std::cout << job.dump(2) << "\n";
           } else {
             const auto& p = job["progress"];
-            std::cout << "job " << job["id"] << " (" << job["kind"].get<std::string>() << "): "
-                      << job["state"].get<std::string>() << "\n  runs " << p["runs_done"] << "/"
-                      << p["runs_planned"] << ", steps " << p["steps_done"] << " of "
+            std::cout << "job " << job["id"] << " (" << job["kind"].get<std::string>()
+                      << "): " << job["state"].get<std::string>() << "\n  runs " << p["runs_done"]
+                      << "/" << p["runs_planned"] << ", steps " << p["steps_done"] << " of "
                       << p["steps_planned"] << "\n  created " << job["created"].get<std::string>()
                       << ", updated " << job["updated"].get<std::string>() << "\n";
-            if (job.contains("error")) std::cout << "  error: " << job["error"].get<std::string>() << "\n";
+            if (job.contains("error"))
+              std::cout << "  error: " << job["error"].get<std::string>() << "\n";
           }
           return kExitOk;
         }
         const double limit = timeout->empty() ? 0 : parse_duration(*timeout, "--timeout");
-        const auto done = follow_job(client, *id, n == "wait" ? FollowDisplay::quiet : display_for_stderr(), limit);
+        const auto done = follow_job(
+            client, *id, n == "wait" ? FollowDisplay::quiet : display_for_stderr(), limit);
         if (!done) {
           std::cerr << "granlab: job " << *id << " still running after " << *timeout << "\n";
           return kExitTimeout;
         }
-        if (c->json) std::cout << done->dump(2) << "\n";
-        else if (n == "watch") std::cout << done->value("state", "") << "\n";
+        if (c->json)
+          std::cout << done->dump(2) << "\n";
+        else if (n == "watch")
+          std::cout << done->value("state", "") << "\n";
         if (done->value("state", "") == "failed")
           std::cerr << "granlab: job " << *id << " failed: " << done->value("error", "") << "\n";
         return exit_code_for(*done);

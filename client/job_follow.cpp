@@ -1,11 +1,11 @@
 #include "job_follow.hpp"
 
+#include <unistd.h>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
-#include <unistd.h>
 
 #include "exit_codes.hpp"
 
@@ -33,11 +33,12 @@ std::string progress_text(const nlohmann::json& job, double steps_per_second) {
   const double frac = p["steps_planned"].get<double>() > 0
                           ? p["steps_done"].get<double>() / p["steps_planned"].get<double>()
                           : 0.0;
-  std::snprintf(buf, sizeof buf, "job %lld %s: runs %d/%d%s, %.3g steps/s, ETA %s",
-                job["id"].get<long long>(), job["state"].get<std::string>().c_str(),
-                p["runs_done"].get<int>(), p["runs_planned"].get<int>(),
-                p["more_runs_possible"].get<bool>() ? "+" : "", steps_per_second,
-                p["eta_seconds"].is_null() ? "?" : duration_text(p["eta_seconds"].get<double>()).c_str());
+  std::snprintf(
+      buf, sizeof buf, "job %lld %s: runs %d/%d%s, %.3g steps/s, ETA %s",
+      job["id"].get<long long>(), job["state"].get<std::string>().c_str(),
+      p["runs_done"].get<int>(), p["runs_planned"].get<int>(),
+      p["more_runs_possible"].get<bool>() ? "+" : "", steps_per_second,
+      p["eta_seconds"].is_null() ? "?" : duration_text(p["eta_seconds"].get<double>()).c_str());
   std::string bar = "[";
   const int width = 24, filled = int(std::lround(std::min(1.0, std::max(0.0, frac)) * width));
   bar += std::string(filled, '#') + std::string(width - filled, '.') + "] ";
@@ -71,8 +72,8 @@ std::optional<nlohmann::json> follow_job(DaemonClient& client, long long id, Fol
   auto last_t = start;
   nlohmann::json job;
   for (;;) {
-    const auto reply = client.get("/v1/jobs/" + std::to_string(id) + "/events?after=" +
-                                  std::to_string(after) + "&wait=2");
+    const auto reply = client.get("/v1/jobs/" + std::to_string(id) +
+                                  "/events?after=" + std::to_string(after) + "&wait=2");
     if (!reply.ok())
       throw ServerRefused(reply.status, "following job " + std::to_string(id) + ": HTTP " +
                                             std::to_string(reply.status) + " " + reply.body);
@@ -93,7 +94,8 @@ std::optional<nlohmann::json> follow_job(DaemonClient& client, long long id, Fol
     for (const auto& e : body["events"])
       if (display != FollowDisplay::quiet) {
         if (display == FollowDisplay::bar) std::cerr << "\r\033[K";
-        std::cerr << e["time"].get<std::string>() << "  " << e["message"].get<std::string>() << "\n";
+        std::cerr << e["time"].get<std::string>() << "  " << e["message"].get<std::string>()
+                  << "\n";
       }
     if (display == FollowDisplay::bar) {
       std::cerr << "\r\033[K" << progress_text(job, rate) << std::flush;

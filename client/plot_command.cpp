@@ -2,6 +2,8 @@
 // E_kin and T_gran against f with the fitted T_gran line and f_c marked, the log–log fits of
 // the exponents, and f_c against A0 when there are several amplitudes. Drawn by gnuplot
 // (Debian's gnuplot-nox, installed by deploy/install-deps.sh) from data files it is given.
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -10,11 +12,9 @@
 #include <iostream>
 #include <iterator>
 #include <memory>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include "daemon_client.hpp"
 #include "connection_options.hpp"
+#include "daemon_client.hpp"
 #include "exit_codes.hpp"
 #include "job_commands.hpp"
 #include "server_reply_output.hpp"
@@ -58,12 +58,13 @@ std::string plot_script(const nlohmann::json& result, const nlohmann::json& runs
     const std::string label = std::to_string(int(std::lround(a0 * 1000))) + " mm";
     std::ofstream pts(dir / ("points" + tag + ".dat"));
     for (const auto& r : runs)
-      if (r["state"] == "succeeded" && r["amplitude"].get<double>() == a0 && !r["e_kin"].is_null() &&
-          !r["t_gran"].is_null())
+      if (r["state"] == "succeeded" && r["amplitude"].get<double>() == a0 &&
+          !r["e_kin"].is_null() && !r["t_gran"].is_null())
         pts << r["frequency"].get<double>() << " " << r["e_kin"]["value"].get<double>() << " "
             << sigma_or_zero(r["e_kin"]) << " " << r["t_gran"]["value"].get<double>() << " "
             << sigma_or_zero(r["t_gran"]) << "\n";
-    p1 += std::string(p1.empty() ? "plot " : ", ") + "'" + (dir / ("points" + tag + ".dat")).string() +
+    p1 += std::string(p1.empty() ? "plot " : ", ") + "'" +
+          (dir / ("points" + tag + ".dat")).string() +
           "' using 1:4:5 with yerrorbars pt 7 title 'T_gran, A0 = " + label + "'";
     p1 += ", '' using 1:2:3 axes x1y2 with yerrorbars pt 6 title 'E_kin (right axis)'";
     const auto& fc = a["analysis"]["fc"];
@@ -79,24 +80,30 @@ std::string plot_script(const nlohmann::json& result, const nlohmann::json& runs
       p1 += ", (x >= " + num(f0) + " ? " + num(c) + " + " + num(b) +
             " * x : 1/0) with lines lw 2 title 'T_gran line'";
     }
-    for (const auto& [key, name] : {std::pair{"exponent_e_kin", "E_kin"}, std::pair{"exponent_t_gran", "T_gran"}}) {
-      if (!a["analysis"].contains(key) || !a["analysis"][key].value("determinable", false)) continue;
+    for (const auto& [key, name] :
+         {std::pair{"exponent_e_kin", "E_kin"}, std::pair{"exponent_t_gran", "T_gran"}}) {
+      if (!a["analysis"].contains(key) || !a["analysis"][key].value("determinable", false))
+        continue;
       const auto& e = a["analysis"][key];
       const std::string file = (dir / (std::string(key) + tag + ".dat")).string();
       std::ofstream ex(file);
-      for (const auto& u : e["used"]) ex << u["epsilon"].get<double>() << " " << u["value"].get<double>() << "\n";
+      for (const auto& u : e["used"])
+        ex << u["epsilon"].get<double>() << " " << u["value"].get<double>() << "\n";
       const double lam = e["exponent"]["value"], amp = e["amplitude"]["value"];
       char title[96];
       std::snprintf(title, sizeof title, "%s, A0 = %s: λ = %.3f", name, label.c_str(), lam);
-      p2 += std::string(p2.empty() ? "plot " : ", ") + "'" + file + "' using 1:2 with points pt 7 title '" +
-            title + "', " + num(amp) + " * x**" + num(lam) + " with lines notitle";
+      p2 += std::string(p2.empty() ? "plot " : ", ") + "'" + file +
+            "' using 1:2 with points pt 7 title '" + title + "', " + num(amp) + " * x**" +
+            num(lam) + " with lines notitle";
     }
   }
-  s += "set xlabel 'f (Hz)'\nset ylabel 'T_gran (J)'\nset y2label 'E_kin (J)'\nset y2tics\nset ytics nomirror\n";
+  s += "set xlabel 'f (Hz)'\nset ylabel 'T_gran (J)'\nset y2label 'E_kin (J)'\nset y2tics\nset "
+       "ytics nomirror\n";
   s += (p1.empty() ? "plot 0 notitle" : p1) + "\n";
   s += "unset arrow\nunset label\nunset y2tics\nunset y2label\nset ytics mirror\n";
   s += "set logscale xy\nset xlabel 'ε = (f − f_c)/f_c'\nset ylabel 'E_kin, T_gran (J)'\n";
-  s += (p2.empty() ? "set label 'no exponent determinable' at graph 0.3,0.5\nplot 1 notitle" : p2) + "\n";
+  s += (p2.empty() ? "set label 'no exponent determinable' at graph 0.3,0.5\nplot 1 notitle" : p2) +
+       "\n";
   if (scaling) {
     std::ofstream sc(dir / "scaling.dat");
     for (const auto& a : amps)
@@ -105,7 +112,8 @@ std::string plot_script(const nlohmann::json& result, const nlohmann::json& runs
            << sigma_or_zero(a["fc"]) << "\n";
     s += "set xlabel 'A0 (m)'\nset ylabel 'f_c (Hz)'\n";
     s += "plot '" + (dir / "scaling.dat").string() +
-         "' using 1:2:3 with yerrorbars pt 7 title 'f_c', 0.24 * x**-0.5 dt 2 title 'slope −1/2 (guide)'\n";
+         "' using 1:2:3 with yerrorbars pt 7 title 'f_c', 0.24 * x**-0.5 dt 2 title 'slope −1/2 "
+         "(guide)'\n";
   }
   s += "unset multiplot\n";
   return s;
@@ -114,7 +122,8 @@ std::string plot_script(const nlohmann::json& result, const nlohmann::json& runs
 }  // namespace
 
 void add_plot_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("plot", "plot a job: points, f_c, exponent fits, scaling (needs gnuplot)");
+  auto* cmd =
+      app.add_subcommand("plot", "plot a job: points, f_c, exponent fits, scaling (needs gnuplot)");
   auto server = std::make_shared<ConnectionOptions>();
   auto id = std::make_shared<long long>(0);
   auto out = std::make_shared<std::string>();
@@ -125,8 +134,10 @@ void add_plot_command(CLI::App& app, int& exit_code) {
   server->add_to(cmd);
   cmd->callback([&exit_code, server, id, out, json] {
     try {
-      if (!(out->size() > 4 && (out->substr(out->size() - 4) == ".png" || out->substr(out->size() - 4) == ".svg"))) {
-        std::cerr << "granlab: --output: got \"" << *out << "\"; allowed: a file name ending in .png or .svg\n";
+      if (!(out->size() > 4 &&
+            (out->substr(out->size() - 4) == ".png" || out->substr(out->size() - 4) == ".svg"))) {
+        std::cerr << "granlab: --output: got \"" << *out
+                  << "\"; allowed: a file name ending in .png or .svg\n";
         exit_code = kExitError;
         return;
       }
@@ -143,11 +154,13 @@ void add_plot_command(CLI::App& app, int& exit_code) {
         return;
       }
       const auto runs = client.get("/v1/jobs/" + std::to_string(*id) + "/runs").json()["runs"];
-      const fs::path dir = fs::temp_directory_path() / ("granlab_plot_" + std::to_string(::getpid()));
+      const fs::path dir =
+          fs::temp_directory_path() / ("granlab_plot_" + std::to_string(::getpid()));
       fs::create_directories(dir);
       const fs::path script = dir / "plot.gp";
       std::ofstream(script) << plot_script(result, runs, dir, fs::absolute(*out).string());
-      const int rc = std::system(("gnuplot '" + script.string() + "' 2>'" + (dir / "gnuplot.err").string() + "'").c_str());
+      const int rc = std::system(
+          ("gnuplot '" + script.string() + "' 2>'" + (dir / "gnuplot.err").string() + "'").c_str());
       std::string err;
       if (rc != 0) {
         std::ifstream e(dir / "gnuplot.err");
@@ -155,14 +168,20 @@ void add_plot_command(CLI::App& app, int& exit_code) {
       }
       fs::remove_all(dir);
       if (rc != 0) {
-        std::cerr << "granlab: gnuplot failed (exit " << WEXITSTATUS(rc) << ")"
-                  << (WEXITSTATUS(rc) == 127 ? ": gnuplot is not installed (deploy/install-deps.sh installs gnuplot-nox)" : "")
-                  << "\n" << err;
+        std::cerr
+            << "granlab: gnuplot failed (exit " << WEXITSTATUS(rc) << ")"
+            << (WEXITSTATUS(rc) == 127
+                    ? ": gnuplot is not installed (deploy/install-deps.sh installs gnuplot-nox)"
+                    : "")
+            << "\n"
+            << err;
         exit_code = kExitError;
         return;
       }
       std::cerr << "wrote " << *out << "\n";
-      if (*json) std::cout << nlohmann::json{{"job_id", *id}, {"file", fs::absolute(*out).string()}}.dump() << "\n";
+      if (*json)
+        std::cout << nlohmann::json{{"job_id", *id}, {"file", fs::absolute(*out).string()}}.dump()
+                  << "\n";
       exit_code = kExitOk;
     } catch (const std::exception& e) {
       std::cerr << "granlab: " << e.what() << "\n";

@@ -24,7 +24,8 @@ bool split_number(const std::string& text, double& value, std::string& unit) {
 }
 
 double with_unit(const std::string& text, const std::string& option,
-                 const std::vector<std::pair<std::string, double>>& units, const std::string& allowed) {
+                 const std::vector<std::pair<std::string, double>>& units,
+                 const std::string& allowed) {
   double v = 0;
   std::string unit;
   if (split_number(text, v, unit))
@@ -71,7 +72,8 @@ std::vector<double> parse_frequencies(const std::string& text, const std::string
     return f;
   }
   if (parts.size() != 1)
-    throw InvalidInput({{option, "\"" + text + "\"", "FROM:TO:COUNT (1.0:3.0:15) or a list (1,1.5,2)"}});
+    throw InvalidInput(
+        {{option, "\"" + text + "\"", "FROM:TO:COUNT (1.0:3.0:15) or a list (1,1.5,2)"}});
   std::vector<double> f;
   for (const auto& p : split(text, ',')) f.push_back(parse_frequency(p, option));
   return f;
@@ -84,8 +86,7 @@ std::vector<double> parse_lengths(const std::string& text, const std::string& op
 }
 
 double parse_fraction(const std::string& text, const std::string& option) {
-  const double v =
-      with_unit(text, option, {{"", 1.0}, {"%", 0.01}}, "a fraction > 0: 2% or 0.02");
+  const double v = with_unit(text, option, {{"", 1.0}, {"%", 0.01}}, "a fraction > 0: 2% or 0.02");
   if (v >= 1) throw InvalidInput({{option, "\"" + text + "\"", "a fraction below 1: 2% or 0.02"}});
   return v;
 }

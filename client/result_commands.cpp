@@ -4,10 +4,10 @@
 #include <iostream>
 #include <memory>
 
-#include "job_commands.hpp"
-#include "daemon_client.hpp"
 #include "connection_options.hpp"
+#include "daemon_client.hpp"
 #include "exit_codes.hpp"
+#include "job_commands.hpp"
 #include "paper_values.hpp"
 #include "server_reply_output.hpp"
 
@@ -38,21 +38,24 @@ std::string paper(const std::optional<PaperValue>& p) {
 
 void print_result(const nlohmann::json& r, const nlohmann::json& job) {
   const bool ristow = job["request"].value("preset", "").rfind("ristow1997", 0) == 0;
-  std::cout << "job " << r["job_id"] << " (" << r["kind"].get<std::string>() << "): "
-            << r["state"].get<std::string>() << "\n";
+  std::cout << "job " << r["job_id"] << " (" << r["kind"].get<std::string>()
+            << "): " << r["state"].get<std::string>() << "\n";
   if (r.contains("run")) {
     const auto& run = r["run"];
-    std::cout << "  E_kin  " << pm(run["e_kin"], 6) << " J\n  T_gran " << pm(run["t_gran"], 6) << " J\n";
+    std::cout << "  E_kin  " << pm(run["e_kin"], 6) << " J\n  T_gran " << pm(run["t_gran"], 6)
+              << " J\n";
   }
   if (r.contains("amplitudes")) {
     // λ is two bytes in UTF-8: one more column of printf width keeps the header aligned.
-    std::printf("\n  %-8s %6s  %-22s %-23s %-23s\n", "A0", "points", "f_c (Hz)", "λ(E_kin)", "λ(T_gran)");
+    std::printf("\n  %-8s %6s  %-22s %-23s %-23s\n", "A0", "points", "f_c (Hz)", "λ(E_kin)",
+                "λ(T_gran)");
     for (const auto& a : r["amplitudes"]) {
       const double a0 = a["amplitude"];
       char amp[32];
       std::snprintf(amp, sizeof amp, "%.3g cm", a0 * 100);
-      std::printf("  %-8s %6d  %-22s %-22s %-22s\n", amp, a["points"].get<int>(), pm(a["fc"]).c_str(),
-                  pm(a["exponents"]["e_kin"]).c_str(), pm(a["exponents"]["t_gran"]).c_str());
+      std::printf("  %-8s %6d  %-22s %-22s %-22s\n", amp, a["points"].get<int>(),
+                  pm(a["fc"]).c_str(), pm(a["exponents"]["e_kin"]).c_str(),
+                  pm(a["exponents"]["t_gran"]).c_str());
       if (ristow)
         std::printf("  %-8s %6s  %-22s %-22s %-22s\n", "paper", "", paper(paper_fc(a0)).c_str(),
                     paper(kPaperLambdaEkin).c_str(), paper(kPaperLambdaTgran).c_str());
@@ -62,8 +65,10 @@ void print_result(const nlohmann::json& r, const nlohmann::json& job) {
   }
   if (r.contains("scaling") && !r["scaling"].is_null()) {
     const auto& s = r["scaling"];
-    std::cout << "\n  scaling: d ln f_c / d ln A0 = " << (s.contains("slope") ? pm(s["slope"]) : "?");
-    if (ristow) std::cout << "   (paper: " << kPaperScalingSlope << ", Γ'_c ≈ " << kPaperGammaC << ")";
+    std::cout << "\n  scaling: d ln f_c / d ln A0 = "
+              << (s.contains("slope") ? pm(s["slope"]) : "?");
+    if (ristow)
+      std::cout << "   (paper: " << kPaperScalingSlope << ", Γ'_c ≈ " << kPaperGammaC << ")";
     std::cout << "\n";
   }
   if (r.contains("search")) {
@@ -129,9 +134,9 @@ void add_result_commands(CLI::App& app, int& exit_code) {
       try {
         if (*json) *format = "json";
         DaemonClient client(server->resolve());
-        const auto r = client.get("/v1/runs/" + std::to_string(*id) + "/series?quantity=" +
-                                  url_encode(*quantity) + "&format=" + url_encode(*format) +
-                                  "&every=" + std::to_string(*every));
+        const auto r = client.get(
+            "/v1/runs/" + std::to_string(*id) + "/series?quantity=" + url_encode(*quantity) +
+            "&format=" + url_encode(*format) + "&every=" + std::to_string(*every));
         if (!r.ok()) {
           exit_code = report_server_refusal(r, "no series");
           return;
@@ -168,12 +173,14 @@ void add_result_commands(CLI::App& app, int& exit_code) {
           const std::string metrics = m.body;
           const auto value = [&](const std::string& name) {
             const auto at = metrics.find("\n" + name + " ");
-            return at == std::string::npos ? std::string("?")
-                                           : metrics.substr(at + name.size() + 2,
-                                                            metrics.find('\n', at + 1) - at - name.size() - 2);
+            return at == std::string::npos
+                       ? std::string("?")
+                       : metrics.substr(at + name.size() + 2,
+                                        metrics.find('\n', at + 1) - at - name.size() - 2);
           };
-          std::cout << "granlabd " << h["version"].get<std::string>() << " at " << client.address().url()
-                    << ": " << (h["ready"].get<bool>() ? "ready" : "NOT ready") << "\n  engine version "
+          std::cout << "granlabd " << h["version"].get<std::string>() << " at "
+                    << client.address().url() << ": "
+                    << (h["ready"].get<bool>() ? "ready" : "NOT ready") << "\n  engine version "
                     << h["engine_version"] << ", database " << h["database"].get<std::string>()
                     << "\n  workers " << h["workers"] << " (" << value("granlab_workers_busy")
                     << " busy), queue " << value("granlab_queue_runs") << " runs\n";

@@ -16,7 +16,8 @@ inline int report_server_refusal(const ApiReply& r, const std::string& what) {
     const auto p = r.json();
     std::cerr << " " << p.value("title", "") << "\n";
     if (p.contains("errors") && !p["errors"].empty()) {
-      for (const auto& e : p["errors"]) std::cerr << "  " << e["message"].get<std::string>() << "\n";
+      for (const auto& e : p["errors"])
+        std::cerr << "  " << e["message"].get<std::string>() << "\n";
     } else {
       std::cerr << "  " << p.value("detail", r.body) << "\n";
     }

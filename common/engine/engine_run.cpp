@@ -145,8 +145,8 @@ class PhaseRunner {
     // (total + 1/2) steps: a cycle that ends within half a step of the last one is complete.
     const int complete = int(std::floor((double(total) + 0.5) * p.dt * sc.drive.frequency));
     const int first = std::min(sc.run.transient_cycles, complete);
-    const int count = ctl_.drive_steps ? complete - first
-                                       : std::min(sc.run.measured_cycles, complete - first);
+    const int count =
+        ctl_.drive_steps ? complete - first : std::min(sc.run.measured_cycles, complete - first);
     r_.e_kin = averager.e_kin(first, count);
     r_.t_gran = averager.t_gran(first, count);
   }
@@ -162,9 +162,12 @@ class PhaseRunner {
 
 const char* to_string(RunStatus s) {
   switch (s) {
-    case RunStatus::completed: return "completed";
-    case RunStatus::cancelled: return "cancelled";
-    case RunStatus::watchdog: return "stopped_by_watchdog";
+    case RunStatus::completed:
+      return "completed";
+    case RunStatus::cancelled:
+      return "cancelled";
+    case RunStatus::watchdog:
+      return "stopped_by_watchdog";
   }
   return "?";
 }
@@ -201,8 +204,8 @@ nlohmann::json to_json(const RunResult& r) {
   const RunParameters& p = r.params;
   nlohmann::json cycles = nlohmann::json::array();
   for (const auto& c : r.cycles)
-    cycles.push_back({{"cycle", c.cycle}, {"samples", c.samples}, {"e_kin", c.e_kin},
-                      {"t_gran", c.t_gran}});
+    cycles.push_back(
+        {{"cycle", c.cycle}, {"samples", c.samples}, {"e_kin", c.e_kin}, {"t_gran", c.t_gran}});
   nlohmann::json j = {
       {"status", to_string(r.status)},
       {"engine_version", kEngineVersion},

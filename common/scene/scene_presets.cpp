@@ -42,7 +42,9 @@ nlohmann::json quick_variant() {
 
 }  // namespace
 
-std::vector<std::string> preset_names() { return {"ristow1997", "ristow1997_quick"}; }
+std::vector<std::string> preset_names() {
+  return {"ristow1997", "ristow1997_quick"};
+}
 
 nlohmann::json preset_json(std::string_view name) {
   if (name == "ristow1997") return nlohmann::json::parse(kRistow1997);

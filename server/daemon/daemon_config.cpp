@@ -29,7 +29,7 @@ void apply_config_json(DaemonConfig& c, const nlohmann::json& j, const std::stri
     r.integer("body_limit", bytes);
     c.body_limit = std::size_t(std::max(0, bytes));
   }
-  static const char* known[] = {"bind",      "port",       "database",  "workers",
+  static const char* known[] = {"bind",         "port",      "database",   "workers",
                                 "http_threads", "log_level", "body_limit", "token_file"};
   if (j.is_object())
     for (const auto& [key, value] : j.items())
@@ -49,7 +49,8 @@ void apply_environment(DaemonConfig& c, const std::function<const char*(const ch
     char* end = nullptr;
     const long n = std::strtol(v, &end, 10);
     if (*v == '\0' || *end != '\0' || n < -1000000 || n > 1000000)
-      errors.push_back({name, std::string("\"") + v + "\"", "an integer (see the setting's range)"});
+      errors.push_back(
+          {name, std::string("\"") + v + "\"", "an integer (see the setting's range)"});
     else
       out = int(n);
   };

@@ -16,7 +16,7 @@ struct DaemonConfig {
   std::string bind = "127.0.0.1";
   int port = 8765;
   std::string database = "./var/granlab.db";
-  int workers = 0;       // 0: one per core
+  int workers = 0;  // 0: one per core
   int http_threads = 2;
   std::size_t body_limit = 1 << 20;
   std::string port_file;  // write the bound port here once listening (tests, scripts)
@@ -29,8 +29,7 @@ struct DaemonConfig {
 // Applies a config file's JSON object; throws InvalidInput naming unknown or bad fields.
 void apply_config_json(DaemonConfig& c, const nlohmann::json& j, const std::string& source);
 // Applies GRANLAB_* variables read through getenv (injectable for tests).
-void apply_environment(DaemonConfig& c,
-                       const std::function<const char*(const char*)>& getenv_fn);
+void apply_environment(DaemonConfig& c, const std::function<const char*(const char*)>& getenv_fn);
 void check_config(const DaemonConfig& c);  // throws InvalidInput
 
 }  // namespace granlab::daemon

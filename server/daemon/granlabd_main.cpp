@@ -8,9 +8,9 @@
 #include <iostream>
 #include <iterator>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "daemon_config.hpp"
 #include "http/api_handler.hpp"
@@ -105,7 +105,8 @@ int main(int argc, char** argv) {
       std::ifstream in(config.token_file);
       if (!in) throw std::runtime_error("cannot read --token-file " + config.token_file);
       std::getline(in, token);
-      if (token.empty()) throw std::runtime_error("--token-file " + config.token_file + " is empty");
+      if (token.empty())
+        throw std::runtime_error("--token-file " + config.token_file + " is empty");
     }
     ApiHandler api(service, jobs, series, db, {GRANLAB_VERSION, config.database, token});
     HttpServerOptions http;

@@ -20,11 +20,13 @@ struct Api {
   SeriesStore series{db};
   JobService service{jobs, series, 2};
   ApiHandler api;
-  explicit Api(std::string token = "") : api{service, jobs, series, db, {"test", tmp.path(), std::move(token)}} {
+  explicit Api(std::string token = "")
+      : api{service, jobs, series, db, {"test", tmp.path(), std::move(token)}} {
     service.start();
   }
 
-  HttpResponse call(const std::string& method, const std::string& target, const json& body = nullptr) {
+  HttpResponse call(const std::string& method, const std::string& target,
+                    const json& body = nullptr) {
     HttpRequest r;
     r.method = method;
     r.target = target;
@@ -82,7 +84,8 @@ TEST(ApiHandler, RunJobLifecycle) {
   ASSERT_EQ(runs.size(), 1u);
   EXPECT_EQ(runs[0]["cached"], false);
   const std::int64_t run = runs[0]["id"];
-  const json series = a.get("/v1/runs/" + std::to_string(run) + "/series?quantity=e_kin,cycle&every=10");
+  const json series =
+      a.get("/v1/runs/" + std::to_string(run) + "/series?quantity=e_kin,cycle&every=10");
   EXPECT_EQ(series["count"], series["columns"]["step"].size());
   EXPECT_GE(series["count"].get<int>(), 10);
   const auto csv = a.call("GET", "/v1/runs/" + std::to_string(run) + "/series?format=csv");
@@ -143,8 +146,11 @@ TEST(ApiHandler, SweepResultHasFcPerAmplitudeOrSaysWhyNot) {
 TEST(ApiHandler, BadBodiesNameTheField) {
   Api a;
   auto r = a.call("POST", "/v1/jobs",
-                  {{"kind", "sweep"}, {"scene", test::small_scene()}, {"amplitudes", {0.03}},
-                   {"frequencies", {1.0, -2.0}}, {"colour", "red"}});
+                  {{"kind", "sweep"},
+                   {"scene", test::small_scene()},
+                   {"amplitudes", {0.03}},
+                   {"frequencies", {1.0, -2.0}},
+                   {"colour", "red"}});
   EXPECT_EQ(r.status, 422);
   EXPECT_EQ(r.content_type, "application/problem+json");
   json p = json::parse(r.body);
@@ -153,12 +159,18 @@ TEST(ApiHandler, BadBodiesNameTheField) {
   EXPECT_TRUE(paths.count("frequencies[1]")) << r.body;
   EXPECT_TRUE(paths.count("colour")) << r.body;
 
-  r = a.call("POST", "/v1/jobs", {{"kind", "run"}, {"scene", {{"preset", "ristow1997"}, {"drive", {{"amplitude", 0.03}, {"frequency", -1}}}}}});
+  r = a.call(
+      "POST", "/v1/jobs",
+      {{"kind", "run"},
+       {"scene", {{"preset", "ristow1997"}, {"drive", {{"amplitude", 0.03}, {"frequency", -1}}}}}});
   EXPECT_EQ(r.status, 422);
   EXPECT_NE(r.body.find("scene.drive.frequency"), std::string::npos) << r.body;
 
-  r = a.call("POST", "/v1/jobs", {{"kind", "fc_search"}, {"scene", test::small_scene()},
-                                  {"amplitude", 0.03}, {"tolerance", 2}});
+  r = a.call("POST", "/v1/jobs",
+             {{"kind", "fc_search"},
+              {"scene", test::small_scene()},
+              {"amplitude", 0.03},
+              {"tolerance", 2}});
   EXPECT_EQ(r.status, 422);
   EXPECT_NE(r.body.find("\"path\":\"tolerance\""), std::string::npos) << r.body;
 

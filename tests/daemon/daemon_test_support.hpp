@@ -1,12 +1,12 @@
 // A temporary database file per test, and the small scenes daemon tests run (under a second).
 #pragma once
 
+#include <unistd.h>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <string>
 #include <thread>
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 

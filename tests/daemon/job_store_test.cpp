@@ -40,7 +40,8 @@ TEST(JobStore, CreateStartFinishWritesOneEventPerChange) {
   test::TempDatabase tmp;
   Database db(tmp.path());
   JobStore store(db);
-  const JobRecord job = store.create_job(JobKind::sweep, {{"kind", "sweep"}}, {new_run(1), new_run(2)});
+  const JobRecord job =
+      store.create_job(JobKind::sweep, {{"kind", "sweep"}}, {new_run(1), new_run(2)});
   auto runs = store.runs(job.id);
   ASSERT_EQ(runs.size(), 2u);
   EXPECT_EQ(store.job(job.id)->state, JobState::queued);
@@ -143,7 +144,8 @@ TEST(JobStore, CancelEndsQueuedAndRunningRunsOnce) {
   test::TempDatabase tmp;
   Database db(tmp.path());
   JobStore store(db);
-  const auto id = store.create_job(JobKind::sweep, {{"kind", "sweep"}}, {new_run(1), new_run(2)}).id;
+  const auto id =
+      store.create_job(JobKind::sweep, {{"kind", "sweep"}}, {new_run(1), new_run(2)}).id;
   store.start_run(store.runs(id)[0].id);
   EXPECT_TRUE(store.cancel_job(id, "cancelled by request"));
   EXPECT_FALSE(store.cancel_job(id, "again"));

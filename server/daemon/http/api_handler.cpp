@@ -21,7 +21,9 @@ HttpResponse json_response(int status, const nlohmann::json& body) {
   return r;
 }
 
-bool parse_id(const std::string& s, std::int64_t& out) { return parse_integer(s, out) && out > 0; }
+bool parse_id(const std::string& s, std::int64_t& out) {
+  return parse_integer(s, out) && out > 0;
+}
 
 // A query parameter as an integer in [lo, hi]; `fallback` when absent.
 std::optional<std::int64_t> int_param(const RequestTarget& t, const char* name, std::int64_t lo,
@@ -52,12 +54,18 @@ ApiHandler::ApiHandler(JobService& service, JobStore& jobs, SeriesStore& series,
 
 const std::vector<ApiHandler::Route>& ApiHandler::routes() {
   static const std::vector<Route> r = {
-      {"GET", "/v1/health"},           {"GET", "/metrics"},
-      {"GET", "/v1/openapi.json"},     {"POST", "/v1/jobs"},
-      {"GET", "/v1/jobs"},             {"GET", "/v1/jobs/{id}"},
-      {"POST", "/v1/jobs/{id}/cancel"}, {"GET", "/v1/jobs/{id}/result"},
-      {"GET", "/v1/jobs/{id}/runs"},    {"GET", "/v1/jobs/{id}/events"},
-      {"GET", "/v1/runs/{id}"},         {"GET", "/v1/runs/{id}/series"},
+      {"GET", "/v1/health"},
+      {"GET", "/metrics"},
+      {"GET", "/v1/openapi.json"},
+      {"POST", "/v1/jobs"},
+      {"GET", "/v1/jobs"},
+      {"GET", "/v1/jobs/{id}"},
+      {"POST", "/v1/jobs/{id}/cancel"},
+      {"GET", "/v1/jobs/{id}/result"},
+      {"GET", "/v1/jobs/{id}/runs"},
+      {"GET", "/v1/jobs/{id}/events"},
+      {"GET", "/v1/runs/{id}"},
+      {"GET", "/v1/runs/{id}/series"},
   };
   return r;
 }
@@ -115,8 +123,9 @@ HttpResponse ApiHandler::dispatch(const HttpRequest& req, const RequestTarget& t
       if (pattern.segments[i] == "{id}") {
         std::int64_t id = 0;
         if (!parse_id(t.segments[i], id))
-          return problem(404, "not found",
-                         "'" + t.segments[i] + "' in " + t.path + " is not an id (a positive integer)");
+          return problem(
+              404, "not found",
+              "'" + t.segments[i] + "' in " + t.path + " is not an id (a positive integer)");
         ids.push_back(id);
       } else {
         match = pattern.segments[i] == t.segments[i];
@@ -144,8 +153,8 @@ HttpResponse ApiHandler::dispatch(const HttpRequest& req, const RequestTarget& t
   if (!allowed.empty()) {
     std::string list;
     for (const char* m : allowed) list += (list.empty() ? "" : ", ") + std::string(m);
-    HttpResponse r = problem(405, "method not allowed", req.method + " " + t.path +
-                                                            " is not served; allowed: " + list);
+    HttpResponse r = problem(405, "method not allowed",
+                             req.method + " " + t.path + " is not served; allowed: " + list);
     r.headers.emplace_back("Allow", list);
     return r;
   }
@@ -173,7 +182,9 @@ HttpResponse ApiHandler::health() {
   return json_response(ready ? 200 : 503, j);
 }
 
-HttpResponse ApiHandler::openapi() { return json_response(200, openapi_document()); }
+HttpResponse ApiHandler::openapi() {
+  return json_response(200, openapi_document());
+}
 
 HttpResponse ApiHandler::submit(const HttpRequest& req) {
   if (!req.content_type.empty() && req.content_type.find("application/json") == std::string::npos)
@@ -183,7 +194,9 @@ HttpResponse ApiHandler::submit(const HttpRequest& req) {
   try {
     body = nlohmann::json::parse(req.body);
   } catch (const nlohmann::json::exception& e) {
-    return validation_problem(400, "body is not JSON", {{"", "text that is not JSON", std::string("a JSON object (") + e.what() + ")"}});
+    return validation_problem(
+        400, "body is not JSON",
+        {{"", "text that is not JSON", std::string("a JSON object (") + e.what() + ")"}});
   }
   const JobRecord job = service_.submit(body);
   HttpResponse r = json_response(202, service_.job_json_full(job));
@@ -213,8 +226,8 @@ HttpResponse ApiHandler::list_jobs(const RequestTarget& t) {
   for (const auto& j : jobs) list.push_back(service_.job_json_full(j));
   nlohmann::json body = {{"jobs", list}};
   if (int(jobs.size()) == f.limit) {
-    std::string next = "/v1/jobs?limit=" + std::to_string(f.limit) +
-                       "&before=" + std::to_string(jobs.back().id);
+    std::string next =
+        "/v1/jobs?limit=" + std::to_string(f.limit) + "&before=" + std::to_string(jobs.back().id);
     if (f.state) next += std::string("&state=") + to_string(*f.state);
     body["next"] = next;
   } else {

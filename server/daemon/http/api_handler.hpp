@@ -6,8 +6,8 @@
 #include <array>
 #include <atomic>
 #include <mutex>
-#include <unordered_map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "http/http_message.hpp"

@@ -4,6 +4,7 @@
 #include <thread>
 #include <vector>
 
+#include <spdlog/spdlog.h>
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
@@ -11,7 +12,6 @@
 #include <boost/asio/strand.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
-#include <spdlog/spdlog.h>
 
 namespace granlab::daemon {
 
@@ -37,10 +37,9 @@ class Session : public std::enable_shared_from_this<Session> {
     parser_.emplace();
     parser_->body_limit(opt_.body_limit);
     stream_.expires_after(std::chrono::seconds(opt_.read_timeout_seconds));
-    http::async_read(stream_, buffer_, *parser_,
-                     [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                       self->on_read(ec);
-                     });
+    http::async_read(
+        stream_, buffer_, *parser_,
+        [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_read(ec); });
   }
 
   void on_read(beast::error_code ec) {
@@ -49,8 +48,9 @@ class Session : public std::enable_shared_from_this<Session> {
       HttpResponse r;
       r.status = 413;
       r.content_type = "application/problem+json";
-      r.body = R"({"type":"https://granlab.invalid/problems/body-too-large","title":"body too large","status":413,"detail":"the request body exceeds )" +
-               std::to_string(opt_.body_limit) + R"( bytes"})";
+      r.body =
+          R"({"type":"https://granlab.invalid/problems/body-too-large","title":"body too large","status":413,"detail":"the request body exceeds )" +
+          std::to_string(opt_.body_limit) + R"( bytes"})";
       keep_alive_ = false;
       return write(r);
     }
@@ -62,8 +62,9 @@ class Session : public std::enable_shared_from_this<Session> {
       HttpResponse r;
       r.status = 400;
       r.content_type = "application/problem+json";
-      r.body = R"({"type":"https://granlab.invalid/problems/bad-request","title":"malformed request","status":400,"detail":")" +
-               ec.message() + R"("})";
+      r.body =
+          R"({"type":"https://granlab.invalid/problems/bad-request","title":"malformed request","status":400,"detail":")" +
+          ec.message() + R"("})";
       keep_alive_ = false;
       return write(r);
     }
@@ -190,9 +191,13 @@ HttpServer::HttpServer(const HttpServerOptions& options, Handler handler)
                              std::to_string(options.port) + ": " + ec.message());
 }
 
-HttpServer::~HttpServer() { stop(); }
+HttpServer::~HttpServer() {
+  stop();
+}
 
-std::uint16_t HttpServer::port() const { return impl_->acceptor.local_endpoint().port(); }
+std::uint16_t HttpServer::port() const {
+  return impl_->acceptor.local_endpoint().port();
+}
 
 void HttpServer::start() {
   impl_->accept();

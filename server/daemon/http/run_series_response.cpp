@@ -30,7 +30,8 @@ HttpResponse ApiHandler::run_series(std::int64_t id, const RequestTarget& t) {
     if (key == "quantity") {
       for (const auto& c : split_list(v)) {
         if (std::find(known.begin(), known.end(), c) == known.end())
-          errors.push_back({"quantity", "\"" + c + "\"", "a comma-separated list of " + known_list});
+          errors.push_back(
+              {"quantity", "\"" + c + "\"", "a comma-separated list of " + known_list});
         else if (std::find(q.columns.begin(), q.columns.end(), c) == q.columns.end())
           q.columns.push_back(c);  // each once: at most one prepared statement per column set
       }
@@ -41,8 +42,7 @@ HttpResponse ApiHandler::run_series(std::int64_t id, const RequestTarget& t) {
       else
         q.every = n;
     } else if (key == "format") {
-      if (v != "json" && v != "csv")
-        errors.push_back({"format", "\"" + v + "\"", "json or csv"});
+      if (v != "json" && v != "csv") errors.push_back({"format", "\"" + v + "\"", "json or csv"});
       format = v;
     } else {
       errors.push_back({key, "\"" + v + "\"", "not a parameter here (quantity, every, format)"});
@@ -82,12 +82,13 @@ HttpResponse ApiHandler::run_series(std::int64_t id, const RequestTarget& t) {
         c.push_back(integral ? nlohmann::json(std::int64_t(row[i])) : nlohmann::json(row[i]));
       cols[table.columns[i]] = std::move(c);
     }
-    r.body = nlohmann::json{{"run_id", run->id},
-                            {"source_run_id", q.run_id},
-                            {"every", q.every},
-                            {"count", table.rows.size()},
-                            {"columns", cols}}
-                 .dump();
+    r.body = nlohmann::json{
+        {"run_id", run->id},
+        {"source_run_id", q.run_id},
+        {"every", q.every},
+        {"count", table.rows.size()},
+        {"columns",
+         cols}}.dump();
   }
   if (q.run_id != run->id) r.headers.emplace_back("X-Granlab-Source-Run", std::to_string(q.run_id));
   return r;

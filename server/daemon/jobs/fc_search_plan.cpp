@@ -15,9 +15,8 @@ namespace {
 constexpr double kPi = 3.141592653589793;
 
 bool near_measured(double f, const std::vector<RunRecord>& runs, double rel) {
-  return std::any_of(runs.begin(), runs.end(), [&](const RunRecord& r) {
-    return std::abs(r.frequency - f) <= rel * f;
-  });
+  return std::any_of(runs.begin(), runs.end(),
+                     [&](const RunRecord& r) { return std::abs(r.frequency - f) <= rel * f; });
 }
 }  // namespace
 
@@ -56,9 +55,8 @@ std::vector<double> initial_frequencies(double f0) {
 FcSearchStep next_fc_search_step(const JobRequest& req, const std::vector<RunRecord>& runs,
                                  int batch) {
   FcSearchStep step;
-  const int failed = int(std::count_if(runs.begin(), runs.end(), [](const RunRecord& r) {
-    return r.state == RunState::failed;
-  }));
+  const int failed = int(std::count_if(
+      runs.begin(), runs.end(), [](const RunRecord& r) { return r.state == RunState::failed; }));
   const bool exponent_phase = std::any_of(runs.begin(), runs.end(), [](const RunRecord& r) {
     return r.purpose == RunPurpose::exponent;
   });
@@ -112,12 +110,12 @@ FcSearchStep next_fc_search_step(const JobRequest& req, const std::vector<RunRec
                    (cf.determinable ? " (at " + number_text(100 * rel) + " %)" : std::string());
     return step;
   }
-  step.message = (cf.determinable ? "f_c = " + number_text(cf.fc.value) + " ± " +
-                                        number_text(cf.sigma_total) + " Hz (" +
-                                        number_text(100 * rel) + " %)"
-                                  : "f_c not yet determinable (" + cf.reason + ")") +
-                 "; adding " + std::to_string(step.frequencies.size()) + " runs" +
-                 (failed ? " (" + std::to_string(failed) + " failed so far)" : "");
+  step.message =
+      (cf.determinable ? "f_c = " + number_text(cf.fc.value) + " ± " + number_text(cf.sigma_total) +
+                             " Hz (" + number_text(100 * rel) + " %)"
+                       : "f_c not yet determinable (" + cf.reason + ")") +
+      "; adding " + std::to_string(step.frequencies.size()) + " runs" +
+      (failed ? " (" + std::to_string(failed) + " failed so far)" : "");
   return step;
 }
 

@@ -42,8 +42,8 @@ std::vector<double> positive_list(const nlohmann::json& body, const char* key, c
   for (std::size_t i = 0; i < a.size(); ++i) {
     const std::string path = std::string(key) + "[" + std::to_string(i) + "]";
     if (!a[i].is_number() || !std::isfinite(a[i].get<double>()) || a[i].get<double>() <= 0) {
-      errors.push_back({path, JsonObjectReader::describe(a[i]),
-                        std::string("a number > 0 (") + unit + ")"});
+      errors.push_back(
+          {path, JsonObjectReader::describe(a[i]), std::string("a number > 0 (") + unit + ")"});
       continue;
     }
     const double v = a[i].get<double>();
@@ -59,7 +59,8 @@ std::vector<double> positive_list(const nlohmann::json& body, const char* key, c
 JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits) {
   std::vector<FieldError> errors;
   JobRequest r;
-  if (!body.is_object()) throw InvalidInput({{"", JsonObjectReader::describe(body), "a JSON object"}});
+  if (!body.is_object())
+    throw InvalidInput({{"", JsonObjectReader::describe(body), "a JSON object"}});
   JsonObjectReader top(body, "", errors);
   top.choice("kind", r.kind,
              {{"run", JobKind::run}, {"sweep", JobKind::sweep}, {"fc_search", JobKind::fc_search}});
@@ -67,7 +68,8 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
 
   // The scene: read by the scene parser (its own reader, so `top` does not see inside it).
   if (!body.contains("scene")) {
-    errors.push_back({"scene", "missing", "a scene object (see docs/scene.md), e.g. {\"preset\": \"ristow1997\"}"});
+    errors.push_back({"scene", "missing",
+                      "a scene object (see docs/scene.md), e.g. {\"preset\": \"ristow1997\"}"});
   } else {
     try {
       // A sweep or a search sets the drive itself: a scene without amplitude or frequency is
@@ -97,8 +99,9 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
       r.frequencies = positive_list(body, "frequencies", "Hz", 1000, errors);
       if (!r.amplitudes.empty() && !r.frequencies.empty() &&
           double(r.amplitudes.size()) * double(r.frequencies.size()) > limits.max_runs_per_job)
-        errors.push_back({"frequencies", std::to_string(r.frequencies.size()) + " frequencies x " +
-                                             std::to_string(r.amplitudes.size()) + " amplitudes",
+        errors.push_back({"frequencies",
+                          std::to_string(r.frequencies.size()) + " frequencies x " +
+                              std::to_string(r.amplitudes.size()) + " amplitudes",
                           "at most " + std::to_string(limits.max_runs_per_job) + " runs per job"});
       break;
     case JobKind::fc_search:
@@ -119,8 +122,8 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
                           "an integer from 8 to " + std::to_string(limits.max_runs_per_job)});
       if (exponent_points != std::floor(exponent_points) || exponent_points < 0 ||
           exponent_points > 20)
-        errors.push_back({"exponent_points", nlohmann::json(exponent_points).dump(),
-                          "an integer from 0 to 20"});
+        errors.push_back(
+            {"exponent_points", nlohmann::json(exponent_points).dump(), "an integer from 0 to 20"});
       if (errors.empty()) {  // converted only once known to be in range
         r.max_runs = int(max_runs);
         r.exponent_points = int(exponent_points);
@@ -138,8 +141,9 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string names;
       for (const auto& a : allowed) names += (names.empty() ? "" : ", ") + a;
-      errors.push_back({key, value.dump(), std::string("not a field of a ") + to_string(r.kind) +
-                                               " job (its fields: " + names + ")"});
+      errors.push_back({key, value.dump(),
+                        std::string("not a field of a ") + to_string(r.kind) +
+                            " job (its fields: " + names + ")"});
     }
   }
   if (!errors.empty()) throw InvalidInput(errors);
@@ -153,11 +157,11 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
         try {
           plan_run(r, r.amplitudes[a], r.frequencies[f], RunPurpose::point);
         } catch (const InvalidInput& e) {
-          for (auto& fe : prefixed(e, "", "at amplitudes[" + std::to_string(a) + "] = " +
-                                              nlohmann::json(r.amplitudes[a]).dump() +
-                                              " m, frequencies[" + std::to_string(f) +
-                                              "] = " + nlohmann::json(r.frequencies[f]).dump() +
-                                              " Hz"))
+          for (auto& fe : prefixed(e, "",
+                                   "at amplitudes[" + std::to_string(a) +
+                                       "] = " + nlohmann::json(r.amplitudes[a]).dump() +
+                                       " m, frequencies[" + std::to_string(f) +
+                                       "] = " + nlohmann::json(r.frequencies[f]).dump() + " Hz"))
             errors.push_back(fe);
         }
       }

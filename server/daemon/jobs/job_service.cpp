@@ -32,7 +32,9 @@ JobService::JobService(JobStore& jobs, SeriesStore& series, int workers, JobLimi
       limits_(limits),
       pool_(workers, [this](const RunTask& t, const std::atomic<bool>& c) { execute(t, c); }) {}
 
-JobService::~JobService() { shutdown(); }
+JobService::~JobService() {
+  shutdown();
+}
 
 void JobService::start() {
   const int requeued = jobs_.requeue_interrupted();
@@ -270,8 +272,8 @@ void JobService::decide(std::int64_t job_id) {
     }
     finish(*job, req, runs);
   } catch (const std::exception& e) {
-    jobs_.finish_job(job_id, JobState::failed, std::string("could not plan or analyse: ") + e.what(),
-                     std::nullopt);
+    jobs_.finish_job(job_id, JobState::failed,
+                     std::string("could not plan or analyse: ") + e.what(), std::nullopt);
     spdlog::error("job={} failed: {}", job_id, e.what());
   }
 }
@@ -285,9 +287,8 @@ void JobService::finish(const JobRecord& job, const JobRequest& req,
       if (!failed++) error = describe_run(r) + " failed: " + r.error;
     }
   if (failed > 1) error += " (and " + std::to_string(failed - 1) + " more)";
-  const bool any_succeeded = std::any_of(runs.begin(), runs.end(), [](const RunRecord& r) {
-    return r.state == RunState::succeeded;
-  });
+  const bool any_succeeded = std::any_of(
+      runs.begin(), runs.end(), [](const RunRecord& r) { return r.state == RunState::succeeded; });
   std::optional<nlohmann::json> result;
   if (any_succeeded) result = job_result(job.kind, parse_scene(req.scene), runs);
   const auto state = failed ? JobState::failed : JobState::succeeded;

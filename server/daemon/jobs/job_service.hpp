@@ -9,8 +9,8 @@
 #include <mutex>
 #include <optional>
 #include <string>
-#include <vector>
 #include <unordered_map>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -32,7 +32,7 @@ struct ServiceCounters {
   int workers = 0, busy_workers = 0;
   std::size_t queued_runs = 0;
   double busy_seconds = 0;
-  double steps_per_second = 0;  // summed over the running engines, now
+  double steps_per_second = 0;   // summed over the running engines, now
   std::int64_t steps_total = 0;  // engine steps since start
 };
 
@@ -54,8 +54,8 @@ class JobService {
   void shutdown();
 
   JobProgress progress(const JobRecord& job);
-  nlohmann::json job_json(const JobRecord& job);  // the API's job body without the request
-  std::string job_text(const JobRecord& job);     // the whole job body, request included
+  nlohmann::json job_json(const JobRecord& job);       // the API's job body without the request
+  std::string job_text(const JobRecord& job);          // the whole job body, request included
   nlohmann::json job_json_full(const JobRecord& job);  // the same as JSON
   ServiceCounters counters() const;
   bool has_running_engine(std::int64_t job_id) const;  // e.g. still stopping after a cancel

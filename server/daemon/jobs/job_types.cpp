@@ -21,14 +21,23 @@ std::optional<E> from_names(std::string_view s, const char* const (&names)[N]) {
 
 nlohmann::json estimate_json(const Estimate& e) {
   if (e.count == 0) return nullptr;
-  return {{"value", e.value}, {"sigma", std::isfinite(e.sigma) ? nlohmann::json(e.sigma) : nullptr}};
+  return {{"value", e.value},
+          {"sigma", std::isfinite(e.sigma) ? nlohmann::json(e.sigma) : nullptr}};
 }
 }  // namespace
 
-const char* to_string(JobKind k) { return kKinds[static_cast<int>(k)]; }
-const char* to_string(JobState s) { return kStates[static_cast<int>(s)]; }
-const char* to_string(RunPurpose p) { return kPurposes[static_cast<int>(p)]; }
-std::optional<JobKind> job_kind_from(std::string_view s) { return from_names<JobKind>(s, kKinds); }
+const char* to_string(JobKind k) {
+  return kKinds[static_cast<int>(k)];
+}
+const char* to_string(JobState s) {
+  return kStates[static_cast<int>(s)];
+}
+const char* to_string(RunPurpose p) {
+  return kPurposes[static_cast<int>(p)];
+}
+std::optional<JobKind> job_kind_from(std::string_view s) {
+  return from_names<JobKind>(s, kKinds);
+}
 std::optional<JobState> job_state_from(std::string_view s) {
   return from_names<JobState>(s, kStates);
 }
@@ -41,32 +50,36 @@ bool is_terminal(JobState s) {
 }
 
 nlohmann::json to_json(const RunRecord& r) {
-  nlohmann::json j = {{"id", r.id},
-                      {"job_id", r.job_id},
-                      {"amplitude", r.amplitude},
-                      {"frequency", r.frequency},
-                      {"purpose", to_string(r.purpose)},
-                      {"state", to_string(r.state)},
-                      {"scene_hash", r.scene_hash},
-                      {"engine_version", r.engine_version},
-                      {"cached", r.cached_from.has_value()},
-                      {"cached_from", r.cached_from ? nlohmann::json(*r.cached_from) : nullptr},
-                      {"e_kin", estimate_json(r.e_kin)},
-                      {"t_gran", estimate_json(r.t_gran)},
-                      {"cost",
-                       {{"steps", r.steps},
-                        {"planned_steps", r.planned_steps},
-                        {"cpu_seconds", r.cpu_seconds},
-                        {"wall_seconds", r.wall_seconds}}},
-                      {"created", r.created},
-                      {"started", r.started.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.started)},
-                      {"finished", r.finished.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.finished)}};
+  nlohmann::json j = {
+      {"id", r.id},
+      {"job_id", r.job_id},
+      {"amplitude", r.amplitude},
+      {"frequency", r.frequency},
+      {"purpose", to_string(r.purpose)},
+      {"state", to_string(r.state)},
+      {"scene_hash", r.scene_hash},
+      {"engine_version", r.engine_version},
+      {"cached", r.cached_from.has_value()},
+      {"cached_from", r.cached_from ? nlohmann::json(*r.cached_from) : nullptr},
+      {"e_kin", estimate_json(r.e_kin)},
+      {"t_gran", estimate_json(r.t_gran)},
+      {"cost",
+       {{"steps", r.steps},
+        {"planned_steps", r.planned_steps},
+        {"cpu_seconds", r.cpu_seconds},
+        {"wall_seconds", r.wall_seconds}}},
+      {"created", r.created},
+      {"started", r.started.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.started)},
+      {"finished", r.finished.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.finished)}};
   if (!r.error.empty()) j["error"] = r.error;
   return j;
 }
 
 nlohmann::json to_json(const JobEvent& e) {
-  return {{"id", e.id}, {"job_id", e.job_id}, {"time", e.time}, {"state", to_string(e.state)},
+  return {{"id", e.id},
+          {"job_id", e.job_id},
+          {"time", e.time},
+          {"state", to_string(e.state)},
           {"message", e.message}};
 }
 

@@ -37,7 +37,7 @@ struct JobRecord {
   // The accepted body, its scene in canonical form, as stored JSON text: parsed only by the
   // planner, copied verbatim into API responses.
   std::string request;
-  std::string error;       // why it failed ("" unless failed)
+  std::string error;             // why it failed ("" unless failed)
   std::string created, updated;  // ISO 8601 UTC
 };
 

@@ -13,7 +13,9 @@ RunPool::RunPool(int workers, Execute execute) : execute_(std::move(execute)) {
   for (int i = 0; i < std::max(1, workers); ++i) threads_.emplace_back([this] { work(); });
 }
 
-RunPool::~RunPool() { stop(); }
+RunPool::~RunPool() {
+  stop();
+}
 
 void RunPool::push(const RunTask& task) {
   {
@@ -46,7 +48,9 @@ std::size_t RunPool::queued() const {
   return queue_.size();
 }
 
-double RunPool::busy_seconds() const { return double(busy_ns_.load()) * 1e-9; }
+double RunPool::busy_seconds() const {
+  return double(busy_ns_.load()) * 1e-9;
+}
 
 void RunPool::work() {
   // Engines are batch work: below the HTTP threads in the scheduler, so a server whose every
@@ -70,9 +74,9 @@ void RunPool::work() {
     } catch (...) {
       // execute_ reports its own failures; a worker must never die of one.
     }
-    busy_ns_ += std::chrono::duration_cast<std::chrono::nanoseconds>(
-                    std::chrono::steady_clock::now() - t0)
-                    .count();
+    busy_ns_ +=
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
+            .count();
     --busy_;
     std::lock_guard lock(mutex_);
     running_.erase(task.run_id);

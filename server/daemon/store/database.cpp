@@ -9,7 +9,7 @@ namespace granlab::daemon {
 
 Connection::Connection(const std::string& path, bool writer)
     : db_(path, (writer ? SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE : SQLite::OPEN_READONLY) |
-              SQLite::OPEN_NOMUTEX) {
+                    SQLite::OPEN_NOMUTEX) {
   // A reader may meet the writer's checkpoint; wait rather than fail.
   db_.setBusyTimeout(10000);
   if (writer) {
@@ -35,7 +35,9 @@ SQLite::Statement& Connection::prepared(const std::string& sql) {
   return s;
 }
 
-void Connection::Finalize::operator()(sqlite3_stmt* s) const { sqlite3_finalize(s); }
+void Connection::Finalize::operator()(sqlite3_stmt* s) const {
+  sqlite3_finalize(s);
+}
 
 sqlite3_stmt* Connection::raw_statement(const std::string& sql) {
   auto it = raw_statements_.find(sql);

@@ -14,8 +14,7 @@ namespace {
 
 void add_event(Connection& c, std::int64_t job_id, JobState state, const std::string& message,
                const std::string& time) {
-  auto& q = c.prepared(
-      "INSERT INTO job_events (job_id, time, state, message) VALUES (?, ?, ?, ?)");
+  auto& q = c.prepared("INSERT INTO job_events (job_id, time, state, message) VALUES (?, ?, ?, ?)");
   q.bind(1, job_id);
   q.bind(2, time);
   q.bind(3, to_string(state));
@@ -165,8 +164,8 @@ void JobStore::finish_run(std::int64_t run_id, const RunOutcome& o) {
     }
     db_.fault_point("finish_run:updated");
     // The job's events tell each run's end too: what `granlab watch` shows as it happens.
-    std::string what = "run " + std::to_string(run_id) + " (f = " + nlohmann::json(frequency).dump() +
-                       " Hz) " + to_string(o.state);
+    std::string what = "run " + std::to_string(run_id) +
+                       " (f = " + nlohmann::json(frequency).dump() + " Hz) " + to_string(o.state);
     if (o.state == RunState::succeeded && o.t_gran.count > 0)
       what += ": T_gran = " + nlohmann::json(o.t_gran.value).dump() + " J";
     if (!o.error.empty()) what += ": " + o.error;
@@ -236,8 +235,8 @@ void JobStore::finish_job(std::int64_t job_id, JobState state, const std::string
   db_.write([&](Connection& c) {
     const std::string now = utc_now();
     if (result) {
-      auto& q = c.prepared(
-          "INSERT OR REPLACE INTO results (job_id, result, created) VALUES (?, ?, ?)");
+      auto& q =
+          c.prepared("INSERT OR REPLACE INTO results (job_id, result, created) VALUES (?, ?, ?)");
       q.bind(1, job_id);
       q.bind(2, result->dump());
       q.bind(3, now);
@@ -246,7 +245,9 @@ void JobStore::finish_job(std::int64_t job_id, JobState state, const std::string
     db_.fault_point("finish_job:result_written");
     update_job(c, job_id, state, error, now);
     add_event(c, job_id, state,
-              !message.empty() ? message : error.empty() ? std::string(to_string(state)) : error,
+              !message.empty() ? message
+              : error.empty()  ? std::string(to_string(state))
+                               : error,
               now);
   });
 }
@@ -271,8 +272,8 @@ bool JobStore::cancel_job(std::int64_t job_id, const std::string& message) {
 int JobStore::requeue_interrupted() {
   return db_.write([&](Connection& c) {
     const std::string now = utc_now();
-    auto& runs = c.prepared(
-        "UPDATE runs SET state = 'queued', started = '' WHERE state = 'running'");
+    auto& runs =
+        c.prepared("UPDATE runs SET state = 'queued', started = '' WHERE state = 'running'");
     const int n = runs.exec();
     auto& find = c.prepared("SELECT id FROM jobs WHERE state = 'running' ORDER BY id");
     std::vector<std::int64_t> ids;

@@ -102,7 +102,9 @@ constexpr int kLatest = int(sizeof kMigrations / sizeof kMigrations[0]);
 
 }  // namespace
 
-int schema_version_latest() { return kLatest; }
+int schema_version_latest() {
+  return kLatest;
+}
 
 int schema_version(SQLite::Database& db) {
   if (!db.tableExists("schema_version")) return 0;

@@ -5,9 +5,9 @@
 namespace granlab::daemon {
 
 const std::vector<std::string>& series_columns() {
-  static const std::vector<std::string> cols = {"step",    "time",    "cycle",  "e_kin",
-                                                "t_gran",  "e_rot",   "vx_mean", "vy_mean",
-                                                "y_mean",  "contacts"};
+  static const std::vector<std::string> cols = {"step",   "time",    "cycle",   "e_kin",
+                                                "t_gran", "e_rot",   "vx_mean", "vy_mean",
+                                                "y_mean", "contacts"};
   return cols;
 }
 
