@@ -31,17 +31,22 @@ std::string type_for(int status) {
 }
 }  // namespace
 
-HttpResponse problem(int status, const std::string& title, const std::string& detail) {
+// One body builder for both kinds: the RFC 9457 members, plus `errors` when there are any.
+// Invalid UTF-8 echoed from a request is replaced, never a 500.
+static HttpResponse problem_body(int status, const std::string& title, const std::string& detail,
+                                 const nlohmann::json* errors) {
+  nlohmann::json body = {
+      {"type", type_for(status)}, {"title", title}, {"status", status}, {"detail", detail}};
+  if (errors) body["errors"] = *errors;
   HttpResponse r;
   r.status = status;
   r.content_type = "application/problem+json";
-  r.body = nlohmann::json{
-      {"type", type_for(status)},
-      {"title", title},
-      {"status", status},
-      {"detail",
-       detail}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  r.body = body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   return r;
+}
+
+HttpResponse problem(int status, const std::string& title, const std::string& detail) {
+  return problem_body(status, title, detail, nullptr);
 }
 
 HttpResponse validation_problem(int status, const std::string& title,
@@ -53,17 +58,7 @@ HttpResponse validation_problem(int status, const std::string& title,
         {{"path", e.path}, {"value", e.value}, {"allowed", e.allowed}, {"message", e.message()}});
     detail += (detail.empty() ? "" : "; ") + e.message();
   }
-  HttpResponse r;
-  r.status = status;
-  r.content_type = "application/problem+json";
-  r.body = nlohmann::json{
-      {"type", type_for(status)},
-      {"title", title},
-      {"status", status},
-      {"detail", detail},
-      {"errors",
-       list}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  return r;
+  return problem_body(status, title, detail, &list);
 }
 
 }  // namespace granlab::daemon

@@ -72,9 +72,9 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
                       "a scene object (see docs/scene.md), e.g. {\"preset\": \"ristow1997\"}"});
   } else {
     try {
-      // A sweep or a search sets the drive itself: a scene without amplitude or frequency is
-      // complete for it. Fixed placeholders fill the gap; every planned point is checked with
-      // its real values by plan_run, and bad values are reported once, under their own names.
+      // A sweep or a search sets the drive itself, so its scene may leave amplitude and
+      // frequency out. Fixed stand-ins (3 cm, 1 Hz) let the scene parse; plan_run then checks
+      // every planned point with its real values and reports a bad one once, by its own name.
       nlohmann::json scene = body["scene"];
       if (r.kind != JobKind::run && scene.is_object()) {
         auto& drive = scene["drive"];
