@@ -14,6 +14,16 @@ option(GRANLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRANLAB_BUILD_BENCH "Build the benchmarks" ON)
 
 include(cmake/granlab_warnings.cmake)
+include(cmake/granlab_sanitizers.cmake)
+
+if(GRANLAB_FUZZ)
+  # The fuzzer needs only the scene code: no server, client, tests or benchmarks.
+  find_package(nlohmann_json 3.11 REQUIRED)
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  add_subdirectory(common)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)

@@ -14,6 +14,7 @@ add_library(granlab_common STATIC
   engine/binary_collision.cpp
   engine/effect_set.cpp
   engine/initial_packing.cpp
+  engine/initial_state_check.cpp
   engine/neighbor_list.cpp
   engine/force_kernel_dispatch.cpp
   engine/force_kernel_bottom_glued_row.cpp

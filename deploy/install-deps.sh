@@ -3,6 +3,7 @@
 # so a second run installs nothing.
 #   deploy/install-deps.sh          build + test dependencies
 #   deploy/install-deps.sh --bench  also the tools of bench/ (LAMMPS anchor, valgrind, wrk, hyperfine)
+#   deploy/install-deps.sh --fuzz   also clang and libFuzzer (tests/fuzz/run_fuzz.sh)
 set -euo pipefail
 
 build_pkgs=(
@@ -16,13 +17,15 @@ build_pkgs=(
   gnuplot-nox             # granlab plot
 )
 bench_pkgs=(lammps valgrind wrk hyperfine linux-perf)
+fuzz_pkgs=(clang libclang-rt-14-dev)
 
 want=("${build_pkgs[@]}")
 for arg in "$@"; do
   case $arg in
     --bench) want+=("${bench_pkgs[@]}") ;;
-    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
-    *) echo "install-deps.sh: unknown option '$arg' (allowed: --bench)" >&2; exit 1 ;;
+    --fuzz) want+=("${fuzz_pkgs[@]}") ;;
+    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    *) echo "install-deps.sh: unknown option '$arg' (allowed: --bench, --fuzz)" >&2; exit 1 ;;
   esac
 done
 

@@ -1,4 +1,5 @@
 include(GoogleTest)
+add_subdirectory(fuzz)
 add_executable(granlab_tests
   sha256_test.cpp
   scene_parse_test.cpp
@@ -25,6 +26,18 @@ add_test(NAME granlab_sim_cli
 add_test(NAME granlab_analyze_cli
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/granlab_analyze_cli_test.py
           ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# The hard-case matrix (docs/stability.md): each case a named test asserting bounds.
+add_executable(granlab_hard_case_tests
+  hard_cases/stiffness_test.cpp
+  hard_cases/dissipation_test.cpp
+  hard_cases/friction_geometry_test.cpp
+  hard_cases/drive_test.cpp
+  hard_cases/long_run_test.cpp
+  hard_cases/numbers_test.cpp)
+target_include_directories(granlab_hard_case_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(granlab_hard_case_tests PRIVATE granlab_common GTest::gtest_main granlab_flags)
+gtest_discover_tests(granlab_hard_case_tests DISCOVERY_TIMEOUT 60)
 
 # granlabd: store, worker pool, job logic and the API handler, without sockets.
 add_executable(granlabd_tests

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "engine/engine_version.hpp"
+#include "engine/initial_state_check.hpp"
 #include "engine/measurement.hpp"
 #include "engine/simulation.hpp"
 
@@ -177,6 +178,7 @@ RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl)
   const double cpu0 = cpu_now();
   RunResult r;
   r.effects = ctl.effects ? *ctl.effects : effects_for(scene);
+  if (ctl.initial_state) check_initial_state(scene, *ctl.initial_state);
   const std::vector<GrainInit> grains =
       ctl.initial_state ? *ctl.initial_state : initial_packing(scene);
   Simulation sim(scene, r.effects, grains, ctl.tuning);

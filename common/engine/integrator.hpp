@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <vector>
 
 #include "engine/effect_set.hpp"
 #include "engine/grain_state.hpp"
@@ -47,6 +48,10 @@ class Integrator {
                                           std::size_t end, TravelParts& moved) = 0;
   // The distance bound from the gathered maxima.
   virtual double travel(const TravelParts& moved) const = 0;
+  // What the scheme keeps beyond GrainState (Gear's higher derivatives; Verlet: nothing), so a
+  // checkpoint taken between steps continues bit for bit.
+  virtual std::vector<double> history() const { return {}; }
+  virtual void restore_history(const std::vector<double>& h) { (void)h; }
 
   double correct(GrainState& s, BodyAcceleration a_next) {
     TravelParts moved{};

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "engine/integrator.hpp"
@@ -74,6 +75,25 @@ class Gear5 final : public Integrator {
     moved[1] = std::max(moved[1], my.corrected);
     moved[2] = std::max(moved[2], mx.predicted);
     moved[3] = std::max(moved[3], my.predicted);
+  }
+
+  std::vector<double> history() const override {
+    std::vector<double> h;
+    for (const Derivatives* d : {&dx_, &dy_, &dw_})
+      for (const auto& v : *d) h.insert(h.end(), v.begin(), v.end());
+    return h;
+  }
+  void restore_history(const std::vector<double>& h) override {
+    std::size_t size = 0;
+    for (const Derivatives* d : {&dx_, &dy_, &dw_})
+      for (const auto& v : *d) size += v.size();
+    if (h.size() != size) throw std::invalid_argument("Gear5: history of another system");
+    auto at = h.begin();
+    for (Derivatives* d : {&dx_, &dy_, &dw_})
+      for (auto& v : *d) {
+        std::copy(at, at + std::ptrdiff_t(v.size()), v.begin());
+        at += std::ptrdiff_t(v.size());
+      }
   }
 
   double travel(const TravelParts& m) const override {

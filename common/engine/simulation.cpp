@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace granlab {
 
@@ -108,6 +110,23 @@ void Simulation::advance(std::int64_t steps) {
     }
     neighbors_.add_travel(integrator_->travel(moved));
   }
+}
+
+SimulationCheckpoint Simulation::checkpoint() const {
+  return {step_, state_, integrator_->history(), tally_.contacts};
+}
+
+void Simulation::resume(const SimulationCheckpoint& c) {
+  if (c.state.size() != state_.size())
+    throw std::invalid_argument("Simulation::resume: checkpoint of " +
+                                std::to_string(c.state.size()) + " grains, this run has " +
+                                std::to_string(state_.size()));
+  state_ = c.state;
+  step_ = c.step;
+  integrator_->restore_history(c.history);
+  tally_.contacts = c.contacts;
+  // The list's build time and skin never change the results (tests/determinism_test.cpp).
+  neighbors_.build(state_);
 }
 
 double Simulation::take_overlap_excess() {

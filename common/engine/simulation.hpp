@@ -32,6 +32,16 @@ struct EngineTuning {
   std::size_t grain_range = 256;
 };
 
+// Everything a run needs to continue bit for bit: the grains (with the forces of the last
+// step), the integrator's history, the step counter and the contact count. Taken between
+// advance() calls; positions stay as they are (unwrapped), since wrapping changes their bits.
+struct SimulationCheckpoint {
+  std::int64_t step = 0;
+  GrainState state;
+  std::vector<double> history;
+  std::int64_t contacts = 0;
+};
+
 class Simulation {
  public:
   // Positions are wrapped into [0, L) every this many steps (bounded |x| keeps precision).
@@ -56,6 +66,11 @@ class Simulation {
   // forces, restart the integrator's history.
   void restart();
   void advance(std::int64_t steps);
+
+  SimulationCheckpoint checkpoint() const;
+  // Continues from a checkpoint of a simulation of the same scene, effects and grains. The body
+  // force is not part of it: set it as for the original run.
+  void resume(const SimulationCheckpoint& c);
 
   std::int64_t step() const { return step_; }
   double time() const { return double(step_) * params_.dt; }  // never an accumulated sum

@@ -1,0 +1,66 @@
+#include "scene_fuzz_check.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "engine/run_parameters.hpp"
+#include "scene/field_error.hpp"
+#include "scene/scene_canonical.hpp"
+#include "scene/scene_json.hpp"
+
+namespace granlab::fuzz {
+
+namespace {
+
+[[noreturn]] void broken(const char* what, const std::string& detail) {
+  std::fprintf(stderr, "scene fuzz property broken: %s\n%s\n", what, detail.c_str());
+  std::abort();
+}
+
+void check_refusal(const InvalidInput& e, const char* stage) {
+  if (e.errors().empty()) broken(stage, "InvalidInput without any field error");
+  for (const FieldError& f : e.errors())
+    if (f.allowed.empty() || f.message().empty())
+      broken(stage, "a field error that does not say what is allowed: " + f.message());
+}
+
+}  // namespace
+
+void check_scene_text(std::string_view text) {
+  Scene scene;
+  try {
+    scene = parse_scene_text(text);
+  } catch (const InvalidInput& e) {
+    check_refusal(e, "parse_scene_text");
+    return;
+  }
+  const std::string canonical = canonical_text(scene);
+  Scene again;
+  try {
+    again = parse_scene_text(canonical);
+  } catch (const InvalidInput& e) {
+    broken("the canonical form of an accepted scene is refused", canonical + "\n" + e.what());
+  }
+  if (canonical_text(again) != canonical)
+    broken("canonical form is not a fixed point", canonical + "\n" + canonical_text(again));
+  if (scene_hash(again) != scene_hash(scene)) broken("hash changed on re-parsing", canonical);
+
+  RunParameters p;
+  try {
+    check_feasible(scene);
+    p = derive_run_parameters(scene);
+  } catch (const InvalidInput& e) {
+    check_refusal(e, "check_feasible");
+    return;
+  }
+  if (!(p.dt > 0.0) || !std::isfinite(p.dt) || !(p.dt <= p.dt_stable))
+    broken("a feasible scene without a finite, stable dt", canonical);
+  if (!std::isfinite(p.gamma_s) || p.gamma_s < 0.0 || p.gamma_s > p.gamma_s_cap * (1 + 1e-12))
+    broken("gamma_s not finite or above its cap", canonical);
+  if (p.drive_steps < 0 || p.sample_interval <= 0 || !(p.planned_steps <= scene.run.max_steps))
+    broken("step counts out of their bounds", canonical);
+}
+
+}  // namespace granlab::fuzz
