@@ -158,7 +158,7 @@ Scene read_scene(const json& m, const std::string& preset, std::vector<FieldErro
 
 }  // namespace
 
-Scene parse_scene(const json& user) {
+Scene parse_scene_fields(const json& user) {
   if (!user.is_object())
     throw InvalidInput({{"", JsonObjectReader::describe(user), "a JSON object"}});
   std::string preset = "ristow1997";
@@ -178,19 +178,24 @@ Scene parse_scene(const json& user) {
   if (!errors.empty()) throw InvalidInput(std::move(errors));
   validate_scene(scene, errors);
   if (!errors.empty()) throw InvalidInput(std::move(errors));
+  return scene;
+}
+
+Scene parse_scene(const json& user) {
+  Scene scene = parse_scene_fields(user);
   check_feasible(scene);  // stability bound and cost, from the derived run parameters
   return scene;
 }
 
-Scene parse_scene_text(std::string_view text) {
-  json user;
+json parse_json_text(std::string_view text) {
   try {
-    user = json::parse(text);
+    return json::parse(text);
   } catch (const json::exception& e) {  // syntax errors, and numbers beyond double's range
     throw InvalidInput({{"", "text that is not JSON", std::string("valid JSON (") + e.what() + ")"}});
   }
-  return parse_scene(user);
 }
+
+Scene parse_scene_text(std::string_view text) { return parse_scene(parse_json_text(text)); }
 
 json scene_to_json(const Scene& s) {
   json j;

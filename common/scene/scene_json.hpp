@@ -14,6 +14,12 @@ namespace granlab {
 Scene parse_scene(const nlohmann::json& user);
 Scene parse_scene_text(std::string_view text);  // also reports JSON syntax errors
 
+// The two halves of parse_scene: fields, ranges and consistency; then check_feasible
+// (run_parameters.hpp), which derives dt and, for "auto", simulates collisions to choose it.
+// The fuzzer takes them apart to keep to microseconds per input.
+Scene parse_scene_fields(const nlohmann::json& user);
+nlohmann::json parse_json_text(std::string_view text);  // InvalidInput on a syntax error
+
 // Every field of the scene, defaults filled in (the canonical form, see scene_canonical.hpp).
 nlohmann::json scene_to_json(const Scene& scene);
 

@@ -31,15 +31,15 @@ void check_refusal(const InvalidInput& e, const char* stage) {
 void check_scene_text(std::string_view text) {
   Scene scene;
   try {
-    scene = parse_scene_text(text);
+    scene = parse_scene_fields(parse_json_text(text));
   } catch (const InvalidInput& e) {
-    check_refusal(e, "parse_scene_text");
+    check_refusal(e, "parse_scene_fields");
     return;
   }
   const std::string canonical = canonical_text(scene);
   Scene again;
   try {
-    again = parse_scene_text(canonical);
+    again = parse_scene_fields(parse_json_text(canonical));
   } catch (const InvalidInput& e) {
     broken("the canonical form of an accepted scene is refused", canonical + "\n" + e.what());
   }
@@ -47,6 +47,9 @@ void check_scene_text(std::string_view text) {
     broken("canonical form is not a fixed point", canonical + "\n" + canonical_text(again));
   if (scene_hash(again) != scene_hash(scene)) broken("hash changed on re-parsing", canonical);
 
+  // "auto" chooses dt by simulating collisions (tens of ms, seconds under ASan): that is the
+  // engine's work, held to its closed form by the binary-collision tests, not parsing.
+  if (!scene.integrator.dt && !scene.integrator.steps_per_contact) return;
   RunParameters p;
   try {
     check_feasible(scene);
