@@ -19,8 +19,7 @@ void NeighborList::configure(double length, double radius_max, double skin,
 void NeighborList::build(const GrainState& s) {
   collect_pairs(s);
   collect_bottom(s);
-  index_starts(pair_i, s.size(), pair_start);
-  index_starts(bottom_i, s.size(), bottom_start);
+  index_starts(bottom_i, s.size(), bottom_start);  // pair_start comes with the pairs' sort
   travelled_ = 0.0;
   ++builds_;
 }
@@ -89,16 +88,28 @@ void NeighborList::collect_pairs(const GrainState& s) {
       }
     }
   }
-  std::sort(candidates_.begin(), candidates_.end(),
-            [](const Candidate& a, const Candidate& b) { return a.key < b.key; });
-  pair_i.resize(candidates_.size());
-  pair_j.resize(candidates_.size());
-  pair_image.resize(candidates_.size());
-  for (std::size_t k = 0; k < candidates_.size(); ++k) {
-    pair_i[k] = std::uint32_t(candidates_[k].key >> 32);
-    pair_j[k] = std::uint32_t(candidates_[k].key & 0xffffffffu);
-    pair_image[k] = candidates_[k].image;
+  // Counting sort by i, then each grain's few partners by j: the (i, j) order of a full sort in
+  // linear time (a 10 m layer has 10^5 candidates; a comparison sort was 4 % of its step).
+  const std::size_t m = candidates_.size();
+  pair_start.assign(n + 1, 0);
+  for (const Candidate& c : candidates_) ++pair_start[(c.key >> 32) + 1];
+  for (std::size_t g = 0; g < n; ++g) pair_start[g + 1] += pair_start[g];
+  pair_i.resize(m);
+  pair_j.resize(m);
+  pair_image.resize(m);
+  fill_.assign(pair_start.begin(), pair_start.end() - 1);
+  for (const Candidate& c : candidates_) {
+    const std::uint32_t i = std::uint32_t(c.key >> 32), k = fill_[i]++;
+    pair_i[k] = i;
+    pair_j[k] = std::uint32_t(c.key & 0xffffffffu);
+    pair_image[k] = c.image;
   }
+  for (std::size_t g = 0; g < n; ++g)  // insertion sort: a grain has a handful of partners
+    for (std::uint32_t k = pair_start[g] + 1; k < pair_start[g + 1]; ++k)
+      for (std::uint32_t q = k; q > pair_start[g] && pair_j[q - 1] > pair_j[q]; --q) {
+        std::swap(pair_j[q - 1], pair_j[q]);
+        std::swap(pair_image[q - 1], pair_image[q]);
+      }
 }
 
 void NeighborList::collect_bottom(const GrainState& s) {

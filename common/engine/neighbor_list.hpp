@@ -70,7 +70,7 @@ class NeighborList {
   };
   std::vector<Candidate> candidates_;
   std::vector<double> wrapped_x_;
-  std::vector<std::uint32_t> order_, column_start_;
+  std::vector<std::uint32_t> order_, column_start_, fill_;
 };
 
 }  // namespace granlab

@@ -1,6 +1,7 @@
 // Hard cases, dissipation: restitution at its limits (0, 0.01, 0.99, 1), tangential damping far
 // above what the integrator can take, and the rolling of a sphere launched without spin.
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "engine/binary_collision.hpp"
@@ -64,6 +65,7 @@ TEST_P(Restitution, EnergyBoundedOnTheWall) {
     ASSERT_TRUE(std::isfinite(sim.state().y[0]));
   }
   EXPECT_LE(e_max, 1.01 * e0);
+  std::printf("[ figures  ] %s e_n = %.2f: max energy / start %.6f\n", to_string(kind), e, e_max / e0);
   const double kinetic = test::kinetic_energy(sim.state());
   if (e < 0.5) {
     EXPECT_LT(kinetic, 1e-9 * rest);  // at rest on the wall
@@ -116,6 +118,8 @@ TEST(HardDamping, SlidingSphereReachesPureRolling) {
         reached = sim.time() - dt * (0.005 * v0 - slip) / (slip_before - slip);
       slip_before = slip;
     }
+    std::printf("[ figures  ] %s: rolling at t = %.5f s (theory %.5f), v/v0 = %.5f (5/7 = %.5f)\n",
+                to_string(kind), reached, t_roll, sim.state().vx[0] / v0, 5.0 / 7.0);
     EXPECT_NEAR(reached, t_roll, 0.02 * t_roll) << to_string(kind);
     EXPECT_NEAR(sim.state().vx[0], 5.0 / 7.0 * v0, 0.02 * 5.0 / 7.0 * v0) << to_string(kind);
     EXPECT_NEAR(-sim.state().w[0] * r, 5.0 / 7.0 * v0, 0.02 * 5.0 / 7.0 * v0) << to_string(kind);

@@ -3,6 +3,7 @@
 // neighbour search must still see every contact, and no grain may pass through the bottom.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "engine/effect_set.hpp"
 #include "engine_test_support.hpp"
@@ -50,6 +51,9 @@ TEST(HardDrive, GasRegimeTenTimesAboveOnset) {
       }
     }
   }
+  std::printf("[ figures  ] eps = 10: highest centre %.1f d, lowest / pocket %.3f, %ld contacts "
+              "checked, longest travel %.1f L\n", highest / d, lowest, contacts_seen,
+              *std::max_element(travel.begin(), travel.end()) / L);
   EXPECT_GT(highest, 20 * d) << "the gas regime throws grains high";
   EXPECT_GT(lowest, 1.0) << "a grain passed into the bottom row";
   EXPECT_GT(contacts_seen, 100);

@@ -1,6 +1,7 @@
 // Hard cases, long runs: 10^8 driven steps without drift, and a run continued from its
 // midpoint checkpoint that ends bit for bit where the uninterrupted run ends.
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -53,6 +54,8 @@ TEST(HardLongRun, HundredMillionDrivenStepsWithoutDrift) {
     worst = std::max(worst, std::fabs(dx));
   }
   const auto [late, late_centre] = rocking();
+  std::printf("[ figures  ] 1e8 steps (%.3f s): rocking %.4g m early, %.4g m late; furthest "
+              "%.3g spacings from the pocket\n", sim.time(), early, late, worst / spacing);
   EXPECT_EQ(sim.step(), kSteps);
   EXPECT_EQ(sim.time(), double(kSteps) * sim.parameters().dt);
   EXPECT_LT(worst, 1e-3 * spacing) << "left its pocket";

@@ -1,6 +1,7 @@
 // Hard cases, stiffness and time step: springs 100x stiffer than the paper's at the engine's
 // own dt, and dt on either side of the stability bound for each integrator.
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "engine/binary_collision.hpp"
@@ -69,8 +70,9 @@ class DtAtTheBound : public ::testing::TestWithParam<IntegratorKind> {
   }
 };
 
-// Stable, not accurate: at ~1.6 (Verlet) or ~3 (Gear) steps per contact the packing jitters, but
-// no watchdog trips and its kinetic energy stays below 1 % of m g <d> per grain.
+// Stable, not accurate: at the bound (k_n = 1e4 N/m: 5.9 steps per contact for Verlet, 36 for
+// Gear, whose corrector limits it) the packing jitters, but no watchdog trips and its kinetic
+// energy stays below 1 % of m g <d> per grain.
 TEST_P(DtAtTheBound, JustBelowRunsStably) {
   const nlohmann::json j = scene_at(0.99);
   ASSERT_EQ(test::refusal_of(j).value, "accepted");
@@ -79,7 +81,10 @@ TEST_P(DtAtTheBound, JustBelowRunsStably) {
   const RunResult r = test::run_to_end(s, sink);  // settles, then rests one 50 ms "cycle"
   EXPECT_GT(r.settle_steps, 0);
   EXPECT_GT(sink.samples, 0);
-  EXPECT_LT(sink.max_e_kin, 1e-2 * r.params.mass_mean * s.gravity.g * s.grains.diameter);
+  const double mgd = r.params.mass_mean * s.gravity.g * s.grains.diameter;
+  EXPECT_LT(sink.max_e_kin, 1e-2 * mgd);
+  std::printf("[ figures  ] %s at 0.99 dt_stable: max kinetic energy %.3g m g <d> per grain\n",
+              to_string(GetParam()), sink.max_e_kin / mgd);
 }
 
 TEST_P(DtAtTheBound, JustAboveRefused) {
