@@ -13,6 +13,10 @@ if(granlab_sanitizers)
   target_compile_options(granlab_flags INTERFACE -fsanitize=${granlab_sanitizers}
     -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(granlab_flags INTERFACE -fsanitize=${granlab_sanitizers})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 under ASan reports Boost.Beast's optionals as maybe-uninitialized (false positives).
+    target_compile_options(granlab_flags INTERFACE -Wno-maybe-uninitialized)
+  endif()
 endif()
 if(GRANLAB_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
