@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds every target, runs the test suite (without the `slow` label);
-# then builds the suite again with AddressSanitizer + UndefinedBehaviorSanitizer and runs it
-# there too: any sanitizer report fails the test that triggered it.
+# then builds the C++ suites again with AddressSanitizer + UndefinedBehaviorSanitizer and runs
+# them there too: any sanitizer report fails the test that triggered it.
 #   deploy/test.sh [BUILD_DIR] [--no-sanitize]   default build dir: ./build (sanitized: BUILD_DIR-sanitize)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -23,10 +23,16 @@ cmake --build "$build" --parallel "$(nproc)"
 
 echo "test.sh: the suite again under AddressSanitizer + UndefinedBehaviorSanitizer"
 san=$build-sanitize
-cmake -S "$top" -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRANLAB_SANITIZE=ON \
-  -DGRANLAB_BUILD_BENCH=OFF
-cmake --build "$san" --parallel "$(nproc)"
+# The C++ suites only (unit, hard cases, daemon without sockets, fuzz corpus): the process-level
+# Python tests ran above, and building the client and the daemon twice would push CI past 30 min.
+# -O1 with line tables: a 10.5 min build on 2 cores instead of ~12.5 min at -O2 -g, line numbers
+# still in reports; granlab_common (the engine) stays at -O3 whatever the build type.
+cmake -S "$top" -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+  -DGRANLAB_SANITIZE=ON -DGRANLAB_BUILD_BENCH=OFF
+cmake --build "$san" --parallel "$(nproc)" \
+  --target granlab_tests granlab_hard_case_tests granlabd_tests scene_fuzz_replay
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cd "$san"
-ctest --output-on-failure --label-exclude slow --parallel "$(nproc)" --timeout 1800
+ctest --output-on-failure --label-exclude slow --parallel "$(nproc)" --timeout 1800 \
+  --exclude-regex '^(granlab_sim_cli|granlab_analyze_cli|granlab_daemon_cli|cli_reference|client_examples|granlabd_integration)$'

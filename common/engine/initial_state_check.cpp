@@ -14,6 +14,12 @@ namespace {
 
 std::string at(std::size_t i) { return "initial_state[" + std::to_string(i) + "]"; }
 
+std::string metres(double x) {
+  std::ostringstream o;
+  o << x << " m";
+  return o.str();
+}
+
 std::string describe(const GrainInit& g) {
   std::ostringstream o;
   o << "x = " << g.x << ", y = " << g.y << ", radius = " << g.radius;
@@ -76,8 +82,9 @@ void check_initial_state(const Scene& s, const std::vector<GrainInit>& grains) {
     const double overlap = state.radius[i] + state.radius[j] - std::hypot(dx, dy);
     const double r_small = std::min(state.radius[i], state.radius[j]);
     if (overlap > limit * r_small)
-      errors.push_back({at(i), "overlaps initial_state[" + std::to_string(j) + "] by " +
-                                   std::to_string(overlap) + " m",
+      errors.push_back({at(i),
+                        "a grain overlapping initial_state[" + std::to_string(j) + "] by " +
+                            metres(overlap),
                         allowed(r_small)});
   }
   for (std::size_t k = 0; k < list.bottom_pair_count() && errors.size() < kMaxReported; ++k) {
@@ -90,7 +97,12 @@ void check_initial_state(const Scene& s, const std::vector<GrainInit>& grains) {
     const double r_small =
         s.bottom.kind == BottomKind::flat ? state.radius[i] : std::min(state.radius[i], rb);
     if (overlap > limit * r_small)
-      errors.push_back({at(i), "overlaps the bottom by " + std::to_string(overlap) + " m",
+      errors.push_back({at(i),
+                        "a grain overlapping the bottom" +
+                            (s.bottom.kind == BottomKind::flat
+                                 ? std::string()
+                                 : " (the glued sphere at x = " + metres(list.bottom_x[k]) + ")") +
+                            " by " + metres(overlap),
                         allowed(r_small)});
   }
   if (!errors.empty()) throw InvalidInput(std::move(errors));

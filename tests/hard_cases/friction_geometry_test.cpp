@@ -99,7 +99,7 @@ TEST(HardGeometry, OverlappingInitialGrainsRefused) {
   } catch (const InvalidInput& e) {
     const FieldError& f = e.errors().front();
     EXPECT_EQ(f.path, "initial_state[0]") << f.message();
-    EXPECT_NE(f.value.find("overlaps initial_state[1]"), std::string::npos) << f.message();
+    EXPECT_NE(f.value.find("overlapping initial_state[1]"), std::string::npos) << f.message();
     EXPECT_NE(f.allowed.find("watchdog.max_overlap"), std::string::npos) << f.message();
   }
   EXPECT_EQ(sink.samples, 0) << "nothing may run before the refusal";
