@@ -51,10 +51,7 @@ const std::vector<GrainInit>& settled_layer() {
     std::vector<GrainInit> grains;
     RunControl ctl;
     ctl.drive_steps = 1;
-    ctl.on_settled = [&](const GrainState& s) {
-      for (std::size_t i = 0; i < s.size(); ++i)
-        grains.push_back({s.x[i], s.y[i], s.radius[i], s.vx[i], s.vy[i], s.w[i]});
-    };
+    ctl.on_settled = [&](const GrainState& s) { grains = grains_of(s); };
     NullSampleSink sink;
     run_scene(scene_of(nullptr), sink, ctl);
     return grains;

@@ -42,4 +42,11 @@ std::vector<GrainInit> initial_packing(const Scene& s) {
   return grains;
 }
 
+std::vector<GrainInit> grains_of(const GrainState& s) {
+  std::vector<GrainInit> grains(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i)
+    grains[i] = {s.x[i], s.y[i], s.radius[i], s.vx[i], s.vy[i], s.w[i]};
+  return grains;
+}
+
 }  // namespace granlab

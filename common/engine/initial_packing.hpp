@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/grain_state.hpp"
 #include "scene/scene.hpp"
 
 namespace granlab {
@@ -16,6 +17,10 @@ struct GrainInit {
 };
 
 std::vector<GrainInit> initial_packing(const Scene& scene);
+
+// The grains of a running layer as a start for another (e.g. the settled layer from
+// RunControl::on_settled): positions, radii and velocities, in storage order.
+std::vector<GrainInit> grains_of(const GrainState& state);
 
 // Height of the bottom's top surface (y of the highest bottom point).
 double bottom_top(const Scene& scene);

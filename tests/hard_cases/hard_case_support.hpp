@@ -60,10 +60,7 @@ inline std::vector<GrainInit> settled_layer(const Scene& s) {
   std::vector<GrainInit> settled;
   RunControl ctl;
   ctl.drive_steps = 1;
-  ctl.on_settled = [&](const GrainState& g) {
-    for (std::size_t i = 0; i < g.size(); ++i)
-      settled.push_back({g.x[i], g.y[i], g.radius[i], g.vx[i], g.vy[i], g.w[i]});
-  };
+  ctl.on_settled = [&](const GrainState& g) { settled = grains_of(g); };
   RecordingSink sink;
   run_to_end(s, sink, ctl);
   return settled;
