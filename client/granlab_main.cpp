@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     std::cout << "granlab " << GRANLAB_VERSION << " (engine " << granlab::kEngineVersion << ")\n";
   });
   granlab::add_scene_commands(app, exit_code);
+  granlab::add_presets_command(app);
   granlab::add_analyze_commands(app, exit_code);
   granlab::client::add_job_commands(app, exit_code);
   granlab::client::add_result_commands(app, exit_code);

@@ -8,6 +8,7 @@
 #include "input_text.hpp"
 #include "job_follow.hpp"
 #include "quantity_text.hpp"
+#include "scene/accuracy_presets.hpp"
 #include "scene/field_error.hpp"
 #include "server_reply_output.hpp"
 
@@ -74,7 +75,7 @@ void apply_set(nlohmann::json& scene, const std::string& assignment) {
 }
 
 struct SceneOptions {
-  std::string file, preset;
+  std::string file, preset, accuracy;
   std::vector<std::string> sets;
   nlohmann::json build() const {
     nlohmann::json scene = nlohmann::json::object();
@@ -88,6 +89,11 @@ struct SceneOptions {
     } else {
       scene["preset"] = preset.empty() ? "ristow1997" : preset;
     }
+    if (!accuracy.empty()) {
+      scene["accuracy"] = accuracy;
+      // Said whenever a preset is used: what it costs in accuracy and time, measured.
+      std::cerr << "accuracy preset " << accuracy_summary_line(accuracy_preset(accuracy)) << "\n";
+    }
     for (const auto& s : sets) apply_set(scene, s);
     return scene;
   }
@@ -97,6 +103,8 @@ void add_scene_options(CLI::App* cmd, SceneOptions& s) {
   cmd->add_option("scene", s.file, "scene file (JSON), or - for standard input");
   cmd->add_option("--preset", s.preset,
                   "start from a preset instead of a file (default ristow1997)");
+  cmd->add_option("--accuracy", s.accuracy,
+                  "accuracy preset: quick, standard or paper (granlab presets)");
   cmd->add_option("--set", s.sets, "override a scene field: KEY=VALUE, e.g. contact.kn=1e4");
 }
 
@@ -169,22 +177,23 @@ void add_job_commands(CLI::App& app, int& exit_code) {
     auto c = std::make_shared<Common>();
     auto s = std::make_shared<SceneOptions>();
     auto amplitude = std::make_shared<std::string>(),
-         tolerance = std::make_shared<std::string>("2%");
+         tolerance = std::make_shared<std::string>();
     auto max_runs = std::make_shared<int>(40);
     auto wait = std::make_shared<bool>(false);
     add_common(cmd, *c);
     add_scene_options(cmd, *s);
     cmd->add_option("--amplitude", *amplitude, "A0: 3cm, 30mm or 0.03 (m)")->required();
-    cmd->add_option("--tolerance", *tolerance, "relative σ(f_c) to reach: 2% or 0.02 (default 2%)");
+    cmd->add_option("--tolerance", *tolerance,
+                    "relative σ(f_c) to reach: 2% or 0.02 (default 2%, or the accuracy preset's)");
     cmd->add_option("--max-runs", *max_runs, "at most this many search runs (default 40)");
     cmd->add_flag("--wait", *wait, "follow the job until it ends");
     cmd->callback([&exit_code, c, s, amplitude, tolerance, max_runs, wait] {
       guarded(exit_code, [&] {
-        const nlohmann::json body = {{"kind", "fc_search"},
-                                     {"scene", s->build()},
-                                     {"amplitude", parse_length(*amplitude, "--amplitude")},
-                                     {"tolerance", parse_fraction(*tolerance, "--tolerance")},
-                                     {"max_runs", *max_runs}};
+        nlohmann::json body = {{"kind", "fc_search"},
+                               {"scene", s->build()},
+                               {"amplitude", parse_length(*amplitude, "--amplitude")},
+                               {"max_runs", *max_runs}};
+        if (!tolerance->empty()) body["tolerance"] = parse_fraction(*tolerance, "--tolerance");
         return submit_body(*c, body, *wait);
       });
     });

@@ -78,9 +78,23 @@ void print_result(const nlohmann::json& r, const nlohmann::json& job) {
               << pm({{"value", s["force_balance_estimate"]}, {"sigma", nullptr}}) << " Hz)\n";
   }
   const auto& c = r["cost"];
-  std::printf("\n  cost: %d runs (%d from the cache), %.3g steps, %.1f s CPU, %.1f s wall\n",
+  std::printf("\n  cost: %d runs (%d from the cache), %.3g steps (%.3g grain-steps), %.1f s CPU, "
+              "%.1f s wall\n",
               c["runs"].get<int>(), c["cached_runs"].get<int>(), c["steps"].get<double>(),
-              c["cpu_seconds"].get<double>(), c["wall_seconds"].get<double>());
+              c.value("grain_steps", 0.0), c["cpu_seconds"].get<double>(),
+              c["wall_seconds"].get<double>());
+  if (c.value("solid_stops", 0) > 0)
+    std::printf("        %d solid runs ended early (run.stop_when_solid)\n",
+                c["solid_stops"].get<int>());
+  if (c.contains("shortcuts") && !c["shortcuts"].empty()) {
+    std::string list;
+    for (const auto& sc : c["shortcuts"])
+      list += (list.empty() ? "" : ", ") + sc["knob"].get<std::string>() + " " +
+              sc["value"].dump() + " (paper " + sc["paper"].dump() + ")";
+    std::cout << "  shortcuts against the paper's settings: " << list << "\n";
+  }
+  if (r.contains("accuracy"))
+    std::cout << "  accuracy preset " << r["accuracy"]["summary"].get<std::string>() << "\n";
 }
 
 }  // namespace

@@ -7,5 +7,6 @@
 namespace granlab {
 
 void add_scene_commands(CLI::App& app, int& exit_code);
+void add_presets_command(CLI::App& app);  // presets_command.cpp
 
 }  // namespace granlab

@@ -1,6 +1,12 @@
 # granlab_common: what the server and the client share. No networking, no files, no database:
 # the scene, the engine and the analysis are plain libraries.
+# The accuracy presets' measured figures, compiled in (written by bench/accuracy_report.py).
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/scene/accuracy_figures.json GRANLAB_ACCURACY_FIGURES)
+configure_file(scene/accuracy_figures.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/accuracy_figures.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS scene/accuracy_figures.json)
 add_library(granlab_common STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/accuracy_figures.cpp
+  scene/accuracy_presets.cpp
   scene/field_error.cpp
   scene/json_object_reader.cpp
   scene/scene_presets.cpp

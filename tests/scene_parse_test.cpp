@@ -238,3 +238,43 @@ TEST(SceneParse, ManyErrorsReportedTogether) {
 
 }  // namespace
 }  // namespace granlab
+
+namespace granlab {
+namespace {
+
+// An accuracy preset sets its knobs over the scene preset; the scene's own fields win.
+TEST(SceneParse, AccuracyPresetSetsItsKnobsUnderTheUsersFields) {
+  const Scene q = test::scene_with({{"accuracy", "quick"}});
+  EXPECT_EQ(q.accuracy, "quick");
+  EXPECT_EQ(q.contact.kn, 1e4);
+  EXPECT_EQ(q.integrator.kind, IntegratorKind::verlet);
+  EXPECT_EQ(q.run.measured_cycles, 3);
+  EXPECT_TRUE(q.run.stop_when_solid);
+  const Scene own = test::scene_with(
+      {{"accuracy", "quick"}, {"contact", {{"kn", 3e4}}}, {"integrator", {{"dt", 1e-6}}}});
+  EXPECT_EQ(own.contact.kn, 3e4);
+  ASSERT_TRUE(own.integrator.dt.has_value());  // dt replaces the preset's steps_per_contact
+  EXPECT_FALSE(own.integrator.auto_steps);
+  const Scene paper = test::scene_with({{"accuracy", "paper"}});
+  EXPECT_EQ(paper.contact.kn, 1e6);
+  EXPECT_EQ(paper.integrator.kind, IntegratorKind::gear5);
+  EXPECT_EQ(paper.run.measured_cycles, 10);
+  EXPECT_FALSE(paper.run.stop_when_solid);
+  EXPECT_EQ(scene_to_json(q)["accuracy"], "quick");
+  EXPECT_FALSE(scene_to_json(test::scene_with(nullptr)).contains("accuracy"));
+}
+
+TEST(SceneParse, UnknownAccuracyPresetRefused) {
+  for (const nlohmann::json& bad : {nlohmann::json("fast"), nlohmann::json(3)}) {
+    try {
+      test::scene_with({{"accuracy", bad}});
+      FAIL() << bad;
+    } catch (const InvalidInput& e) {
+      EXPECT_EQ(e.errors().front().path, "accuracy");
+      EXPECT_NE(e.errors().front().allowed.find("\"standard\""), std::string::npos);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace granlab

@@ -42,6 +42,15 @@ struct RunControl {
 };
 
 enum class RunStatus { completed, cancelled, watchdog };
+
+// Why a run with run.stop_when_solid ended before its planned cycles: the evidence.
+struct SolidStop {
+  int cycle = 0;            // the drive cycle that showed no relative motion
+  double largest_move = 0;  // m: the largest net displacement of a grain over it
+  double threshold = 0;     // m: run.solid_displacement x A0
+  double e_kin_max = 0, t_gran_max = 0;  // J per grain: the largest samples in that cycle
+  std::int64_t planned_drive_steps = 0;
+};
 const char* to_string(RunStatus);
 
 struct RunResult {
@@ -55,6 +64,7 @@ struct RunResult {
   double wall_seconds = 0, cpu_seconds = 0;
   double drive_wall_seconds = 0;  // the driven phase alone (steps_per_second)
   std::optional<WatchdogDiagnostic> watchdog;
+  std::optional<SolidStop> solid_stop;
 };
 
 RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& control = {});

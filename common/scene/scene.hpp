@@ -78,6 +78,10 @@ struct RunSpec {
   int measured_cycles{};
   int samples_per_cycle{};
   double max_steps{};  // refuse scenes that would run longer than this
+  // End a run early once a whole cycle showed no relative motion: no grain's net
+  // displacement over it above solid_displacement x A0 (engine_run.cpp, SolidWatch).
+  bool stop_when_solid{};
+  double solid_displacement{1e-3};
 };
 
 struct SettleSpec {
@@ -94,6 +98,7 @@ struct WatchdogSpec {
 
 struct Scene {
   std::string preset{};
+  std::string accuracy{};  // the accuracy preset named, "" for none (accuracy_presets.hpp)
   std::uint64_t seed{};
   GrainsSpec grains;
   ChannelSpec channel;

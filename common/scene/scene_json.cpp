@@ -1,6 +1,7 @@
 #include "scene/scene_json.hpp"
 
 #include "engine/run_parameters.hpp"
+#include "scene/accuracy_presets.hpp"
 #include "scene/json_object_reader.hpp"
 #include "scene/scene_presets.hpp"
 #include "scene/scene_validate.hpp"
@@ -137,6 +138,9 @@ Scene read_scene(const json& m, const std::string& preset, std::vector<FieldErro
     r.integer("measured_cycles", s.run.measured_cycles);
     r.integer("samples_per_cycle", s.run.samples_per_cycle);
     r.number("max_steps", s.run.max_steps, "steps");
+    if (r.has("stop_when_solid")) r.boolean("stop_when_solid", s.run.stop_when_solid);
+    if (r.has("solid_displacement"))
+      r.number("solid_displacement", s.run.solid_displacement, "fraction of A0");
     r.finish();
   }
   {
@@ -170,11 +174,21 @@ Scene parse_scene_fields(const json& user) {
   json merged = preset_json(preset);
   json overrides = user;
   overrides.erase("preset");
+  std::string accuracy;
+  if (overrides.contains("accuracy")) {  // over the scene preset, under the user's fields
+    if (!overrides["accuracy"].is_string())
+      throw InvalidInput({{"accuracy", JsonObjectReader::describe(overrides["accuracy"]),
+                           "\"quick\", \"standard\" or \"paper\" (granlab presets)"}});
+    accuracy = overrides["accuracy"].get<std::string>();
+    merged.merge_patch(accuracy_preset(accuracy).scene_patch);
+    overrides.erase("accuracy");
+  }
   drop_replaced_alternative(merged, overrides);
   merged.merge_patch(overrides);
 
   std::vector<FieldError> errors;
   Scene scene = read_scene(merged, preset, errors);
+  scene.accuracy = accuracy;
   if (!errors.empty()) throw InvalidInput(std::move(errors));
   validate_scene(scene, errors);
   if (!errors.empty()) throw InvalidInput(std::move(errors));
@@ -199,6 +213,7 @@ Scene parse_scene_text(std::string_view text) { return parse_scene(parse_json_te
 
 json scene_to_json(const Scene& s) {
   json j;
+  if (!s.accuracy.empty()) j["accuracy"] = s.accuracy;
   j["seed"] = s.seed;
   j["grains"] = {{"count", s.grains.count},
                  {"diameter", s.grains.diameter},
@@ -232,6 +247,12 @@ json scene_to_json(const Scene& s) {
               {"measured_cycles", s.run.measured_cycles},
               {"samples_per_cycle", s.run.samples_per_cycle},
               {"max_steps", s.run.max_steps}};
+  // Written only when on, so that every scene hashed before the early stop existed keeps
+  // its hash (and its cached runs).
+  if (s.run.stop_when_solid) {
+    j["run"]["stop_when_solid"] = true;
+    j["run"]["solid_displacement"] = s.run.solid_displacement;
+  }
   j["settle"] = {{"max_time", s.settle.max_time},
                  {"kinetic_tolerance", s.settle.kinetic_tolerance}};
   j["watchdog"] = {{"max_overlap", s.watchdog.max_overlap},

@@ -74,6 +74,8 @@ void validate_scene(const Scene& s, std::vector<FieldError>& errors) {
   c.irange("run.measured_cycles", s.run.measured_cycles, 1, 1000000);
   c.irange("run.samples_per_cycle", s.run.samples_per_cycle, 1, 1000000);
   c.range("run.max_steps", s.run.max_steps, 1.0, 1e15, "steps");
+  c.range("run.solid_displacement", s.run.solid_displacement, 0.0, 0.01,
+          "(of A0; above 0.01 a hop to the next pocket could pass for rest)", true);
   c.range("settle.max_time", s.settle.max_time, 0.0, 1e4, "s", true);
   c.range("settle.kinetic_tolerance", s.settle.kinetic_tolerance, 0.0, 1.0, "", true);
   c.range("watchdog.max_overlap", s.watchdog.max_overlap, 0.0, 1.0,
@@ -114,6 +116,10 @@ void validate_scene(const Scene& s, std::vector<FieldError>& errors) {
   if (s.drive.kind != DriveKind::none && s.bottom.kind == BottomKind::none)
     c.fail("drive.kind", nlohmann::json(to_string(s.drive.kind)).dump(),
            "\"none\" when bottom.kind is \"none\" (the drive acts through the bottom)");
+  if (s.run.stop_when_solid && s.drive.kind == DriveKind::none)
+    c.fail("run.stop_when_solid", "true",
+           "false when drive.kind is \"none\" (the threshold is a fraction of the drive's "
+           "speed A0 w)");
 }
 
 }  // namespace granlab

@@ -9,7 +9,7 @@ write = "--write" in sys.argv
 granlab = f"{build}/client/granlab"
 commands = [[], ["submit"], ["fc"], ["jobs"], ["show"], ["watch"], ["wait"], ["cancel"], ["result"],
             ["series"], ["plot"], ["server", "status"], ["help"], ["analyze", "fc"], ["analyze", "exponent"],
-            ["analyze", "scaling"], ["analyze", "hysteresis"], ["scene", "check"], ["version"]]
+            ["analyze", "scaling"], ["analyze", "hysteresis"], ["scene", "check"], ["presets"], ["version"]]
 
 
 def help_text(cmd):

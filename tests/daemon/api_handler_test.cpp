@@ -100,6 +100,54 @@ TEST(ApiHandler, RunJobLifecycle) {
   EXPECT_TRUE(again["events"].empty());
 }
 
+// Every answer carries its cost: steps, grain-steps, CPU, and the shortcuts the scene took
+// against the paper's settings; an accuracy preset names itself and its measured figures.
+TEST(ApiHandler, RunsAndJobsCarryTheirCostAndShortcuts) {
+  Api a;
+  json scene = test::small_scene(2.5);
+  scene["accuracy"] = "quick";
+  scene["run"]["measured_cycles"] = 1;  // the user's own field wins over the preset's 3
+  const auto id = a.submit({{"kind", "run"}, {"scene", scene}});
+  ASSERT_TRUE(test::eventually([&] { return a.ended(id); }));
+  const json result = a.get("/v1/jobs/" + std::to_string(id) + "/result");
+  const json& cost = result["cost"];
+  EXPECT_GT(cost["cpu_seconds"].get<double>(), 0);
+  EXPECT_EQ(cost["grain_steps"].get<double>(), cost["steps"].get<double>() * 60);
+  std::set<std::string> knobs;
+  for (const auto& sc : cost["shortcuts"]) knobs.insert(sc["knob"]);
+  EXPECT_EQ(knobs, (std::set<std::string>{"contact.kn", "integrator.kind", "run.transient_cycles",
+                                          "run.measured_cycles", "run.stop_when_solid"}));
+  EXPECT_EQ(result["accuracy"]["preset"], "quick");
+  EXPECT_NE(result["accuracy"]["summary"].get<std::string>().find("quick: "), std::string::npos);
+  const json run = a.get("/v1/jobs/" + std::to_string(id) + "/runs")["runs"][0];
+  EXPECT_EQ(run["cost"]["grain_steps"], cost["grain_steps"]);
+  EXPECT_EQ(run["cost"]["shortcuts"], cost["shortcuts"]);
+  const json stored = a.get("/v1/runs/" + std::to_string(run["id"].get<int>()));
+  EXPECT_EQ(stored["scene"]["accuracy"], "quick");
+  EXPECT_EQ(stored["scene"]["run"]["measured_cycles"], 1);
+  EXPECT_EQ(stored["scene"]["run"]["stop_when_solid"], true);
+}
+
+TEST(ApiHandler, PresetsListTheirKnobsAndFigures) {
+  Api a;
+  const auto r = a.call("GET", "/v1/presets");
+  ASSERT_EQ(r.status, 200);
+  const json p = json::parse(r.body)["presets"];
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0]["name"], "quick");
+  EXPECT_EQ(p[2]["name"], "paper");
+  EXPECT_EQ(p[2]["knobs"]["contact"]["kn"], 1e6);
+  EXPECT_EQ(p[2]["knobs"]["integrator"]["kind"], "gear5");
+  for (const auto& x : p) EXPECT_EQ(x["summary"].get<std::string>().rfind(x["name"].get<std::string>() + ": ", 0), 0u);
+  // A preset that does not exist is refused by name, with the ones that do.
+  json scene = test::small_scene();
+  scene["accuracy"] = "fast";
+  const auto bad = a.call("POST", "/v1/jobs", {{"kind", "run"}, {"scene", scene}});
+  EXPECT_EQ(bad.status, 422);
+  EXPECT_NE(bad.body.find("scene.accuracy"), std::string::npos) << bad.body;
+  EXPECT_NE(bad.body.find("\\\"standard\\\""), std::string::npos) << bad.body;
+}
+
 TEST(ApiHandler, IdenticalRunIsServedFromTheStore) {
   Api a;
   const json body = {{"kind", "run"}, {"scene", test::small_scene(2.5)}};

@@ -7,6 +7,7 @@
 #include "engine/engine_version.hpp"
 #include "http/openapi_document.hpp"
 #include "http/problem_response.hpp"
+#include "scene/accuracy_presets.hpp"
 #include "store/schema.hpp"
 
 namespace granlab::daemon {
@@ -57,6 +58,7 @@ const std::vector<ApiHandler::Route>& ApiHandler::routes() {
       {"GET", "/v1/health"},
       {"GET", "/metrics"},
       {"GET", "/v1/openapi.json"},
+      {"GET", "/v1/presets"},
       {"POST", "/v1/jobs"},
       {"GET", "/v1/jobs"},
       {"GET", "/v1/jobs/{id}"},
@@ -141,6 +143,7 @@ HttpResponse ApiHandler::dispatch(const HttpRequest& req, const RequestTarget& t
     if (p == "/v1/health") return health();
     if (p == "/metrics") return metrics();
     if (p == "/v1/openapi.json") return openapi();
+    if (p == "/v1/presets") return presets();
     if (p == "/v1/jobs") return req.method == "POST" ? submit(req) : list_jobs(t);
     if (p == "/v1/jobs/{id}") return get_job(id);
     if (p == "/v1/jobs/{id}/cancel") return cancel_job(id);
@@ -184,6 +187,13 @@ HttpResponse ApiHandler::health() {
 
 HttpResponse ApiHandler::openapi() {
   return json_response(200, openapi_document());
+}
+
+// The accuracy presets with their knobs and the figures the accuracy study measured.
+HttpResponse ApiHandler::presets() {
+  nlohmann::json list = nlohmann::json::array();
+  for (const AccuracyPreset& p : accuracy_presets()) list.push_back(to_json(p));
+  return json_response(200, {{"presets", list}, {"study", "docs/ACCURACY.md"}});
 }
 
 HttpResponse ApiHandler::submit(const HttpRequest& req) {

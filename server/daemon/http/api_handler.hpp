@@ -45,6 +45,7 @@ class ApiHandler {
   HttpResponse health();
   HttpResponse metrics();
   HttpResponse openapi();
+  HttpResponse presets();
   HttpResponse submit(const HttpRequest& req);
   HttpResponse list_jobs(const RequestTarget& t);
   HttpResponse get_job(std::int64_t id);

@@ -8,6 +8,7 @@
 
 #include "analysis/amplitude_scaling.hpp"
 #include "analysis/analysis_json.hpp"
+#include "scene/accuracy_presets.hpp"
 
 namespace granlab::daemon {
 
@@ -68,13 +69,14 @@ AmplitudeAnalysis analyze_amplitude(const std::vector<RunRecord>& runs, double a
   return a;
 }
 
-nlohmann::json job_cost(const std::vector<RunRecord>& runs) {
+nlohmann::json job_cost(const std::vector<RunRecord>& runs, int grains) {
   double cpu = 0, first = INFINITY, last = -INFINITY;
-  std::int64_t steps = 0, cached = 0;
+  std::int64_t steps = 0, cached = 0, solid_stops = 0;
   for (const RunRecord& r : runs) {
     cpu += r.cpu_seconds;
     steps += r.steps;
     if (r.cached_from) ++cached;
+    if (r.summary.is_object() && r.summary.contains("solid_stop")) ++solid_stops;
     const double s = seconds_of(r.started), f = seconds_of(r.finished);
     if (std::isfinite(s)) first = std::min(first, s);
     if (std::isfinite(f)) last = std::max(last, f);
@@ -82,12 +84,20 @@ nlohmann::json job_cost(const std::vector<RunRecord>& runs) {
   return {{"cpu_seconds", cpu},
           {"wall_seconds", last > first ? last - first : 0.0},
           {"steps", steps},
+          {"grain_steps", double(steps) * grains},
           {"runs", runs.size()},
-          {"cached_runs", cached}};
+          {"cached_runs", cached},
+          {"solid_stops", solid_stops}};
 }
 
 nlohmann::json job_result(JobKind kind, const Scene& scene, const std::vector<RunRecord>& runs) {
-  nlohmann::json result = {{"kind", to_string(kind)}, {"cost", job_cost(runs)}};
+  nlohmann::json result = {{"kind", to_string(kind)}, {"cost", job_cost(runs, scene.grains.count)}};
+  result["cost"]["shortcuts"] = shortcuts_of(scene);
+  if (!scene.accuracy.empty()) {
+    const AccuracyPreset& p = accuracy_preset(scene.accuracy);
+    result["accuracy"] = {{"preset", p.name}, {"summary", accuracy_summary_line(p)},
+                          {"figures", p.figures}};
+  }
   if (kind == JobKind::run) {
     const RunRecord& r = runs.front();
     result["run"] = to_json(r);

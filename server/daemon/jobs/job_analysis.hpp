@@ -37,6 +37,6 @@ nlohmann::json job_result(JobKind kind, const Scene& scene, const std::vector<Ru
 
 // {"cpu_seconds", "wall_seconds", "steps", "runs", "cached_runs"}; wall is first start to
 // last finish, so it shows what the pool's parallelism bought.
-nlohmann::json job_cost(const std::vector<RunRecord>& runs);
+nlohmann::json job_cost(const std::vector<RunRecord>& runs, int grains);  // grains per run
 
 }  // namespace granlab::daemon

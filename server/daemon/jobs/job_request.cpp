@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/run_parameters.hpp"
+#include "scene/accuracy_presets.hpp"
 #include "scene/field_error.hpp"
 #include "scene/json_object_reader.hpp"
 #include "scene/scene_canonical.hpp"
@@ -85,6 +86,8 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
       const Scene parsed = parse_scene(scene);
       r.scene = scene_to_json(parsed);
       r.preset = parsed.preset;
+      // An accuracy preset sets the search's default tolerance too (an explicit one wins).
+      if (!parsed.accuracy.empty()) r.tolerance = accuracy_preset(parsed.accuracy).fc_tolerance;
     } catch (const InvalidInput& e) {
       for (auto& fe : prefixed(e, "scene.", "")) errors.push_back(fe);
     }

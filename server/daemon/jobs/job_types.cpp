@@ -1,5 +1,8 @@
 #include "jobs/job_types.hpp"
 
+#include "scene/accuracy_presets.hpp"
+#include "scene/scene_json.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -49,6 +52,23 @@ bool is_terminal(JobState s) {
   return s == JobState::succeeded || s == JobState::failed || s == JobState::cancelled;
 }
 
+// What a run cost and which shortcuts its scene took (SPEC's settings are the paper's).
+nlohmann::json run_cost(const RunRecord& r) {
+  nlohmann::json c = {{"steps", r.steps},
+                      {"planned_steps", r.planned_steps},
+                      {"cpu_seconds", r.cpu_seconds},
+                      {"wall_seconds", r.wall_seconds}};
+  try {
+    const Scene scene = parse_scene_fields(nlohmann::json::parse(r.scene));
+    c["grain_steps"] = double(r.steps) * scene.grains.count;
+    c["shortcuts"] = shortcuts_of(scene);
+  } catch (const std::exception&) {  // a record without its scene: the figures above only
+  }
+  if (r.summary.is_object() && r.summary.contains("solid_stop"))
+    c["solid_stop"] = r.summary["solid_stop"];
+  return c;
+}
+
 nlohmann::json to_json(const RunRecord& r) {
   nlohmann::json j = {
       {"id", r.id},
@@ -63,11 +83,7 @@ nlohmann::json to_json(const RunRecord& r) {
       {"cached_from", r.cached_from ? nlohmann::json(*r.cached_from) : nullptr},
       {"e_kin", estimate_json(r.e_kin)},
       {"t_gran", estimate_json(r.t_gran)},
-      {"cost",
-       {{"steps", r.steps},
-        {"planned_steps", r.planned_steps},
-        {"cpu_seconds", r.cpu_seconds},
-        {"wall_seconds", r.wall_seconds}}},
+      {"cost", run_cost(r)},
       {"created", r.created},
       {"started", r.started.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.started)},
       {"finished", r.finished.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.finished)}};

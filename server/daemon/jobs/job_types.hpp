@@ -86,6 +86,7 @@ struct RunOutcome {
 };
 
 nlohmann::json to_json(const RunRecord& r);  // the API's run body
+nlohmann::json run_cost(const RunRecord& r);  // steps, grain-steps, CPU, wall, shortcuts
 nlohmann::json to_json(const JobEvent& e);
 
 std::string utc_now();  // "2026-12-14T19:02:03.123Z"

@@ -1,0 +1,266 @@
+"""The accuracy-cost study (docs/ACCURACY.md): one knob at a time away from a base setting of
+the paper's layer at A0 = 3 cm, each setting a sweep over one fixed frequency grid, every
+setting analysed the same way (`granlab analyze fc` and `exponent` on its points), each
+error taken against the most accurate value of that knob, beside the CPU time it took.
+
+    accuracy_study.py BUILD_DIR [--db DIR] [--out DOCS_DIR] [--workers N]
+
+The runs live in a granlabd database (default ./var/accuracy-study): an interrupted study
+resumes from the daemon's cache, and a finished one regenerates the page in a minute.
+Writes DOCS_DIR/accuracy_study.json (every row) and DOCS_DIR/accuracy_presets.json (the
+presets' figures, compiled into granlab); accuracy_report.py turns them into ACCURACY.md."""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "tests", "integration"))
+from daemon_process import Daemon  # noqa: E402
+
+A0 = 0.03
+# The daemon's own first estimate (A0 w^2 = g tan Theta, sin Theta = d_w / (d + d_w) = 1/5).
+F0 = math.sqrt(9.81 * math.tan(math.asin(0.2)) / A0) / (2 * math.pi)
+GRID = [round(F0 * (0.8 + 1.2 * k / 7), 4) for k in range(8)]  # uniform, 0.8 to 2.0 x f0
+MEASURED = 5  # cycles averaged by every submitted setting (the base runs 10, see below)
+
+BASE = {"preset": "ristow1997", "contact": {"kn": 1e4},
+        "integrator": {"kind": "verlet", "steps_per_contact": "auto"},
+        "run": {"transient_cycles": 1, "measured_cycles": MEASURED}}
+
+
+def patched(patch):
+    s = json.loads(json.dumps(BASE))
+    for k, v in patch.items():
+        s.setdefault(k, {}).update(v)
+    return s
+
+
+# (knob, value shown, scene patch or None for a setting derived from the base runs, is
+# the knob's most accurate value). The base itself appears in every knob it belongs to.
+SUBMITTED = [
+    ("k_n (N/m)", "1e3", {"contact": {"kn": 1e3}}, False),
+    ("k_n (N/m)", "1e4", {}, False),
+    ("k_n (N/m)", "1e5", {"contact": {"kn": 1e5}}, True),
+    ("dt", "t_c/10", {"integrator": {"steps_per_contact": 10}}, False),
+    ("dt", "t_c/20", {"integrator": {"steps_per_contact": 20}}, False),
+    ("dt", "t_c/50 (auto)", {}, False),
+    ("dt", "t_c/100", {"integrator": {"steps_per_contact": 100}}, True),
+    ("integrator", "verlet", {}, False),
+    ("integrator", "gear5", {"integrator": {"kind": "gear5"}}, True),
+    ("solid runs", "run to the end", {}, True),
+    ("solid runs", "stop when solid", {"run": {"stop_when_solid": True}}, False),
+    ("preset", "quick", {"run": {"measured_cycles": 3, "stop_when_solid": True}}, False),
+]
+# From the base runs, measured over 10 cycles: prefixes, thinned samples, fewer points.
+DERIVED = [("cycles averaged", c, c == 10) for c in (3, 5, 10)] + \
+          [("samples per cycle", s, s == 100) for s in (100, 25, 10)] + \
+          [("frequency points", p, p == 8) for p in (8, 6, 4)]
+
+
+class Study:
+    def __init__(self, build, daemon):
+        self.granlab = os.path.join(build, "client", "granlab")
+        self.d = daemon
+        self.tmp = tempfile.mkdtemp(prefix="accuracy_study_")
+
+    def sweep(self, scene):
+        status, job, _ = self.d.request("POST", "/v1/jobs", {
+            "kind": "sweep", "scene": scene, "amplitudes": [A0], "frequencies": GRID})
+        assert status == 202, job
+        return job["id"]
+
+    def runs(self, job_id):
+        final = self.d.wait_job(job_id, timeout=24 * 3600)
+        assert final["state"] == "succeeded", final
+        return self.runs_of(job_id)
+
+    def runs_of(self, job_id):
+        out = []
+        for r in self.d.get(f"/v1/jobs/{job_id}/runs")["runs"]:
+            run = self.d.get(f"/v1/runs/{r['id']}")
+            # A rerun of the study is served from the cache: charge what the source cost.
+            src = self.d.get(f"/v1/runs/{r['cached_from']}") if r["cached"] else run
+            out.append(run | {"cost": src["cost"]})
+        return out
+
+    # The analysis every setting gets: f_c from T_gran, then both exponents.
+    def analyse(self, points):
+        path = os.path.join(self.tmp, "points.csv")
+        with open(path, "w") as f:
+            f.write("f_Hz,T_gran,T_gran_err,E_kin,E_kin_err\n")
+            for p in sorted(points, key=lambda p: p["f"]):
+                f.write(f"{p['f']!r},{p['t']!r},{p['t_err']!r},{p['e']!r},{p['e_err']!r}\n")
+        fc = json.loads(subprocess.run([self.granlab, "analyze", "fc", path, "--json"],
+                                       capture_output=True, text=True).stdout)
+        out = {"fc": None, "fc_sigma": None, "lambda_e": None, "lambda_t": None,
+               "points": len(points)}
+        if not fc.get("determinable"):
+            out["why"] = fc.get("reason")
+            return out
+        out["fc"] = fc["fc"]["value"]
+        out["fc_sigma"] = fc["sigma_total"]
+        ex = json.loads(subprocess.run(
+            [self.granlab, "analyze", "exponent", path, "--fc", repr(out["fc"]),
+             "--fc-sigma", repr(out["fc_sigma"]), "--json"], capture_output=True, text=True).stdout)
+        for key, name in (("lambda_e", "E_kin"), ("lambda_t", "T_gran")):
+            e = ex.get("exponent", {}).get(name)
+            if e and e.get("determinable"):
+                out[key] = {"value": e["exponent"]["value"], "sigma": e["exponent"]["sigma"]}
+        return out
+
+
+def estimate(values):
+    """Mean and standard error of cycle means, as common/analysis/cycle_averages.cpp does."""
+    n = len(values)
+    mean = sum(values) / n
+    if n < 2:
+        return mean, float("nan")
+    ss = sum((x - mean) ** 2 for x in values)
+    sigma = math.sqrt(ss / (n - 1) / n)
+    if n >= 4 and ss > 0:
+        c1 = sum((values[i] - mean) * (values[i - 1] - mean) for i in range(1, n))
+        rho = min(max(c1 / ss, 0.0), 0.95)
+        sigma *= math.sqrt((1 + rho) / (1 - rho))
+    return mean, sigma
+
+
+def point(f, e, t):
+    return {"f": f, "e": e[0], "e_err": e[1], "t": t[0], "t_err": t[1]}
+
+
+def stored_points(runs):
+    return [point(r["frequency"], (r["e_kin"]["value"], r["e_kin"]["sigma"]),
+                  (r["t_gran"]["value"], r["t_gran"]["sigma"])) for r in runs]
+
+
+def cost(runs, fraction=None):
+    cpu = sum(r["cost"]["cpu_seconds"] * (fraction(r) if fraction else 1.0) for r in runs)
+    return {"cpu_seconds": cpu, "runs": len(runs),
+            "steps": sum(r["cost"]["steps"] * (fraction(r) if fraction else 1.0) for r in runs)}
+
+
+def derived_rows(study, base_runs):
+    rows = []
+    first = 1  # the transient cycle
+    for knob, value, best in DERIVED:
+        runs, pts, frac = base_runs, [], None
+        if knob == "cycles averaged":
+            for r in runs:
+                cyc = [c for c in r["summary"]["cycles"] if first <= c["cycle"] < first + value]
+                pts.append(point(r["frequency"], estimate([c["e_kin"] for c in cyc]),
+                                 estimate([c["t_gran"] for c in cyc])))
+
+            # The same runs stopped after 1 + value cycles: the settling, and that share of the drive.
+            def frac(r, c=value):
+                s = r["summary"]
+                return (s["settle_steps"] + s["drive_steps"] * (first + c) / (first + 10)) / s["steps"]
+        elif knob == "samples per cycle":
+            every = 100 // value
+            for r in runs:
+                cols = study.d.get(f"/v1/runs/{r['id']}/series?quantity=cycle,e_kin,t_gran"
+                                   f"&every={every}")["columns"]
+                per = {}
+                for c, e, t in zip(cols["cycle"], cols["e_kin"], cols["t_gran"]):
+                    if first <= c < first + 10:
+                        per.setdefault(c, []).append((e, t))
+                means = [(sum(x[0] for x in v) / len(v), sum(x[1] for x in v) / len(v))
+                         for _, v in sorted(per.items())]
+                pts.append(point(r["frequency"], estimate([m[0] for m in means]),
+                                 estimate([m[1] for m in means])))
+        else:  # frequency points: every other one (4), or without the two highest (6)
+            keep = GRID if value == 8 else (GRID[:6] if value == 6 else GRID[0::2])
+            runs = [r for r in base_runs if r["frequency"] in keep]
+            pts = stored_points(runs)
+        rows.append({"knob": knob, "value": str(value), "best": best, "derived": True,
+                     **study.analyse(pts), "cost": cost(runs, frac),
+                     **e_kin_at(pts)})
+    return rows
+
+
+def e_kin_at(pts, f=GRID[5]):
+    """E_kin at one fixed frequency of the grid (epsilon ~ 0.5 above the base's f_c)."""
+    for p in pts:
+        if p["f"] == f:
+            return {"e_kin_fixed": p["e"], "e_kin_fixed_sigma": p["e_err"]}
+    return {"e_kin_fixed": None, "e_kin_fixed_sigma": None}
+
+
+def adaptive_row(study, tolerance):
+    status, job, _ = study.d.request("POST", "/v1/jobs", {
+        "kind": "fc_search", "amplitude": A0, "tolerance": tolerance, "exponent_points": 0,
+        "scene": patched({})})  # as the base setting's uniform grid
+    assert status == 202, job
+    final = study.d.wait_job(job["id"], timeout=24 * 3600)
+    runs = study.runs_of(job["id"])
+    res = study.d.get(f"/v1/jobs/{job['id']}/result") if final["state"] == "succeeded" else {}
+    fc = (res.get("amplitudes") or [{}])[0].get("fc")
+    return {"state": final["state"], "tolerance": tolerance, "runs": len(runs),
+            "fc": fc and fc["value"], "fc_sigma": fc and fc["sigma"],
+            "cpu_seconds": sum(r["cost"]["cpu_seconds"] for r in runs)}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("build")
+    ap.add_argument("--db", default=os.path.join(here, "..", "var", "accuracy-study"))
+    ap.add_argument("--out", default=os.path.join(here, "..", "docs"))
+    ap.add_argument("--workers", type=int, default=os.cpu_count())
+    ap.add_argument("--smoke", action="store_true",
+                    help="the plumbing only: 60 grains, 3 frequencies, 3 settings (~2 min)")
+    a = ap.parse_args()
+    if a.smoke:
+        global GRID, SUBMITTED
+        GRID = GRID[1::3]
+        SUBMITTED = [SUBMITTED[i] for i in (0, 1, 10)]
+        BASE.update({"grains": {"count": 60}, "channel": {"length": 0.02016}})
+    os.makedirs(a.db, exist_ok=True)
+    os.makedirs(a.out, exist_ok=True)
+    t0 = time.time()
+    d = Daemon(a.build, workdir=a.db, workers=a.workers, lifetime=24 * 3600).start()
+    study = Study(a.build, d)
+    try:
+        base_job = study.sweep(patched({"run": {"measured_cycles": 10}}))
+        # The base setting itself (patch {}) is the base runs' first 1 + 5 cycles.
+        jobs = [(knob, value, best, study.sweep(patched(p)) if p else None)
+                for knob, value, p, best in SUBMITTED]
+        base_runs = study.runs(base_job)
+        rows = derived_rows(study, base_runs)
+        base5 = next(r for r in rows if r["knob"] == "cycles averaged" and r["value"] == "5")
+        base10 = next(r for r in rows if r["knob"] == "cycles averaged" and r["value"] == "10")
+        # The standard preset is the base setting with its 10 measured cycles.
+        rows.append(base10 | {"knob": "preset", "value": "standard", "best": False})
+        print(f"base done after {time.time() - t0:.0f} s", flush=True)
+        for knob, value, best, job in jobs:
+            if job is None:
+                rows.append(base5 | {"knob": knob, "value": value, "best": best})
+                continue
+            runs = study.runs(job)
+            stops = sum(1 for r in runs if r["summary"].get("solid_stop"))
+            pts = stored_points(runs)
+            rows.append({"knob": knob, "value": value, "best": best, "derived": False,
+                         "job": job, "solid_stops": stops, **study.analyse(pts),
+                         "cost": cost(runs), **e_kin_at(pts)})
+            print(f"{knob} = {value}: f_c {rows[-1]['fc']} ± {rows[-1]['fc_sigma']}, "
+                  f"CPU {rows[-1]['cost']['cpu_seconds']:.0f} s", flush=True)
+        # Against the uniform 8-point grid at the same 1 + 5 cycles (the base setting).
+        tolerance = round(base5["fc_sigma"] / base5["fc"], 4) if base5["fc"] else 0.02
+        adaptive = adaptive_row(study, max(tolerance, 0.002))
+        print(f"adaptive: {adaptive}", flush=True)
+    finally:
+        d.stop()
+    out = {"date": time.strftime("%Y-%m-%d"), "amplitude": A0, "grid": GRID,
+           "fixed_frequency": e_kin_at.__defaults__[0],
+           "measured_cycles": MEASURED, "base": BASE, "rows": rows, "adaptive": adaptive,
+           "study_wall_seconds": time.time() - t0, "workers": a.workers}
+    with open(os.path.join(a.out, "accuracy_study.json"), "w") as f:
+        json.dump(out, f, indent=1)
+    print("wrote", os.path.join(a.out, "accuracy_study.json"))
+
+
+if __name__ == "__main__":
+    main()

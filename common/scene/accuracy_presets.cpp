@@ -1,0 +1,140 @@
+#include "scene/accuracy_presets.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "scene/field_error.hpp"
+#include "scene/scene_presets.hpp"
+
+namespace granlab {
+
+using nlohmann::json;
+
+namespace {
+
+std::vector<AccuracyPreset> build() {
+  const json figures = json::parse(accuracy_figures_text());
+  std::vector<AccuracyPreset> out = {
+      {"quick",
+       "a first look: springs 100x softer than the paper's, velocity Verlet, 1 + 3 cycles, "
+       "solid runs stopped early",
+       {{"contact", {{"kn", 1e4}}},
+        {"integrator", {{"kind", "verlet"}, {"steps_per_contact", "auto"}}},
+        {"run",
+         {{"transient_cycles", 1}, {"measured_cycles", 3}, {"samples_per_cycle", 100},
+          {"stop_when_solid", true}}}},
+       0.03,
+       {}},
+      {"standard",
+       "results to quote with their error bars: springs 100x softer, velocity Verlet, 1 + 10 "
+       "cycles, every run to its end",
+       {{"contact", {{"kn", 1e4}}},
+        {"integrator", {{"kind", "verlet"}, {"steps_per_contact", "auto"}}},
+        {"run",
+         {{"transient_cycles", 1}, {"measured_cycles", 10}, {"samples_per_cycle", 100},
+          {"stop_when_solid", false}}}},
+       0.02,
+       {}},
+      {"paper",
+       "the paper's own settings: k_n = 1e6 N/m, Gear predictor-corrector, 5 + 10 cycles, "
+       "every run to its end",
+       {{"contact", {{"kn", 1e6}}},
+        {"integrator", {{"kind", "gear5"}, {"steps_per_contact", "auto"}}},
+        {"run",
+         {{"transient_cycles", 5}, {"measured_cycles", 10}, {"samples_per_cycle", 100},
+          {"stop_when_solid", false}}}},
+       0.02,
+       {}},
+  };
+  for (auto& p : out) p.figures = figures.value(p.name, json::object());
+  return out;
+}
+
+std::string percent(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2g %%", 100 * x);
+  return b;
+}
+
+}  // namespace
+
+const std::vector<AccuracyPreset>& accuracy_presets() {
+  static const std::vector<AccuracyPreset> presets = build();
+  return presets;
+}
+
+std::vector<std::string> accuracy_preset_names() {
+  std::vector<std::string> n;
+  for (const auto& p : accuracy_presets()) n.push_back(p.name);
+  return n;
+}
+
+const AccuracyPreset& accuracy_preset(std::string_view name) {
+  for (const auto& p : accuracy_presets())
+    if (p.name == name) return p;
+  throw InvalidInput({{"accuracy", json(std::string(name)).dump(),
+                       "\"quick\", \"standard\" or \"paper\" (granlab presets)"}});
+}
+
+std::string accuracy_summary_line(const AccuracyPreset& p) {
+  const json& f = p.figures;
+  std::string s = p.name + ": ";
+  if (!f.is_object() || !f.contains("fc_error") || f["fc_error"].is_null()) {
+    s += "error not measured";
+    if (f.is_object() && f.contains("why")) s += " (" + f["why"].get<std::string>() + ")";
+  } else {
+    s += "f_c within " + percent(f["fc_error"]) + " of the reference";
+    if (f.contains("fc_sigma")) s += " (its own σ " + percent(f["fc_sigma"]) + ")";
+    char b[96];
+    if (f.value("lambda_e_error", json()).is_number() && f.value("lambda_t_error", json()).is_number()) {
+      std::snprintf(b, sizeof b, ", λ(E_kin) within %.2f, λ(T_gran) within %.2f",
+                    f["lambda_e_error"].get<double>(), f["lambda_t_error"].get<double>());
+      s += b;
+    }
+  }
+  if (f.is_object() && f.value("cpu_seconds_per_amplitude", json()).is_number()) {
+    char b[96];
+    std::snprintf(b, sizeof b, ", %s%.0f CPU-min per amplitude",
+                  f.value("cost_estimated", false) ? "~" : "", 
+                  f["cpu_seconds_per_amplitude"].get<double>() / 60.0);
+    s += b;
+    if (f.value("cost_estimated", false)) s += " (estimated from its steps)";
+  }
+  if (f.is_object() && f.contains("measured")) s += " [docs/ACCURACY.md, " + f["measured"].get<std::string>() + "]";
+  return s;
+}
+
+json to_json(const AccuracyPreset& p) {
+  return {{"name", p.name},
+          {"description", p.description},
+          {"knobs", p.scene_patch},
+          {"fc_tolerance", p.fc_tolerance},
+          {"figures", p.figures},
+          {"summary", accuracy_summary_line(p)}};
+}
+
+json shortcuts_of(const Scene& s) {
+  static const json paper = preset_json("ristow1997");
+  json out = json::array();
+  auto add = [&](const char* knob, json value, json reference) {
+    out.push_back({{"knob", knob}, {"value", std::move(value)}, {"paper", std::move(reference)}});
+  };
+  if (s.contact.kn < paper["contact"]["kn"].get<double>())
+    add("contact.kn", s.contact.kn, paper["contact"]["kn"]);
+  if (s.integrator.kind != IntegratorKind::gear5)
+    add("integrator.kind", to_string(s.integrator.kind), "gear5");
+  if (s.integrator.steps_per_contact)
+    add("integrator.steps_per_contact", *s.integrator.steps_per_contact, "auto");
+  if (s.integrator.dt) add("integrator.dt", *s.integrator.dt, "auto");
+  const json& run = paper["run"];
+  if (s.run.transient_cycles < run["transient_cycles"].get<int>())
+    add("run.transient_cycles", s.run.transient_cycles, run["transient_cycles"]);
+  if (s.run.measured_cycles < run["measured_cycles"].get<int>())
+    add("run.measured_cycles", s.run.measured_cycles, run["measured_cycles"]);
+  if (s.run.samples_per_cycle < run["samples_per_cycle"].get<int>())
+    add("run.samples_per_cycle", s.run.samples_per_cycle, run["samples_per_cycle"]);
+  if (s.run.stop_when_solid) add("run.stop_when_solid", true, false);
+  return out;
+}
+
+}  // namespace granlab
