@@ -27,6 +27,8 @@ add_test(NAME granlab_sim_cli
 add_test(NAME granlab_analyze_cli
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/granlab_analyze_cli_test.py
           ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME granlab_presets_cli
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/granlab_presets_cli_test.py ${CMAKE_BINARY_DIR})
 
 # The hard-case matrix (docs/stability.md): each case a named test asserting bounds.
 add_executable(granlab_hard_case_tests
