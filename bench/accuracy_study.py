@@ -26,6 +26,10 @@ A0 = 0.03
 # The daemon's own first estimate (A0 w^2 = g tan Theta, sin Theta = d_w / (d + d_w) = 1/5).
 F0 = math.sqrt(9.81 * math.tan(math.asin(0.2)) / A0) / (2 * math.pi)
 GRID = [round(F0 * (0.8 + 1.2 * k / 7), 4) for k in range(8)]  # uniform, 0.8 to 2.0 x f0
+# Two points further above onset (eps ~ 1.2 and 1.7) for the exponent fits only, as an
+# fc_search adds its exponent points: the grid alone spans less than the decade of eps a
+# fit of lambda needs once sigma(f_c) is a few per cent.
+EXPONENT_POINTS = [3.2, 3.9]
 MEASURED = 5  # cycles averaged by every submitted setting (the base runs 10, see below)
 
 BASE = {"preset": "ristow1997", "contact": {"kn": 1e4},
@@ -67,17 +71,25 @@ class Study:
         self.granlab = os.path.join(build, "client", "granlab")
         self.d = daemon
         self.tmp = tempfile.mkdtemp(prefix="accuracy_study_")
+        self.simulated = {}  # source run id -> its CPU seconds: what the whole study cost
 
-    def sweep(self, scene):
+    def sweep(self, scene, frequencies=None):
         status, job, _ = self.d.request("POST", "/v1/jobs", {
-            "kind": "sweep", "scene": scene, "amplitudes": [A0], "frequencies": GRID})
+            "kind": "sweep", "scene": scene, "amplitudes": [A0],
+            "frequencies": frequencies or GRID})
         assert status == 202, job
         return job["id"]
 
-    def runs(self, job_id):
-        final = self.d.wait_job(job_id, timeout=24 * 3600)
-        assert final["state"] == "succeeded", final
-        return self.runs_of(job_id)
+    def sweeps(self, scene):  # the grid and the exponent points: two jobs, one setting
+        return (self.sweep(scene), self.sweep(scene, EXPONENT_POINTS))
+
+    def runs(self, job_ids):
+        out = []
+        for job_id in job_ids:
+            final = self.d.wait_job(job_id, timeout=24 * 3600)
+            assert final["state"] == "succeeded", final
+            out += self.runs_of(job_id)
+        return out
 
     def runs_of(self, job_id):
         out = []
@@ -85,25 +97,33 @@ class Study:
             run = self.d.get(f"/v1/runs/{r['id']}")
             # A rerun of the study is served from the cache: charge what the source cost.
             src = self.d.get(f"/v1/runs/{r['cached_from']}") if r["cached"] else run
+            self.simulated[src["id"]] = src["cost"]["cpu_seconds"]
             out.append(run | {"cost": src["cost"]})
         return out
 
-    # The analysis every setting gets: f_c from T_gran, then both exponents.
-    def analyse(self, points):
-        path = os.path.join(self.tmp, "points.csv")
+    def csv(self, name, points):
+        path = os.path.join(self.tmp, name)
         with open(path, "w") as f:
             f.write("f_Hz,T_gran,T_gran_err,E_kin,E_kin_err\n")
             for p in sorted(points, key=lambda p: p["f"]):
                 f.write(f"{p['f']!r},{p['t']!r},{p['t_err']!r},{p['e']!r},{p['e_err']!r}\n")
+        return path
+
+    # The analysis every setting gets: f_c from T_gran on the grid's points, then both
+    # exponents on those and the exponent points.
+    def analyse(self, points):
+        grid = [p for p in points if p["f"] not in EXPONENT_POINTS]
+        path = self.csv("points.csv", grid)
         fc = json.loads(subprocess.run([self.granlab, "analyze", "fc", path, "--json"],
                                        capture_output=True, text=True).stdout)
         out = {"fc": None, "fc_sigma": None, "lambda_e": None, "lambda_t": None,
-               "points": len(points)}
+               "points": len(grid)}
         if not fc.get("determinable"):
             out["why"] = fc.get("reason")
             return out
         out["fc"] = fc["fc"]["value"]
-        out["fc_sigma"] = fc["sigma_total"]
+        out["fc_sigma"] = fc["fc"]["sigma_total"]
+        path = self.csv("all_points.csv", points)
         ex = json.loads(subprocess.run(
             [self.granlab, "analyze", "exponent", path, "--fc", repr(out["fc"]),
              "--fc-sigma", repr(out["fc_sigma"]), "--json"], capture_output=True, text=True).stdout)
@@ -173,7 +193,7 @@ def derived_rows(study, base_runs):
                 pts.append(point(r["frequency"], estimate([m[0] for m in means]),
                                  estimate([m[1] for m in means])))
         else:  # frequency points: every other one (4), or without the two highest (6)
-            keep = GRID if value == 8 else (GRID[:6] if value == 6 else GRID[0::2])
+            keep = EXPONENT_POINTS + (GRID if value == 8 else (GRID[:6] if value == 6 else GRID[0::2]))
             runs = [r for r in base_runs if r["frequency"] in keep]
             pts = stored_points(runs)
         rows.append({"knob": knob, "value": str(value), "best": best, "derived": True,
@@ -192,7 +212,8 @@ def e_kin_at(pts, f=GRID[5]):
 
 def adaptive_row(study, tolerance):
     status, job, _ = study.d.request("POST", "/v1/jobs", {
-        "kind": "fc_search", "amplitude": A0, "tolerance": tolerance, "exponent_points": 0,
+        "kind": "fc_search", "amplitude": A0, "tolerance": tolerance,
+        "exponent_points": len(EXPONENT_POINTS),  # as the grid gets its two
         "scene": patched({})})  # as the base setting's uniform grid
     assert status == 202, job
     final = study.d.wait_job(job["id"], timeout=24 * 3600)
@@ -210,6 +231,7 @@ def main():
     ap.add_argument("--db", default=os.path.join(here, "..", "var", "accuracy-study"))
     ap.add_argument("--out", default=os.path.join(here, "..", "docs"))
     ap.add_argument("--workers", type=int, default=os.cpu_count())
+    ap.add_argument("--port", type=int, help="use the granlabd already listening on this port")
     ap.add_argument("--smoke", action="store_true",
                     help="the plumbing only: 60 grains, 3 frequencies, 3 settings (~2 min)")
     a = ap.parse_args()
@@ -221,12 +243,16 @@ def main():
     os.makedirs(a.db, exist_ok=True)
     os.makedirs(a.out, exist_ok=True)
     t0 = time.time()
-    d = Daemon(a.build, workdir=a.db, workers=a.workers, lifetime=24 * 3600).start()
+    d = Daemon(a.build, workdir=a.db, workers=a.workers, lifetime=24 * 3600)
+    if a.port:
+        d.port = a.port
+    else:
+        d.start()
     study = Study(a.build, d)
     try:
-        base_job = study.sweep(patched({"run": {"measured_cycles": 10}}))
+        base_job = study.sweeps(patched({"run": {"measured_cycles": 10}}))
         # The base setting itself (patch {}) is the base runs' first 1 + 5 cycles.
-        jobs = [(knob, value, best, study.sweep(patched(p)) if p else None)
+        jobs = [(knob, value, best, study.sweeps(patched(p)) if p else None)
                 for knob, value, p, best in SUBMITTED]
         base_runs = study.runs(base_job)
         rows = derived_rows(study, base_runs)
@@ -252,11 +278,14 @@ def main():
         adaptive = adaptive_row(study, max(tolerance, 0.002))
         print(f"adaptive: {adaptive}", flush=True)
     finally:
-        d.stop()
+        if not a.port:
+            d.stop()
     out = {"date": time.strftime("%Y-%m-%d"), "amplitude": A0, "grid": GRID,
+           "exponent_points": EXPONENT_POINTS,
            "fixed_frequency": e_kin_at.__defaults__[0],
            "measured_cycles": MEASURED, "base": BASE, "rows": rows, "adaptive": adaptive,
-           "study_wall_seconds": time.time() - t0, "workers": a.workers}
+           "study_cpu_seconds": sum(study.simulated.values()),
+           "study_runs": len(study.simulated), "workers": a.workers}
     with open(os.path.join(a.out, "accuracy_study.json"), "w") as f:
         json.dump(out, f, indent=1)
     print("wrote", os.path.join(a.out, "accuracy_study.json"))

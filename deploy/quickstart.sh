@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, starts granlabd on the embedded defaults (database
 # ./var/granlab.db, one worker per core, http://127.0.0.1:8765) and runs the main job through
-# the client: an adaptive f_c search at A0 = 3 cm on the ristow1997_quick preset, with
+# the client: an adaptive f_c search at A0 = 3 cm with the quick accuracy preset, with
 # progress, then the result beside the paper's values. The daemon keeps running afterwards.
 #   deploy/quickstart.sh [BUILD_DIR]     default build dir: ./build
 set -euo pipefail
@@ -28,10 +28,11 @@ fi
 "$granlab" server status
 
 echo
-echo "Searching f_c at A0 = 3 cm (preset ristow1997_quick: springs 100x softer than the paper's,"
-echo "velocity Verlet, 1 + 3 cycles per run; the daemon picks the frequencies itself):"
+echo "Searching f_c at A0 = 3 cm with the quick accuracy preset (springs 100x softer than the"
+echo "paper's, velocity Verlet, 1 + 3 cycles per run, solid runs stopped early; granlab presets"
+echo "lists all three). The daemon picks the frequencies itself:"
 set +e
-job=$("$granlab" fc --preset ristow1997_quick --amplitude 3cm --tolerance 3% --wait)
+job=$("$granlab" fc --accuracy quick --amplitude 3cm --wait)
 rc=$?
 set -e
 echo
@@ -40,8 +41,8 @@ echo
 cat <<TXT
 
 The paper (Ristow 1997) finds f_c = 1.4 Hz at A0 = 3 cm from T_gran, and the exponents
-1.25 ± 0.15 (E_kin) and 1.0 ± 0.15 (T_gran). How the quick preset compares with the full one:
-docs/VALIDATION.md. The plot: $var/quickstart_fc.png.
+1.25 ± 0.15 (E_kin) and 1.0 ± 0.15 (T_gran). What the quick preset costs in accuracy, measured:
+docs/ACCURACY.md (and granlab presets). The plot: $var/quickstart_fc.png.
 More: granlab jobs, granlab result $job --json, docs/api.md, docs/cli.md.
 granlabd keeps running (database $var/granlab.db); stop it with:
   kill \$(cat $var/granlabd.pid)
