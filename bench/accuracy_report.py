@@ -42,21 +42,37 @@ def errors(row, ref):
     return out
 
 
+def lambda_z(r, key):
+    """|Delta lambda| in units of the two results' sigma added in quadrature."""
+    a, b = r.get(key.replace("_err", "")), r["_ref"].get(key.replace("_err", ""))
+    if r.get(key) is None or not a or not b:
+        return None
+    return abs(r[key]) / math.hypot(a["sigma"], b["sigma"])
+
+
 def verdict(r):
     name = f"{r['knob']} = {r['value']}"
     saved = f"{r['cost_ratio']:.2f}× the reference's CPU"
     if r.get("fc_err") is None:
         return f"{name}: f_c not determinable ({r.get('why', '')}), at {saved} — unusable."
     z = abs(r["fc_err"]) / r["fc_err_sigma"] if r.get("fc_err_sigma") else math.inf
-    lam = ", ".join(f"Δλ({q}) {r[k]:+.3f}" for q, k in (("E_kin", "lambda_e_err"), ("T_gran", "lambda_t_err"))
-                    if r.get(k) is not None)
-    tag = ("free within the error bars" if z <= 1 else
-           "a 1–2σ shift: usable with care" if z <= 2 else "changes the answer: avoid")
+    zs = [("f_c", z)] + [(q, lambda_z(r, k)) for q, k in (("λ(E_kin)", "lambda_e_err"),
+                                                         ("λ(T_gran)", "lambda_t_err"))]
+    worst_name, worst = max(((n, v) for n, v in zs if v is not None), key=lambda x: x[1])
+    lam = ", ".join(f"Δλ({q}) {r[k]:+.3f} ({lambda_z(r, k):.1f}σ)"
+                    for q, k in (("E_kin", "lambda_e_err"), ("T_gran", "lambda_t_err"))
+                    if lambda_z(r, k) is not None)
+    tag = ("free within the error bars" if worst <= 1 else
+           f"a 1–2σ shift of {worst_name}: usable with care" if worst <= 2 else
+           f"changes {worst_name} by {worst:.1f}σ: avoid for results")
     extra = f"; {r['solid_stops']} of {r['cost']['runs']} runs ended early as solid" if r.get("solid_stops") else ""
     return (f"{name}: {saved}, Δf_c {100 * r['fc_err']:+.2f} % ({z:.1f}σ), {lam}{extra} — {tag}.")
 
 
 def pareto_plot(rows, path):
+    # The dashed line: the median sigma of the differences, below which a shift is not seen.
+    sig = sorted(r["fc_err_sigma"] for r in rows if r.get("fc_err_sigma"))
+    resolution = sig[len(sig) // 2] if sig else 0.01
     data = tempfile.NamedTemporaryFile("w", suffix=".dat", delete=False)
     for r in rows:
         if r.get("fc_err") is None or r is r.get("_ref"):
@@ -69,12 +85,16 @@ def pareto_plot(rows, path):
 set terminal pngcairo size 1000,650 font ",10"
 set output "{path}"
 set logscale xy
-set xlabel "CPU seconds for one amplitude's sweep (8 frequencies)"
+set xlabel "CPU seconds for one amplitude's sweep (8 + 3 frequencies)"
+set xrange [50:4000]
+set yrange [5e-5:0.1]
 set ylabel "|f_c error| relative to the knob's most accurate value (floor 1e-4)"
 set grid
 set key off
+set label "median σ of the differences" at 60,{resolution * 1.15} font ",8" tc rgb "gray"
 plot "{data.name}" using 1:2 with points pt 7 ps 1.3, \\
-     "" using 1:2:3 with labels offset 1,0.6 left font ",8"
+     "" using 1:2:3 with labels offset 1,0.6 left font ",8", \\
+     {resolution} with lines dt 2 lc rgb "gray"
 """
     subprocess.run(["gnuplot"], input=script, text=True, check=True)
     os.unlink(data.name)
@@ -121,10 +141,12 @@ def main():
     w(f"- The paper's 342-grain layer (`ristow1997`) at A0 = {st['amplitude'] * 100:.0f} cm, "
       f"one sweep over the same {len(st['grid'])} frequencies for every setting: "
       f"{', '.join(f'{f:g}' for f in st['grid'])} Hz (0.8 to 2.0 × the force-balance estimate "
-      "1.300 Hz, uniform).")
+      "1.300 Hz, uniform), for f_c; and, for the exponent fits only, "
+      f"{', '.join(f'{f:g}' for f in st.get('exponent_points', []))} Hz further above onset "
+      "(the grid alone spans less than the decade of ε a fit of λ needs).")
     b = st["base"]
     w(f"- The base setting: k_n = {b['contact']['kn']:g} N/m, {b['integrator']['kind']}, "
-      f"dt = t_c/{b['integrator']['steps_per_contact']} (auto: t_c/50 for e_n = 0.75), "
+      "dt from the contact law (`\"auto\"`: t_c/50 for velocity Verlet at e_n = 0.75), "
       f"{b['run']['transient_cycles']} transient + {st['measured_cycles']} measured cycles, "
       "100 samples per cycle, seed 1. Each knob is moved alone; the base's own runs go on to "
       "10 measured cycles, and the cycle, sample and frequency-point knobs are taken from "
@@ -176,18 +198,39 @@ def main():
                     key=lambda r: r["cost_ratio"]):
         w("- " + verdict(r))
     w("")
+    phys = [r for r in rows if r["knob"].split(" ")[0] in ("k_n", "dt", "integrator")
+            and r.get("_ref") is not r and r.get("fc_err") is not None]
+    low = [r for r in phys if r["fc_err"] < 0]
+    if phys:
+        w(f"In direction, {len(low)} of the {len(phys)} cheaper settings of the springs, dt and "
+          "integrator give a lower f_c than the knob's reference (by "
+          f"{100 * min(-r['fc_err'] for r in low):.1f}–{100 * max(-r['fc_err'] for r in low):.1f} %), "
+          "so their biases add rather than cancel: each alone moves f_c by less than 2σ here, but a "
+          "preset that takes several (quick) moves f_c by their sum. The statistical knobs "
+          "(cycles averaged, samples per cycle, frequency points) and the early stop move f_c by "
+          "less than their σ and cost only precision.\n")
 
     ad = st["adaptive"]
     base5 = next(r for r in rows if r["knob"] == "cycles averaged" and r["value"] == "5")
     w("## Adaptive search against a uniform grid\n")
+    w("Runs are counted with the exponent points (the grid's three, the search's own).\n")
     w("| way | runs | f_c (Hz) | σ(f_c)/f_c | CPU (s) |")
     w("|---|---:|---:|---:|---:|")
     sig = "—" if base5["fc"] is None else f"{100 * base5['fc_sigma'] / base5['fc']:.2f} %"
-    w(f"| uniform grid, 8 points (the base setting) | 8 | {fmt(base5['fc'], '.4f')} | {sig} | "
+    n_ex = len(st.get("exponent_points", []))
+    w(f"| uniform grid, 8 points (the base setting) | 8 + {n_ex} | {fmt(base5['fc'], '.4f')} | {sig} | "
       f"{base5['cost']['cpu_seconds']:.0f} |")
     asig = "—" if not ad.get("fc") else f"{100 * ad['fc_sigma'] / ad['fc']:.2f} %"
     w(f"| adaptive `fc_search`, tolerance {100 * ad['tolerance']:.2f} % (the grid's own σ) | "
       f"{ad['runs']} | {fmt(ad.get('fc'), '.4f')} | {asig} | {ad['cpu_seconds']:.0f} |\n")
+    if ad.get("fc") and base5["fc"]:
+        dz = (ad["fc"] - base5["fc"]) / math.hypot(ad["fc_sigma"], base5["fc_sigma"])
+        w(f"The two f_c differ by {100 * (ad['fc'] / base5['fc'] - 1):+.2f} % ({dz:+.1f} σ of "
+          "the difference): each is precise to its quoted σ for its own set of frequencies, but "
+          "the linear extrapolation of T_gran depends on which frequencies above onset it is "
+          "fitted to (the onset is rounded, and T_gran is not exactly linear in f). This "
+          "systematic part is not in either σ; compare f_c only between searches over the same "
+          "frequencies, or quote the spread of the two.\n")
     w("Both with the base setting (1 + 5 cycles per run). The search starts from 8 frequencies "
       "around the force-balance estimate and adds runs where they shrink σ(f_c) most, until its "
       "σ(f_c)/f_c is below the tolerance; it was given the uniform grid's own σ. The rows "
@@ -206,7 +249,7 @@ def main():
             "lambda_t_error": None if r.get("lambda_t_err") is None else abs(r["lambda_t_err"]),
             "cpu_seconds_per_amplitude": r["cost"]["cpu_seconds"], "runs_per_amplitude": r["cost"]["runs"],
             "reference": f"k_n = {stiff and stiff['value']} N/m, {b['integrator']['kind']}, "
-                         f"1 + {st['measured_cycles']} cycles, the same 8 frequencies"}
+                         f"1 + {st['measured_cycles']} cycles"}
     gear = next((r for r in rows if r["knob"] == "integrator" and r["value"] == "gear5"), None)
     # The paper's settings: Gear (measured above) at 100x stiffer springs, 5 + 10 cycles.
     # CPU per simulated second grows as sqrt(k_n) (dt ~ t_c ~ k_n^-1/2).
@@ -214,7 +257,8 @@ def main():
         1e6 / b["contact"]["kn"]) * 15 / (1 + st["measured_cycles"])
     figs["paper"] = {"measured": st["date"], "why": "the reference itself would be the paper's "
                      "settings; too costly for the study", "cpu_seconds_per_amplitude": paper_cpu,
-                     "cost_estimated": True, "runs_per_amplitude": len(st["grid"])}
+                     "cost_estimated": True,
+                     "runs_per_amplitude": len(st["grid"]) + len(st.get("exponent_points", []))}
     with open(a.figures, "w") as f:
         json.dump(figs, f, indent=1)
         f.write("\n")
@@ -225,7 +269,9 @@ def main():
     w("|---|---:|---:|---:|---:|---:|")
     for name in ("quick", "standard", "paper"):
         f = figs[name]
-        w(f"| {name} | {pct(f.get('fc_error'), 'not measured')} | {pct(f.get('fc_sigma'), '—')} | "
+        fe = "not measured" if f.get("fc_error") is None else f"{100 * f['fc_error']:.2f} %"
+        w(f"| {name} | {fe} | "
+          f"{'—' if f.get('fc_sigma') is None else format(100 * f['fc_sigma'], '.2f') + ' %'} | "
           f"{fmt(f.get('lambda_e_error'), '.3f')} | {fmt(f.get('lambda_t_error'), '.3f')} | "
           f"{'~' if f.get('cost_estimated') else ''}{fmt((f.get('cpu_seconds_per_amplitude') or math.nan) / 60, '.0f')} CPU-min"
           f"{' (estimated: the Gear row × √100 × 15/6 cycles)' if f.get('cost_estimated') else ''} |")

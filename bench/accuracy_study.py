@@ -26,10 +26,10 @@ A0 = 0.03
 # The daemon's own first estimate (A0 w^2 = g tan Theta, sin Theta = d_w / (d + d_w) = 1/5).
 F0 = math.sqrt(9.81 * math.tan(math.asin(0.2)) / A0) / (2 * math.pi)
 GRID = [round(F0 * (0.8 + 1.2 * k / 7), 4) for k in range(8)]  # uniform, 0.8 to 2.0 x f0
-# Two points further above onset (eps ~ 1.2 and 1.7) for the exponent fits only, as an
-# fc_search adds its exponent points: the grid alone spans less than the decade of eps a
-# fit of lambda needs once sigma(f_c) is a few per cent.
-EXPONENT_POINTS = [3.2, 3.9]
+# Three points further above onset (eps ~ 1.2, 1.7 and 2.1) for the exponent fits only, as
+# an fc_search adds its exponent points: the grid alone spans less than the decade of eps a
+# fit of lambda needs once sigma(f_c) is a few per cent (2 sigma/f_c is the lowest eps used).
+EXPONENT_POINTS = [3.2, 3.9, 4.4]
 MEASURED = 5  # cycles averaged by every submitted setting (the base runs 10, see below)
 
 BASE = {"preset": "ristow1997", "contact": {"kn": 1e4},
@@ -213,7 +213,7 @@ def e_kin_at(pts, f=GRID[5]):
 def adaptive_row(study, tolerance):
     status, job, _ = study.d.request("POST", "/v1/jobs", {
         "kind": "fc_search", "amplitude": A0, "tolerance": tolerance,
-        "exponent_points": len(EXPONENT_POINTS),  # as the grid gets its two
+        "exponent_points": len(EXPONENT_POINTS),  # as many as the grid gets
         "scene": patched({})})  # as the base setting's uniform grid
     assert status == 202, job
     final = study.d.wait_job(job["id"], timeout=24 * 3600)

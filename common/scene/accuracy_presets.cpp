@@ -83,10 +83,12 @@ std::string accuracy_summary_line(const AccuracyPreset& p) {
     s += "error not measured";
     if (f.is_object() && f.contains("why")) s += " (" + f["why"].get<std::string>() + ")";
   } else {
-    s += "f_c within " + percent(f["fc_error"]) + " of the reference";
-    if (f.contains("fc_sigma")) s += " (its own σ " + percent(f["fc_sigma"]) + ")";
+    s += "f_c within " + percent(f["fc_error"]) + " of the study's reference";
+    if (f.contains("reference")) s += " (" + f["reference"].get<std::string>() + ")";
+    if (f.contains("fc_sigma")) s += ", its own σ " + percent(f["fc_sigma"]);
     char b[96];
-    if (f.value("lambda_e_error", json()).is_number() && f.value("lambda_t_error", json()).is_number()) {
+    if (f.value("lambda_e_error", json()).is_number() &&
+        f.value("lambda_t_error", json()).is_number()) {
       std::snprintf(b, sizeof b, ", λ(E_kin) within %.2f, λ(T_gran) within %.2f",
                     f["lambda_e_error"].get<double>(), f["lambda_t_error"].get<double>());
       s += b;
@@ -95,12 +97,15 @@ std::string accuracy_summary_line(const AccuracyPreset& p) {
   if (f.is_object() && f.value("cpu_seconds_per_amplitude", json()).is_number()) {
     char b[96];
     std::snprintf(b, sizeof b, ", %s%.0f CPU-min per amplitude",
-                  f.value("cost_estimated", false) ? "~" : "", 
+                  f.value("cost_estimated", false) ? "~" : "",
                   f["cpu_seconds_per_amplitude"].get<double>() / 60.0);
     s += b;
-    if (f.value("cost_estimated", false)) s += " (estimated from its steps)";
+    if (f.value("runs_per_amplitude", json()).is_number())
+      s += " (" + std::to_string(f["runs_per_amplitude"].get<int>()) + " runs)";
+    if (f.value("cost_estimated", false)) s += " (estimated, not run)";
   }
-  if (f.is_object() && f.contains("measured")) s += " [docs/ACCURACY.md, " + f["measured"].get<std::string>() + "]";
+  if (f.is_object() && f.contains("measured"))
+    s += " [docs/ACCURACY.md, " + f["measured"].get<std::string>() + "]";
   return s;
 }
 
