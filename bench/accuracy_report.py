@@ -251,10 +251,16 @@ def main():
             "reference": f"k_n = {stiff and stiff['value']} N/m, {b['integrator']['kind']}, "
                          f"1 + {st['measured_cycles']} cycles"}
     gear = next((r for r in rows if r["knob"] == "integrator" and r["value"] == "gear5"), None)
-    # The paper's settings: Gear (measured above) at 100x stiffer springs, 5 + 10 cycles.
-    # CPU per simulated second grows as sqrt(k_n) (dt ~ t_c ~ k_n^-1/2).
-    paper_cpu = (gear["cost"]["cpu_seconds"] if gear else math.nan) * math.sqrt(
-        1e6 / b["contact"]["kn"]) * 15 / (1 + st["measured_cycles"])
+    verlet = next((r for r in rows if r["knob"] == "integrator" and r["value"] == "verlet"), None)
+    # The paper's settings, not run: the stiffest Verlet sweep measured, times what Gear cost
+    # over Verlet at the base's springs, times 5 + 10 cycles over the study's 1 + 5.
+    cycles = 15 / (1 + st["measured_cycles"])
+    if gear and verlet:
+        paper_cpu = stiff["cost"]["cpu_seconds"] * gear["cost"]["cpu_seconds"] / verlet["cost"]["cpu_seconds"] * cycles
+        paper_how = (f"the k_n = {stiff['value']} N/m sweep × Gear/Verlet "
+                     f"({gear['cost']['cpu_seconds'] / verlet['cost']['cpu_seconds']:.2f}) × 15/6 cycles")
+    else:
+        paper_cpu, paper_how = math.nan, "no Gear row"
     figs["paper"] = {"measured": st["date"], "why": "the reference itself would be the paper's "
                      "settings; too costly for the study", "cpu_seconds_per_amplitude": paper_cpu,
                      "cost_estimated": True,
@@ -274,7 +280,7 @@ def main():
           f"{'—' if f.get('fc_sigma') is None else format(100 * f['fc_sigma'], '.2f') + ' %'} | "
           f"{fmt(f.get('lambda_e_error'), '.3f')} | {fmt(f.get('lambda_t_error'), '.3f')} | "
           f"{'~' if f.get('cost_estimated') else ''}{fmt((f.get('cpu_seconds_per_amplitude') or math.nan) / 60, '.0f')} CPU-min"
-          f"{' (estimated: the Gear row × √100 × 15/6 cycles)' if f.get('cost_estimated') else ''} |")
+          f"{' (estimated: ' + paper_how + ')' if f.get('cost_estimated') else ''} |")
     w("")
     with open(os.path.join(a.docs, "ACCURACY.md"), "w") as f:
         f.write("\n".join(md) + "\n")

@@ -49,7 +49,8 @@ def patched(patch):
 SUBMITTED = [
     ("k_n (N/m)", "1e3", {"contact": {"kn": 1e3}}, False),
     ("k_n (N/m)", "1e4", {}, False),
-    ("k_n (N/m)", "1e5", {"contact": {"kn": 1e5}}, True),
+    ("k_n (N/m)", "1e5", {"contact": {"kn": 1e5}}, False),
+    ("k_n (N/m)", "1e6", {"contact": {"kn": 1e6}}, True),  # the paper's springs
     ("dt", "t_c/10", {"integrator": {"steps_per_contact": 10}}, False),
     ("dt", "t_c/20", {"integrator": {"steps_per_contact": 20}}, False),
     ("dt", "t_c/50 (auto)", {}, False),

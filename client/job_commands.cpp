@@ -92,7 +92,8 @@ struct SceneOptions {
     if (!accuracy.empty()) {
       scene["accuracy"] = accuracy;
       // Said whenever a preset is used: what it costs in accuracy and time, measured.
-      std::cerr << "accuracy preset " << accuracy_summary_line(accuracy_preset(accuracy)) << "\n";
+      const std::string line = accuracy_summary_line(accuracy_preset(accuracy));
+      std::cerr << "accuracy preset " << line << "\n";
     }
     for (const auto& s : sets) apply_set(scene, s);
     return scene;
