@@ -177,7 +177,8 @@ def main():
           f"{'' if is_ref else fmt(r.get('lambda_t_err'), '+.3f')} | "
           f"{'' if is_ref else pct(r.get('e_kin_err'))} | {r['cost']['cpu_seconds']:.0f} | "
           f"{fmt(r.get('cost_ratio'), '.2f')} |")
-    w("\nThe preset rows are against the k_n knob's reference (the stiffest springs measured).\n")
+    w(f"\nThe preset rows are against the k_n knob's reference (k_n = {stiff['value'] if stiff else '?'} "
+      "N/m, the stiffest springs measured).\n")
     w("![error of f_c against CPU time](accuracy_pareto.png)\n")
     sig = sorted(r["fc_err_sigma"] for r in rows if r.get("fc_err_sigma"))
     lam = sorted(math.hypot(r["lambda_e"]["sigma"], r["_ref"]["lambda_e"]["sigma"]) for r in rows
@@ -205,8 +206,12 @@ def main():
         w(f"In direction, {len(low)} of the {len(phys)} cheaper settings of the springs, dt and "
           "integrator give a lower f_c than the knob's reference (by "
           f"{100 * min(-r['fc_err'] for r in low):.1f}–{100 * max(-r['fc_err'] for r in low):.1f} %), "
-          "so their biases add rather than cancel: each alone moves f_c by less than 2σ here, but a "
-          "preset that takes several (quick) moves f_c by their sum. The statistical knobs "
+          "so their biases add rather than cancel: alone they move f_c by "
+          f"{min(abs(r['fc_err']) / r['fc_err_sigma'] for r in low):.1f}–"
+          f"{max(abs(r['fc_err']) / r['fc_err_sigma'] for r in low):.1f}σ, and a preset that takes "
+          "several (quick: softer springs, fewer cycles) moves f_c by about their sum. The "
+          "softest springs are the dangerous shortcut: they move the exponents too. The "
+          "statistical knobs "
           "(cycles averaged, samples per cycle, frequency points) and the early stop move f_c by "
           "less than their σ and cost only precision.\n")
 
@@ -271,7 +276,7 @@ def main():
     w("## Presets\n")
     w("`granlab presets` prints these, and every use of a preset prints its line. Knob values: "
       "`common/scene/accuracy_presets.cpp`.\n")
-    w("| preset | f_c error | its σ | λ(E_kin) error | λ(T_gran) error | CPU per amplitude (8 points) |")
+    w("| preset | f_c error | its σ | λ(E_kin) error | λ(T_gran) error | CPU per amplitude (8 + 3 points) |")
     w("|---|---:|---:|---:|---:|---:|")
     for name in ("quick", "standard", "paper"):
         f = figs[name]

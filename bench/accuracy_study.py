@@ -258,9 +258,6 @@ def main():
         base_runs = study.runs(base_job)
         rows = derived_rows(study, base_runs)
         base5 = next(r for r in rows if r["knob"] == "cycles averaged" and r["value"] == "5")
-        base10 = next(r for r in rows if r["knob"] == "cycles averaged" and r["value"] == "10")
-        # The standard preset is the base setting with its 10 measured cycles.
-        rows.append(base10 | {"knob": "preset", "value": "standard", "best": False})
         print(f"base done after {time.time() - t0:.0f} s", flush=True)
         for knob, value, best, job in jobs:
             if job is None:
@@ -274,6 +271,9 @@ def main():
                          "cost": cost(runs), **e_kin_at(pts)})
             print(f"{knob} = {value}: f_c {rows[-1]['fc']} ± {rows[-1]['fc_sigma']}, "
                   f"CPU {rows[-1]['cost']['cpu_seconds']:.0f} s", flush=True)
+        # The standard preset is the k_n = 1e5 setting itself.
+        kn5 = next(r for r in rows if r["knob"].startswith("k_n") and r["value"] == "1e5")
+        rows.append(kn5 | {"knob": "preset", "value": "standard", "best": False})
         # Against the uniform 8-point grid at the same 1 + 5 cycles (the base setting).
         tolerance = round(base5["fc_sigma"] / base5["fc"], 4) if base5["fc"] else 0.02
         adaptive = adaptive_row(study, max(tolerance, 0.002))

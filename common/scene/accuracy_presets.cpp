@@ -26,12 +26,12 @@ std::vector<AccuracyPreset> build() {
        0.03,
        {}},
       {"standard",
-       "results to quote with their error bars: springs 100x softer, velocity Verlet, 1 + 10 "
-       "cycles, every run to its end",
-       {{"contact", {{"kn", 1e4}}},
+       "results to quote with their error bars: springs 10x softer than the paper's, velocity "
+       "Verlet, 1 + 5 cycles, every run to its end",
+       {{"contact", {{"kn", 1e5}}},
         {"integrator", {{"kind", "verlet"}, {"steps_per_contact", "auto"}}},
         {"run",
-         {{"transient_cycles", 1}, {"measured_cycles", 10}, {"samples_per_cycle", 100},
+         {{"transient_cycles", 1}, {"measured_cycles", 5}, {"samples_per_cycle", 100},
           {"stop_when_solid", false}}}},
        0.02,
        {}},
