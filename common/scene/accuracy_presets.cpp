@@ -12,39 +12,38 @@ using nlohmann::json;
 
 namespace {
 
+// The knobs a preset sets, as a scene patch: every preset sets all of them, so that a preset
+// means the same whatever scene preset it is applied over.
+struct Knobs {
+  double kn;
+  const char* integrator;
+  int transient, measured;
+  bool stop_when_solid;
+};
+
+json patch_of(const Knobs& k) {
+  return {{"contact", {{"kn", k.kn}}},
+          {"integrator", {{"kind", k.integrator}, {"steps_per_contact", "auto"}}},
+          {"run",
+           {{"transient_cycles", k.transient}, {"measured_cycles", k.measured},
+            {"samples_per_cycle", 100}, {"stop_when_solid", k.stop_when_solid}}}};
+}
+
 std::vector<AccuracyPreset> build() {
   const json figures = json::parse(accuracy_figures_text());
   std::vector<AccuracyPreset> out = {
       {"quick",
        "a first look: springs 100x softer than the paper's, velocity Verlet, 1 + 3 cycles, "
        "solid runs stopped early",
-       {{"contact", {{"kn", 1e4}}},
-        {"integrator", {{"kind", "verlet"}, {"steps_per_contact", "auto"}}},
-        {"run",
-         {{"transient_cycles", 1}, {"measured_cycles", 3}, {"samples_per_cycle", 100},
-          {"stop_when_solid", true}}}},
-       0.03,
-       {}},
+       patch_of({1e4, "verlet", 1, 3, true}), 0.03, {}},
       {"standard",
        "results to quote with their error bars: springs 10x softer than the paper's, velocity "
        "Verlet, 1 + 5 cycles, every run to its end",
-       {{"contact", {{"kn", 1e5}}},
-        {"integrator", {{"kind", "verlet"}, {"steps_per_contact", "auto"}}},
-        {"run",
-         {{"transient_cycles", 1}, {"measured_cycles", 5}, {"samples_per_cycle", 100},
-          {"stop_when_solid", false}}}},
-       0.02,
-       {}},
+       patch_of({1e5, "verlet", 1, 5, false}), 0.02, {}},
       {"paper",
        "the paper's own settings: k_n = 1e6 N/m, Gear predictor-corrector, 5 + 10 cycles, "
        "every run to its end",
-       {{"contact", {{"kn", 1e6}}},
-        {"integrator", {{"kind", "gear5"}, {"steps_per_contact", "auto"}}},
-        {"run",
-         {{"transient_cycles", 5}, {"measured_cycles", 10}, {"samples_per_cycle", 100},
-          {"stop_when_solid", false}}}},
-       0.02,
-       {}},
+       patch_of({1e6, "gear5", 5, 10, false}), 0.02, {}},
   };
   for (auto& p : out) p.figures = figures.value(p.name, json::object());
   return out;
