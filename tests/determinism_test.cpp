@@ -1,5 +1,6 @@
 // The same canonical scene and seed give bit-identical samples, whatever else runs in the
 // process and however the speed knobs are set.
+#include <algorithm>
 #include <cstring>
 #include <random>
 #include <thread>
@@ -120,8 +121,9 @@ TEST(Determinism, SeedChangesTheLayer) {
 namespace granlab {
 namespace {
 
-// Long layers (>= kCleanStoreGrains) store zero forces only where non-zero and fetch 1/m only
-// for grains in contact; the result must be the plain loop's, bit for bit. Most grains idle.
+// Long layers (>= kCleanStoreGrains) store zero forces only where non-zero and read forces,
+// spins and masses only of grains the kernel flagged; the result must be the plain loop's, bit
+// for bit. Most grains idle; some are flagged with a zero force (a contact at zero overlap).
 TEST(Determinism, CleanStoresEqualPlainStores) {
   const std::size_t n = kCleanStoreGrains + 17;
   GrainState s;
@@ -136,17 +138,19 @@ TEST(Determinism, CleanStoresEqualPlainStores) {
     s.w[i] = u(rng);
     s.inv_mass[i] = 1.0 + u(rng) * 0.5;
     s.inv_inertia[i] = 2.0 + u(rng);
-    if (i % 7 == 0) {  // in contact
+    if (i % 37 < 3) {  // in contact: runs of three, so whole runs of 8 idle grains remain
       s.fx[i] = u(rng);
-      s.fy[i] = i % 14 == 0 ? 0.0 : u(rng);
+      s.fy[i] = i % 2 == 0 ? 0.0 : u(rng);
       s.torque[i] = u(rng);
+      s.pushed[i] = 1;
     }
+    if (i % 101 == 0) s.pushed[i] = 1;  // touched, but no force
   }
   EffectSet e;  // rotation, gravity and drive on
   e.integrator = IntegratorKind::verlet;  // Gear keeps plain stores at every size
   GrainState a = s, b = s;
-  auto clean = make_integrator(e, 1e-6, n);
-  auto plain = make_integrator(e, 1e-6, 1);  // built for a short layer: plain stores
+  auto clean = make_integrator(e, 1e-6, n, true);
+  auto plain = make_integrator(e, 1e-6, n, false);
   TravelParts ma{}, mb{};
   clean->correct_and_predict_grains(a, {0.1, -9.81}, 0, n, ma);
   for (std::size_t i = 0; i < n; ++i)
@@ -155,6 +159,43 @@ TEST(Determinism, CleanStoresEqualPlainStores) {
                      &GrainState::w, &GrainState::fx, &GrainState::fy, &GrainState::torque})
     EXPECT_EQ(0, std::memcmp((a.*field).data(), (b.*field).data(), n * sizeof(double)));
   EXPECT_EQ(clean->travel(ma), plain->travel(mb));
+  EXPECT_EQ(std::count(a.pushed.begin(), a.pushed.end(), 1), 0);  // ready for the next step
+}
+
+// The whole engine on a long layer: dropped onto the glued row and shaken, with the
+// long-layer passes (kernel flags, sparse kicks) and without, the same bits.
+TEST(Determinism, LongLayerPassesEqualPlainPasses) {
+  const Scene s = test::small_layer({{"grains", {{"count", 4200}}},
+                                     {"channel", {{"length", 0.02016 * 70}}},
+                                     {"integrator", {{"kind", "verlet"}}}});
+  auto run = [&](std::size_t long_from) {
+    EngineTuning t;
+    t.long_layer_grains = long_from;
+    Simulation sim(s, effects_for(s), initial_packing(s), t);
+    std::mt19937_64 rng(5);  // a hot, shaken layer: collisions within the run's 0.6 ms
+    std::uniform_real_distribution<double> u(-0.5, 0.5);
+    for (std::size_t i = 0; i < sim.state().size(); ++i) {
+      sim.state().vx[i] = u(rng);
+      sim.state().vy[i] = u(rng);
+    }
+    const double omega = 2.0 * 3.14159 * 5.0;
+    sim.set_body_force({0.0, -9.81, 0.03 * omega * omega, 0.0, omega});
+    sim.restart();
+    sim.advance(1500);
+    sim.advance(1500);  // two calls: the flags survive the step that ends a call
+    return sim.state();
+  };
+  const GrainState sparse = run(4096), plain = run(1u << 30);
+  std::int64_t moving = 0;
+  for (std::size_t i = 0; i < sparse.size(); ++i) {
+    ASSERT_EQ(sparse.x[i], plain.x[i]) << "grain " << i;
+    ASSERT_EQ(sparse.y[i], plain.y[i]) << "grain " << i;
+    ASSERT_EQ(sparse.vx[i], plain.vx[i]) << "grain " << i;
+    ASSERT_EQ(sparse.vy[i], plain.vy[i]) << "grain " << i;
+    ASSERT_EQ(sparse.w[i], plain.w[i]) << "grain " << i;
+    moving += sparse.w[i] != 0.0;
+  }
+  EXPECT_GT(moving, 1000);  // contacts with friction happened: the flagged path ran
 }
 
 }  // namespace

@@ -229,6 +229,19 @@ class PhaseRunner {
       r_.t_gran.sigma = st.t_gran_max;
       r_.solid_stop = st;
     }
+    if (ctl_.on_finished) ctl_.on_finished(in_lab_frame(sim_.state(), sc, sim_.time()));
+  }
+
+  // X(t) = A0 sin(w t), V(t) = A0 w cos(w t) added to the container-frame state.
+  static GrainState in_lab_frame(GrainState s, const Scene& sc, double t) {
+    if (sc.drive.kind == DriveKind::none) return s;
+    const double omega = 2.0 * std::numbers::pi * sc.drive.frequency;
+    const double shift = sc.drive.amplitude * std::sin(omega * t);
+    const double speed = sc.drive.amplitude * omega * std::cos(omega * t);
+    const bool horizontal = sc.drive.kind == DriveKind::horizontal;
+    for (double& q : horizontal ? s.x : s.y) q += shift;
+    for (double& v : horizontal ? s.vx : s.vy) v += speed;
+    return s;
   }
 
  private:

@@ -34,6 +34,10 @@ struct RunControl {
   std::function<void(const Progress&)> on_progress;
   // Called once with the grains at rest, after settling and before the drive's kick.
   std::function<void(const GrainState&)> on_settled;
+  // Called once when the drive ends (completed or stopped early as solid) with the grains in
+  // the lab frame: the container's displacement and velocity added back. A drive that ends
+  // on a whole cycle (X = 0, V = A0 w) is continued exactly by a run started from it.
+  std::function<void(const GrainState&)> on_finished;
   std::optional<std::int64_t> drive_steps;  // run exactly this many driven steps
   std::optional<std::vector<GrainInit>> initial_state;  // instead of the generated packing
   bool settle_initial_state = true;  // settle even a given state (skipped when it is at rest)

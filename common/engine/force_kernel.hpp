@@ -33,7 +33,8 @@ class ForceKernel {
  public:
   virtual ~ForceKernel() = default;
   // Adds the contact forces to fx, fy (and torque when rotation is on), which the caller has
-  // zeroed (Integrator::predict does it in passing). tally.contacts counts this evaluation.
+  // zeroed (Integrator::predict does it in passing), and flags the grains it pushed in
+  // `pushed`. tally.contacts counts this evaluation.
   void compute(GrainState& s, const NeighborList& nl, ContactTally& tally) const {
     tally.contacts = 0;
     compute_grains(s, nl, 0, s.size(), tally);
@@ -130,6 +131,8 @@ class ContactForceKernel final : public ForceKernel {
     s.fy[i] += cy;
     s.fx[j] -= cx;
     s.fy[j] -= cy;
+    s.pushed[i] = 1;
+    s.pushed[j] = 1;
   }
 
   // The bottom is at rest in the container frame: candidates come from the list.
@@ -185,6 +188,7 @@ class ContactForceKernel final : public ForceKernel {
     }
     s.fx[i] += cx;
     s.fy[i] += cy;
+    s.pushed[i] = 1;
   }
 
   ForceParams p_;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace granlab {
@@ -16,6 +17,9 @@ struct GrainState {
   std::vector<double> torque;   // contact torque of the current step, N m
   std::vector<double> radius, mass, inv_mass, inv_inertia;
   std::vector<double> gamma_n_bottom;  // normal damping against the bottom, N s/m
+  // 1 where the force kernel added a contact this step (the force may still be zero): a long
+  // layer's integrator reads the forces, spins and masses of flagged grains only.
+  std::vector<std::uint8_t> pushed;
 
   std::size_t size() const { return x.size(); }
 
@@ -23,6 +27,7 @@ struct GrainState {
     for (auto* v : {&x, &y, &vx, &vy, &w, &fx, &fy, &torque, &radius, &mass, &inv_mass,
                     &inv_inertia, &gamma_n_bottom})
       v->assign(n, 0.0);
+    pushed.assign(n, 0);
   }
 };
 

@@ -24,8 +24,9 @@ struct BodyAcceleration {
 using TravelParts = std::array<double, 4>;
 
 // From this many grains the state no longer fits in L2: the integrators then store a zero force
-// only where the force is non-zero, so idle grains' lines are never written back. Below it the
-// plain store is cheaper (no masks or branches). Both give the same bits.
+// only where the force is non-zero, so idle grains' lines are never written back, and Verlet
+// reads forces, spins and masses only of grains the kernel pushed (GrainState::pushed). Below
+// it the plain store is cheaper (no masks or branches). Both give the same bits.
 constexpr std::size_t kCleanStoreGrains = 4096;
 
 class Integrator {
@@ -65,6 +66,8 @@ class Integrator {
   }
 };
 
-std::unique_ptr<Integrator> make_integrator(const EffectSet& effects, double dt, std::size_t n);
+// `long_layer`: the state does not fit in L2 (n >= kCleanStoreGrains); the same bits either way.
+std::unique_ptr<Integrator> make_integrator(const EffectSet& effects, double dt, std::size_t n,
+                                            bool long_layer);
 
 }  // namespace granlab

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "engine/integrator.hpp"
 
@@ -13,24 +15,25 @@ namespace granlab {
 template <bool Rotation, bool BodyForce>
 class VelocityVerlet final : public Integrator {
  public:
-  VelocityVerlet(double dt, std::size_t n)
-      : dt_(dt), half_(0.5 * dt), clean_(n >= kCleanStoreGrains) {}
+  VelocityVerlet(double dt, bool long_layer) : dt_(dt), half_(0.5 * dt), clean_(long_layer) {}
 
   void prime(GrainState&, BodyAcceleration) override {}
 
   double predict(GrainState& s, BodyAcceleration a) override {
     TravelParts moved{};
-    if (clean_)
+    if (clean_) {
       kick_drift<false, true>(s, a, 0, s.size(), moved);
-    else
+      std::fill(s.pushed.begin(), s.pushed.end(), 0);
+    } else {
       kick_drift<false, false>(s, a, 0, s.size(), moved);
+    }
     return travel(moved);
   }
 
   void correct_and_predict_grains(GrainState& s, BodyAcceleration a, std::size_t begin,
                                   std::size_t end, TravelParts& moved) override {
     if (clean_)
-      kick_drift<true, true>(s, a, begin, end, moved);
+      kick_drift_sparse(s, a, begin, end, moved);
     else
       kick_drift<true, false>(s, a, begin, end, moved);
   }
@@ -119,6 +122,63 @@ class VelocityVerlet final : public Integrator {
     if constexpr (Rotation) spin_kick<FinishPrevious, true, Clean>(s, begin, end);
   }
 
+  // Long layers: in a gas most grains touch nothing. Runs of 8 grains none of which the kernel
+  // pushed fly freely (body force only) without their forces, spins and masses being read;
+  // that is a third of the bytes a step streams from L3. The others take the clean path and
+  // lose their flags. The same bits as kick_drift<true, true>: unpushed forces are zero.
+  void kick_drift_sparse(GrainState& s, BodyAcceleration a, std::size_t begin, std::size_t end,
+                         TravelParts& moved) {
+    std::uint8_t* flag = s.pushed.data();
+    std::size_t i = begin;
+    while (i < end) {
+      std::size_t j = i;
+      while (j + 8 <= end && !any_of_8(flag + j)) j += 8;
+      if (j > i) free_flight(s, a, i, j, moved);
+      if (j >= end) break;
+      const std::size_t k = std::min(end, j + 8);
+      kick_drift<true, true>(s, a, j, k, moved);
+      std::fill(flag + j, flag + k, std::uint8_t{0});
+      i = k;
+    }
+  }
+
+  static bool any_of_8(const std::uint8_t* f) {
+    std::uint64_t word;
+    std::memcpy(&word, f, sizeof word);
+    return word != 0;
+  }
+
+  // kick_drift<true, true> for grains with zero force and torque, in the same operations.
+  void free_flight(GrainState& s, BodyAcceleration a, std::size_t begin, std::size_t end,
+                   TravelParts& moved) const {
+    double* __restrict x = s.x.data();
+    double* __restrict y = s.y.data();
+    double* __restrict vx = s.vx.data();
+    double* __restrict vy = s.vy.data();
+    double ax = 0.0, ay = 0.0;
+    if constexpr (BodyForce) {
+      ax += a.ax;
+      ay += a.ay;
+    }
+    const double kx = half_ * ax, ky = half_ * ay, dt = dt_;
+    double max_v2 = moved[0];
+#pragma omp simd reduction(max : max_v2)
+    for (std::size_t i = begin; i < end; ++i) {
+      double ux = vx[i], uy = vy[i];
+      ux += kx;
+      uy += ky;
+      ux += kx;
+      uy += ky;
+      vx[i] = ux;
+      vy[i] = uy;
+      x[i] += dt * ux;
+      y[i] += dt * uy;
+      const double v2 = ux * ux + uy * uy;
+      max_v2 = max_v2 > v2 ? max_v2 : v2;
+    }
+    moved[0] = max_v2;
+  }
+
   template <bool Twice, bool Zero, bool Clean>
   void spin_kick(GrainState& s, std::size_t begin, std::size_t end) const {
     double* __restrict w = s.w.data();
@@ -138,7 +198,7 @@ class VelocityVerlet final : public Integrator {
   }
 
   double dt_, half_;
-  bool clean_;  // n >= kCleanStoreGrains
+  bool clean_;  // a long layer: clean stores, sparse kicks
 };
 
 }  // namespace granlab

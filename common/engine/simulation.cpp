@@ -49,7 +49,7 @@ Simulation::Simulation(const Scene& scene, const EffectSet& effects,
   BottomGeometry bottom{scene.bottom.kind, 0.5 * scene.bottom.diameter, params_.bottom_spacing};
   neighbors_.configure(scene.channel.length, r_max, tuning.skin_fraction * r_max, bottom);
   forces_ = make_force_kernel(effects_, force_params_);
-  integrator_ = make_integrator(effects_, params_.dt, n);
+  integrator_ = make_integrator(effects_, params_.dt, n, n >= tuning.long_layer_grains);
   restart();
 }
 
@@ -67,6 +67,7 @@ void Simulation::restart() {
   wrap_positions();
   neighbors_.build(state_);
   for (auto* f : {&state_.fx, &state_.fy, &state_.torque}) std::fill(f->begin(), f->end(), 0.0);
+  std::fill(state_.pushed.begin(), state_.pushed.end(), 0);
   forces_->compute(state_, neighbors_, tally_);
   integrator_->prime(state_, body_at(step_));
 }

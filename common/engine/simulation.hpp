@@ -30,6 +30,9 @@ struct EngineTuning {
   // Grains per force-and-integrate range: its state (~100 B a grain) stays in L1. Like the
   // skin, a pure speed knob: any value gives the same bits.
   std::size_t grain_range = 256;
+  // From this many grains the integrators use their long-layer passes (integrator.hpp): also
+  // only speed, the same bits.
+  std::size_t long_layer_grains = kCleanStoreGrains;
 };
 
 // Everything a run needs to continue bit for bit: the grains (with the forces of the last

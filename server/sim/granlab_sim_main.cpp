@@ -37,7 +37,7 @@ std::string read_all(const std::string& path) {
 int main(int argc, char** argv) {
   using namespace granlab;
   CLI::App app{"granlab-sim: run one granlab scene (JSON, SI units) and print a JSON summary"};
-  std::string scene_path, series_path, state_path, settled_path;
+  std::string scene_path, series_path, state_path, settled_path, final_path;
   std::int64_t steps = -1;
   bool no_settle = false, progress = false, canonical_only = false;
   app.add_option("scene", scene_path, "scene file, or - for standard input")->required();
@@ -48,6 +48,9 @@ int main(int argc, char** argv) {
   app.add_flag("--no-settle", no_settle, "with --initial-state: start the drive at once");
   app.add_option("--save-settled", settled_path,
                  "write the settled layer (CSV, as --initial-state reads it) before the drive");
+  app.add_option("--save-final", final_path,
+                 "write the grains at the end of the drive, in the lab frame (CSV, as "
+                 "--initial-state reads it; a drive ending on a whole cycle continues from it)");
   app.add_flag("--progress", progress, "progress lines on stderr");
   app.add_flag("--canonical", canonical_only, "print the canonical scene and its hash, run nothing");
   try {
@@ -107,6 +110,12 @@ int main(int argc, char** argv) {
       const double length = scene.channel.length;
       control.on_settled = [settled_path, length](const GrainState& st) {
         write_grain_state_csv(settled_path, st, length);
+      };
+    }
+    if (!final_path.empty()) {
+      const double length = scene.channel.length;
+      control.on_finished = [final_path, length](const GrainState& st) {
+        write_grain_state_csv(final_path, st, length);
       };
     }
     std::unique_ptr<CsvSeriesSink> csv;
