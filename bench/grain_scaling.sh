@@ -5,7 +5,10 @@
 #   bench/grain_scaling.sh [BUILD_DIR] [REPEATS] [FACTORS...]   (default: ./build 1 1 10 100)
 # The sizes are interleaved within each repeat (342, 3420, 34200, 342, ...), so a change in the
 # machine's background load hits every size alike; the table gives medians and each repeat's
-# ratio to 342 grains, whose median is the figure to quote.
+# ratio to 342 grains, whose median is the figure to quote. Within a repeat a size's cycle is
+# run again until its runs add up to MIN_SECONDS (default 20) of driving, and its figure is
+# their total time over their total grain-steps: a 3 s run of the small layer samples the
+# machine's load over as long a stretch as the long layer's single 4-minute run does.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$top/build}
@@ -33,10 +36,14 @@ declare -A ns ratio
 for ((r = 1; r <= reps; ++r)); do
   base=""
   for n in "${factors[@]}"; do
-    echo "repeat $r/$reps: $((342 * n)) grains, $steps steps" >&2
-    sps=$("$sim" "$work/s$n.json" --initial-state "$work/settled$n.csv" --no-settle \
-      --steps "$steps" | python3 -c 'import json,sys; print(json.load(sys.stdin)["steps_per_second"])')
-    v=$(python3 -c "print(f'{1e9/($sps*342*$n):.3f}')")
+    wall=0; runs=0
+    while python3 -c "import sys; sys.exit(0 if $wall < ${MIN_SECONDS:-20} else 1)"; do
+      echo "repeat $r/$reps: $((342 * n)) grains, $steps steps, run $((runs + 1))" >&2
+      w=$("$sim" "$work/s$n.json" --initial-state "$work/settled$n.csv" --no-settle \
+        --steps "$steps" | python3 -c 'import json,sys; d = json.load(sys.stdin); print(d["drive_steps"] / d["steps_per_second"])')
+      wall=$(python3 -c "print($wall + $w)"); runs=$((runs + 1))
+    done
+    v=$(python3 -c "print(f'{1e9 * $wall / ($runs * $steps * 342 * $n):.3f}')")
     ns[$n]="${ns[$n]:-} $v"
     [ -n "$base" ] || base=$v
     ratio[$n]="${ratio[$n]:-} $(python3 -c "print(f'{$v/$base:.3f}')")"

@@ -16,6 +16,7 @@ add_executable(granlab_tests
   analysis_coverage_test.cpp
   amplitude_scaling_test.cpp
   solid_stop_test.cpp
+  final_state_test.cpp
 )
 target_link_libraries(granlab_tests PRIVATE granlab_common GTest::gtest_main granlab_flags)
 target_compile_definitions(granlab_tests PRIVATE GRANLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -130,14 +130,16 @@ class VelocityVerlet final : public Integrator {
                          TravelParts& moved) {
     std::uint8_t* flag = s.pushed.data();
     std::size_t i = begin;
-    while (i < end) {
+    while (i < end) {  // alternate runs: idle chunks of 8, then chunks with a flag (and the tail)
       std::size_t j = i;
       while (j + 8 <= end && !any_of_8(flag + j)) j += 8;
       if (j > i) free_flight(s, a, i, j, moved);
-      if (j >= end) break;
-      const std::size_t k = std::min(end, j + 8);
-      kick_drift<true, true>(s, a, j, k, moved);
-      std::fill(flag + j, flag + k, std::uint8_t{0});
+      std::size_t k = j;
+      while (k < end && (k + 8 > end || any_of_8(flag + k))) k = std::min(end, k + 8);
+      if (k > j) {
+        kick_drift<true, true>(s, a, j, k, moved);
+        std::fill(flag + j, flag + k, std::uint8_t{0});
+      }
       i = k;
     }
   }
