@@ -19,25 +19,21 @@ struct Collect final : SampleSink {
   void on_sample(const Sample& s) override { samples.push_back(s); }
 };
 
-// A0 = 1 mm and soft springs keep five cycles cheap; a single grain leaves its pocket at ~7 Hz
-// there (A0 w^2 = g tan(Theta)). The tangential force is a capped dashpot, without static
-// friction, so a raft of grains can creep a few um per cycle long before that (at 3 Hz up to
-// 6 um; at 5 Hz 36 um): the test's solid criterion is 1 % of A0 = 10 um, still far below the
-// 140 um hop to the next pocket.
+// A0 = 1 mm and soft springs keep five cycles at 5 Hz cheap; f_c is ~7 Hz there
+// (A0 w^2 = g tan(Theta)).
 Scene layer_at(double frequency, bool stop) {
   return test::small_layer({{"drive", {{"amplitude", 1e-3}, {"frequency", frequency}}},
                             {"contact", {{"kn", 1e3}}},
                             {"run",
                              {{"transient_cycles", 1},
                               {"measured_cycles", 4},
-                              {"stop_when_solid", stop},
-                              {"solid_displacement", 1e-2}}}});
+                              {"stop_when_solid", stop}}}});
 }
 
 TEST(SolidStop, BelowOnsetStopsAfterTheFirstQuietCycleWithItsEvidence) {
   Collect full_samples, stopped_samples;
-  const RunResult full = run_scene(layer_at(3.0, false), full_samples);
-  const RunResult stopped = run_scene(layer_at(3.0, true), stopped_samples);
+  const RunResult full = run_scene(layer_at(5.0, false), full_samples);
+  const RunResult stopped = run_scene(layer_at(5.0, true), stopped_samples);
   ASSERT_EQ(full.status, RunStatus::completed);
   ASSERT_EQ(stopped.status, RunStatus::completed);
   ASSERT_TRUE(stopped.solid_stop.has_value());
@@ -46,7 +42,7 @@ TEST(SolidStop, BelowOnsetStopsAfterTheFirstQuietCycleWithItsEvidence) {
   EXPECT_GE(st.cycle, 1);
   EXPECT_LE(st.cycle, 2);
   EXPECT_LT(st.largest_move, st.threshold);
-  EXPECT_DOUBLE_EQ(st.threshold, 1e-2 * 1e-3);
+  EXPECT_DOUBLE_EQ(st.threshold, 1e-3 * 1e-3);
   EXPECT_EQ(st.planned_drive_steps, full.drive_steps);
   // At most 3 of the 5 cycles: the stop comes at the first sample of the next cycle.
   EXPECT_LE(stopped.drive_steps, full.drive_steps * 3 / 5 + full.params.sample_interval);
@@ -98,12 +94,11 @@ TEST(SolidStop, IsRefusedWithoutADriveAndOutOfRange) {
 }
 
 TEST(SolidStop, TheCanonicalFormCarriesItOnlyWhenOn) {
-  const nlohmann::json off = scene_to_json(test::small_layer());
-  const nlohmann::json on = scene_to_json(test::small_layer({{"run", {{"stop_when_solid", true}}}}));
+  const nlohmann::json off = scene_to_json(layer_at(5.0, false));
+  const nlohmann::json on = scene_to_json(layer_at(5.0, true));
   EXPECT_FALSE(off["run"].contains("stop_when_solid"));
-  EXPECT_FALSE(off["run"].contains("solid_displacement"));
   EXPECT_EQ(on["run"]["stop_when_solid"], true);
-  EXPECT_EQ(on["run"]["solid_displacement"], 1e-3);  // the default, filled in
+  EXPECT_EQ(on["run"]["solid_displacement"], 1e-3);
 }
 
 }  // namespace

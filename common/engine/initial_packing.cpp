@@ -23,26 +23,22 @@ std::vector<GrainInit> initial_packing(const Scene& s) {
   const double zig = spacing < clear ? std::sqrt(clear * clear - spacing * spacing) : 0.0;
   // An odd row wraps with two low grains side by side; the last one goes a level higher.
   const double pitch = 2.0 * zig + clear;
-  const double y0 = bottom_top(s) + 0.5 * d_max + gap;
+  double y0 = bottom_top(s) + 0.5 * d_max + gap;
 
-  // Grains are stored column by column (the rows' grains interleaved, in order of x), not row
-  // after row: contact partners then sit next to each other in memory, and a long layer's force
-  // loop reads one stream of positions instead of one per row (docs/PERFORMANCE.md).
-  const int layers = (n + per_layer - 1) / per_layer;
   std::vector<GrainInit> grains;
   grains.reserve(n);
-  for (int i = 0; i < per_layer; ++i)
-    for (int layer = 0; layer < layers; ++layer) {
-      const int in_row = std::min(per_layer, n - layer * per_layer);
-      if (i >= in_row) continue;
+  for (int layer = 0; grains.size() < std::size_t(n); ++layer, y0 += pitch) {
+    const int in_row = std::min(per_layer, n - int(grains.size()));
+    for (int i = 0; i < in_row; ++i) {
       GrainInit g;
       g.radius = 0.5 * rng.uniform(s.grains.diameter - s.grains.diameter_spread, d_max);
       g.x = std::fmod((i + 0.5 + 0.5 * (layer % 2)) * spacing, s.channel.length);
       int level = i % 2;
       if (per_layer % 2 == 1 && i == per_layer - 1 && zig > 0.0) level = 2;
-      g.y = y0 + layer * pitch + level * zig;
+      g.y = y0 + level * zig;
       grains.push_back(g);
     }
+  }
   return grains;
 }
 
