@@ -20,6 +20,7 @@ work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 dt=2.139092227e-07
 steps=$(python3 -c "print(round(1.0/(2.0*$dt)))")
 median() { printf '%s\n' "$@" | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
+least() { printf '%s\n' "$@" | sort -g | head -1; }
 
 for n in "${factors[@]}"; do
   grains=$((342 * n)); length=$(python3 -c "print(round(0.1008 * $n, 6))")
@@ -37,7 +38,7 @@ for ((r = 1; r <= reps; ++r)); do
   base=""
   for n in "${factors[@]}"; do
     wall=0; runs=0
-    while python3 -c "import sys; sys.exit(0 if $wall < ${MIN_SECONDS:-20} else 1)"; do
+    while [ "$runs" -eq 0 ] || python3 -c "import sys; sys.exit(0 if $wall < ${MIN_SECONDS:-20} else 1)"; do
       echo "repeat $r/$reps: $((342 * n)) grains, $steps steps, run $((runs + 1))" >&2
       w=$("$sim" "$work/s$n.json" --initial-state "$work/settled$n.csv" --no-settle \
         --steps "$steps" | python3 -c 'import json,sys; d = json.load(sys.stdin); print(d["drive_steps"] / d["steps_per_second"])')
@@ -49,10 +50,14 @@ for ((r = 1; r <= reps; ++r)); do
     ratio[$n]="${ratio[$n]:-} $(python3 -c "print(f'{$v/$base:.3f}')")"
   done
 done
-echo "| grains | channel (m) | ns per grain-step (median) | relative to 342 (median of repeats) | all repeats: ns (ratio) |"
-echo "|---:|---:|---:|---:|---|"
+# The fastest repeat of each size is its cost on the quietest stretch of the machine: another
+# tenant's load only ever adds time. Its ratio is quoted beside the median of the ratios.
+read -r -a a0 <<<"${ns[${factors[0]}]}"; best0=$(least "${a0[@]}")
+echo "| grains | channel (m) | ns per grain-step (median) | relative to 342 (median of repeats) | fastest repeat: ns (ratio) | all repeats: ns (ratio) |"
+echo "|---:|---:|---:|---:|---:|---|"
 for n in "${factors[@]}"; do
   read -r -a a <<<"${ns[$n]}"; read -r -a q <<<"${ratio[$n]}"
   all=""; for ((k = 0; k < ${#a[@]}; ++k)); do all+="${a[$k]} (${q[$k]}) "; done
-  echo "| $((342 * n)) | $(python3 -c "print(round(0.1008 * $n, 6))") | $(median "${a[@]}") | $(median "${q[@]}") | $all|"
+  best=$(least "${a[@]}")
+  echo "| $((342 * n)) | $(python3 -c "print(round(0.1008 * $n, 6))") | $(median "${a[@]}") | $(median "${q[@]}") | $best ($(python3 -c "print(f'{$best/$best0:.3f}')")) | $all|"
 done
