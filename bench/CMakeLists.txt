@@ -7,3 +7,7 @@ target_link_libraries(contact_law_table PRIVATE granlab_common granlab_flags)
 
 add_executable(series_store_bench series_store_bench.cpp)
 target_link_libraries(series_store_bench PRIVATE granlabd_core benchmark::benchmark granlab_flags)
+
+find_package(Threads REQUIRED)
+add_executable(paired_scaling paired_scaling.cpp)
+target_link_libraries(paired_scaling PRIVATE granlab_common Threads::Threads granlab_flags)
