@@ -55,7 +55,7 @@ class Baton {
   void pass_from(int me) {
     {
       std::lock_guard lock(m_);
-      turn_ = (me + 1) % holders_;
+      turn_ = next_after(me);
     }
     cv_.notify_all();
   }
@@ -92,6 +92,7 @@ struct Cycle {
 struct SizeResult {
   int factor = 1;
   std::vector<Cycle> cycles;  // complete ones only
+  std::int64_t steps = 0, swept_steps = 0;  // of the complete cycles
 
   // ns per grain-step over the cycles that ended within [from, to].
   double ns_within(double from, double to) const {
@@ -110,21 +111,26 @@ int main(int argc, char** argv) {
   int cycles = 1;
   bool pin = true;
   std::vector<int> factors{1, 10, 100};
+  std::vector<bool> single;  // a factor written "100-": that size without two-step sweeps
   for (int a = 1; a < argc; ++a) {
     if (!std::strcmp(argv[a], "--cycles") && a + 1 < argc) {
       cycles = std::atoi(argv[++a]);
     } else if (!std::strcmp(argv[a], "--factors") && a + 1 < argc) {
       factors.clear();
-      for (char* t = std::strtok(argv[++a], ","); t; t = std::strtok(nullptr, ","))
+      for (char* t = std::strtok(argv[++a], ","); t; t = std::strtok(nullptr, ",")) {
         factors.push_back(std::atoi(t));
+        single.push_back(t[std::strlen(t) - 1] == '-');
+      }
     } else if (!std::strcmp(argv[a], "--no-pin")) {
       pin = false;
     } else {
-      std::fprintf(stderr, "usage: %s [--cycles N] [--factors 1,10,100] [--no-pin]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--cycles N] [--factors 1,10,100[-]] [--no-pin]\n",
+                   argv[0]);
       return 2;
     }
   }
   if (cycles < 1 || factors.empty()) return 2;
+  single.resize(factors.size(), false);
   if (pin) {  // every thread on the core this one started on: the sizes share one core
     cpu_set_t one;
     CPU_ZERO(&one);
@@ -136,8 +142,14 @@ int main(int argc, char** argv) {
   // Settle every layer first, outside the measurement.
   std::vector<Scene> scenes;
   std::vector<std::vector<GrainInit>> settled;
-  for (int f : factors) {
+  for (std::size_t k = 0; k < factors.size(); ++k) {
+    const int f = factors[k];
     scenes.push_back(scaling_scene(f));
+    const auto same = std::find(factors.begin(), factors.begin() + long(k), f);
+    if (same != factors.begin() + long(k)) {  // the same size again: the same settled layer
+      settled.push_back(settled[std::size_t(same - factors.begin())]);
+      continue;
+    }
     std::fprintf(stderr, "settling %d grains\n", 342 * f);
     RunControl c;
     c.drive_steps = 1;
@@ -147,7 +159,12 @@ int main(int argc, char** argv) {
   }
 
   const int n = int(factors.size());
+  // The largest size (each entry of it) runs `cycles` cycles; the smaller ones repeat theirs
+  // until all of those are done.
   const int largest = int(std::max_element(factors.begin(), factors.end()) - factors.begin());
+  auto is_long = [&](int k) { return factors[std::size_t(k)] == factors[std::size_t(largest)]; };
+  const int longs = int(std::count(factors.begin(), factors.end(), factors[std::size_t(largest)]));
+  std::atomic<int> longs_done{0};
   Baton baton(n);
   std::atomic<bool> done{false};
   // The largest size passes the baton at every progress call (16,384 steps, ~2 s at 34,200
@@ -176,18 +193,19 @@ int main(int argc, char** argv) {
       c.drive_steps = cycle_steps;
       c.initial_state = settled[me];
       c.settle_initial_state = false;
+      c.tuning.two_step_sweeps = !single[me];
       c.on_progress = [&](const Progress&) {
         const double held = std::chrono::duration<double>(Clock::now() - turn_start).count();
-        if (me != largest && held < last_slice.load()) return;
+        if (!is_long(me) && held < last_slice.load()) return;
         book();
-        if (me == largest) last_slice.store(held);
+        if (is_long(me)) last_slice.store(held);
         baton.pass_from(me);
         baton.wait_for(me);
         turn_start = booked = Clock::now();
         if (done.load()) cancel.store(true);
       };
       NullSampleSink sink;
-      while (me == largest ? int(r.cycles.size()) < cycles : !done.load()) {
+      while (is_long(me) ? int(r.cycles.size()) < cycles : !done.load()) {
         cycle_seconds = 0;
         Cycle cy;
         cy.begin = since_t0();
@@ -197,31 +215,43 @@ int main(int argc, char** argv) {
         cy.end = since_t0();
         cy.seconds = cycle_seconds;
         cy.grain_steps = double(res.drive_steps) * double(settled[me].size());
+        r.steps += res.drive_steps;
+        r.swept_steps += 2 * res.two_step_sweeps;
         r.cycles.push_back(cy);
-        if (me == largest)
-          std::fprintf(stderr, "%d grains: cycle %zu of %d done\n", 342 * r.factor, r.cycles.size(),
-                       cycles);
+        if (is_long(me))
+          std::fprintf(stderr, "%d grains%s: cycle %zu of %d done\n", 342 * r.factor,
+                       single[std::size_t(me)] ? " (single steps)" : "", r.cycles.size(), cycles);
       }
-      if (me == largest) done.store(true);
+      if (is_long(me) && ++longs_done == longs) done.store(true);
       baton.leave(me);
     });
   }
   for (auto& t : threads) t.join();
 
   const double base = results[0].ns();
-  std::printf("| grains | channel (m) | whole cycles | ns per grain-step | relative to %d |\n",
-              342 * factors[0]);
-  std::printf("|---:|---:|---:|---:|---:|\n");
-  for (const SizeResult& r : results)
-    std::printf("| %d | %.4g | %zu | %.3f | %.3f |\n", 342 * r.factor, 0.1008 * r.factor,
-                r.cycles.size(), r.ns(), r.ns() / base);
+  std::printf(
+      "| grains | channel (m) | whole cycles | steps in two-step sweeps | ns per grain-step |"
+      " relative to %d |\n",
+      342 * factors[0]);
+  std::printf("|---:|---:|---:|---:|---:|---:|\n");
+  for (int k = 0; k < n; ++k) {
+    const SizeResult& r = results[std::size_t(k)];
+    std::printf("| %d%s | %.4g | %zu | %.1f %% | %.3f | %.3f |\n", 342 * r.factor,
+                single[std::size_t(k)] ? " (single steps)" : "", 0.1008 * r.factor,
+                r.cycles.size(), r.steps > 0 ? 100.0 * double(r.swept_steps) / double(r.steps) : 0.0,
+                r.ns(), r.ns() / base);
+  }
   // Each cycle of the largest size against the cycles of the first size that ended during it.
-  std::printf("\ncycle by cycle (%d grains against %d grains in the same stretch):",
-              342 * factors[largest], 342 * factors[0]);
-  for (const Cycle& c : results[largest].cycles) {
-    const double small = results[0].ns_within(c.begin, c.end);
-    std::printf(" %.3f/%.3f = %.3f;", 1e9 * c.seconds / c.grain_steps, small,
-                small > 0 ? 1e9 * c.seconds / c.grain_steps / small : 0.0);
+  for (int k = 0; k < n; ++k) {
+    if (!is_long(k)) continue;
+    std::printf("\ncycle by cycle (%d grains%s against %d grains in the same stretch):",
+                342 * factors[std::size_t(k)], single[std::size_t(k)] ? " (single steps)" : "",
+                342 * factors[0]);
+    for (const Cycle& c : results[std::size_t(k)].cycles) {
+      const double small = results[0].ns_within(c.begin, c.end);
+      std::printf(" %.3f/%.3f = %.3f;", 1e9 * c.seconds / c.grain_steps, small,
+                  small > 0 ? 1e9 * c.seconds / c.grain_steps / small : 0.0);
+    }
   }
   std::printf("\n");
   return 0;

@@ -28,6 +28,7 @@ add_library(granlab_common STATIC
   engine/force_kernel_bottom_none.cpp
   engine/integrator_dispatch.cpp
   engine/simulation.cpp
+  engine/simulation_sweep.cpp
   engine/measurement.cpp
   engine/watchdog.cpp
   engine/engine_run.cpp

@@ -9,6 +9,7 @@ add_executable(granlab_tests
   motion_threshold_test.cpp
   periodic_wrap_test.cpp
   determinism_test.cpp
+  two_step_sweep_test.cpp
   effect_kernel_test.cpp
   watchdog_test.cpp
   critical_frequency_test.cpp

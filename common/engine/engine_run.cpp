@@ -289,6 +289,7 @@ RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl)
     runner.record_interrupted();
   }
   r.neighbor_builds = sim.neighbors().builds();
+  r.two_step_sweeps = sim.two_step_sweeps();
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   r.cpu_seconds = cpu_now() - cpu0;
   return r;
@@ -318,6 +319,7 @@ nlohmann::json to_json(const RunResult& r) {
       {"steps_per_second",
        r.drive_wall_seconds > 0 ? double(r.drive_steps) / r.drive_wall_seconds : 0.0},
       {"neighbor_builds", r.neighbor_builds},
+      {"two_step_sweeps", r.two_step_sweeps},
       {"effects", to_json(r.effects)},
       {"cycles", cycles}};
   if (r.watchdog) j["watchdog"] = to_json(*r.watchdog);

@@ -63,6 +63,7 @@ struct RunResult {
   EffectSet effects;
   std::int64_t settle_steps = 0, drive_steps = 0;
   std::int64_t neighbor_builds = 0;
+  std::int64_t two_step_sweeps = 0;  // pairs of steps advanced in one pass (simulation_sweep.cpp)
   Estimate e_kin, t_gran;  // over the measured cycles (count 0 when none completed)
   std::vector<CycleMean> cycles;
   double wall_seconds = 0, cpu_seconds = 0;

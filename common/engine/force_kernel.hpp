@@ -45,6 +45,12 @@ class ForceKernel {
   // while they are in cache, with the same sums in the same order as one whole pass.
   virtual void compute_grains(GrainState& s, const NeighborList& nl, std::size_t begin,
                               std::size_t end, ContactTally& tally) const = 0;
+  // compute_grains() in two parts, for the two-step sweep (simulation_sweep.cpp): the pairs
+  // whose second grain is below `split`, then (`upper`) the others and the bottom. A grain's
+  // partners at or above `split` are its last ones, so the sums are those of one call.
+  virtual void compute_grains_split(GrainState& s, const NeighborList& nl, std::size_t begin,
+                                    std::size_t end, std::uint32_t split, bool upper,
+                                    ContactTally& tally) const = 0;
 };
 
 std::unique_ptr<ForceKernel> make_force_kernel(const EffectSet& effects, const ForceParams& p);
@@ -57,6 +63,24 @@ class ContactForceKernel final : public ForceKernel {
 
   void compute_grains(GrainState& s, const NeighborList& nl, std::size_t begin, std::size_t end,
                       ContactTally& tally) const override {
+    pairs_and_bottom<Split::none>(s, nl, begin, end, 0, tally);
+  }
+
+  void compute_grains_split(GrainState& s, const NeighborList& nl, std::size_t begin,
+                            std::size_t end, std::uint32_t split, bool upper,
+                            ContactTally& tally) const override {
+    if (upper)
+      pairs_and_bottom<Split::upper>(s, nl, begin, end, split, tally);
+    else
+      pairs_and_bottom<Split::lower>(s, nl, begin, end, split, tally);
+  }
+
+ private:
+  enum class Split { none, lower, upper };  // all pairs and the bottom; j < split; the rest
+
+  template <Split Part>
+  void pairs_and_bottom(GrainState& s, const NeighborList& nl, std::size_t begin,
+                        std::size_t end, std::uint32_t split, ContactTally& tally) const {
     std::int64_t contacts = 0;
     double excess = tally.overlap_excess;
 
@@ -69,9 +93,15 @@ class ContactForceKernel final : public ForceKernel {
     const double length = nl.length();
     const std::size_t first = nl.pair_start[begin], last = nl.pair_start[end];
     const double* gamma = pair_damping(s, nl);
-    // One flat loop: the rare contact is the only unpredictable branch.
+    // One flat loop: the rare contact is the only unpredictable branch. (Finding the contacts
+    // first without a branch and then computing them was 45 % slower at 342 grains and slower
+    // at 34,200 too: docs/PERFORMANCE.md.)
     for (std::size_t k = first; k < last; ++k) {
       const std::uint32_t i = pi[k], j = pj[k];
+      if constexpr (Part == Split::lower)
+        if (j >= split) continue;
+      if constexpr (Part == Split::upper)
+        if (j < split) continue;
       const double dx = x[i] - x[j] + double(image[k]) * length;
       const double dy = y[i] - y[j];
       const double rs = r[i] + r[j];
@@ -81,13 +111,12 @@ class ContactForceKernel final : public ForceKernel {
         grain_contact(s, i, j, dx, dy, d2, rs, gamma[k], excess);
       }
     }
-    if constexpr (Bottom != BottomKind::none)
+    if constexpr (Bottom != BottomKind::none && Part != Split::lower)
       contacts += bottom_contacts(s, nl, nl.bottom_start[begin], nl.bottom_start[end], excess);
     tally.contacts += contacts;
     tally.overlap_excess = excess;
   }
 
- private:
   // The pair's normal damping depends only on the two masses: computed once per list build
   // (a square root and a division saved on every contact of every step).
   const double* pair_damping(const GrainState& s, const NeighborList& nl) const {

@@ -39,6 +39,11 @@ std::vector<GrainInit> initial_packing(const Scene& s) {
       grains.push_back(g);
     }
   }
+  // Long layers in order of x (a stable sort: the same grains, only their order changes),
+  // so that contact partners sit within a grain range or the next (simulation_sweep.cpp).
+  if (n >= int(kOrderByXGrains))
+    std::stable_sort(grains.begin(), grains.end(),
+                     [](const GrainInit& a, const GrainInit& b) { return a.x < b.x; });
   return grains;
 }
 

@@ -16,6 +16,10 @@ struct GrainInit {
   double vx = 0, vy = 0, w = 0;
 };
 
+// From this many grains the packing lists them in order of x instead of row after row: the
+// force sums then run over partners in that order, so it depends on the count alone.
+constexpr std::size_t kOrderByXGrains = 4096;
+
 std::vector<GrainInit> initial_packing(const Scene& scene);
 
 // The grains of a running layer as a start for another (e.g. the settled layer from

@@ -33,6 +33,8 @@ class NeighborList {
   void add_travel(double max_step_displacement) { travelled_ += max_step_displacement; }
   // Two grains each moved at most `travelled_`: the lists hold while 2 travelled < skin.
   bool needs_rebuild() const { return 2.0 * travelled_ >= skin_; }
+  // Whether the lists would still hold after every grain moved up to `move` more.
+  bool holds_after(double move) const { return 2.0 * (travelled_ + move) < skin_; }
 
   std::size_t pair_count() const { return pair_i.size(); }
   std::size_t bottom_pair_count() const { return bottom_i.size(); }

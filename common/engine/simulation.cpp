@@ -50,6 +50,15 @@ Simulation::Simulation(const Scene& scene, const EffectSet& effects,
   neighbors_.configure(scene.channel.length, r_max, tuning.skin_fraction * r_max, bottom);
   forces_ = make_force_kernel(effects_, force_params_);
   integrator_ = make_integrator(effects_, params_.dt, n, n >= tuning.long_layer_grains);
+  sweeps_on_ = tuning.two_step_sweeps && effects_.integrator == IntegratorKind::verlet &&
+               n >= tuning.long_layer_grains && n >= 4 * grain_range_;
+  radius_max_ = r_max;
+  double mass_max = 0.0;
+  mass_min_ = n > 0 ? state_.mass[0] : 0.0;
+  for (double m : state_.mass) mass_min_ = std::min(mass_min_, m), mass_max = std::max(mass_max, m);
+  // Every pair's and the bottom's gamma_n is at most that of the heaviest grain's m_eff.
+  gamma_max_ = std::max(force_params_.law.gamma_n,
+                        force_params_.law.damping_coef * std::sqrt(mass_max));
   restart();
 }
 
@@ -82,8 +91,8 @@ void Simulation::wrap_positions() {
 
 void Simulation::advance(std::int64_t steps) {
   if (steps <= 0) return;
-  neighbors_.add_travel(integrator_->predict(state_, body_at(step_)));
-  for (std::int64_t k = 0; k < steps; ++k) {
+  add_travel(integrator_->predict(state_, body_at(step_)));
+  for (std::int64_t k = 0; k < steps;) {
     ++step_;
     // Wrapping at fixed steps, not at rebuilds, keeps the results independent of the list.
     if (step_ % kWrapInterval == 0) {
@@ -92,25 +101,37 @@ void Simulation::advance(std::int64_t steps) {
     } else if (neighbors_.needs_rebuild()) {
       neighbors_.build(state_);
     }
-    const BodyAcceleration a_next = body_at(step_);
-    // Forces and integration by ranges of grains: a range's forces are final once its own
-    // pairs are done (pairs have i < j), so it is integrated while still in cache. A layer of
-    // 34,200 grains does not fit in L2; one pass per step instead of two keeps the cost per
-    // grain-step flat (docs/PERFORMANCE.md).
-    const bool last = k + 1 == steps;  // ends with full-step velocities, no predict
-    const std::size_t n = state_.size();
-    TravelParts moved{};
-    tally_.contacts = 0;
-    for (std::size_t begin = 0; begin < n; begin += grain_range_) {
-      const std::size_t end = std::min(n, begin + grain_range_);
-      forces_->compute_grains(state_, neighbors_, begin, end, tally_);
-      if (last)
-        integrator_->correct_grains(state_, a_next, begin, end, moved);
-      else
-        integrator_->correct_and_predict_grains(state_, a_next, begin, end, moved);
+    // Two steps in one sweep when neither is the call's last (that one ends with full-step
+    // velocities) and the second is no wrap step: sweep_holds() settles the list for both.
+    if (sweeps_on_ && k + 2 < steps && (step_ + 1) % kWrapInterval != 0 && sweep_holds()) {
+      sweep_two_steps();
+      ++step_;
+      k += 2;
+    } else {
+      one_step(k + 1 == steps);
+      ++k;
     }
-    neighbors_.add_travel(integrator_->travel(moved));
   }
+}
+
+void Simulation::one_step(bool last) {
+  const BodyAcceleration a_next = body_at(step_);
+  // Forces and integration by ranges of grains: a range's forces are final once its own
+  // pairs are done (pairs have i < j), so it is integrated while still in cache. A layer of
+  // 34,200 grains does not fit in L2; one pass per step instead of two keeps the cost per
+  // grain-step flat (docs/PERFORMANCE.md).
+  const std::size_t n = state_.size();
+  TravelParts moved{};
+  tally_.contacts = 0;
+  for (std::size_t begin = 0; begin < n; begin += grain_range_) {
+    const std::size_t end = std::min(n, begin + grain_range_);
+    forces_->compute_grains(state_, neighbors_, begin, end, tally_);
+    if (last)
+      integrator_->correct_grains(state_, a_next, begin, end, moved);
+    else
+      integrator_->correct_and_predict_grains(state_, a_next, begin, end, moved);
+  }
+  add_travel(integrator_->travel(moved));
 }
 
 SimulationCheckpoint Simulation::checkpoint() const {

@@ -33,6 +33,10 @@ struct EngineTuning {
   // From this many grains the integrators use their long-layer passes (integrator.hpp): also
   // only speed, the same bits.
   std::size_t long_layer_grains = kCleanStoreGrains;
+  // Long Verlet layers advance two steps per pass over the grains where the neighbour list
+  // allows it (simulation_sweep.cpp): the state is read from L3 once per two steps. Also only
+  // speed, the same bits.
+  bool two_step_sweeps = true;
 };
 
 // Everything a run needs to continue bit for bit: the grains (with the forces of the last
@@ -80,12 +84,23 @@ class Simulation {
   void reset_clock() { step_ = 0; }
 
   std::int64_t contacts() const { return tally_.contacts; }
+  // How many pairs of steps were advanced by one two-step sweep (for tests and benchmarks).
+  std::int64_t two_step_sweeps() const { return sweeps_; }
   // Largest overlap beyond the watchdog's limit since the last call (negative: none).
   double take_overlap_excess();
 
  private:
   BodyAcceleration body_at(std::int64_t step) const;
   void wrap_positions();
+  void add_travel(double move) {
+    last_move_ = move;
+    neighbors_.add_travel(move);
+  }
+  void one_step(bool last);
+  // simulation_sweep.cpp
+  bool sweep_holds();
+  void check_list_for_sweeps();
+  void sweep_two_steps();
 
   Scene scene_;
   RunParameters params_;
@@ -99,6 +114,17 @@ class Simulation {
   BodyForceModel body_;
   ContactTally tally_;
   std::int64_t step_ = 0;
+  // The two-step sweep: on at all (Verlet, long layer, tuning, four ranges or more); whether
+  // the current list allows it, and its most candidates of one grain; constants of the bound
+  // on one step's travel; the last step's travel bound.
+  bool sweeps_on_ = false;
+  std::int64_t checked_build_ = -1;
+  bool list_sweepable_ = false;
+  std::uint32_t max_candidates_ = 0;
+  std::vector<std::uint32_t> candidate_count_;
+  double mass_min_ = 0, gamma_max_ = 0, radius_max_ = 0;
+  double last_move_ = 0;
+  std::int64_t sweeps_ = 0;
 };
 
 }  // namespace granlab
