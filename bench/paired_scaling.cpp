@@ -10,7 +10,9 @@
 // repeat theirs until it is done, and only their complete cycles count. Figures are relative
 // to the first factor; each cycle of the largest is also set against the first size's cycles
 // that ended while it ran, which gives one ratio per repeat.
-//   build/bench/paired_scaling [--cycles N] [--factors 1,10,100] [--no-pin]
+// A factor written with a trailing "-" (e.g. 1,100,100-) runs that size with the two-step
+// sweep off (EngineTuning::two_step_sweeps), so its gain is measured in the same turns.
+//   build/bench/paired_scaling [--cycles N] [--factors 1,10,100[-]] [--no-pin]
 #include <sched.h>
 
 #include <algorithm>
@@ -91,7 +93,7 @@ struct Cycle {
 
 struct SizeResult {
   int factor = 1;
-  std::vector<Cycle> cycles;  // complete ones only
+  std::vector<Cycle> cycles;                // complete ones only
   std::int64_t steps = 0, swept_steps = 0;  // of the complete cycles
 
   // ns per grain-step over the cycles that ended within [from, to].
@@ -124,8 +126,7 @@ int main(int argc, char** argv) {
     } else if (!std::strcmp(argv[a], "--no-pin")) {
       pin = false;
     } else {
-      std::fprintf(stderr, "usage: %s [--cycles N] [--factors 1,10,100[-]] [--no-pin]\n",
-                   argv[0]);
+      std::fprintf(stderr, "usage: %s [--cycles N] [--factors 1,10,100[-]] [--no-pin]\n", argv[0]);
       return 2;
     }
   }
@@ -237,9 +238,9 @@ int main(int argc, char** argv) {
   for (int k = 0; k < n; ++k) {
     const SizeResult& r = results[std::size_t(k)];
     std::printf("| %d%s | %.4g | %zu | %.1f %% | %.3f | %.3f |\n", 342 * r.factor,
-                single[std::size_t(k)] ? " (single steps)" : "", 0.1008 * r.factor,
-                r.cycles.size(), r.steps > 0 ? 100.0 * double(r.swept_steps) / double(r.steps) : 0.0,
-                r.ns(), r.ns() / base);
+                single[std::size_t(k)] ? " (single steps)" : "", 0.1008 * r.factor, r.cycles.size(),
+                r.steps > 0 ? 100.0 * double(r.swept_steps) / double(r.steps) : 0.0, r.ns(),
+                r.ns() / base);
   }
   // Each cycle of the largest size against the cycles of the first size that ended during it.
   for (int k = 0; k < n; ++k) {

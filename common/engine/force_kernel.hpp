@@ -79,8 +79,8 @@ class ContactForceKernel final : public ForceKernel {
   enum class Split { none, lower, upper };  // all pairs and the bottom; j < split; the rest
 
   template <Split Part>
-  void pairs_and_bottom(GrainState& s, const NeighborList& nl, std::size_t begin,
-                        std::size_t end, std::uint32_t split, ContactTally& tally) const {
+  void pairs_and_bottom(GrainState& s, const NeighborList& nl, std::size_t begin, std::size_t end,
+                        std::uint32_t split, ContactTally& tally) const {
     std::int64_t contacts = 0;
     double excess = tally.overlap_excess;
 

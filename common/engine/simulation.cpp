@@ -55,10 +55,13 @@ Simulation::Simulation(const Scene& scene, const EffectSet& effects,
   radius_max_ = r_max;
   double mass_max = 0.0;
   mass_min_ = n > 0 ? state_.mass[0] : 0.0;
-  for (double m : state_.mass) mass_min_ = std::min(mass_min_, m), mass_max = std::max(mass_max, m);
+  for (double m : state_.mass) {
+    mass_min_ = std::min(mass_min_, m);
+    mass_max = std::max(mass_max, m);
+  }
   // Every pair's and the bottom's gamma_n is at most that of the heaviest grain's m_eff.
-  gamma_max_ = std::max(force_params_.law.gamma_n,
-                        force_params_.law.damping_coef * std::sqrt(mass_max));
+  gamma_max_ =
+      std::max(force_params_.law.gamma_n, force_params_.law.damping_coef * std::sqrt(mass_max));
   restart();
 }
 
