@@ -146,7 +146,7 @@ TEST(Determinism, CleanStoresEqualPlainStores) {
     }
     if (i % 101 == 0) s.pushed[i] = 1;  // touched, but no force
   }
-  EffectSet e;  // rotation, gravity and drive on
+  EffectSet e;                            // rotation, gravity and drive on
   e.integrator = IntegratorKind::verlet;  // Gear keeps plain stores at every size
   GrainState a = s, b = s;
   auto clean = make_integrator(e, 1e-6, n, true);
@@ -172,29 +172,15 @@ TEST(Determinism, LongLayerPassesEqualPlainPasses) {
     EngineTuning t;
     t.long_layer_grains = long_from;
     Simulation sim(s, effects_for(s), initial_packing(s), t);
-    std::mt19937_64 rng(5);  // a hot, shaken layer: collisions within the run's 0.6 ms
-    std::uniform_real_distribution<double> u(-0.5, 0.5);
-    for (std::size_t i = 0; i < sim.state().size(); ++i) {
-      sim.state().vx[i] = u(rng);
-      sim.state().vy[i] = u(rng);
-    }
-    const double omega = 2.0 * 3.14159 * 5.0;
-    sim.set_body_force({0.0, -9.81, 0.03 * omega * omega, 0.0, omega});
-    sim.restart();
+    test::heat_and_shake(sim, 5);  // collisions within the run's 0.6 ms
     sim.advance(1500);
     sim.advance(1500);  // two calls: the flags survive the step that ends a call
     return sim.state();
   };
   const GrainState sparse = run(4096), plain = run(1u << 30);
   std::int64_t moving = 0;
-  for (std::size_t i = 0; i < sparse.size(); ++i) {
-    ASSERT_EQ(sparse.x[i], plain.x[i]) << "grain " << i;
-    ASSERT_EQ(sparse.y[i], plain.y[i]) << "grain " << i;
-    ASSERT_EQ(sparse.vx[i], plain.vx[i]) << "grain " << i;
-    ASSERT_EQ(sparse.vy[i], plain.vy[i]) << "grain " << i;
-    ASSERT_EQ(sparse.w[i], plain.w[i]) << "grain " << i;
-    moving += sparse.w[i] != 0.0;
-  }
+  test::expect_same_bits(sparse, plain);
+  for (double w : sparse.w) moving += w != 0.0;
   EXPECT_GT(moving, 1000);  // contacts with friction happened: the flagged path ran
 }
 

@@ -24,14 +24,9 @@ GrainState evolve(const Scene& s, const EffectSet& e, bool zero_inertia = false,
   return sim.state();
 }
 
+// Positions and velocities (spins differ by design where rotation is off).
 void expect_same(const GrainState& a, const GrainState& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a.x[i], b.x[i]) << "grain " << i;
-    EXPECT_EQ(a.y[i], b.y[i]) << "grain " << i;
-    EXPECT_EQ(a.vx[i], b.vx[i]) << "grain " << i;
-    EXPECT_EQ(a.vy[i], b.vy[i]) << "grain " << i;
-  }
+  test::expect_same_bits(a, b, false);
 }
 
 // gamma_s given explicitly: its cap depends on rotation, the comparison must not.

@@ -3,8 +3,10 @@
 #pragma once
 
 #include <cmath>
+#include <random>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "engine/simulation.hpp"
@@ -64,6 +66,34 @@ inline Scene small_layer(const nlohmann::json& patch = nullptr) {
                       {"run", {{"transient_cycles", 0}, {"measured_cycles", 1}}}};
   if (!patch.is_null()) j.merge_patch(patch);
   return parse_scene(j);
+}
+
+// Random velocities up to 0.5 m/s per component and a 5 Hz, 3 cm horizontal drive: a hot,
+// shaken layer with collisions within a few thousand steps (then restart()ed).
+inline void heat_and_shake(Simulation& sim, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  for (std::size_t i = 0; i < sim.state().size(); ++i) {
+    sim.state().vx[i] = u(rng);
+    sim.state().vy[i] = u(rng);
+  }
+  const double omega = 2.0 * 3.14159 * 5.0;
+  sim.set_body_force({0.0, -9.81, 0.03 * omega * omega, 0.0, omega});
+  sim.restart();
+}
+
+// Positions and velocities (and spins, if asked) bit for bit.
+inline void expect_same_bits(const GrainState& a, const GrainState& b, bool spins = true) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.x[i], b.x[i]) << "grain " << i;
+    ASSERT_EQ(a.y[i], b.y[i]) << "grain " << i;
+    ASSERT_EQ(a.vx[i], b.vx[i]) << "grain " << i;
+    ASSERT_EQ(a.vy[i], b.vy[i]) << "grain " << i;
+    if (spins) {
+      ASSERT_EQ(a.w[i], b.w[i]) << "grain " << i;
+    }
+  }
 }
 
 }  // namespace granlab::test

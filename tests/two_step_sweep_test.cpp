@@ -2,7 +2,6 @@
 // speed knob only: the same bits as single steps, whether the sweep runs or falls back.
 #include <algorithm>
 #include <cstdint>
-#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -31,29 +30,10 @@ struct Outcome {
 Outcome run(const EngineTuning& t, std::int64_t steps = 3000) {
   const Scene s = long_layer();
   Simulation sim(s, effects_for(s), initial_packing(s), t);
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(-0.5, 0.5);
-  for (std::size_t i = 0; i < sim.state().size(); ++i) {
-    sim.state().vx[i] = u(rng);
-    sim.state().vy[i] = u(rng);
-  }
-  const double omega = 2.0 * 3.14159 * 5.0;
-  sim.set_body_force({0.0, -9.81, 0.03 * omega * omega, 0.0, omega});
-  sim.restart();
+  test::heat_and_shake(sim, 11);
   sim.advance(steps / 2);
   sim.advance(steps - steps / 2);  // two calls: each ends with a single step
   return {sim.state(), sim.two_step_sweeps(), sim.contacts()};
-}
-
-void expect_same_bits(const GrainState& a, const GrainState& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a.x[i], b.x[i]) << "grain " << i;
-    ASSERT_EQ(a.y[i], b.y[i]) << "grain " << i;
-    ASSERT_EQ(a.vx[i], b.vx[i]) << "grain " << i;
-    ASSERT_EQ(a.vy[i], b.vy[i]) << "grain " << i;
-    ASSERT_EQ(a.w[i], b.w[i]) << "grain " << i;
-  }
 }
 
 TEST(TwoStepSweep, EqualsSingleSteps) {
@@ -63,7 +43,7 @@ TEST(TwoStepSweep, EqualsSingleSteps) {
   EXPECT_EQ(single.sweeps, 0);
   EXPECT_GT(swept.sweeps, 3000 / 2 * 8 / 10);  // most steps went two at a time
   EXPECT_EQ(swept.contacts, single.contacts);
-  expect_same_bits(swept.state, single.state);
+  test::expect_same_bits(swept.state, single.state);
   std::int64_t spinning = 0;
   for (double w : swept.state.w) spinning += w != 0.0;
   EXPECT_GT(spinning, 1000);  // frictional contacts happened
@@ -80,7 +60,7 @@ TEST(TwoStepSweep, FallsBackWhenPartnersAreFar) {
   const Outcome fallback = run(tiny), swept = run({}), single = run(off);
   EXPECT_GT(fallback.sweeps, 0);
   EXPECT_LT(fallback.sweeps, swept.sweeps / 4);
-  expect_same_bits(fallback.state, single.state);
+  test::expect_same_bits(fallback.state, single.state);
 }
 
 // Gear keeps single steps (its predictor has no travel bound of this form).
