@@ -124,8 +124,10 @@ class VelocityVerlet final : public Integrator {
 
   // Long layers: in a gas most grains touch nothing. Runs of 8 grains none of which the kernel
   // pushed fly freely (body force only) without their forces, spins and masses being read:
-  // 40 % fewer bytes from beyond L2 in a 34,200-grain gas. The others take the clean path and
-  // lose their flags. The same bits as kick_drift<true, true>: unpushed forces are zero.
+  // 40 % fewer bytes from beyond L2 in a 34,200-grain gas. The others take the plain path and
+  // lose their flags: the kernel has dirtied their force lines anyway, and the clean path's
+  // masked stores took 22 % of a collapse's time (docs/PERFORMANCE.md). The same bits as
+  // kick_drift<true, false> over all grains: unpushed forces are zero.
   void kick_drift_sparse(GrainState& s, BodyAcceleration a, std::size_t begin, std::size_t end,
                          TravelParts& moved) {
     std::uint8_t* flag = s.pushed.data();
@@ -137,7 +139,7 @@ class VelocityVerlet final : public Integrator {
       std::size_t k = j;
       while (k < end && (k + 8 > end || any_of_8(flag + k))) k = std::min(end, k + 8);
       if (k > j) {
-        kick_drift<true, true>(s, a, j, k, moved);
+        kick_drift<true, false>(s, a, j, k, moved);
         std::fill(flag + j, flag + k, std::uint8_t{0});
       }
       i = k;
