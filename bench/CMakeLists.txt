@@ -11,3 +11,6 @@ target_link_libraries(series_store_bench PRIVATE granlabd_core benchmark::benchm
 find_package(Threads REQUIRED)
 add_executable(paired_scaling paired_scaling.cpp)
 target_link_libraries(paired_scaling PRIVATE granlab_common Threads::Threads granlab_flags)
+
+add_executable(cycle_phases cycle_phases.cpp)
+target_link_libraries(cycle_phases PRIVATE granlab_common granlab_flags)

@@ -28,23 +28,12 @@
 #include <vector>
 
 #include "engine/engine_run.hpp"
-#include "scene/scene_json.hpp"
+#include "scaling_scene.hpp"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kDt = 2.139092227e-07;  // the same dt for every size (bench/grain_scaling.sh)
-
-granlab::Scene scaling_scene(int factor) {
-  char text[320];
-  std::snprintf(text, sizeof text,
-                "{\"grains\": {\"count\": %d}, \"channel\": {\"length\": %.10g},"
-                " \"drive\": {\"amplitude\": 0.03, \"frequency\": 2.0},"
-                " \"contact\": {\"kn\": 1e4},"
-                " \"integrator\": {\"kind\": \"verlet\", \"dt\": %.10g}}",
-                342 * factor, 0.1008 * factor, kDt);
-  return granlab::parse_scene_text(text);
-}
+using granlab::bench::scaling_scene;
 
 // Round-robin turns between the size threads.
 class Baton {
@@ -138,7 +127,7 @@ int main(int argc, char** argv) {
     CPU_SET(sched_getcpu(), &one);
     sched_setaffinity(0, sizeof one, &one);
   }
-  const std::int64_t cycle_steps = std::llround(1.0 / (2.0 * kDt));
+  const std::int64_t cycle_steps = granlab::bench::scaling_cycle_steps();
 
   // Settle every layer first, outside the measurement.
   std::vector<Scene> scenes;

@@ -161,21 +161,7 @@ class PhaseRunner {
   void drive(SampleSink& sink) {
     const Scene& sc = sim_.scene();
     const RunParameters& p = r_.params;
-    const double omega = 2.0 * std::numbers::pi * sc.drive.frequency;
-    BodyForceModel body;
-    body.gy = -sc.gravity.g;
-    if (sc.drive.kind != DriveKind::none) {
-      body.omega = omega;
-      const double a = sc.drive.amplitude * omega * omega;  // -X''(t) = A0 w^2 sin(w t)
-      (sc.drive.kind == DriveKind::horizontal ? body.drive_x : body.drive_y) = a;
-      // X(t) = A0 sin(w t): the container starts at full speed, the grains at rest in the lab.
-      const double kick = sc.drive.amplitude * omega;
-      auto& v = sc.drive.kind == DriveKind::horizontal ? sim_.state().vx : sim_.state().vy;
-      for (double& vi : v) vi -= kick;
-    }
-    sim_.set_body_force(body);
-    sim_.reset_clock();
-    sim_.restart();
+    start_drive(sim_);
     in_drive_ = true;
     Watchdog wd(sim_, sc.drive.kind != DriveKind::none, "drive");
 
@@ -263,6 +249,25 @@ const char* to_string(RunStatus s) {
       return "stopped_by_watchdog";
   }
   return "?";
+}
+
+void start_drive(Simulation& sim) {
+  const Scene& sc = sim.scene();
+  const double omega = 2.0 * std::numbers::pi * sc.drive.frequency;
+  BodyForceModel body;
+  body.gy = -sc.gravity.g;
+  if (sc.drive.kind != DriveKind::none) {
+    body.omega = omega;
+    const double a = sc.drive.amplitude * omega * omega;  // -X''(t) = A0 w^2 sin(w t)
+    (sc.drive.kind == DriveKind::horizontal ? body.drive_x : body.drive_y) = a;
+    // X(t) = A0 sin(w t): the container starts at full speed, the grains at rest in the lab.
+    const double kick = sc.drive.amplitude * omega;
+    auto& v = sc.drive.kind == DriveKind::horizontal ? sim.state().vx : sim.state().vy;
+    for (double& vi : v) vi -= kick;
+  }
+  sim.set_body_force(body);
+  sim.reset_clock();
+  sim.restart();
 }
 
 RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl) {

@@ -74,6 +74,12 @@ struct RunResult {
 
 RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& control = {});
 
+class Simulation;
+// The drive's start as run_scene makes it after settling: gravity and the drive's inertial
+// force, the container's kick on the grains (X(t) = A0 sin wt starts at full speed), the clock
+// at step 0. For tools that step a Simulation themselves (bench/cycle_phases.cpp).
+void start_drive(Simulation& sim);
+
 nlohmann::json to_json(const RunResult& r);
 
 }  // namespace granlab
