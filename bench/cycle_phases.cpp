@@ -54,28 +54,21 @@ int main(int argc, char** argv) {
     return 2;
   }
   const Scene scene = bench::scaling_scene(factor);
-  std::vector<GrainInit> settled;
-  RunControl settle;
-  settle.drive_steps = 1;
-  settle.on_settled = [&](const GrainState& s) { settled = grains_of(s); };
-  NullSampleSink sink;
-  run_scene(scene, sink, settle);
-
-  Simulation sim(scene, effects_for(scene), settled, tuning);
+  Simulation sim(scene, effects_for(scene), settled_layer(scene), tuning);
   start_drive(sim);
   const std::int64_t cycle = bench::scaling_cycle_steps(), chunk = 1024;
   const double n = double(sim.state().size());
   std::vector<Stretch> st(static_cast<std::size_t>(bins));
   while (sim.step() < cycle) {
-    const std::int64_t todo = std::min(chunk, cycle - sim.step());
+    const std::int64_t stretch_steps = std::min(chunk, cycle - sim.step());
     Stretch& s = st[std::size_t(sim.step() * bins / cycle)];
     const auto t0 = std::chrono::steady_clock::now();
-    sim.advance(todo);
+    sim.advance(stretch_steps);
     s.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    s.steps += double(todo);
-    s.pairs += double(sim.neighbors().pair_count()) / n * double(todo);
-    s.bottom += double(sim.neighbors().bottom_pair_count()) / n * double(todo);
-    s.contacts += double(sim.contacts()) / n * double(todo);
+    s.steps += double(stretch_steps);
+    s.pairs += double(sim.neighbors().pair_count()) / n * double(stretch_steps);
+    s.bottom += double(sim.neighbors().bottom_pair_count()) / n * double(stretch_steps);
+    s.contacts += double(sim.contacts()) / n * double(stretch_steps);
   }
 
   std::printf("%d grains, one cycle (%lld steps), %d stretches\n", int(n), (long long)cycle, bins);

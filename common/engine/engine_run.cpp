@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <stdexcept>
 #include <numbers>
 
 #include "engine/engine_version.hpp"
@@ -268,6 +269,20 @@ void start_drive(Simulation& sim) {
   sim.set_body_force(body);
   sim.reset_clock();
   sim.restart();
+}
+
+std::vector<GrainInit> settled_layer(const Scene& scene) {
+  std::vector<GrainInit> settled;
+  RunControl ctl;
+  ctl.drive_steps = 1;
+  ctl.on_settled = [&](const GrainState& g) { settled = grains_of(g); };
+  NullSampleSink sink;
+  const RunResult r = run_scene(scene, sink, ctl);
+  if (r.status != RunStatus::completed || settled.empty())
+    throw std::runtime_error(std::string("settled_layer: the run ended ") + to_string(r.status) +
+                             (r.watchdog ? ": " + r.watchdog->quantity + ": " + r.watchdog->message
+                                         : std::string()));
+  return settled;
 }
 
 RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl) {

@@ -79,6 +79,9 @@ class Simulation;
 // force, the container's kick on the grains (X(t) = A0 sin wt starts at full speed), the clock
 // at step 0. For tools that step a Simulation themselves (bench/cycle_phases.cpp).
 void start_drive(Simulation& sim);
+// The scene's layer at rest after the engine's own settling phase, as grains to start a
+// Simulation from. Throws std::runtime_error if settling does not complete (a watchdog).
+std::vector<GrainInit> settled_layer(const Scene& scene);
 
 nlohmann::json to_json(const RunResult& r);
 

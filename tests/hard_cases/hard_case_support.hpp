@@ -56,15 +56,7 @@ inline RunResult run_to_end(const Scene& s, RecordingSink& sink, const RunContro
 namespace granlab::test {
 
 // The layer at rest after the engine's own settling phase, as grains to start a Simulation from.
-inline std::vector<GrainInit> settled_layer(const Scene& s) {
-  std::vector<GrainInit> settled;
-  RunControl ctl;
-  ctl.drive_steps = 1;
-  ctl.on_settled = [&](const GrainState& g) { settled = grains_of(g); };
-  RecordingSink sink;
-  run_to_end(s, sink, ctl);
-  return settled;
-}
+inline std::vector<GrainInit> settled_layer(const Scene& s) { return granlab::settled_layer(s); }
 
 // The drive's start as the engine does it: the container at full speed A0 w, grains at rest in
 // the lab; in the container's frame the inertial force -m X''(t) = m A0 w^2 sin(w t).
