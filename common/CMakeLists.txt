@@ -38,6 +38,7 @@ add_library(granlab_engine STATIC
   engine/run_parameters.cpp
   engine/feasible_scene.cpp
   engine/scene_hash.cpp
+  engine/settle_key.cpp
   engine/dt_calibration.cpp
   engine/binary_collision.cpp
   engine/effect_set.cpp

@@ -24,6 +24,8 @@ add_executable(granlab_tests
   cycle_averages_test.cpp
   solid_stop_test.cpp
   final_state_test.cpp
+  settle_key_test.cpp
+  settle_reuse_test.cpp
   enum_names_test.cpp
 )
 target_link_libraries(granlab_tests PRIVATE granlab_analysis GTest::gtest_main granlab_flags)

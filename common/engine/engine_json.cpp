@@ -68,6 +68,16 @@ nlohmann::json to_json(const RunResult& r) {
       {"two_step_sweeps", r.two_step_sweeps},
       {"effects", to_json(r.effects)},
       {"cycles", cycles}};
+  j["settle_reused"] = r.settle_reused;
+  j["settle_key"] = r.settle_key.empty() ? nlohmann::json() : nlohmann::json(r.settle_key);
+  j["reused_settle_steps"] = r.reused_settle_steps;
+  j["reused_settle_cpu_seconds"] = r.reused_settle_cpu_seconds;
+  auto phase = [](const PhaseCost& c) {
+    return nlohmann::json{{"steps", c.steps}, {"cpu_seconds", c.cpu_seconds}};
+  };
+  j["phases"] = {{"settle", phase(r.settle_phase)},
+                 {"transient", phase(r.transient_phase)},
+                 {"measured", phase(r.measured_phase)}};
   if (r.watchdog) j["watchdog"] = to_json(*r.watchdog);
   if (r.solid_stop) {
     const SolidStop& st = *r.solid_stop;

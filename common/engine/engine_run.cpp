@@ -9,6 +9,7 @@
 
 #include "engine/initial_state_check.hpp"
 #include "engine/measurement.hpp"
+#include "engine/settle_key.hpp"
 #include "engine/simulation.hpp"
 
 namespace granlab {
@@ -92,6 +93,25 @@ class SolidWatch {
   double moved_ = 0, e_max_ = 0, t_max_ = 0;
 };
 
+// x as Simulation::restart() wraps it into [0, L).
+double wrapped(double x, double length) {
+  x = std::fmod(x, length);
+  return x < 0.0 ? x + length : x;
+}
+
+// A reused layer is wrapped twice (Simulation's constructor, then start_drive), a settled one
+// once. Wrapping is idempotent except where it rounds a tiny negative x up to L itself: such a
+// layer would not drive bit for bit as its own run does, so it is not offered for reuse.
+bool wraps_once(const GrainState& s, double length) {
+  for (double x : s.x) {
+    const double w = wrapped(x, length);
+    if (wrapped(w, length) != w) return false;
+  }
+  return true;
+}
+
+enum class Phase { none, settle, transient, measured };
+
 class PhaseRunner {
  public:
   PhaseRunner(Simulation& sim, const RunControl& ctl, RunResult& r) : sim_(sim), ctl_(ctl), r_(r) {}
@@ -118,6 +138,7 @@ class PhaseRunner {
     body.gy = -sc.gravity.g;
     sim_.set_body_force(body);
     sim_.reset_clock();
+    begin_phase(Phase::settle);
     sim_.restart();
     Watchdog wd(sim_, false, "settle");
     const double tolerance =
@@ -143,6 +164,9 @@ class PhaseRunner {
                     " s (kinetic energy per grain still above settle.kinetic_tolerance)");
     }
     r_.settle_steps = sim_.step();
+    settle_peak_speed_ = wd.peak_speed();
+    settle_start_speed_ = wd.start_speed();
+    close_phase();
   }
 
   // After a cancel or a watchdog: the steps the interrupted phase did count too.
@@ -151,6 +175,20 @@ class PhaseRunner {
       r_.drive_steps = sim_.step();
     else
       r_.settle_steps = sim_.step();
+    close_phase();
+  }
+
+  // The layer settle() left, to the caller's store (unless it could not drive bit for bit).
+  void offer_layer(const std::string& key) {
+    if (!ctl_.on_layer_settled || !wraps_once(sim_.state(), sim_.scene().channel.length)) return;
+    SettledLayer layer;
+    layer.key = key;
+    layer.grains = grains_of(sim_.state());
+    layer.settle_steps = r_.settle_steps;
+    layer.settle_cpu_seconds = r_.settle_phase.cpu_seconds;
+    layer.peak_speed = settle_peak_speed_;
+    layer.start_speed = settle_start_speed_;
+    ctl_.on_layer_settled(layer);
   }
 
   void report_settled() {
@@ -162,6 +200,7 @@ class PhaseRunner {
     const RunParameters& p = r_.params;
     start_drive(sim_);
     in_drive_ = true;
+    begin_phase(Phase::transient);
     Watchdog wd(sim_, sc.drive.kind != DriveKind::none, "drive");
 
     const std::int64_t total = ctl_.drive_steps ? *ctl_.drive_steps : p.drive_steps;
@@ -169,10 +208,13 @@ class PhaseRunner {
     CycleAverager averager;
     SolidWatch solid(sc, !ctl_.drive_steps);
     auto emit = [&] {
+      const int cycle = int(std::floor(sim_.time() * sc.drive.frequency));
+      if (phase_ == Phase::transient && cycle >= sc.run.transient_cycles)
+        begin_phase(Phase::measured);
       Sample s = measure(sim_.state(), sim_.contacts());
       s.step = sim_.step();
       s.time = sim_.time();
-      s.cycle = int(std::floor(s.time * sc.drive.frequency));
+      s.cycle = cycle;
       sink.on_sample(s);
       averager.on_sample(s);
       solid.on_sample(s, sim_.state());
@@ -194,6 +236,7 @@ class PhaseRunner {
     r_.drive_wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r_.drive_steps = sim_.step();
+    close_phase();
     r_.cycles = averager.cycles();
     // Only cycles that ran to their end count.
     // (total + 1/2) steps: a cycle that ends within half a step of the last one is complete.
@@ -230,10 +273,33 @@ class PhaseRunner {
   }
 
  private:
+  PhaseCost& cost_of(Phase p) {
+    return p == Phase::settle      ? r_.settle_phase
+           : p == Phase::transient ? r_.transient_phase
+                                   : r_.measured_phase;
+  }
+  void begin_phase(Phase p) {
+    close_phase();
+    phase_ = p;
+    phase_cpu0_ = cpu_now();
+    phase_step0_ = sim_.step();
+  }
+  void close_phase() {
+    if (phase_ == Phase::none) return;
+    PhaseCost& c = cost_of(phase_);
+    c.steps += sim_.step() - phase_step0_;
+    c.cpu_seconds += cpu_now() - phase_cpu0_;
+    phase_ = Phase::none;
+  }
+
   Simulation& sim_;
   const RunControl& ctl_;
   RunResult& r_;
   bool in_drive_ = false;
+  Phase phase_ = Phase::none;
+  double phase_cpu0_ = 0;
+  std::int64_t phase_step0_ = 0;
+  double settle_peak_speed_ = 0, settle_start_speed_ = 0;
 };
 
 }  // namespace
@@ -276,14 +342,36 @@ RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl)
   const double cpu0 = cpu_now();
   RunResult r;
   r.effects = ctl.effects ? *ctl.effects : effects_for(scene);
+  const SettledLayer* layer = ctl.settled_layer ? &*ctl.settled_layer : nullptr;
+  if (layer && ctl.initial_state)
+    throw std::invalid_argument("run_scene: initial_state and settled_layer are alternatives");
+  if (layer && layer->grains.size() != std::size_t(scene.grains.count))
+    throw std::invalid_argument("run_scene: a settled layer of " +
+                                std::to_string(layer->grains.size()) + " grains for a scene of " +
+                                std::to_string(scene.grains.count));
   if (ctl.initial_state) check_initial_state(scene, *ctl.initial_state);
-  const std::vector<GrainInit> grains =
-      ctl.initial_state ? *ctl.initial_state : initial_packing(scene);
+  const bool reuse = layer && layer->peak_speed <= Watchdog::speed_limit(scene, layer->start_speed);
+  std::vector<GrainInit> packing;
+  if (!reuse && !ctl.initial_state) packing = initial_packing(scene);
+  const std::vector<GrainInit>& grains = reuse               ? layer->grains
+                                         : ctl.initial_state ? *ctl.initial_state
+                                                             : packing;
   Simulation sim(scene, r.effects, grains, ctl.tuning);
   r.params = sim.parameters();
+  if (!ctl.initial_state) r.settle_key = settle_key(scene, r.params);
+  if (layer && layer->key != r.settle_key)
+    throw std::invalid_argument("run_scene: the settled layer's key " + layer->key +
+                                " is not this scene's " + r.settle_key);
   PhaseRunner runner(sim, ctl, r);
   try {
-    if (scene.gravity.g > 0.0 && (!ctl.initial_state || ctl.settle_initial_state)) runner.settle();
+    if (reuse) {
+      r.settle_reused = true;
+      r.reused_settle_steps = layer->settle_steps;
+      r.reused_settle_cpu_seconds = layer->settle_cpu_seconds;
+    } else if (scene.gravity.g > 0.0 && (!ctl.initial_state || ctl.settle_initial_state)) {
+      runner.settle();
+      if (!ctl.initial_state) runner.offer_layer(r.settle_key);
+    }
     runner.report_settled();
     runner.drive(sink);
   } catch (const WatchdogTrip& t) {

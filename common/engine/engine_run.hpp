@@ -16,6 +16,7 @@
 #include "engine/initial_packing.hpp"
 #include "engine/run_parameters.hpp"
 #include "engine/sample.hpp"
+#include "engine/settled_layer.hpp"
 #include "engine/simulation.hpp"
 #include "engine/watchdog.hpp"
 #include "scene/scene.hpp"
@@ -44,6 +45,15 @@ struct RunControl {
   std::optional<std::int64_t> drive_steps;  // run exactly this many driven steps
   std::optional<std::vector<GrainInit>> initial_state;  // instead of the generated packing
   bool settle_initial_state = true;  // settle even a given state (skipped when it is at rest)
+  // Start the drive from a layer settled before for this scene's settle_key (settle_key.hpp),
+  // without settling: the drive is bit for bit the one after settling. Refused
+  // (std::invalid_argument) for another key or grain count, or with initial_state. A layer
+  // whose settling saw a speed above this scene's settle watchdog limit is not used: the run
+  // settles itself (RunResult::settle_reused false), as the ordinary run would have stopped.
+  std::optional<SettledLayer> settled_layer;
+  // Called once, before the drive, with the layer this run settled from the scene's own
+  // packing (not for an initial_state), for a store of layers to serve later runs of its key.
+  std::function<void(const SettledLayer&)> on_layer_settled;
   std::optional<EffectSet> effects;  // instead of effects_for(scene)
   EngineTuning tuning;               // speed only
 };
@@ -65,6 +75,12 @@ struct SolidStop {
   std::int64_t planned_drive_steps = 0;
 };
 
+// Thread CPU and steps of one phase of a run.
+struct PhaseCost {
+  std::int64_t steps = 0;
+  double cpu_seconds = 0;
+};
+
 struct RunResult {
   RunStatus status = RunStatus::completed;
   RunParameters params;
@@ -78,6 +94,17 @@ struct RunResult {
   double drive_wall_seconds = 0;  // the driven phase alone (steps_per_second)
   std::optional<WatchdogDiagnostic> watchdog;
   std::optional<SolidStop> solid_stop;
+  // The settled layer: its key (empty for a run from an initial_state), and whether the run
+  // started from a stored one (settle_steps is then 0: the layer's own settling, done by
+  // another run, is in reused_settle_steps and reused_settle_cpu_seconds).
+  std::string settle_key;
+  bool settle_reused = false;
+  std::int64_t reused_settle_steps = 0;
+  double reused_settle_cpu_seconds = 0;
+  // The phases: settling, the transient cycles (the drive's start up to its first sample of
+  // the first measured cycle) and the measured cycles. cpu_seconds has the setup too (the
+  // packing, dt calibration, the kernel).
+  PhaseCost settle_phase, transient_phase, measured_phase;
 };
 
 RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& control = {});

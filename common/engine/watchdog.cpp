@@ -15,15 +15,19 @@ Watchdog::Watchdog(const Simulation& sim, bool driven, std::string phase)
   const Scene& sc = sim.scene();
   const GrainState& s = sim.state();
   const double g = sc.gravity.g;
-  double v0 = 0.0;
   for (std::size_t i = 0; i < s.size(); ++i)
-    v0 = std::max(v0, std::hypot(s.vx[i], s.vy[i]));
-  const double omega = 2.0 * M_PI * sc.drive.frequency;
-  const double drive_speed = sc.drive.kind == DriveKind::none ? 0.0 : sc.drive.amplitude * omega;
-  speed_limit_ = sc.watchdog.speed_factor * (drive_speed + std::sqrt(g * sc.grains.diameter) + v0);
+    start_speed_ = std::max(start_speed_, std::hypot(s.vx[i], s.vy[i]));
+  speed_limit_ = speed_limit(sc, start_speed_);
   const double scale = double(s.size()) * sim.parameters().mass_mean * g * sc.grains.diameter +
                        total_energy(s, 0.0);
   energy_limit_ = total_energy(s, g) + sc.watchdog.energy_growth * scale;
+}
+
+double Watchdog::speed_limit(const Scene& sc, double v0) {
+  const double omega = 2.0 * M_PI * sc.drive.frequency;
+  const double drive_speed = sc.drive.kind == DriveKind::none ? 0.0 : sc.drive.amplitude * omega;
+  return sc.watchdog.speed_factor *
+         (drive_speed + std::sqrt(sc.gravity.g * sc.grains.diameter) + v0);
 }
 
 void Watchdog::trip(const Simulation& sim, long grain, std::string quantity, double value,
@@ -44,7 +48,7 @@ void Watchdog::trip(const Simulation& sim, long grain, std::string quantity, dou
   throw WatchdogTrip(std::move(d));
 }
 
-void Watchdog::check(Simulation& sim) const {
+void Watchdog::check(Simulation& sim) {
   const GrainState& s = sim.state();
   const std::size_t n = s.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -69,6 +73,7 @@ void Watchdog::check(Simulation& sim) const {
   }
   for (std::size_t i = 0; i < n; ++i) {
     const double v = std::hypot(s.vx[i], s.vy[i]);
+    peak_speed_ = std::max(peak_speed_, v);
     if (v > speed_limit_) {
       std::ostringstream m;
       m << "speed " << v << " m/s above the limit " << speed_limit_

@@ -34,7 +34,12 @@ class Watchdog {
  public:
   // Takes the reference energy and speed scale from the simulation's current state.
   Watchdog(const Simulation& sim, bool driven, std::string phase);
-  void check(Simulation& sim) const;  // throws WatchdogTrip
+  void check(Simulation& sim);  // throws WatchdogTrip
+
+  // The speed limit of a scene's watchdog that starts at start_speed (its fastest grain).
+  static double speed_limit(const Scene& scene, double start_speed);
+  double start_speed() const { return start_speed_; }
+  double peak_speed() const { return peak_speed_; }  // the largest speed check() has seen
 
   [[noreturn]] void trip(const Simulation& sim, long grain, std::string quantity, double value,
                          double limit, std::string message) const;
@@ -44,6 +49,7 @@ class Watchdog {
   bool driven_;
   double energy_limit_ = 0;  // total energy allowed (undriven)
   double speed_limit_ = 0;   // m/s
+  double start_speed_ = 0, peak_speed_ = 0;
 };
 
 }  // namespace granlab
