@@ -24,11 +24,13 @@ add_library(granlabd_core STATIC
   daemon/store/job_rows.cpp
   daemon/store/job_changes.cpp
   daemon/store/series_store.cpp
+  daemon/store/settled_layer_store.cpp
   daemon/jobs/job_types.cpp
   daemon/jobs/job_request.cpp
   daemon/jobs/job_analysis.cpp
   daemon/jobs/fc_search_plan.cpp
   daemon/jobs/run_pool.cpp
+  daemon/jobs/settle_once.cpp
   daemon/jobs/job_service.cpp
   daemon/http/request_target.cpp
   daemon/http/problem_response.cpp

@@ -6,6 +6,7 @@
 #include "engine/engine_run.hpp"
 #include "engine/engine_version.hpp"
 #include "engine/feasible_scene.hpp"
+#include "engine/settle_key.hpp"
 #include "jobs/fc_search_plan.hpp"
 #include "jobs/job_analysis.hpp"
 #include "scene/field_error.hpp"
@@ -25,6 +26,7 @@ std::string describe_run(const RunRecord& r) {
 JobService::JobService(JobStore& jobs, SeriesStore& series, int workers, JobLimits limits)
     : jobs_(jobs),
       series_(series),
+      settled_layers_(jobs.database()),
       limits_(limits),
       pool_(workers, [this](const RunTask& t, const std::atomic<bool>& c) { execute(t, c); }) {}
 
@@ -197,7 +199,22 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
       std::lock_guard lock(live_mutex_);
       live_[run->id].steps_done = double(p.steps_done);
     };
+    // The layer settles once per settle key: from the store, or settled here and stored.
+    SettleOnce::Turn turn = scene.gravity.g > 0.0
+                                ? settle_once_.take_turn(settle_key(scene), cancel)
+                                : SettleOnce::Turn{};
+    if (turn.layer) control.settled_layer = std::move(turn.layer);
+    control.on_layer_settled = [&](const SettledLayer& l) { settle_once_.publish(l, turn.claim); };
     const RunResult res = run_scene(scene, sink, control);
+    if (res.settle_reused)
+      spdlog::info(
+          "job={} run={} started from the stored settled layer {} ({} steps not settled again)",
+          run->job_id, run->id, res.settle_key, res.reused_settle_steps);
+    else if (control.settled_layer)
+      spdlog::info(
+          "job={} run={} settled itself: the stored layer {} was faster than its settle watchdog "
+          "allows",
+          run->job_id, run->id, res.settle_key);
     sink.flush();
     out.steps = res.settle_steps + res.drive_steps;
     steps_total_ += std::max<std::int64_t>(0, out.steps - counted);

@@ -16,8 +16,10 @@
 
 #include "jobs/job_request.hpp"
 #include "jobs/run_pool.hpp"
+#include "jobs/settle_once.hpp"
 #include "store/job_store.hpp"
 #include "store/series_store.hpp"
+#include "store/settled_layer_store.hpp"
 
 namespace granlab::daemon {
 
@@ -81,6 +83,8 @@ class JobService {
 
   JobStore& jobs_;
   SeriesStore& series_;
+  SettledLayerStore settled_layers_;
+  SettleOnce settle_once_{settled_layers_};  // one settling per settle key at a time
   JobLimits limits_;
   std::mutex plan_mutex_;  // one job decision at a time: two runs ending together plan once
   std::unordered_map<std::int64_t, ParsedJob> parsed_;  // unfinished jobs, under plan_mutex_

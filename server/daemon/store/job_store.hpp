@@ -72,6 +72,8 @@ class JobStore {
   std::map<std::string, std::int64_t> count_runs_by_state();
   std::map<std::string, std::int64_t> count_jobs_by_state();
 
+  Database& database() { return db_; }  // for the service's other stores
+
   // Notified after every commit that wrote a job's events (long polls wait on it).
   JobChanges& changes() { return changes_; }
 

@@ -96,6 +96,22 @@ CREATE TABLE results (
   created TEXT NOT NULL
 );
 )sql",
+    // 2: settled layers, one per settle key and engine version (settled_layer_store.hpp).
+    R"sql(
+CREATE TABLE settled_layers (
+  id INTEGER PRIMARY KEY,
+  settle_key TEXT NOT NULL,
+  engine_version INTEGER NOT NULL,
+  grains INTEGER NOT NULL,
+  state BLOB NOT NULL,
+  settle_steps INTEGER NOT NULL,
+  settle_cpu_seconds REAL NOT NULL,
+  peak_speed REAL NOT NULL,
+  start_speed REAL NOT NULL,
+  created TEXT NOT NULL,
+  UNIQUE (settle_key, engine_version)
+);
+)sql",
 };
 
 constexpr int kLatest = int(sizeof kMigrations / sizeof kMigrations[0]);

@@ -1,0 +1,164 @@
+// The daemon settles a layer once per settle key: a sweep's runs share one stored layer and
+// drive exactly as runs that each settle in a fresh database; a stored layer that does not
+// decode is settled again and replaced; a database from before the table keeps its jobs.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include <SQLiteCpp/Database.h>
+
+#include "daemon_test_support.hpp"
+#include "engine/engine_version.hpp"
+#include "jobs/job_service.hpp"
+#include "store/schema.hpp"
+#include "store/settled_layer_store.hpp"
+
+namespace granlab::daemon {
+namespace {
+
+using nlohmann::json;
+
+// The small scene with a transient cycle, so that a run has all three phases.
+json scene_at(double f) {
+  json s = test::small_scene(f);
+  s["run"]["transient_cycles"] = 1;
+  return s;
+}
+
+struct Daemon {
+  test::TempDatabase tmp;
+  Database db{tmp.path()};
+  JobStore jobs{db};
+  SeriesStore series{db};
+  SettledLayerStore layers{db};
+  JobService service;
+  explicit Daemon(int workers) : service(jobs, series, workers) { service.start(); }
+
+  std::vector<RunRecord> finished_runs(const json& body) {
+    const JobRecord job = service.submit(body);
+    EXPECT_TRUE(test::eventually([&] { return is_terminal(jobs.job(job.id)->state); }, 120));
+    EXPECT_EQ(jobs.job(job.id)->state, JobState::succeeded) << jobs.job(job.id)->error;
+    return jobs.runs(job.id);
+  }
+  SeriesTable samples(std::int64_t run_id) { return series.read({run_id, series_columns(), 1}); }
+};
+
+std::vector<double> frequencies() {
+  return {2.0, 2.5, 3.0};
+}
+
+TEST(SettleOnce, ASweepSettlesOnceAndDrivesAsFreshRuns) {
+  Daemon d(2);
+  const auto runs = d.finished_runs({{"kind", "sweep"},
+                                     {"scene", scene_at(2.0)},
+                                     {"amplitudes", {0.03}},
+                                     {"frequencies", frequencies()}});
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(d.layers.count(), 1);
+  int settled = 0, reused = 0;
+  std::int64_t layer_steps = 0;
+  std::string key;
+  for (const RunRecord& r : runs) {
+    const json& s = r.summary;
+    ASSERT_TRUE(s.is_object()) << r.id;
+    if (key.empty()) key = s["settle_key"];
+    EXPECT_EQ(s["settle_key"], key);  // one key for the three frequencies
+    if (s["settle_reused"].get<bool>()) {
+      ++reused;
+      EXPECT_EQ(s["settle_steps"], 0);
+      EXPECT_EQ(s["phases"]["settle"]["steps"], 0);
+      EXPECT_GT(s["reused_settle_steps"].get<std::int64_t>(), 0);
+    } else {
+      ++settled;
+      layer_steps = s["settle_steps"];
+      EXPECT_EQ(s["phases"]["settle"]["steps"], layer_steps);
+    }
+  }
+  EXPECT_EQ(settled, 1);
+  EXPECT_EQ(reused, 2);
+  for (const RunRecord& r : runs)
+    if (r.summary["settle_reused"].get<bool>()) {
+      EXPECT_EQ(r.summary["reused_settle_steps"], layer_steps);
+    }
+
+  // Each frequency on its own, in a database of its own: it settles itself, and its series
+  // is the sweep's run's, bit for bit.
+  for (const RunRecord& r : runs) {
+    Daemon fresh(1);
+    const auto own = fresh.finished_runs({{"kind", "run"}, {"scene", scene_at(r.frequency)}});
+    ASSERT_EQ(own.size(), 1u);
+    EXPECT_FALSE(own[0].summary["settle_reused"].get<bool>());
+    const SeriesTable a = d.samples(r.id), b = fresh.samples(own[0].id);
+    ASSERT_GT(a.rows.size(), 100u);
+    EXPECT_EQ(a.columns, b.columns);
+    EXPECT_TRUE(a.rows == b.rows) << "f = " << r.frequency << " Hz: the series differ";
+    EXPECT_EQ(r.summary["e_kin"], own[0].summary["e_kin"]);
+    EXPECT_EQ(r.summary["t_gran"], own[0].summary["t_gran"]);
+    EXPECT_EQ(r.summary["cycles"], own[0].summary["cycles"]);
+  }
+}
+
+TEST(SettleOnce, AStoredLayerThatDoesNotDecodeIsSettledAgainAndReplaced) {
+  Daemon d(1);
+  const auto first = d.finished_runs({{"kind", "run"}, {"scene", scene_at(2.0)}});
+  const std::string key = first.at(0).summary["settle_key"];
+  ASSERT_TRUE(d.layers.find(key, kEngineVersion).layer);
+  d.db.write([&](Connection& c) {
+    c.db().exec("UPDATE settled_layers SET state = x'0001020304'");  // 5 bytes for 60 grains
+  });
+  const SettledLayerLookup broken = d.layers.find(key, kEngineVersion);
+  EXPECT_FALSE(broken.layer);
+  EXPECT_NE(broken.defect.find("5 bytes for 60 grains"), std::string::npos) << broken.defect;
+
+  const auto second = d.finished_runs({{"kind", "run"}, {"scene", scene_at(2.5)}});
+  EXPECT_FALSE(second.at(0).summary["settle_reused"].get<bool>());
+  EXPECT_EQ(second.at(0).summary["settle_steps"], first.at(0).summary["settle_steps"]);
+  const SettledLayerLookup replaced = d.layers.find(key, kEngineVersion);
+  ASSERT_TRUE(replaced.layer);
+  EXPECT_EQ(replaced.layer->grains.size(), 60u);
+  EXPECT_EQ(d.layers.count(), 1);
+
+  const auto third = d.finished_runs({{"kind", "run"}, {"scene", scene_at(3.0)}});
+  EXPECT_TRUE(third.at(0).summary["settle_reused"].get<bool>());
+}
+
+TEST(SettledLayerStore, GrainsRoundTripAsExactDoubles) {
+  std::vector<GrainInit> grains = {{0.1, 0.2, 3e-4, -1e-300, 5e-324, -0.0},
+                                   {1.0 / 3.0, 2.0 / 7.0, 2.8e-4, 0.5, -0.25, 123.456}};
+  const auto blob = encode_grains(grains);
+  EXPECT_EQ(blob.size(), 2 * 6 * 8u);
+  const auto back = decode_grains(blob, 2);
+  ASSERT_TRUE(back);
+  for (std::size_t i = 0; i < grains.size(); ++i)
+    EXPECT_EQ(std::memcmp(&(*back)[i], &grains[i], sizeof(GrainInit)), 0) << i;
+  EXPECT_FALSE(decode_grains(blob, 3));
+  EXPECT_FALSE(decode_grains({blob.begin(), blob.end() - 1}, 2));
+}
+
+// A database written before settled layers existed (schema 1) gains the table and keeps
+// every job it had.
+TEST(Schema, AVersionOneDatabaseGainsSettledLayersAndKeepsItsJobs) {
+  test::TempDatabase tmp;
+  std::int64_t job_id = 0;
+  {
+    Database db(tmp.path());
+    JobStore jobs(db);
+    job_id = jobs.create_job(JobKind::run, {{"kind", "run"}}, {}).id;
+  }
+  {
+    SQLite::Database raw(tmp.path(), SQLite::OPEN_READWRITE);
+    raw.exec("DROP TABLE settled_layers");
+    raw.exec("UPDATE schema_version SET version = 1");
+  }
+  Database db(tmp.path());
+  SQLite::Database raw(tmp.path(), SQLite::OPEN_READONLY);
+  EXPECT_EQ(schema_version(raw), schema_version_latest());
+  EXPECT_GE(schema_version_latest(), 2);
+  EXPECT_TRUE(raw.tableExists("settled_layers"));
+  JobStore jobs(db);
+  ASSERT_TRUE(jobs.job(job_id));
+  EXPECT_EQ(SettledLayerStore(db).count(), 0);
+}
+
+}  // namespace
+}  // namespace granlab::daemon
