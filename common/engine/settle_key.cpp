@@ -19,8 +19,25 @@ std::string settle_key(const Scene& scene, const RunParameters& p) {
   // only names knobs already filled into the other fields.
   j.erase("run");
   j.erase("accuracy");
-  // JSON prints doubles as the shortest text that reads back to the same bits.
-  j["derived_for_settling"] = {{"dt", p.dt}, {"gamma_s", p.gamma_s}};
+  // What the engine derives and the kernel, the integrator or the settle loop may read, as
+  // the shortest text that reads back to the same bits. Left out: the drive's phase counts
+  // and the stability bound (which depends on the run's planned steps: feasibility only).
+  j["derived_for_settling"] = {{"mass_mean", p.mass_mean},
+                               {"mass_min", p.mass_min},
+                               {"radius_max", p.radius_max},
+                               {"damping_ratio", p.damping_ratio},
+                               {"omega0_mean", p.omega0_mean},
+                               {"t_contact", p.t_contact},
+                               {"t_contact_bottom", p.t_contact_bottom},
+                               {"gamma_n_mean", p.gamma_n_mean},
+                               {"impact_speed", p.impact_speed},
+                               {"dt", p.dt},
+                               {"steps_per_contact", p.steps_per_contact},
+                               {"gamma_s", p.gamma_s},
+                               {"gamma_s_cap", p.gamma_s_cap},
+                               {"bottom_spheres", p.bottom_spheres},
+                               {"bottom_spacing", p.bottom_spacing},
+                               {"settle_max_steps", p.settle_max_steps}};
   return sha256_hex(j.dump() + "\nengine_version=" + std::to_string(kEngineVersion));
 }
 

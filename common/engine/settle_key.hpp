@@ -1,9 +1,10 @@
 // The identity of a scene's settled layer: SHA-256 of the canonical scene without what only
 // the drive reads (drive.amplitude, drive.frequency, the run's cycles, samples, early stop and
-// step limit), together with the derived numbers settling uses that may depend on the drive
-// (dt and gamma_s: "auto" calibrates dt against the run's length, and a Hertz contact's
-// duration is taken at the drive's impact speed), and the engine version. Two scenes of one
-// key settle to the same bits, so a settled layer is stored once and reused (docs/engine.md).
+// step limit), together with the derived numbers settling may read (RunParameters but the
+// drive's phase counts and the stability bound), some of which depend on the drive: "auto"
+// picks dt among those stable over the run's planned steps, and a Hertz contact's duration
+// (so dt and gamma_s) is taken at the drive's impact speed; and the engine version. Two
+// scenes of one key settle to the same bits, so a layer is stored once and reused.
 #pragma once
 
 #include <string>
