@@ -106,17 +106,34 @@ def test_run_body_has_its_canonical_scene_and_summary(daemon, finished_run):
 
 
 @pytest.fixture(scope="module")
-def sweep_result(daemon):
+def sweep_job(daemon):
     job_id, _ = submit(daemon, {"kind": "sweep", "scene": small_scene(), "amplitudes": [0.03],
                                 "frequencies": [1.5, 2.0, 2.5]})
     assert daemon.wait_job(job_id)["state"] == "succeeded"
-    return daemon.get(f"/v1/jobs/{job_id}/result")
+    return job_id
+
+
+@pytest.fixture(scope="module")
+def sweep_result(daemon, sweep_job):
+    return daemon.get(f"/v1/jobs/{sweep_job}/result")
 
 
 def test_sweep_result_has_the_amplitude_with_its_three_points(sweep_result):
     amps = sweep_result["amplitudes"]
     assert [(a["amplitude"], a["points"]) for a in amps] == [(0.03, 3)], amps
     assert sweep_result["cost"]["runs"] == 3 and sweep_result["scaling"] is None, sweep_result["cost"]
+
+
+def test_sweep_settles_its_layer_at_most_once(daemon, sweep_job):
+    # The three frequencies share a settle key: at most one run settles (none when an earlier
+    # run of this daemon stored the layer), and each run's phases add up to its steps.
+    runs = [daemon.get(f"/v1/runs/{r['id']}")["summary"]
+            for r in daemon.get(f"/v1/jobs/{sweep_job}/runs")["runs"]]
+    assert len({s["settle_key"] for s in runs}) == 1, [s["settle_key"] for s in runs]
+    assert sum(not s["settle_reused"] for s in runs) <= 1, [s["settle_reused"] for s in runs]
+    for s in runs:
+        assert sum(p["steps"] for p in s["phases"].values()) == s["steps"], s["phases"]
+        assert (s["settle_steps"] == 0) == s["settle_reused"], s
 
 
 def test_presets_listed_in_order(daemon):
