@@ -56,6 +56,7 @@ add_executable(granlabd_tests
   daemon/enum_names_test.cpp
   daemon/problem_response_test.cpp
   daemon/job_service_test.cpp
+  daemon/fc_search_plan_test.cpp
   daemon/long_poll_test.cpp)
 target_link_libraries(granlabd_tests PRIVATE granlabd_http GTest::gtest_main granlab_flags)
 gtest_discover_tests(granlabd_tests DISCOVERY_TIMEOUT 60)

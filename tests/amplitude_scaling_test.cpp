@@ -120,15 +120,37 @@ TEST(NextFrequency, OpenSideIsExplored) {
   std::mt19937_64 rng(42);
   std::vector<double> high;
   for (int i = 0; i < 6; ++i) high.push_back(2.0 + 0.3 * i);
+  // Every point on the line: one point below it brackets f_c; the rest go on the line.
   const auto below = next_frequencies(
       critical_frequency(test::synthetic_t_gran(t, high, rng, true)), {0.5, 10.0}, 2);
-  ASSERT_FALSE(below.empty());
-  for (const auto& s : below) EXPECT_LT(s.f, 2.0);
+  ASSERT_EQ(below.size(), 2u);
+  EXPECT_LT(below[0].f, t.fc);
+  EXPECT_GE(below[1].f, 2.0);
   std::vector<double> low{0.5, 0.6, 0.7, 0.8, 0.9};
   const auto above = next_frequencies(critical_frequency(test::synthetic_t_gran(t, low, rng, true)),
                                       {0.5, 10.0}, 2);
   ASSERT_FALSE(above.empty());
   for (const auto& s : above) EXPECT_GT(s.f, 0.9);
+}
+
+// A point below the highest one that does not join the line could never join it (the line
+// grows from the top down and stops at the first point that fails): none is suggested there,
+// even where the line alone would put the most useful point.
+TEST(NextFrequency, NothingBelowThePointThatEndsTheLine) {
+  test::Truth t;
+  t.noise_t = 1e-5;
+  std::mt19937_64 rng(43);
+  std::vector<double> f{1.0, 1.47};
+  for (int i = 0; i < 6; ++i) f.push_back(1.8 + 0.2 * i);
+  FrequencySeries s = test::synthetic_t_gran(t, f, rng, true);
+  s.points[1].value += 20 * t.noise_t;  // a rounded onset: well above the line
+  const CriticalFrequency r = critical_frequency(s);
+  ASSERT_TRUE(r.determinable) << r.reason;
+  ASSERT_EQ(r.first_above_onset, 2);
+  ASSERT_LT(r.fc.value + 2 * r.sigma_total, 1.47);  // the old lower end lay below it
+  const auto next = next_frequencies(r, {0.5, 10.0}, 3);
+  ASSERT_FALSE(next.empty());
+  for (const auto& x : next) EXPECT_GT(x.f, 1.47) << x.why;
 }
 
 }  // namespace

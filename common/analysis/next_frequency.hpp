@@ -1,7 +1,9 @@
 // Where to measure next, for an adaptive f_c search. When f_c is not yet bracketed the answer
-// is the side the data leave open; once it is, it is the frequency whose new point (predicted
-// on the current line, with the typical error bar) most reduces σ(f_c) — a greedy
-// D-optimal-style step on the line's Fisher matrix, repeated for several suggestions.
+// is the side the data leave open (from below: one point under the line's root, since one is
+// all the estimator needs); otherwise it is the frequency whose new point (predicted on the
+// current line, with the typical error bar) most reduces σ(f_c) — a greedy D-optimal-style
+// step on the line's Fisher matrix, repeated for several suggestions — never below the
+// highest point that does not join the line, where a new point could not join it either.
 #pragma once
 
 #include <string>

@@ -45,10 +45,18 @@ double force_balance_frequency(const Scene& s, double amplitude) {
 }
 
 std::vector<double> initial_frequencies(double f0) {
-  // Below the estimate the layer is solid (T_gran ~ 0); above, T_gran rises linearly. The
-  // line needs points above onset, the bracket a few below.
-  std::vector<double> f;
-  for (double x : {0.8, 0.9, 1.0, 1.1, 1.25, 1.45, 1.7, 2.0}) f.push_back(x * f0);
+  // The line's estimator needs one point that does not join it; every point below onset costs
+  // the most (a run's steps go as 1/f, and a dense layer steps slowest), so there is one, at
+  // 0.95 f0. f0 is the balance for the mean grain; the paper's largest grains (d = 0.60 mm,
+  // sin Θ = d_w/(d + d_w)) sit in shallower pockets and can leave them from 0.97 f0, so at
+  // 0.95 f0 no grain of the bottom layer can leave its pocket (a 2 % margin), and the measured
+  // f_c (1.07-1.13 f0, docs/VALIDATION.md and docs/ACCURACY.md) lies 12-18 % above it.
+  std::vector<double> f{0.95 * f0};
+  // Seven points spread evenly over the rising branch, where T_gran is a line: from 1.3 f0
+  // (ε ≥ 0.15, above the rounded onset, which lifts T_gran above the line up to ε ~ 0.1) to
+  // 2.0 f0 (ε ≤ 0.87: at ε = 1.3 the quick preset's T_gran already lies 4 % below the line).
+  // 1 + 7 runs: a multiple of 1, 2, 4 or 8 workers.
+  for (int i = 0; i < 7; ++i) f.push_back((1.3 + 0.7 * i / 6.0) * f0);
   return f;
 }
 
@@ -97,10 +105,19 @@ FcSearchStep next_fc_search_step(const JobRequest& req, const std::vector<RunRec
     return step;
   }
   SearchRange range;
-  double lo = INFINITY, hi = 0;
-  for (const RunRecord& r : runs) lo = std::min(lo, r.frequency), hi = std::max(hi, r.frequency);
-  range.f_low = lo / 3;
+  double lo = INFINITY, hi = 0, solid = 0;
+  for (const RunRecord& r : runs) {
+    lo = std::min(lo, r.frequency), hi = std::max(hi, r.frequency);
+    if (r.state == RunState::succeeded && r.summary.is_object() && r.summary.contains("solid_stop"))
+      solid = std::max(solid, r.frequency);
+  }
+  // A layer that stopped as solid at f is solid at every lower f: a point below it would be
+  // one more solid point, and the fit needs only one.
+  range.f_low = std::max(lo / 3, solid);
   range.f_high = hi * 3;
+  // The line holds to ε ~ 1: the quick preset's T_gran at ε = 1.3 lies 4 % (13 σ) below the
+  // line through ε = 0.13-0.8 (A0 = 3 cm), and a search point up there would start the line.
+  range.epsilon_max = 1.0;
   const auto suggestions = next_frequencies(cf, range, std::min(batch, remaining));
   for (const auto& s : suggestions)
     if (!near_measured(s.f, runs, 0.005)) step.frequencies.push_back(s.f);

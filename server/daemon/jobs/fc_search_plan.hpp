@@ -1,7 +1,8 @@
 // The f_c search (one amplitude): the daemon picks the frequencies itself. It starts around
-// the force-balance estimate (A0 ω² = g tan Θ, docs/model.md#motion-threshold), then asks the
-// analysis where a new point most reduces σ(f_c) until σ(f_c)/f_c is below the requested tolerance,
-// then adds points above f_c, log-spaced in ε up to 3, for the exponent fit.
+// the force-balance estimate (A0 ω² = g tan Θ, docs/model.md#motion-threshold), one point below
+// it and seven above, then asks the analysis where a new point most reduces σ(f_c) until
+// σ(f_c)/f_c is below the requested tolerance, then adds points above f_c, log-spaced in ε up
+// to 3, for the exponent fit.
 #pragma once
 
 #include <string>
@@ -17,7 +18,8 @@ namespace granlab::daemon {
 // flat bottom. Throws InvalidInput when the scene has no such onset (no bottom, no gravity).
 double force_balance_frequency(const Scene& scene, double amplitude);
 
-// The first frequencies: a bracket around the estimate, denser near it.
+// The first frequencies: one point below the estimate, where the layer cannot flow, to
+// bracket f_c, and the rest spread over the rising branch above it, for the line.
 std::vector<double> initial_frequencies(double f_estimate);
 
 struct FcSearchStep {
