@@ -276,6 +276,16 @@ def main():
     w("## Presets\n")
     w("`granlab presets` prints these, and every use of a preset prints its line. Knob values: "
       "`common/scene/accuracy_presets.cpp`.\n")
+    # A study from before the standard preset stopped solid runs early took its row from the
+    # k_n = 1e5 sweep, which ran every run to its end.
+    std = next((r for r in rows if r["knob"] == "preset" and r["value"] == "standard"), None)
+    kn5 = next((r for r in rows if r["knob"].startswith("k_n") and r["value"] == "1e5"), None)
+    stop = next((r for r in rows if r["knob"] == "solid runs" and r["value"] == "stop when solid"), None)
+    if std and kn5 and stop and std.get("job") == kn5.get("job") and stop.get("fc_err") is not None:
+        w("The standard row is the k_n = 1e5 N/m sweep, measured when the preset still ran every "
+          "run to its end. The preset now stops solid runs early, which the 'solid runs' rows "
+          f"measured at Δf_c {pct(stop['fc_err'])} for {stop['cost_ratio']:.2f}× the CPU: its "
+          "error figures stand, and its CPU figure is an upper bound.\n")
     w("| preset | f_c error | its σ | λ(E_kin) error | λ(T_gran) error | CPU per amplitude (8 + 3 points) |")
     w("|---|---:|---:|---:|---:|---:|")
     for name in ("quick", "standard", "paper"):

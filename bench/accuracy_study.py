@@ -60,6 +60,7 @@ SUBMITTED = [
     ("solid runs", "run to the end", {}, True),
     ("solid runs", "stop when solid", {"run": {"stop_when_solid": True}}, False),
     ("preset", "quick", {"run": {"measured_cycles": 3, "stop_when_solid": True}}, False),
+    ("preset", "standard", {"contact": {"kn": 1e5}, "run": {"stop_when_solid": True}}, False),
 ]
 # From the base runs, measured over 10 cycles: prefixes, thinned samples, fewer points.
 DERIVED = [("cycles averaged", c, c == 10) for c in (3, 5, 10)] + \
@@ -271,9 +272,6 @@ def main():
                          "cost": cost(runs), **e_kin_at(pts)})
             print(f"{knob} = {value}: f_c {rows[-1]['fc']} ± {rows[-1]['fc_sigma']}, "
                   f"CPU {rows[-1]['cost']['cpu_seconds']:.0f} s", flush=True)
-        # The standard preset is the k_n = 1e5 setting itself.
-        kn5 = next(r for r in rows if r["knob"].startswith("k_n") and r["value"] == "1e5")
-        rows.append(kn5 | {"knob": "preset", "value": "standard", "best": False})
         # Against the uniform 8-point grid at the same 1 + 5 cycles (the base setting).
         tolerance = round(base5["fc_sigma"] / base5["fc"], 4) if base5["fc"] else 0.02
         adaptive = adaptive_row(study, max(tolerance, 0.002))

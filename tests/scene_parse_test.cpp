@@ -322,6 +322,11 @@ TEST(SceneParse, AccuracyPresetSetsItsKnobsUnderTheUsersFields) {
   EXPECT_EQ(own.contact.kn, 3e4);
   ASSERT_TRUE(own.integrator.dt.has_value());  // dt replaces the preset's steps_per_contact
   EXPECT_FALSE(own.integrator.auto_steps);
+  // The standard preset stops solid runs early too (docs/ACCURACY.md: f_c moved by +0.00 %).
+  const Scene standard = test::scene_with({{"accuracy", "standard"}});
+  EXPECT_EQ(standard.contact.kn, 1e5);
+  EXPECT_EQ(standard.run.measured_cycles, 5);
+  EXPECT_TRUE(standard.run.stop_when_solid);
   const Scene paper = test::scene_with({{"accuracy", "paper"}});
   EXPECT_EQ(paper.contact.kn, 1e6);
   EXPECT_EQ(paper.integrator.kind, IntegratorKind::gear5);

@@ -38,8 +38,8 @@ std::vector<AccuracyPreset> build() {
        patch_of({1e4, "verlet", 1, 3, true}), 0.03, {}},
       {"standard",
        "results to quote with their error bars: springs 10x softer than the paper's, velocity "
-       "Verlet, 1 + 5 cycles, every run to its end",
-       patch_of({1e5, "verlet", 1, 5, false}), 0.02, {}},
+       "Verlet, 1 + 5 cycles, solid runs stopped early",
+       patch_of({1e5, "verlet", 1, 5, true}), 0.02, {}},
       {"paper",
        "the paper's own settings: k_n = 1e6 N/m, Gear predictor-corrector, 5 + 10 cycles, "
        "every run to its end",

@@ -32,6 +32,13 @@ def test_paper_is_the_papers_own_settings(doc):
     assert knobs["run"]["measured_cycles"] == 10, knobs
 
 
+def test_quick_and_standard_stop_solid_runs_early_paper_runs_each_to_its_end(doc):
+    stops = {p["name"]: p["knobs"]["run"]["stop_when_solid"] for p in doc["presets"]}
+    assert stops == {"quick": True, "standard": True, "paper": False}, stops
+    standard = doc["presets"][1]
+    assert "solid runs stopped early" in standard["description"], standard["description"]
+
+
 def test_each_preset_has_its_one_line_summary(doc):
     for p in doc["presets"]:
         assert p["summary"].startswith(p["name"] + ": "), p["summary"]
