@@ -119,7 +119,8 @@ std::vector<FrequencySuggestion> next_frequencies(const CriticalFrequency& r,
           {f, 0.0, "every point above onset: one point below the root brackets f_c"}};
       measured.push_back(f);
       const double hi = std::min(range.f_high, root * (1.0 + range.epsilon_max));
-      for (auto& s : sigma_reducing(r, measured, r.below, hi, count - 1, sp, sigma_root))
+      const double lo = std::max(r.below, root * (1.0 + range.epsilon_min));
+      for (auto& s : sigma_reducing(r, measured, lo, hi, count - 1, sp, sigma_root))
         out.push_back(std::move(s));
       return out;
     }
@@ -131,7 +132,8 @@ std::vector<FrequencySuggestion> next_frequencies(const CriticalFrequency& r,
   // line grows from the top down and stops at the first point that fails), so it would add
   // one more solid or creeping point and nothing to σ(f_c).
   const double last_out = r.series.points[size_t(std::max(0, r.first_above_onset - 1))].f;
-  const double lo = std::max({range.f_low, r.fc.value + 2.0 * r.sigma_total, last_out * (1 + sp)});
+  const double lo = std::max({range.f_low, r.fc.value + 2.0 * r.sigma_total,
+                              r.fc.value * (1.0 + range.epsilon_min), last_out * (1 + sp)});
   const double hi = std::min(range.f_high, r.fc.value * (1.0 + range.epsilon_max));
   return sigma_reducing(r, measured, lo, hi, count, sp, r.fc.sigma);
 }

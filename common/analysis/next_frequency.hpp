@@ -21,6 +21,7 @@ struct FrequencySuggestion {
 
 struct SearchRange {
   double f_low = 0, f_high = 0;  // Hz: never suggest outside
+  double epsilon_min = 0.0;      // and from f_c (1 + ε_min) (the rounded onset lies below)
   double epsilon_max = 3.0;      // the line holds up to f_c (1 + ε_max)
   double min_spacing = 0.01;     // relative: never within this of a measured frequency
 };

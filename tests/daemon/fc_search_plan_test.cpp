@@ -28,13 +28,14 @@ double quick_ratio_high() {
   return (1.435 + 2 * 0.012) / f0_at(0.03);
 }
 
-// T_gran as the quick preset measured it at 3 cm (docs/VALIDATION.md's search): a line above
-// onset, rounded over ~4 % of f_c around it (the point at ε = 0.05 lay 20 % above the line), a
-// creeping level below, error bars of 0.4 % of slope × f_c. In units of slope × f_c.
+// T_gran as the quick preset's searches measured it at 3 cm: a line above onset, rounded
+// near it (a softplus, 4 % of slope × f_c above the line at f_c, 1 σ at ε = 0.16), a creeping
+// level below (0.8 %, as at 0.95 f0), error bars of 0.4 % of slope × f_c (2-4e-12 J against
+// 3.6e-10 J/Hz × 1.45 Hz). In units of slope × f_c.
 struct Layer {
   double fc;
   double at(double f) const {
-    const double w = 0.042 * fc;
+    const double w = 0.06 * fc;
     const double x = (f - fc) / w;
     return w / fc * (x > 30 ? x : std::log1p(std::exp(x))) + 0.008;
   }
@@ -81,8 +82,9 @@ TEST(FcSearchPlan, FirstBatchHasOnePointBelowTheEstimateAt3cm) {
 }
 
 // At every amplitude of the paper, for every f_c the quick preset measured: exactly one point
-// below f_c, and every other on the linear branch, above the rounded onset (ε ≥ 0.1) and
-// below where the quick preset's T_gran leaves the line (ε = 1.3 lay 4 % below it).
+// below f_c, and every other on the linear branch: above the rounded onset (the quick preset's
+// line begins at ε = 0.24; the point at ε = 0.16 lay 13 σ above it) and below where T_gran
+// leaves the line (at ε = 1.3 it lay 4 % below it).
 TEST(FcSearchPlan, FirstBatchBracketsTheQuickPresetsFcFromHalfACentimetreTo9cm) {
   ASSERT_LT(quick_ratio_low(), quick_ratio_high());
   for (double a : {0.005, 0.01, 0.02, 0.03, 0.05, 0.07, 0.09}) {
@@ -95,7 +97,7 @@ TEST(FcSearchPlan, FirstBatchBracketsTheQuickPresetsFcFromHalfACentimetreTo9cm) 
       for (double x : f) {
         if (x < fc) ++below;
         const double eps = x / fc - 1;
-        if (eps >= 0.1 && eps <= 1.0) ++on_line;
+        if (eps >= 0.2 && eps <= 1.0) ++on_line;
       }
       EXPECT_EQ(below, 1) << "A0 = " << a << " m, f_c = " << fc << " Hz";
       EXPECT_EQ(on_line, int(f.size()) - 1) << "A0 = " << a << " m, f_c = " << fc << " Hz";
@@ -130,6 +132,22 @@ TEST(FcSearchPlan, ConvergedFirstBatchGoesOnToExponentPointsAboveFc) {
   EXPECT_EQ(step.purpose, RunPurpose::exponent);
   ASSERT_FALSE(step.frequencies.empty());
   for (double x : step.frequencies) EXPECT_GT(x, layer.fc);
+}
+
+// Refining: the batch goes where σ(f_c) shrinks most, but only where T_gran is a line,
+// ε = 0.2-1 (below, the rounded onset; above, T_gran falls below the line).
+TEST(FcSearchPlan, RefiningBatchStaysOnTheLinearBranch) {
+  const double f0 = f0_at(0.03);
+  const Layer layer{1.1 * f0};
+  const FcSearchStep step =
+      next_fc_search_step(search_request(0.001), runs_of(layer, initial_frequencies(f0)), 4);
+  ASSERT_FALSE(step.converged);
+  ASSERT_EQ(step.frequencies.size(), 4u) << step.message;
+  EXPECT_EQ(step.purpose, RunPurpose::search);
+  for (double x : step.frequencies) {
+    EXPECT_GE(x, 1.2 * 0.99 * layer.fc) << step.message;
+    EXPECT_LE(x, 2.0 * 1.01 * layer.fc) << step.message;
+  }
 }
 
 // When the bracketing run failed, every point left is on the line: the next batch adds one

@@ -52,11 +52,12 @@ std::vector<double> initial_frequencies(double f0) {
   // 0.95 f0 no grain of the bottom layer can leave its pocket (a 2 % margin), and the measured
   // f_c (1.07-1.13 f0, docs/VALIDATION.md and docs/ACCURACY.md) lies 12-18 % above it.
   std::vector<double> f{0.95 * f0};
-  // Seven points spread evenly over the rising branch, where T_gran is a line: from 1.3 f0
-  // (ε ≥ 0.15, above the rounded onset, which lifts T_gran above the line up to ε ~ 0.1) to
-  // 2.0 f0 (ε ≤ 0.87: at ε = 1.3 the quick preset's T_gran already lies 4 % below the line).
-  // 1 + 7 runs: a multiple of 1, 2, 4 or 8 workers.
-  for (int i = 0; i < 7; ++i) f.push_back((1.3 + 0.7 * i / 6.0) * f0);
+  // Seven points spread evenly over the rising branch, where T_gran is a line: from 1.4 f0
+  // (ε ≥ 0.24) to 2.0 f0 (ε ≤ 0.88). The quick preset's 23 runs at 3 cm (0.8-4.5 f0) put the
+  // line's lowest point at 1.39 f0: below it the rounded onset lifts T_gran above the line
+  // (at 1.3 f0 by 13 σ); at 2.56 f0 T_gran lies 4 % below it. 1 + 7 runs: whole batches for
+  // 1, 2, 4 or 8 workers.
+  for (int i = 0; i < 7; ++i) f.push_back((1.4 + 0.1 * i) * f0);
   return f;
 }
 
@@ -115,8 +116,10 @@ FcSearchStep next_fc_search_step(const JobRequest& req, const std::vector<RunRec
   // one more solid point, and the fit needs only one.
   range.f_low = std::max(lo / 3, solid);
   range.f_high = hi * 3;
-  // The line holds to ε ~ 1: the quick preset's T_gran at ε = 1.3 lies 4 % (13 σ) below the
-  // line through ε = 0.13-0.8 (A0 = 3 cm), and a search point up there would start the line.
+  // The line holds over ε ~ 0.2-1 (the first batch's comment): a point below would lie above
+  // it and end it, one above would start it low (the quick preset's T_gran at ε = 1.3 lies
+  // 4 %, 13 σ, below the line through ε = 0.24-0.8 at 3 cm).
+  range.epsilon_min = 0.2;
   range.epsilon_max = 1.0;
   const auto suggestions = next_frequencies(cf, range, std::min(batch, remaining));
   for (const auto& s : suggestions)
