@@ -37,6 +37,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/python_checks.cmake)
 granlab_python_checks(granlab_sim_cli cli/granlab_sim_cli_test.py)
 granlab_python_checks(granlab_analyze_cli cli/granlab_analyze_cli_test.py)
 granlab_python_checks(granlab_presets_cli cli/granlab_presets_cli_test.py)
+granlab_python_checks(search_breakdown cli/search_breakdown_test.py TIMEOUT 900)
 
 # The hard-case matrix (docs/stability.md): each case a named test asserting bounds.
 add_executable(granlab_hard_case_tests
@@ -58,6 +59,7 @@ add_executable(granlabd_tests
   daemon/enum_names_test.cpp
   daemon/problem_response_test.cpp
   daemon/job_service_test.cpp
+  daemon/fc_search_plan_test.cpp
   daemon/long_poll_test.cpp
   daemon/settle_once_test.cpp)
 target_link_libraries(granlabd_tests PRIVATE granlabd_http GTest::gtest_main granlab_flags)
