@@ -125,6 +125,7 @@ class ContactForceKernel final : public ForceKernel {
     const double length = nl.length();
     const std::size_t first = nl.pair_start[begin], last = nl.pair_start[end];
     const Pair* coef = pair_coefficients(s, nl);
+    const Operands o = operands(s);
     // One flat loop: a branch-free contacts-first split measured slower (docs/PERFORMANCE.md).
     for (std::size_t k = first; k < last; ++k) {
       const std::uint32_t i = pi[k], j = pj[k];
@@ -138,7 +139,7 @@ class ContactForceKernel final : public ForceKernel {
       const double d2 = dx * dx + dy * dy;
       if (d2 < rs * rs) {
         ++contacts;
-        grain_contact(s, i, j, dx, dy, d2, rs, coef[k], excess);
+        grain_contact(o, i, j, dx, dy, d2, rs, coef[k], excess);
       }
     }
     if constexpr (Bottom != BottomKind::none && Part != Split::lower)
@@ -162,24 +163,41 @@ class ContactForceKernel final : public ForceKernel {
     return pair_coef_.data();
   }
 
-  void grain_contact(GrainState& s, std::uint32_t i, std::uint32_t j, double dx, double dy,
+  // What a contact reads and writes, as plain pointers and constants taken once per call:
+  // through the GrainState and `this` the compiler must reload every array's address and
+  // every constant after each store to `pushed` (a byte store may alias anything).
+  struct Operands {
+    const double *radius, *vx, *vy, *w;
+    double *fx, *fy, *torque;
+    std::uint8_t* pushed;
+    const Pair* wall;  // each grain's coefficients against the bottom
+    typename Law::Params law;
+    double limit, mu, mu_wall, gamma_s;
+  };
+  Operands operands(GrainState& s) const {
+    return {s.radius.data(), s.vx.data(), s.vy.data(), s.w.data(), s.fx.data(), s.fy.data(),
+            s.torque.data(), s.pushed.data(), wall_.data(), law_, p_.overlap_limit, p_.mu, p_.mu_wall,
+            p_.gamma_s};
+  }
+
+  void grain_contact(const Operands& s, std::uint32_t i, std::uint32_t j, double dx, double dy,
                      double d2, double rs, const Pair& coef, double& excess) const {
     const double dist = std::sqrt(d2);
     const double inv_dist = 1.0 / dist;
     const double nx = dx * inv_dist, ny = dy * inv_dist;
     const double overlap = rs - dist;
     const double ri = s.radius[i], rj = s.radius[j];
-    excess = std::max(excess, overlap - p_.overlap_limit * std::min(ri, rj));
+    excess = std::max(excess, overlap - s.limit * std::min(ri, rj));
     const double dvx = s.vx[i] - s.vx[j], dvy = s.vy[i] - s.vy[j];
     const double vn = dvx * nx + dvy * ny;
-    double fn = Law::normal(law_, overlap, vn, coef);
+    double fn = Law::normal(s.law, overlap, vn, coef);
     if constexpr (Clip) fn = std::max(fn, 0.0);
     double cx = fn * nx, cy = fn * ny;
     if constexpr (FrictionGrain) {
       // s = z x n; the contact-point velocity includes the spins: docs/model.md#tangential-force.
       double vs = -dvx * ny + dvy * nx;
       if constexpr (Rotation) vs -= ri * s.w[i] + rj * s.w[j];
-      const double ft = Law::tangential(vs, fn, p_.mu, p_.gamma_s);
+      const double ft = Law::tangential(vs, fn, s.mu, s.gamma_s);
       cx -= ft * ny;
       cy += ft * nx;
       if constexpr (Rotation) {
@@ -199,6 +217,7 @@ class ContactForceKernel final : public ForceKernel {
   std::int64_t bottom_contacts(GrainState& s, const NeighborList& nl, std::size_t first,
                                std::size_t last, double& excess) const {
     std::int64_t contacts = 0;
+    const Operands o = operands(s);
     const std::uint32_t* bi = nl.bottom_i.data();
     const double* x = s.x.data();
     const double* y = s.y.data();
@@ -215,7 +234,7 @@ class ContactForceKernel final : public ForceKernel {
           ++contacts;
           const double dist = std::sqrt(d2);
           const double inv_dist = 1.0 / dist;
-          wall_contact(s, i, dx * inv_dist, dy * inv_dist, reach - dist, std::min(r[i], rb),
+          wall_contact(o, i, dx * inv_dist, dy * inv_dist, reach - dist, std::min(r[i], rb),
                        excess);
         }
       }
@@ -224,24 +243,24 @@ class ContactForceKernel final : public ForceKernel {
         const std::uint32_t i = bi[k];
         if (y[i] < r[i]) {
           ++contacts;
-          wall_contact(s, i, 0.0, 1.0, r[i] - y[i], r[i], excess);
+          wall_contact(o, i, 0.0, 1.0, r[i] - y[i], r[i], excess);
         }
       }
     }
     return contacts;
   }
 
-  void wall_contact(GrainState& s, std::size_t i, double nx, double ny, double overlap,
+  void wall_contact(const Operands& s, std::size_t i, double nx, double ny, double overlap,
                     double r_small, double& excess) const {
-    excess = std::max(excess, overlap - p_.overlap_limit * r_small);
+    excess = std::max(excess, overlap - s.limit * r_small);
     const double vn = s.vx[i] * nx + s.vy[i] * ny;
-    double fn = Law::normal(law_, overlap, vn, wall_[i]);
+    double fn = Law::normal(s.law, overlap, vn, s.wall[i]);
     if constexpr (Clip) fn = std::max(fn, 0.0);
     double cx = fn * nx, cy = fn * ny;
     if constexpr (FrictionBottom) {
       double vs = -s.vx[i] * ny + s.vy[i] * nx;
       if constexpr (Rotation) vs -= s.radius[i] * s.w[i];
-      const double ft = Law::tangential(vs, fn, p_.mu_wall, p_.gamma_s);
+      const double ft = Law::tangential(vs, fn, s.mu_wall, s.gamma_s);
       cx -= ft * ny;
       cy += ft * nx;
       if constexpr (Rotation) s.torque[i] -= s.radius[i] * ft;
