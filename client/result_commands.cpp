@@ -86,6 +86,9 @@ void print_result(const nlohmann::json& r, const nlohmann::json& job) {
   if (c.value("solid_stops", 0) > 0)
     std::printf("        %d solid runs ended early (run.stop_when_solid)\n",
                 c["solid_stops"].get<int>());
+  if (c.value("converged_stops", 0) > 0)
+    std::printf("        %d runs ended their measurement once converged (run.target_sigma)\n",
+                c["converged_stops"].get<int>());
   if (c.contains("shortcuts") && !c["shortcuts"].empty()) {
     std::string list;
     for (const auto& sc : c["shortcuts"])

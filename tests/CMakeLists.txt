@@ -23,6 +23,7 @@ add_executable(granlab_tests
   csv_table_test.cpp
   cycle_averages_test.cpp
   solid_stop_test.cpp
+  converged_stop_test.cpp
   final_state_test.cpp
   enum_names_test.cpp
 )

@@ -69,6 +69,15 @@ nlohmann::json to_json(const RunResult& r) {
       {"effects", to_json(r.effects)},
       {"cycles", cycles}};
   if (r.watchdog) j["watchdog"] = to_json(*r.watchdog);
+  if (r.converged_stop) {
+    const ConvergedStop& c = *r.converged_stop;
+    j["converged_stop"] = {{"measured_cycles", c.measured_cycles},
+                           {"target_sigma", c.target},
+                           {"e_kin_relative_sigma", c.e_kin_relative_sigma},
+                           {"t_gran_relative_sigma", c.t_gran_relative_sigma},
+                           {"planned_drive_steps", c.planned_drive_steps},
+                           {"drive_steps_saved", c.planned_drive_steps - r.drive_steps}};
+  }
   if (r.solid_stop) {
     const SolidStop& st = *r.solid_stop;
     j["solid_stop"] = {{"cycle", st.cycle},

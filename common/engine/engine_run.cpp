@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <numbers>
 
+#include "engine/convergence_watch.hpp"
 #include "engine/initial_state_check.hpp"
 #include "engine/measurement.hpp"
 #include "engine/simulation.hpp"
@@ -168,6 +169,7 @@ class PhaseRunner {
     const std::int64_t k = p.sample_interval;
     CycleAverager averager;
     SolidWatch solid(sc, !ctl_.drive_steps);
+    ConvergenceWatch converged(sc, !ctl_.drive_steps);
     auto emit = [&] {
       Sample s = measure(sim_.state(), sim_.contacts());
       s.step = sim_.step();
@@ -176,11 +178,12 @@ class PhaseRunner {
       sink.on_sample(s);
       averager.on_sample(s);
       solid.on_sample(s, sim_.state());
+      converged.on_sample(s, averager);
     };
     const auto t0 = std::chrono::steady_clock::now();
     emit();
     std::int64_t last_check = 0;
-    while (sim_.step() < total && !solid.stopped()) {
+    while (sim_.step() < total && !solid.stopped() && !converged.stopped()) {
       const std::int64_t next_sample = (sim_.step() / k + 1) * k;
       const std::int64_t target = std::min({total, next_sample, last_check + kCheckEvery});
       sim_.advance(target - sim_.step());
@@ -199,8 +202,13 @@ class PhaseRunner {
     // (total + 1/2) steps: a cycle that ends within half a step of the last one is complete.
     const int complete = int(std::floor((double(total) + 0.5) * p.dt * sc.drive.frequency));
     const int first = std::min(sc.run.transient_cycles, complete);
-    const int count =
+    int count =
         ctl_.drive_steps ? complete - first : std::min(sc.run.measured_cycles, complete - first);
+    if (converged.stopped()) {
+      r_.converged_stop = converged.evidence();
+      r_.converged_stop->planned_drive_steps = total;
+      count = r_.converged_stop->measured_cycles;
+    }
     r_.e_kin = averager.e_kin(first, count);
     r_.t_gran = averager.t_gran(first, count);
     if (solid.stopped()) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/convergence_watch.hpp"
 #include "engine/cycle_averages.hpp"
 #include "engine/effect_set.hpp"
 #include "engine/initial_packing.hpp"
@@ -78,6 +79,7 @@ struct RunResult {
   double drive_wall_seconds = 0;  // the driven phase alone (steps_per_second)
   std::optional<WatchdogDiagnostic> watchdog;
   std::optional<SolidStop> solid_stop;
+  std::optional<ConvergedStop> converged_stop;  // run.target_sigma ended the measurement
 };
 
 RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& control = {});

@@ -175,9 +175,9 @@ class ContactForceKernel final : public ForceKernel {
     double limit, mu, mu_wall, gamma_s;
   };
   Operands operands(GrainState& s) const {
-    return {s.radius.data(), s.vx.data(), s.vy.data(), s.w.data(), s.fx.data(), s.fy.data(),
-            s.torque.data(), s.pushed.data(), wall_.data(), law_, p_.overlap_limit, p_.mu, p_.mu_wall,
-            p_.gamma_s};
+    return {s.radius.data(),  s.vx.data(),     s.vy.data(),     s.w.data(),   s.fx.data(),
+            s.fy.data(),      s.torque.data(), s.pushed.data(), wall_.data(), law_,
+            p_.overlap_limit, p_.mu,           p_.mu_wall,      p_.gamma_s};
   }
 
   void grain_contact(const Operands& s, std::uint32_t i, std::uint32_t j, double dx, double dy,

@@ -88,6 +88,11 @@ struct RunSpec {
   // displacement over it above solid_displacement x A0 (engine_run.cpp, SolidWatch).
   bool stop_when_solid{};
   double solid_displacement{1e-3};
+  // Sequential estimation: end the measurement once E_kin's and T_gran's standard errors are
+  // both at most this fraction of their means, after kMinConvergedCycles measured cycles at
+  // least (engine_run.cpp, ConvergenceWatch); measured_cycles is then the most. Unset: every
+  // run measures measured_cycles.
+  std::optional<double> target_sigma;
 };
 
 struct SettleSpec {

@@ -139,6 +139,11 @@ Scene read_scene(const json& m, const std::string& preset, std::vector<FieldErro
     if (r.has("stop_when_solid")) r.boolean("stop_when_solid", s.run.stop_when_solid);
     if (r.has("solid_displacement"))
       r.number("solid_displacement", s.run.solid_displacement, "fraction of A0");
+    if (r.has("target_sigma")) {
+      double t = 0;
+      r.number("target_sigma", t, "relative standard error");
+      s.run.target_sigma = t;
+    }
     r.finish();
   }
   {
@@ -251,6 +256,7 @@ json scene_to_json(const Scene& s) {
     j["run"]["stop_when_solid"] = true;
     j["run"]["solid_displacement"] = s.run.solid_displacement;
   }
+  if (s.run.target_sigma) j["run"]["target_sigma"] = *s.run.target_sigma;
   j["settle"] = {{"max_time", s.settle.max_time},
                  {"kinetic_tolerance", s.settle.kinetic_tolerance}};
   j["watchdog"] = {{"max_overlap", s.watchdog.max_overlap},

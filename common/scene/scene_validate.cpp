@@ -91,6 +91,9 @@ void validate_scene(const Scene& s, std::vector<FieldError>& errors) {
   c.range("run.max_steps", s.run.max_steps, 1.0, 1e15, "steps");
   c.range("run.solid_displacement", s.run.solid_displacement, 0.0, 0.01,
           "(of A0; above 0.01 a hop to the next pocket could pass for rest)", true);
+  if (s.run.target_sigma)
+    c.range("run.target_sigma", *s.run.target_sigma, 0.0, 1.0,
+            "(a relative standard error: 0.02 ends a run's measurement at 2 %)", true);
   c.range("settle.max_time", s.settle.max_time, 0.0, 1e4, "s", true);
   c.range("settle.kinetic_tolerance", s.settle.kinetic_tolerance, 0.0, 1.0, "", true);
   c.range("watchdog.max_overlap", s.watchdog.max_overlap, 0.0, 1.0,

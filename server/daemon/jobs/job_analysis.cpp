@@ -49,12 +49,13 @@ AmplitudeAnalysis analyze_amplitude(const std::vector<RunRecord>& runs, double a
 
 nlohmann::json job_cost(const std::vector<RunRecord>& runs, int grains) {
   double cpu = 0, first = INFINITY, last = -INFINITY;
-  std::int64_t steps = 0, cached = 0, solid_stops = 0;
+  std::int64_t steps = 0, cached = 0, solid_stops = 0, converged_stops = 0;
   for (const RunRecord& r : runs) {
     cpu += r.cpu_seconds;
     steps += r.steps;
     if (r.cached_from) ++cached;
     if (r.summary.is_object() && r.summary.contains("solid_stop")) ++solid_stops;
+    if (r.summary.is_object() && r.summary.contains("converged_stop")) ++converged_stops;
     if (std::isfinite(r.started_seconds)) first = std::min(first, r.started_seconds);
     if (std::isfinite(r.finished_seconds)) last = std::max(last, r.finished_seconds);
   }
@@ -64,7 +65,8 @@ nlohmann::json job_cost(const std::vector<RunRecord>& runs, int grains) {
           {"grain_steps", double(steps) * grains},
           {"runs", runs.size()},
           {"cached_runs", cached},
-          {"solid_stops", solid_stops}};
+          {"solid_stops", solid_stops},
+          {"converged_stops", converged_stops}};
 }
 
 nlohmann::json job_result(JobKind kind, const Scene& scene, const std::vector<RunRecord>& runs) {

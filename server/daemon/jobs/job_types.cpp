@@ -35,6 +35,8 @@ nlohmann::json run_cost(const RunRecord& r) {
   }
   if (r.summary.is_object() && r.summary.contains("solid_stop"))
     c["solid_stop"] = r.summary["solid_stop"];
+  if (r.summary.is_object() && r.summary.contains("converged_stop"))
+    c["converged_stop"] = r.summary["converged_stop"];
   return c;
 }
 
