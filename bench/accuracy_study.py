@@ -64,7 +64,25 @@ SUBMITTED = [
 # From the base runs, measured over 10 cycles: prefixes, thinned samples, fewer points.
 DERIVED = [("cycles averaged", c, c == 10) for c in (3, 5, 10)] + \
           [("samples per cycle", s, s == 100) for s in (100, 25, 10)] + \
-          [("frequency points", p, p == 8) for p in (8, 6, 4)]
+          [("frequency points", p, p == 8) for p in (8, 6, 4)] + \
+          [("sequential stop", t, t == "off") for t in ("off", 0.05, 0.02, 0.01)]
+# The least number of measured cycles run.target_sigma judges (engine/convergence_watch.hpp).
+MIN_CONVERGED_CYCLES = 3
+
+
+def converged_cycles(cycles, target, first, most):
+    """How many measured cycles a run with run.target_sigma = target averages: the first count
+    from MIN_CONVERGED_CYCLES on whose E_kin and T_gran standard errors are both within the
+    target, else `most` (the engine's rule; its stopped run is this run's prefix, bit for bit)."""
+    for count in range(MIN_CONVERGED_CYCLES, most):
+        cyc = [c for c in cycles if first <= c["cycle"] < first + count]
+        rel = []
+        for key in ("e_kin", "t_gran"):
+            mean, sigma = estimate([c[key] for c in cyc])
+            rel.append(sigma / abs(mean) if mean else math.inf)
+        if all(x <= target for x in rel):  # a NaN sigma never stops, as in the engine
+            return count
+    return most
 
 
 class Study:
@@ -193,6 +211,20 @@ def derived_rows(study, base_runs):
                          for _, v in sorted(per.items())]
                 pts.append(point(r["frequency"], estimate([m[0] for m in means]),
                                  estimate([m[1] for m in means])))
+        elif knob == "sequential stop":  # at most the base setting's MEASURED cycles
+            used = {}
+            for r in runs:
+                n = MEASURED if value == "off" else converged_cycles(
+                    r["summary"]["cycles"], value, first, MEASURED)
+                used[r["id"]] = n
+                cyc = [c for c in r["summary"]["cycles"] if first <= c["cycle"] < first + n]
+                pts.append(point(r["frequency"], estimate([c["e_kin"] for c in cyc]),
+                                 estimate([c["t_gran"] for c in cyc])))
+
+            def frac(r, used=used):
+                s = r["summary"]
+                return (s["settle_steps"] + s["drive_steps"] * (first + used[r["id"]]) /
+                        (first + 10)) / s["steps"]
         else:  # frequency points: every other one (4), or without the two highest (6)
             keep = EXPONENT_POINTS + (GRID if value == 8 else (GRID[:6] if value == 6 else GRID[0::2]))
             runs = [r for r in base_runs if r["frequency"] in keep]
@@ -201,6 +233,17 @@ def derived_rows(study, base_runs):
                      **study.analyse(pts), "cost": cost(runs, frac),
                      **e_kin_at(pts)})
     return rows
+
+
+def print_derived(rows):
+    print("| knob | value | f_c (Hz) | λ(E_kin) | λ(T_gran) | CPU (s) |")
+    print("|---|---|---:|---:|---:|---:|")
+    for r in rows:
+        lam = [f"{r[k]['value']:.3f} ± {r[k]['sigma']:.3f}" if r.get(k) else "—"
+               for k in ("lambda_e", "lambda_t")]
+        fc = f"{r['fc']:.4f} ± {r['fc_sigma']:.4f}" if r.get("fc") else "—"
+        print(f"| {r['knob']} | {r['value']} | {fc} | {lam[0]} | {lam[1]} | "
+              f"{r['cost']['cpu_seconds']:.0f} |")
 
 
 def e_kin_at(pts, f=GRID[5]):
@@ -233,6 +276,9 @@ def main():
     ap.add_argument("--out", default=os.path.join(here, "..", "docs"))
     ap.add_argument("--workers", type=int, default=os.cpu_count())
     ap.add_argument("--port", type=int, help="use the granlabd already listening on this port")
+    ap.add_argument("--derived-only", action="store_true",
+                    help="the base runs and the settings derived from them only, as a table on "
+                         "standard output (no files written)")
     ap.add_argument("--smoke", action="store_true",
                     help="the plumbing only: 60 grains, 3 frequencies, 3 settings (~2 min)")
     a = ap.parse_args()
@@ -253,10 +299,14 @@ def main():
     try:
         base_job = study.sweeps(patched({"run": {"measured_cycles": 10}}))
         # The base setting itself (patch {}) is the base runs' first 1 + 5 cycles.
-        jobs = [(knob, value, best, study.sweeps(patched(p)) if p else None)
-                for knob, value, p, best in SUBMITTED]
+        jobs = [] if a.derived_only else [
+            (knob, value, best, study.sweeps(patched(p)) if p else None)
+            for knob, value, p, best in SUBMITTED]
         base_runs = study.runs(base_job)
         rows = derived_rows(study, base_runs)
+        if a.derived_only:
+            print_derived(rows)
+            return
         base5 = next(r for r in rows if r["knob"] == "cycles averaged" and r["value"] == "5")
         print(f"base done after {time.time() - t0:.0f} s", flush=True)
         for knob, value, best, job in jobs:

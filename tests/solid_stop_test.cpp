@@ -1,5 +1,6 @@
 // The early stop of solid runs (run.stop_when_solid): a layer below onset ends after the
-// first cycle without relative motion, with its evidence; a fluid layer runs all its cycles;
+// first period-long window without relative motion, with its evidence; a fluid layer runs all
+// its cycles;
 // and the stop changes nothing but the number of cycles (the same samples up to the stop).
 #include <gtest/gtest.h>
 
@@ -59,14 +60,36 @@ TEST(SolidStop, BelowOnsetStopsAfterTheFirstQuietCycleWithItsEvidence) {
   // The full run agrees: its measured cycles average no more than the solid cycle's bound.
   EXPECT_LE(full.e_kin.value, st.e_kin_max);
   EXPECT_LE(full.t_gran.value, st.t_gran_max);
-  std::printf("[ figures ] stop after cycle %d: %lld of %lld drive steps; largest move %.3g m "
-              "(threshold %.3g m); E_kin %.3g J (full run %.3g +- %.2g J)\n",
-              st.cycle, (long long)stopped.drive_steps, (long long)full.drive_steps,
-              st.largest_move, st.threshold, stopped.e_kin.value, full.e_kin.value,
-              full.e_kin.sigma);
+  std::printf(
+      "[ figures ] stop after the window from period %.2g: %lld of %lld drive steps; largest move "
+      "%.3g m "
+      "(threshold %.3g m); E_kin %.3g J (full run %.3g +- %.2g J)\n",
+      st.window_start, (long long)stopped.drive_steps, (long long)full.drive_steps, st.largest_move,
+      st.threshold, stopped.e_kin.value, full.e_kin.value, full.e_kin.sigma);
   const nlohmann::json j = to_json(stopped);
   EXPECT_EQ(j["solid_stop"]["cycle"], st.cycle);
   EXPECT_EQ(j["solid_stop"]["drive_steps_saved"], full.drive_steps - stopped.drive_steps);
+}
+
+TEST(SolidStop, TheQuietWindowIsOnePeriodFromAQuarterPeriodMark) {
+  // Windows start every quarter period: the run ends one period after the quiet window's
+  // start (at its next sample), which a test aligned on whole cycles could only reach later.
+  Collect sink;
+  const RunResult stopped = run_scene(layer_at(3.0, true), sink);
+  ASSERT_TRUE(stopped.solid_stop.has_value());
+  const SolidStop& st = *stopped.solid_stop;
+  EXPECT_EQ(st.window_start * 4, std::floor(st.window_start * 4));
+  EXPECT_EQ(st.cycle, int(std::floor(st.window_start)));
+  const double period_steps = 1.0 / (3.0 * stopped.params.dt);
+  const double end = (st.window_start + 1.0) * period_steps;
+  EXPECT_GE(double(stopped.drive_steps), end - 1.0);
+  EXPECT_LE(double(stopped.drive_steps), end + double(stopped.params.sample_interval) + 1.0);
+  EXPECT_LT(st.largest_move, st.threshold);
+  EXPECT_LE(st.e_kin_mean, st.e_kin_max);
+  EXPECT_EQ(stopped.e_kin.value, st.e_kin_mean);
+  EXPECT_EQ(stopped.t_gran.sigma, st.t_gran_max);
+  std::printf("[ figures ] 3 Hz: quiet window from period %.2g, %lld drive steps\n",
+              st.window_start, (long long)stopped.drive_steps);
 }
 
 TEST(SolidStop, AFluidLayerRunsEveryCycle) {

@@ -81,6 +81,7 @@ nlohmann::json to_json(const RunResult& r) {
   if (r.solid_stop) {
     const SolidStop& st = *r.solid_stop;
     j["solid_stop"] = {{"cycle", st.cycle},
+                       {"window_start", st.window_start},
                        {"largest_move", st.largest_move},
                        {"threshold", st.threshold},
                        {"e_kin_max", st.e_kin_max},

@@ -11,6 +11,7 @@
 #include "engine/initial_state_check.hpp"
 #include "engine/measurement.hpp"
 #include "engine/simulation.hpp"
+#include "engine/solid_watch.hpp"
 
 namespace granlab {
 
@@ -27,71 +28,6 @@ double cpu_now() {
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
-
-// The early stop of solid runs. A cycle is solid when no grain's centre moved by more than
-// run.solid_displacement x A0 between its first sample and the next cycle's first sample:
-// a solid layer only sways and rocks in place, and returns every cycle; one hop to the
-// next pocket of the glued row is 0.14 mm, ~5x the default's 30 um at A0 = 3 cm. The
-// first cycle starts with the container's kick, so the earliest stop is after the second.
-class SolidWatch {
- public:
-  SolidWatch(const Scene& sc, bool allowed)
-      : on_(allowed && sc.run.stop_when_solid && sc.drive.kind != DriveKind::none),
-        threshold_(sc.run.solid_displacement * sc.drive.amplitude),
-        length_(sc.channel.length) {}
-
-  // Called with every sample, in order; a new cycle index closes the previous cycle.
-  void on_sample(const Sample& smp, const GrainState& s) {
-    if (!on_ || stopped_) return;
-    if (smp.cycle != cycle_ || !started_) {
-      if (started_) {
-        moved_ = largest_move(s);
-        if (cycle_ >= 1 && moved_ < threshold_) {
-          stopped_ = true;
-          return;
-        }
-      }
-      started_ = true;
-      cycle_ = smp.cycle;
-      x0_ = s.x;
-      y0_ = s.y;
-      e_max_ = t_max_ = 0;
-    }
-    e_max_ = std::max(e_max_, smp.e_kin);
-    t_max_ = std::max(t_max_, smp.t_gran);
-  }
-
-  bool stopped() const { return stopped_; }
-  SolidStop evidence() const {
-    SolidStop st;
-    st.cycle = cycle_;
-    st.largest_move = moved_;
-    st.threshold = threshold_;
-    st.e_kin_max = e_max_;
-    st.t_gran_max = t_max_;
-    return st;
-  }
-
- private:
-  // x is unwrapped between neighbour-list builds and wrapped at them: nearest image.
-  double largest_move(const GrainState& s) const {
-    double m2 = 0;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      double dx = s.x[i] - x0_[i];
-      dx -= length_ * std::round(dx / length_);
-      const double dy = s.y[i] - y0_[i];
-      m2 = std::max(m2, dx * dx + dy * dy);
-    }
-    return std::sqrt(m2);
-  }
-
-  bool on_;
-  double threshold_, length_;
-  bool started_ = false, stopped_ = false;
-  int cycle_ = 0;
-  std::vector<double> x0_, y0_;
-  double moved_ = 0, e_max_ = 0, t_max_ = 0;
-};
 
 class PhaseRunner {
  public:
@@ -212,14 +148,12 @@ class PhaseRunner {
     r_.e_kin = averager.e_kin(first, count);
     r_.t_gran = averager.t_gran(first, count);
     if (solid.stopped()) {
-      // E_kin ~ T_gran ~ 0: the solid cycle's own means. A cycle like it cannot average
+      // E_kin ~ T_gran ~ 0: the quiet period's own means. A period like it cannot average
       // more than its largest sample, which is therefore the error bar.
       SolidStop st = solid.evidence();
       st.planned_drive_steps = total;
-      r_.e_kin = averager.e_kin(st.cycle, 1);
-      r_.t_gran = averager.t_gran(st.cycle, 1);
-      r_.e_kin.sigma = st.e_kin_max;
-      r_.t_gran.sigma = st.t_gran_max;
+      r_.e_kin = Estimate{st.e_kin_mean, st.e_kin_max, 1};
+      r_.t_gran = Estimate{st.t_gran_mean, st.t_gran_max, 1};
       r_.solid_stop = st;
     }
     if (ctl_.on_finished) ctl_.on_finished(in_lab_frame(sim_.state(), sc, sim_.time()));

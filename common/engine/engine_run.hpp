@@ -18,6 +18,7 @@
 #include "engine/run_parameters.hpp"
 #include "engine/sample.hpp"
 #include "engine/simulation.hpp"
+#include "engine/solid_watch.hpp"
 #include "engine/watchdog.hpp"
 #include "scene/scene.hpp"
 
@@ -55,15 +56,6 @@ struct EnumNames<RunStatus> {
   static constexpr std::array table{std::pair{RunStatus::completed, "completed"},
                                     std::pair{RunStatus::cancelled, "cancelled"},
                                     std::pair{RunStatus::watchdog, "stopped_by_watchdog"}};
-};
-
-// Why a run with run.stop_when_solid ended before its planned cycles: the evidence.
-struct SolidStop {
-  int cycle = 0;            // the drive cycle that showed no relative motion
-  double largest_move = 0;  // m: the largest net displacement of a grain over it
-  double threshold = 0;     // m: run.solid_displacement x A0
-  double e_kin_max = 0, t_gran_max = 0;  // J per grain: the largest samples in that cycle
-  std::int64_t planned_drive_steps = 0;
 };
 
 struct RunResult {
