@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/convergence_watch.hpp"
 #include "engine/cycle_averages.hpp"
 #include "engine/effect_set.hpp"
 #include "engine/initial_packing.hpp"
@@ -18,6 +19,7 @@
 #include "engine/sample.hpp"
 #include "engine/settled_layer.hpp"
 #include "engine/simulation.hpp"
+#include "engine/solid_watch.hpp"
 #include "engine/watchdog.hpp"
 #include "scene/scene.hpp"
 
@@ -66,15 +68,6 @@ struct EnumNames<RunStatus> {
                                     std::pair{RunStatus::watchdog, "stopped_by_watchdog"}};
 };
 
-// Why a run with run.stop_when_solid ended before its planned cycles: the evidence.
-struct SolidStop {
-  int cycle = 0;            // the drive cycle that showed no relative motion
-  double largest_move = 0;  // m: the largest net displacement of a grain over it
-  double threshold = 0;     // m: run.solid_displacement x A0
-  double e_kin_max = 0, t_gran_max = 0;  // J per grain: the largest samples in that cycle
-  std::int64_t planned_drive_steps = 0;
-};
-
 // Thread CPU and steps of one phase of a run.
 struct PhaseCost {
   std::int64_t steps = 0;
@@ -105,6 +98,7 @@ struct RunResult {
   // the first measured cycle) and the measured cycles. cpu_seconds has the setup too (the
   // packing, dt calibration, the kernel).
   PhaseCost settle_phase, transient_phase, measured_phase;
+  std::optional<ConvergedStop> converged_stop;  // run.target_sigma ended the measurement
 };
 
 RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& control = {});
