@@ -30,7 +30,7 @@ double quick_ratio_high() {
 
 // T_gran as the quick preset's searches measured it at 3 cm: a line above onset, rounded
 // near it (a softplus, 4 % of slope × f_c above the line at f_c, 1 σ at ε = 0.16), a creeping
-// level below (0.8 %, as at 0.95 f0), error bars of 0.4 % of slope × f_c (2-4e-12 J against
+// level below (0.8 %, as creeping at 0.9 f0), error bars of 0.4 % of slope × f_c (2-4e-12 J against
 // 3.6e-10 J/Hz × 1.45 Hz). In units of slope × f_c.
 struct Layer {
   double fc;

@@ -47,11 +47,12 @@ double force_balance_frequency(const Scene& s, double amplitude) {
 std::vector<double> initial_frequencies(double f0) {
   // The line's estimator needs one point that does not join it; every point below onset costs
   // the most (a run's steps go as 1/f, and a dense layer steps slowest), so there is one, at
-  // 0.95 f0. f0 is the balance for the mean grain; the paper's largest grains (d = 0.60 mm,
-  // sin Θ = d_w/(d + d_w)) sit in shallower pockets and can leave them from 0.97 f0, so at
-  // 0.95 f0 no grain of the bottom layer can leave its pocket (a 2 % margin), and the measured
-  // f_c (1.07-1.13 f0, docs/VALIDATION.md and docs/ACCURACY.md) lies 12-18 % above it.
-  std::vector<double> f{0.95 * f0};
+  // 0.8 f0, where the layer is solid and run.stop_when_solid ends it after 1.25-2 periods.
+  // Just below f0 it would not end early: the bottom layer is locked (the largest grains,
+  // d = 0.60 mm, can leave their shallower pockets from 0.97 f0) but the top layer creeps
+  // over it. At 3 cm, k_n = 1e4, 1 + 5 cycles: 0.8 f0 stopped as solid after 1.25 periods
+  // (10.2e6 of 27.1e6 steps), 0.9 f0 crept (T_gran 1.8e-12 J) through all 6 cycles.
+  std::vector<double> f{0.8 * f0};
   // Seven points spread evenly over the rising branch, where T_gran is a line: from 1.4 f0
   // (ε ≥ 0.24) to 2.0 f0 (ε ≤ 0.88). The quick preset's 23 runs at 3 cm (0.8-4.5 f0) put the
   // line's lowest point at 1.39 f0: below it the rounded onset lifts T_gran above the line
