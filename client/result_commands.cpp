@@ -93,7 +93,8 @@ void print_result(const nlohmann::json& r, const nlohmann::json& job) {
     std::string list;
     for (const auto& sc : c["shortcuts"])
       list += (list.empty() ? "" : ", ") + sc["knob"].get<std::string>() + " " +
-              sc["value"].dump() + " (paper " + sc["paper"].dump() + ")";
+              sc["value"].dump() +
+              (sc["paper"].is_null() ? " (the paper: off)" : " (paper " + sc["paper"].dump() + ")");
     std::cout << "  shortcuts against the paper's settings: " << list << "\n";
   }
   if (r.contains("accuracy"))

@@ -356,6 +356,21 @@ TEST(SceneParse, ShortcutsNameTheHertzLawNotItsUnusedSpring) {
   }
 }
 
+// Sequential estimation is a departure from the paper, which measures every cycle.
+TEST(SceneParse, ShortcutsNameTheSequentialStop) {
+  const Scene s = test::scene_with({{"run", {{"target_sigma", 0.02}}}});
+  bool found = false;
+  for (const auto& k : shortcuts_of(s))
+    if (k["knob"] == "run.target_sigma") {
+      found = true;
+      EXPECT_EQ(k["value"], 0.02);
+      EXPECT_TRUE(k["paper"].is_null());
+    }
+  EXPECT_TRUE(found);
+  for (const auto& k : shortcuts_of(test::scene_with(nullptr)))
+    EXPECT_NE(k["knob"], "run.target_sigma");
+}
+
 TEST(SceneParse, UnknownAccuracyPresetRefused) {
   for (const nlohmann::json& bad : {nlohmann::json("fast"), nlohmann::json(3)}) {
     try {

@@ -141,6 +141,8 @@ json shortcuts_of(const Scene& s) {
   if (s.run.samples_per_cycle < run["samples_per_cycle"].get<int>())
     add("run.samples_per_cycle", s.run.samples_per_cycle, run["samples_per_cycle"]);
   if (s.run.stop_when_solid) add("run.stop_when_solid", true, false);
+  // The paper averages every run over all its measured cycles.
+  if (s.run.target_sigma) add("run.target_sigma", *s.run.target_sigma, nullptr);
   return out;
 }
 
