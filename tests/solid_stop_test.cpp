@@ -43,7 +43,15 @@ TEST(SolidStop, BelowOnsetStopsAfterTheFirstQuietCycleWithItsEvidence) {
   // The kick's cycle never qualifies; here grains still find their pockets in cycle 1.
   EXPECT_GE(st.cycle, 1);
   EXPECT_LE(st.cycle, 2);
-  EXPECT_LT(st.largest_move, st.threshold);
+  // Still (no grain moved beyond the threshold) or cold (as little kinetic energy as a
+  // settled layer: the viscous tangential force lets a locked layer creep).
+  if (st.cold) {
+    EXPECT_GE(st.largest_move, st.threshold);
+    EXPECT_LT(st.e_kin_mean, st.cold_limit);
+  } else {
+    EXPECT_LT(st.largest_move, st.threshold);
+  }
+  EXPECT_GT(st.cold_limit, 0.0);
   EXPECT_DOUBLE_EQ(st.threshold, 1e-3 * 1e-3);
   EXPECT_EQ(st.planned_drive_steps, full.drive_steps);
   // At most 3 of the 5 cycles: the stop comes at the first sample of the next cycle.
@@ -84,7 +92,15 @@ TEST(SolidStop, TheQuietWindowIsOnePeriodFromAQuarterPeriodMark) {
   const double end = (st.window_start + 1.0) * period_steps;
   EXPECT_GE(double(stopped.drive_steps), end - 1.0);
   EXPECT_LE(double(stopped.drive_steps), end + double(stopped.params.sample_interval) + 1.0);
-  EXPECT_LT(st.largest_move, st.threshold);
+  // Still (no grain moved beyond the threshold) or cold (as little kinetic energy as a
+  // settled layer: the viscous tangential force lets a locked layer creep).
+  if (st.cold) {
+    EXPECT_GE(st.largest_move, st.threshold);
+    EXPECT_LT(st.e_kin_mean, st.cold_limit);
+  } else {
+    EXPECT_LT(st.largest_move, st.threshold);
+  }
+  EXPECT_GT(st.cold_limit, 0.0);
   EXPECT_LE(st.e_kin_mean, st.e_kin_max);
   EXPECT_EQ(stopped.e_kin.value, st.e_kin_mean);
   EXPECT_EQ(stopped.t_gran.sigma, st.t_gran_max);

@@ -92,6 +92,9 @@ nlohmann::json to_json(const RunResult& r) {
     const SolidStop& st = *r.solid_stop;
     j["solid_stop"] = {{"cycle", st.cycle},
                        {"window_start", st.window_start},
+                       {"cold", st.cold},
+                       {"cold_limit", st.cold_limit},
+                       {"e_kin_mean", st.e_kin_mean},
                        {"largest_move", st.largest_move},
                        {"threshold", st.threshold},
                        {"e_kin_max", st.e_kin_max},

@@ -143,7 +143,8 @@ class PhaseRunner {
     const std::int64_t total = ctl_.drive_steps ? *ctl_.drive_steps : p.drive_steps;
     const std::int64_t k = p.sample_interval;
     CycleAverager averager;
-    SolidWatch solid(sc, !ctl_.drive_steps);
+    SolidWatch solid(sc, !ctl_.drive_steps,
+                     sc.settle.kinetic_tolerance * p.mass_mean * sc.gravity.g * sc.grains.diameter);
     ConvergenceWatch converged(sc, !ctl_.drive_steps);
     auto emit = [&] {
       const int cycle = int(std::floor(sim_.time() * sc.drive.frequency));

@@ -2,9 +2,13 @@
 // drive period when no grain's centre moved by more than run.solid_displacement x A0 between
 // the window's first and last sample: a solid layer only sways and rocks in place, and returns
 // every period; one hop to the next pocket of the glued row is 0.14 mm, ~5x the default's
-// 30 um at A0 = 3 cm. Windows start every quarter period, so a layer that locks within the
-// first quarter of the kick's cycle stops after 1.25 periods, not after the two whole cycles
-// an aligned test needs (at the paper's stiffness a solid run costs ~155,000 steps/s).
+// 30 um at A0 = 3 cm. Or when its mean kinetic energy per grain over the window is as low as
+// a settled layer's (settle.kinetic_tolerance x m g d): the tangential force is viscous, with
+// no static friction, so a locked layer still creeps, and at k_n = 1e6 it crept by more than
+// 30 um a period for 4 periods after its T_gran had fallen to 1e-4 of the fluid's. Windows
+// start every quarter period, so a layer that locks within the first quarter of the kick's
+// cycle stops after 1.25 periods, not after the two whole cycles an aligned test needs (at
+// the paper's stiffness a solid run costs ~155,000 steps/s).
 #pragma once
 
 #include <algorithm>
@@ -22,9 +26,11 @@ namespace granlab {
 // Why a run with run.stop_when_solid ended before its planned cycles: the evidence.
 struct SolidStop {
   int cycle = 0;            // the drive cycle the quiet window began in
+  bool cold = false;        // stopped by the kinetic energy, not by the displacement
   double window_start = 0;  // in periods since the drive began: 0, 0.25, 0.5, ...
   double largest_move = 0;  // m: the largest net displacement of a grain over the window
   double threshold = 0;     // m: run.solid_displacement x A0
+  double cold_limit = 0;    // J per grain: settle.kinetic_tolerance x m g d
   double e_kin_mean = 0, t_gran_mean = 0;  // J per grain: the window's sample means
   double e_kin_max = 0, t_gran_max = 0;    // J per grain: its largest samples
   std::int64_t planned_drive_steps = 0;
@@ -32,9 +38,11 @@ struct SolidStop {
 
 class SolidWatch {
  public:
-  SolidWatch(const Scene& sc, bool allowed)
+  // `cold_limit`: the settled layer's kinetic energy per grain (J; 0: never cold).
+  SolidWatch(const Scene& sc, bool allowed, double cold_limit)
       : on_(allowed && sc.run.stop_when_solid && sc.drive.kind != DriveKind::none),
         threshold_(sc.run.solid_displacement * sc.drive.amplitude),
+        cold_(cold_limit),
         length_(sc.channel.length),
         frequency_(sc.drive.frequency) {}
 
@@ -74,7 +82,6 @@ class SolidWatch {
     const Quarter& start = quarters_[std::size_t((quarter - 4) % 5)];
     if (start.index != quarter - 4) return;
     const double moved = largest_move(start, s);
-    if (!(moved < threshold_)) return;
     SolidStop st;
     int samples = 0;
     for (long k = quarter - 4; k < quarter; ++k) {
@@ -89,10 +96,13 @@ class SolidWatch {
     if (samples == 0) return;
     st.e_kin_mean /= samples;
     st.t_gran_mean /= samples;
+    st.cold = !(moved < threshold_) && st.e_kin_mean < cold_;
+    if (!(moved < threshold_) && !st.cold) return;
     st.window_start = 0.25 * double(quarter - 4);
     st.cycle = int((quarter - 4) / 4);
     st.largest_move = moved;
     st.threshold = threshold_;
+    st.cold_limit = cold_;
     evidence_ = st;
     stop_ = true;
   }
@@ -110,7 +120,7 @@ class SolidWatch {
   }
 
   bool on_;
-  double threshold_, length_, frequency_;
+  double threshold_, cold_, length_, frequency_;
   long current_ = -1;
   bool stop_ = false;
   std::array<Quarter, 5> quarters_;
