@@ -47,7 +47,8 @@ double force_balance_frequency(const Scene& s, double amplitude) {
 std::vector<double> initial_frequencies(double f0) {
   // The line's estimator needs one point that does not join it; every point below onset costs
   // the most (a run's steps go as 1/f, and a dense layer steps slowest), so there is one, at
-  // 0.8 f0, where the layer is solid and run.stop_when_solid ends it after 1.25-2 periods.
+  // 0.8 f0, where the layer is solid and run.stop_when_solid ends it after a few periods
+  // (k_n = 1e4: the window from 1.25 periods still; k_n = 1e6: from 2.0 periods, cold).
   // Just below f0 it would not end early: the bottom layer is locked (the largest grains,
   // d = 0.60 mm, can leave their shallower pockets from 0.97 f0) but the top layer creeps
   // over it. At 3 cm, k_n = 1e4, 1 + 5 cycles: 0.8 f0 stopped as solid after 1.25 periods
