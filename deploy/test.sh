@@ -34,5 +34,4 @@ cmake --build "$san" --parallel "$(nproc)" \
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cd "$san"
-ctest --output-on-failure --label-exclude slow --parallel "$(nproc)" --timeout 1800 \
-  --exclude-regex '^((granlab_sim_cli|granlab_analyze_cli|granlab_presets_cli|granlab_daemon_cli|client_examples|granlabd_integration|deep_json)\..+|cli_reference)$'
+ctest --output-on-failure --label-exclude 'slow|process' --parallel "$(nproc)" --timeout 1800

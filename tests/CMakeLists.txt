@@ -69,6 +69,7 @@ granlab_python_checks(granlab_daemon_cli cli/granlab_daemon_cli_test.py TIMEOUT 
 add_test(NAME cli_reference
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_reference.py ${CMAKE_BINARY_DIR}
           ${CMAKE_SOURCE_DIR}/docs/cli.md)
+set_tests_properties(cli_reference PROPERTIES LABELS process)  # runs the built client
 granlab_python_checks(client_examples cli/client_examples_test.py TIMEOUT 600)
 granlab_python_checks(granlabd_integration integration/granlabd_integration_test.py TIMEOUT 600)
 granlab_python_checks(deep_json integration/deep_json_test.py TIMEOUT 300)

@@ -42,7 +42,10 @@ function(granlab_python_checks prefix file)
     add_test(NAME ${prefix}.${check}
       COMMAND ${GRANLAB_TEST_PYTHON} -m pytest -q -c ${CMAKE_CURRENT_SOURCE_DIR}/pytest.ini
               "${path}::${node}" --build-dir ${CMAKE_BINARY_DIR})
-    set_tests_properties(${prefix}.${check} PROPERTIES ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+    # Label `process`: they run the built programs, which the sanitized build of deploy/test.sh
+    # does not build; it skips them by label, not by a list of names.
+    set_tests_properties(${prefix}.${check} PROPERTIES ENVIRONMENT PYTHONDONTWRITEBYTECODE=1
+                                                       LABELS process)
     if(arg_TIMEOUT)
       set_tests_properties(${prefix}.${check} PROPERTIES TIMEOUT ${arg_TIMEOUT})
     endif()
