@@ -32,6 +32,18 @@ Scene layer_at(double frequency, bool stop) {
                               {"stop_when_solid", stop}}}});
 }
 
+// Still (no grain moved beyond the threshold) or cold (as little kinetic energy as a settled
+// layer: the viscous tangential force lets a locked layer creep), and the evidence says which.
+void expect_still_or_cold(const SolidStop& st) {
+  if (st.cold) {
+    EXPECT_GE(st.largest_move, st.threshold);
+    EXPECT_LT(st.e_kin_mean, st.cold_limit);
+  } else {
+    EXPECT_LT(st.largest_move, st.threshold);
+  }
+  EXPECT_GT(st.cold_limit, 0.0);
+}
+
 TEST(SolidStop, BelowOnsetStopsAfterTheFirstQuietCycleWithItsEvidence) {
   Collect full_samples, stopped_samples;
   const RunResult full = run_scene(layer_at(5.0, false), full_samples);
@@ -43,15 +55,7 @@ TEST(SolidStop, BelowOnsetStopsAfterTheFirstQuietCycleWithItsEvidence) {
   // The kick's cycle never qualifies; here grains still find their pockets in cycle 1.
   EXPECT_GE(st.cycle, 1);
   EXPECT_LE(st.cycle, 2);
-  // Still (no grain moved beyond the threshold) or cold (as little kinetic energy as a
-  // settled layer: the viscous tangential force lets a locked layer creep).
-  if (st.cold) {
-    EXPECT_GE(st.largest_move, st.threshold);
-    EXPECT_LT(st.e_kin_mean, st.cold_limit);
-  } else {
-    EXPECT_LT(st.largest_move, st.threshold);
-  }
-  EXPECT_GT(st.cold_limit, 0.0);
+  expect_still_or_cold(st);
   EXPECT_DOUBLE_EQ(st.threshold, 1e-3 * 1e-3);
   EXPECT_EQ(st.planned_drive_steps, full.drive_steps);
   // At most 3 of the 5 cycles: the stop comes at the first sample of the next cycle.
@@ -69,9 +73,8 @@ TEST(SolidStop, BelowOnsetStopsAfterTheFirstQuietCycleWithItsEvidence) {
   EXPECT_LE(full.e_kin.value, st.e_kin_max);
   EXPECT_LE(full.t_gran.value, st.t_gran_max);
   std::printf(
-      "[ figures ] stop after the window from period %.2g: %lld of %lld drive steps; largest move "
-      "%.3g m "
-      "(threshold %.3g m); E_kin %.3g J (full run %.3g +- %.2g J)\n",
+      "[ figures ] stop after the window from period %.2g: %lld of %lld drive steps; largest "
+      "move %.3g m (threshold %.3g m); E_kin %.3g J (full run %.3g +- %.2g J)\n",
       st.window_start, (long long)stopped.drive_steps, (long long)full.drive_steps, st.largest_move,
       st.threshold, stopped.e_kin.value, full.e_kin.value, full.e_kin.sigma);
   const nlohmann::json j = to_json(stopped);
@@ -92,15 +95,7 @@ TEST(SolidStop, TheQuietWindowIsOnePeriodFromAQuarterPeriodMark) {
   const double end = (st.window_start + 1.0) * period_steps;
   EXPECT_GE(double(stopped.drive_steps), end - 1.0);
   EXPECT_LE(double(stopped.drive_steps), end + double(stopped.params.sample_interval) + 1.0);
-  // Still (no grain moved beyond the threshold) or cold (as little kinetic energy as a
-  // settled layer: the viscous tangential force lets a locked layer creep).
-  if (st.cold) {
-    EXPECT_GE(st.largest_move, st.threshold);
-    EXPECT_LT(st.e_kin_mean, st.cold_limit);
-  } else {
-    EXPECT_LT(st.largest_move, st.threshold);
-  }
-  EXPECT_GT(st.cold_limit, 0.0);
+  expect_still_or_cold(st);
   EXPECT_LE(st.e_kin_mean, st.e_kin_max);
   EXPECT_EQ(stopped.e_kin.value, st.e_kin_mean);
   EXPECT_EQ(stopped.t_gran.sigma, st.t_gran_max);
