@@ -5,6 +5,9 @@ target_link_libraries(effect_cost_bench PRIVATE granlab_engine benchmark::benchm
 add_executable(contact_law_table contact_law_table.cpp)
 target_link_libraries(contact_law_table PRIVATE granlab_engine granlab_flags)
 
+add_executable(restitution_by_touch_phase restitution_by_touch_phase.cpp)
+target_link_libraries(restitution_by_touch_phase PRIVATE granlab_engine granlab_flags)
+
 add_executable(series_store_bench series_store_bench.cpp)
 target_link_libraries(series_store_bench PRIVATE granlabd_core benchmark::benchmark granlab_flags)
 

@@ -137,6 +137,13 @@ def main():
       "Do not edit by hand: "
       "rerun the study (its runs are cached in `var/accuracy-study`, so a rerun that changes "
       "nothing takes a minute).\n")
+    for m in st.get("remeasured", []):
+        w(f"- Re-measured on {m['date']} with `bench/accuracy_study.py --only "
+          f"'{m['knob']}={m['value']}'` ({m['cpu_seconds']:.0f} s CPU), the other rows as they "
+          "were; Δ and × ref CPU are against a reference measured on another day, on the same "
+          "machine model only if PERFORMANCE.md says so.")
+    if st.get("remeasured"):
+        w("")
     w("## How it was measured\n")
     w(f"- The paper's 342-grain layer (`ristow1997`) at A0 = {st['amplitude'] * 100:.0f} cm, "
       f"one sweep over the same {len(st['grid'])} frequencies for every setting: "
@@ -249,7 +256,8 @@ def main():
             figs[name] = {"why": "not determinable in the study"}
             continue
         figs[name] = {
-            "measured": st["date"], "fc_error": abs(r["fc_err"]), "fc_sigma": r["fc_sigma"] / r["fc"],
+            "measured": r.get("measured", st["date"]), "fc_error": abs(r["fc_err"]),
+            "fc_error_sigma": r.get("fc_err_sigma"), "fc_sigma": r["fc_sigma"] / r["fc"],
             "lambda_e_error": None if r.get("lambda_e_err") is None else abs(r["lambda_e_err"]),
             "lambda_t_error": None if r.get("lambda_t_err") is None else abs(r["lambda_t_err"]),
             "cpu_seconds_per_amplitude": r["cost"]["cpu_seconds"], "runs_per_amplitude": r["cost"]["runs"],
@@ -286,11 +294,23 @@ def main():
           "run to its end. The preset now stops solid runs early, which the 'solid runs' rows "
           f"measured at Δf_c {pct(stop['fc_err'])} for {stop['cost_ratio']:.2f}× the CPU: its "
           "error figures stand, and its CPU figure is an upper bound.\n")
+    w("The quick and standard presets run velocity Verlet at dt = t_c/25 (Gear, if a scene "
+      "picks it: t_c/40, its stability bound with six contacts being t_c/36.3), not at "
+      "`\"auto\"` (t_c/50, Gear t_c/80). `\"auto\"` holds the restitution of every head-on "
+      "collision within 1 % of e_n wherever in a step the contact starts; at t_c/25 the worst "
+      "start is 2.2 % off, but the mean over the start, which is what a layer whose grains touch "
+      "at random points of a step feels, is within 0.1 % (Gear at t_c/40: 0.25 %), and t_c "
+      "within 0.7 % (`build/bench/restitution_by_touch_phase`, the paper's layer at "
+      "k_n = 10⁶ N/m). The row 'dt t_c/25' measures the choice at the base setting.\n")
+    w("The f_c error is one seed's: its ± is the σ of the difference from the reference, so two "
+      "presets whose errors differ by less than that are not ranked by them.\n")
     w("| preset | f_c error | its σ | λ(E_kin) error | λ(T_gran) error | CPU per amplitude (8 + 3 points) |")
     w("|---|---:|---:|---:|---:|---:|")
     for name in ("quick", "standard", "paper"):
         f = figs[name]
         fe = "not measured" if f.get("fc_error") is None else f"{100 * f['fc_error']:.2f} %"
+        if f.get("fc_error_sigma"):
+            fe += f" ± {100 * f['fc_error_sigma']:.2f} %"
         w(f"| {name} | {fe} | "
           f"{'—' if f.get('fc_sigma') is None else format(100 * f['fc_sigma'], '.2f') + ' %'} | "
           f"{fmt(f.get('lambda_e_error'), '.3f')} | {fmt(f.get('lambda_t_error'), '.3f')} | "

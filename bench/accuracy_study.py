@@ -3,7 +3,7 @@ the paper's layer at A0 = 3 cm, each setting a sweep over one fixed frequency gr
 setting analysed the same way (`granlab analyze fc` and `exponent` on its points), each
 error taken against the most accurate value of that knob, beside the CPU time it took.
 
-    accuracy_study.py BUILD_DIR [--db DIR] [--out DOCS_DIR] [--workers N]
+    accuracy_study.py BUILD_DIR [--db DIR] [--out DOCS_DIR] [--workers N] [--only KNOB=VALUE]
 
 The runs live in a granlabd database (default ./var/accuracy-study): an interrupted study
 resumes from the daemon's cache, and a finished one regenerates the page in a minute.
@@ -38,6 +38,10 @@ BASE = {"preset": "ristow1997", "contact": {"kn": 1e4},
 
 
 def patched(patch):
+    """BASE with the patch's fields; a patch naming an accuracy preset is that preset over the
+    scene preset, as the product applies it (`"accuracy": NAME` sets every knob it has)."""
+    if "accuracy" in patch:
+        return {"preset": BASE["preset"], "accuracy": patch["accuracy"]}
     s = json.loads(json.dumps(BASE))
     for k, v in patch.items():
         s.setdefault(k, {}).update(v)
@@ -53,14 +57,15 @@ SUBMITTED = [
     ("k_n (N/m)", "1e6", {"contact": {"kn": 1e6}}, True),  # the paper's springs
     ("dt", "t_c/10", {"integrator": {"steps_per_contact": 10}}, False),
     ("dt", "t_c/20", {"integrator": {"steps_per_contact": 20}}, False),
+    ("dt", "t_c/25 (quick, standard)", {"integrator": {"steps_per_contact": 25}}, False),
     ("dt", "t_c/50 (auto)", {}, False),
     ("dt", "t_c/100", {"integrator": {"steps_per_contact": 100}}, True),
     ("integrator", "verlet", {}, False),
     ("integrator", "gear5", {"integrator": {"kind": "gear5"}}, True),
     ("solid runs", "run to the end", {}, True),
     ("solid runs", "stop when solid", {"run": {"stop_when_solid": True}}, False),
-    ("preset", "quick", {"run": {"measured_cycles": 3, "stop_when_solid": True}}, False),
-    ("preset", "standard", {"contact": {"kn": 1e5}, "run": {"stop_when_solid": True}}, False),
+    ("preset", "quick", {"accuracy": "quick"}, False),
+    ("preset", "standard", {"accuracy": "standard"}, False),
 ]
 # From the base runs, measured over 10 cycles: prefixes, thinned samples, fewer points.
 DERIVED = [("cycles averaged", c, c == 10) for c in (3, 5, 10)] + \
@@ -255,6 +260,51 @@ def e_kin_at(pts, f=GRID[5]):
     return {"e_kin_fixed": None, "e_kin_fixed_sigma": None}
 
 
+def submitted_row(study, knob, value, best, job):
+    runs = study.runs(job)
+    stops = sum(1 for r in runs if r["summary"].get("solid_stop"))
+    pts = stored_points(runs)
+    row = {"knob": knob, "value": value, "best": best, "derived": False, "job": job,
+           "solid_stops": stops, **study.analyse(pts), "cost": cost(runs), **e_kin_at(pts),
+           "measured": time.strftime("%Y-%m-%d")}
+    print(f"{knob} = {value}: f_c {row['fc']} ± {row['fc_sigma']}, "
+          f"CPU {row['cost']['cpu_seconds']:.0f} s", flush=True)
+    return row
+
+
+def chosen_settings(only):
+    """The SUBMITTED settings named by --only KNOB=VALUE, or SystemExit naming the bad one."""
+    names = {f"{knob}={value}": (knob, value, p, best) for knob, value, p, best in SUBMITTED}
+    bad = [o for o in only if o not in names]
+    if bad:
+        raise SystemExit(f"--only {bad[0]!r}: not a submitted setting; allowed: " +
+                         ", ".join(repr(n) for n in names))
+    return [names[o] for o in only]
+
+
+def remeasure(study, out_dir, only):
+    """Runs only the chosen settings and puts their rows into the existing study in place of
+    the old ones (a new value in its place in SUBMITTED); the rest stays as measured."""
+    path = os.path.join(out_dir, "accuracy_study.json")
+    with open(path) as f:
+        st = json.load(f)
+    chosen = chosen_settings(only)
+    jobs = [(knob, value, best, study.sweeps(patched(p))) for knob, value, p, best in chosen]
+    for knob, value, best, job in jobs:
+        row = submitted_row(study, knob, value, best, job)
+        st["rows"] = [r for r in st["rows"] if (r["knob"], r["value"]) != (knob, value)] + [row]
+        st.setdefault("remeasured", []).append(
+            {"knob": knob, "value": value, "date": row["measured"],
+             "cpu_seconds": row["cost"]["cpu_seconds"]})
+    # The order a whole study writes: the derived rows, then the submitted ones as listed.
+    order = [(k, str(v)) for k, v, _ in DERIVED] + [(k, v) for k, v, _, _ in SUBMITTED]
+    st["rows"].sort(key=lambda r: order.index((r["knob"], r["value"]))
+                    if (r["knob"], r["value"]) in order else len(order))
+    with open(path, "w") as f:
+        json.dump(st, f, indent=1)
+    print("wrote", path)
+
+
 def adaptive_row(study, tolerance):
     status, job, _ = study.d.request("POST", "/v1/jobs", {
         "kind": "fc_search", "amplitude": A0, "tolerance": tolerance,
@@ -280,6 +330,10 @@ def main():
     ap.add_argument("--derived-only", action="store_true",
                     help="the base runs and the settings derived from them only, as a table on "
                          "standard output (no files written)")
+    ap.add_argument("--only", action="append", metavar="KNOB=VALUE",
+                    help="simulate only this submitted setting (repeatable; e.g. "
+                         "'preset=standard') and put its row into OUT/accuracy_study.json in "
+                         "place of the old one; the other rows stay as they were measured")
     ap.add_argument("--smoke", action="store_true",
                     help="the plumbing only: 60 grains, 3 frequencies, 3 settings (~2 min)")
     a = ap.parse_args()
@@ -288,6 +342,10 @@ def main():
         GRID = GRID[1::3]
         SUBMITTED = [SUBMITTED[i] for i in (0, 1, 10)]
         BASE.update({"grains": {"count": 60}, "channel": {"length": 0.02016}})
+    if a.only:  # before a daemon starts: a typo costs nothing
+        chosen_settings(a.only)
+        if not os.path.exists(os.path.join(a.out, "accuracy_study.json")):
+            raise SystemExit(f"--only needs a study to update: no accuracy_study.json in {a.out}")
     os.makedirs(a.db, exist_ok=True)
     os.makedirs(a.out, exist_ok=True)
     t0 = time.time()
@@ -297,6 +355,13 @@ def main():
     else:
         d.start()
     study = Study(a.build, d)
+    if a.only:
+        try:
+            remeasure(study, a.out, a.only)
+        finally:
+            if not a.port:
+                d.stop()
+        return
     try:
         base_job = study.sweeps(patched({"run": {"measured_cycles": 10}}))
         # The base setting itself (patch {}) is the base runs' first 1 + 5 cycles.
@@ -314,14 +379,7 @@ def main():
             if job is None:
                 rows.append(base5 | {"knob": knob, "value": value, "best": best})
                 continue
-            runs = study.runs(job)
-            stops = sum(1 for r in runs if r["summary"].get("solid_stop"))
-            pts = stored_points(runs)
-            rows.append({"knob": knob, "value": value, "best": best, "derived": False,
-                         "job": job, "solid_stops": stops, **study.analyse(pts),
-                         "cost": cost(runs), **e_kin_at(pts)})
-            print(f"{knob} = {value}: f_c {rows[-1]['fc']} ± {rows[-1]['fc_sigma']}, "
-                  f"CPU {rows[-1]['cost']['cpu_seconds']:.0f} s", flush=True)
+            rows.append(submitted_row(study, knob, value, best, job))
         # Against the uniform 8-point grid at the same 1 + 5 cycles (the base setting).
         tolerance = round(base5["fc_sigma"] / base5["fc"], 4) if base5["fc"] else 0.02
         adaptive = adaptive_row(study, max(tolerance, 0.002))

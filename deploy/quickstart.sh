@@ -29,7 +29,7 @@ fi
 
 echo
 echo "Searching f_c at A0 = 3 cm with the quick accuracy preset (springs 100x softer than the"
-echo "paper's, velocity Verlet, 1 + 3 cycles per run, solid runs stopped early; granlab presets"
+echo "paper's, velocity Verlet at t_c/25, 1 + 3 cycles per run, solid runs stopped early; granlab presets"
 echo "lists all three). The daemon picks the frequencies itself:"
 set +e
 job=$("$granlab" fc --accuracy quick --amplitude 3cm --wait)

@@ -336,6 +336,37 @@ TEST(SceneParse, AccuracyPresetSetsItsKnobsUnderTheUsersFields) {
   EXPECT_FALSE(scene_to_json(test::scene_with(nullptr)).contains("accuracy"));
 }
 
+// The quick and standard presets run Verlet at t_c/25; a user who picks Gear gets the preset's
+// Gear dt (t_c/40: t_c/25 is beyond its stability bound), unless they give a dt of their own.
+TEST(SceneParse, AccuracyPresetsDtFollowsTheIntegratorTheUserPicks) {
+  const Scene standard = test::scene_with({{"accuracy", "standard"}});
+  ASSERT_TRUE(standard.integrator.steps_per_contact.has_value());
+  EXPECT_EQ(*standard.integrator.steps_per_contact, 25.0);
+  EXPECT_FALSE(standard.integrator.auto_steps);
+  const Scene gear =
+      test::scene_with({{"accuracy", "standard"}, {"integrator", {{"kind", "gear5"}}}});
+  EXPECT_EQ(gear.integrator.kind, IntegratorKind::gear5);
+  ASSERT_TRUE(gear.integrator.steps_per_contact.has_value());
+  EXPECT_EQ(*gear.integrator.steps_per_contact, 40.0);
+  const Scene own = test::scene_with(
+      {{"accuracy", "quick"}, {"integrator", {{"kind", "gear5"}, {"steps_per_contact", 60}}}});
+  EXPECT_EQ(*own.integrator.steps_per_contact, 60.0);
+  const Scene own_dt =
+      test::scene_with({{"accuracy", "quick"}, {"integrator", {{"kind", "gear5"}, {"dt", 1e-8}}}});
+  EXPECT_FALSE(own_dt.integrator.steps_per_contact.has_value());
+  EXPECT_EQ(*own_dt.integrator.dt, 1e-8);
+  // The paper preset keeps "auto" whichever integrator.
+  EXPECT_TRUE(test::scene_with({{"accuracy", "paper"}}).integrator.auto_steps);
+  EXPECT_TRUE(test::scene_with({{"accuracy", "paper"}, {"integrator", {{"kind", "verlet"}}}})
+                  .integrator.auto_steps);
+  // Both preset dts are stable for the paper's scene at its springs.
+  for (const char* kind : {"verlet", "gear5"}) {
+    const RunParameters p = derive_run_parameters(test::scene_with(
+        {{"accuracy", "standard"}, {"contact", {{"kn", 1e6}}}, {"integrator", {{"kind", kind}}}}));
+    EXPECT_LE(p.dt, p.dt_stable) << kind;
+  }
+}
+
 // A Hertz scene reads no kn: its departure from the paper is the law, not a soft spring.
 TEST(SceneParse, ShortcutsNameTheHertzLawNotItsUnusedSpring) {
   auto knobs = [](const Scene& s) {

@@ -17,33 +17,52 @@ namespace {
 struct Knobs {
   double kn;
   const char* integrator;
+  json steps;  // {integrator: steps per contact}; one not listed (or all, for {}) uses "auto"
   int transient, measured;
   bool stop_when_solid;
 };
 
+json steps_for(const json& steps, const std::string& integrator) {
+  return steps.contains(integrator) ? steps[integrator] : json("auto");
+}
+
 json patch_of(const Knobs& k) {
   return {{"contact", {{"kn", k.kn}}},
-          {"integrator", {{"kind", k.integrator}, {"steps_per_contact", "auto"}}},
+          {"integrator",
+           {{"kind", k.integrator}, {"steps_per_contact", steps_for(k.steps, k.integrator)}}},
           {"run",
-           {{"transient_cycles", k.transient}, {"measured_cycles", k.measured},
-            {"samples_per_cycle", 100}, {"stop_when_solid", k.stop_when_solid}}}};
+           {{"transient_cycles", k.transient},
+            {"measured_cycles", k.measured},
+            {"samples_per_cycle", 100},
+            {"stop_when_solid", k.stop_when_solid}}}};
+}
+
+AccuracyPreset preset(const char* name, const char* description, const Knobs& k, double tolerance) {
+  return {name, description, patch_of(k), k.steps, tolerance, {}};
 }
 
 std::vector<AccuracyPreset> build() {
   const json figures = json::parse(accuracy_figures_text());
+  // t_c/25 (Gear: t_c/40; its stability floor with six contacts at e_n = 0.75 is t_c/36.3):
+  // e_n averaged over where in a step a contact starts is within 0.1 % (Gear 0.25 %), the
+  // worst start within 2.2 %, where "auto" holds every start to 1 % (t_c/50, Gear t_c/80;
+  // bench/restitution_by_touch_phase). Grains touch at random points of a step, so the mean
+  // is what a layer feels: at k_n = 1e6 the 3 cm search moved f_c by +0.85 % (1.0 sigma) in
+  // 0.53x the wall (docs/PERFORMANCE.md, docs/ACCURACY.md#presets).
+  const json coarse = {{"verlet", 25}, {"gear5", 40}};
   std::vector<AccuracyPreset> out = {
-      {"quick",
-       "a first look: springs 100x softer than the paper's, velocity Verlet, 1 + 3 cycles, "
-       "solid runs stopped early",
-       patch_of({1e4, "verlet", 1, 3, true}), 0.03, {}},
-      {"standard",
-       "results to quote with their error bars: springs 10x softer than the paper's, velocity "
-       "Verlet, 1 + 5 cycles, solid runs stopped early",
-       patch_of({1e5, "verlet", 1, 5, true}), 0.02, {}},
-      {"paper",
-       "the paper's own settings: k_n = 1e6 N/m, Gear predictor-corrector, 5 + 10 cycles, "
-       "every run to its end",
-       patch_of({1e6, "gear5", 5, 10, false}), 0.02, {}},
+      preset("quick",
+             "a first look: springs 100x softer than the paper's, velocity Verlet at t_c/25, "
+             "1 + 3 cycles, solid runs stopped early",
+             {1e4, "verlet", coarse, 1, 3, true}, 0.03),
+      preset("standard",
+             "results to quote with their error bars: springs 10x softer than the paper's, "
+             "velocity Verlet at t_c/25, 1 + 5 cycles, solid runs stopped early",
+             {1e5, "verlet", coarse, 1, 5, true}, 0.02),
+      preset("paper",
+             "the paper's own settings: k_n = 1e6 N/m, Gear predictor-corrector (dt \"auto\"), "
+             "5 + 10 cycles, every run to its end",
+             {1e6, "gear5", json::object(), 5, 10, false}, 0.02),
   };
   for (auto& p : out) p.figures = figures.value(p.name, json::object());
   return out;
@@ -68,6 +87,19 @@ std::vector<std::string> accuracy_preset_names() {
   return n;
 }
 
+json patch_for(const AccuracyPreset& p, const json& user) {
+  json patch = p.scene_patch;
+  if (!user.is_object() || !user.contains("integrator") || !user["integrator"].is_object())
+    return patch;
+  const json& ui = user["integrator"];
+  if (!ui.contains("kind") || !ui["kind"].is_string() || ui.contains("steps_per_contact") ||
+      ui.contains("dt"))
+    return patch;
+  patch["integrator"]["steps_per_contact"] =
+      steps_for(p.steps_per_contact, ui["kind"].get<std::string>());
+  return patch;
+}
+
 const AccuracyPreset& accuracy_preset(std::string_view name) {
   for (const auto& p : accuracy_presets())
     if (p.name == name) return p;
@@ -82,7 +114,11 @@ std::string accuracy_summary_line(const AccuracyPreset& p) {
     s += "error not measured";
     if (f.is_object() && f.contains("why")) s += " (" + f["why"].get<std::string>() + ")";
   } else {
-    s += "f_c within " + percent(f["fc_error"]) + " of the study's reference";
+    s += "f_c within " + percent(f["fc_error"]);
+    // One seed's error: its sigma says how far the figure itself can be trusted.
+    if (f.value("fc_error_sigma", json()).is_number())
+      s += " (± " + percent(f["fc_error_sigma"]) + ")";
+    s += " of the study's reference";
     if (f.contains("reference")) s += " (" + f["reference"].get<std::string>() + ")";
     if (f.contains("fc_sigma")) s += ", its own σ " + percent(f["fc_sigma"]);
     char b[96];
@@ -112,6 +148,7 @@ json to_json(const AccuracyPreset& p) {
   return {{"name", p.name},
           {"description", p.description},
           {"knobs", p.scene_patch},
+          {"steps_per_contact_by_integrator", p.steps_per_contact},
           {"fc_tolerance", p.fc_tolerance},
           {"figures", p.figures},
           {"summary", accuracy_summary_line(p)}};

@@ -18,11 +18,18 @@ struct AccuracyPreset {
   std::string name;
   std::string description;
   nlohmann::json scene_patch;  // merged over the scene preset, under the user's own fields
+  // dt as steps per contact time for each integrator ({} for "auto" with every one): a user
+  // who picks another integrator gets the preset's dt for that one (patch_for).
+  nlohmann::json steps_per_contact;
   double fc_tolerance = 0.02;  // an f_c search's default tolerance under this preset
   nlohmann::json figures;      // what the study measured (common/scene/accuracy_figures.json)
 };
 
 const std::vector<AccuracyPreset>& accuracy_presets();
+// The preset's scene patch for a scene whose own fields are `user`: when they name another
+// integrator but no dt of their own, the patch carries the preset's dt for that integrator
+// (Gear is not stable at Verlet's t_c/25 with six contacts; docs/ACCURACY.md#presets).
+nlohmann::json patch_for(const AccuracyPreset& p, const nlohmann::json& user);
 // Throws InvalidInput on "accuracy" naming the presets when the name is unknown.
 const AccuracyPreset& accuracy_preset(std::string_view name);
 std::vector<std::string> accuracy_preset_names();

@@ -183,7 +183,7 @@ Scene parse_scene_fields(const json& user) {
       throw InvalidInput({{"accuracy", JsonObjectReader::describe(overrides["accuracy"]),
                            "\"quick\", \"standard\" or \"paper\" (granlab presets)"}});
     accuracy = overrides["accuracy"].get<std::string>();
-    merged.merge_patch(accuracy_preset(accuracy).scene_patch);
+    merged.merge_patch(patch_for(accuracy_preset(accuracy), overrides));
     overrides.erase("accuracy");
   }
   drop_replaced_alternative(merged, overrides);

@@ -132,7 +132,8 @@ TEST(ApiHandler, RunsAndJobsCarryTheirCostAndShortcuts) {
   EXPECT_EQ(cost["grain_steps"].get<double>(), cost["steps"].get<double>() * 60);
   std::set<std::string> knobs;
   for (const auto& sc : cost["shortcuts"]) knobs.insert(sc["knob"]);
-  EXPECT_EQ(knobs, (std::set<std::string>{"contact.kn", "integrator.kind", "run.transient_cycles",
+  EXPECT_EQ(knobs, (std::set<std::string>{"contact.kn", "integrator.kind",
+                                          "integrator.steps_per_contact", "run.transient_cycles",
                                           "run.measured_cycles", "run.stop_when_solid"}));
   EXPECT_EQ(result["accuracy"]["preset"], "quick");
   EXPECT_NE(result["accuracy"]["summary"].get<std::string>().find("quick: "), std::string::npos);
