@@ -53,24 +53,25 @@ class Gear5 final : public Integrator {
   void correct_grains(GrainState& s, BodyAcceleration a, std::size_t begin, std::size_t end,
                       TravelParts& moved) override {
     const double* im = s.inv_mass.data();
-    moved[0] = std::max(moved[0], correct_dof(begin, end, s.x.data(), s.vx.data(), s.fx.data(), im,
-                                              BodyForce ? a.ax : 0.0, dx_));
-    moved[1] = std::max(moved[1], correct_dof(begin, end, s.y.data(), s.vy.data(), s.fy.data(), im,
-                                              BodyForce ? a.ay : 0.0, dy_));
+    moved[0] = std::max(moved[0], correct_dof<true>(begin, end, s.x.data(), s.vx.data(),
+                                                    s.fx.data(), im, BodyForce ? a.ax : 0.0, dx_));
+    moved[1] = std::max(moved[1], correct_dof<true>(begin, end, s.y.data(), s.vy.data(),
+                                                    s.fy.data(), im, BodyForce ? a.ay : 0.0, dy_));
     if constexpr (Rotation)
-      correct_dof(begin, end, nullptr, s.w.data(), s.torque.data(), s.inv_inertia.data(), 0.0, dw_);
+      correct_dof<false>(begin, end, nullptr, s.w.data(), s.torque.data(), s.inv_inertia.data(),
+                         0.0, dw_);
   }
 
   void correct_and_predict_grains(GrainState& s, BodyAcceleration a, std::size_t begin,
                                   std::size_t end, TravelParts& moved) override {
     const double* im = s.inv_mass.data();
-    const Moved mx = correct_predict_dof(begin, end, s.x.data(), s.vx.data(), s.fx.data(), im,
-                                         BodyForce ? a.ax : 0.0, dx_);
-    const Moved my = correct_predict_dof(begin, end, s.y.data(), s.vy.data(), s.fy.data(), im,
-                                         BodyForce ? a.ay : 0.0, dy_);
+    const Moved mx = correct_predict_dof<true>(begin, end, s.x.data(), s.vx.data(), s.fx.data(), im,
+                                               BodyForce ? a.ax : 0.0, dx_);
+    const Moved my = correct_predict_dof<true>(begin, end, s.y.data(), s.vy.data(), s.fy.data(), im,
+                                               BodyForce ? a.ay : 0.0, dy_);
     if constexpr (Rotation)
-      correct_predict_dof(begin, end, nullptr, s.w.data(), s.torque.data(), s.inv_inertia.data(),
-                          0.0, dw_);
+      correct_predict_dof<false>(begin, end, nullptr, s.w.data(), s.torque.data(),
+                                 s.inv_inertia.data(), 0.0, dw_);
     moved[0] = std::max(moved[0], mx.corrected);
     moved[1] = std::max(moved[1], my.corrected);
     moved[2] = std::max(moved[2], mx.predicted);
@@ -107,6 +108,9 @@ class Gear5 final : public Integrator {
   };
 
   // correct_dof followed by predict_dof in one pass, the same operations in the same order.
+  // HasX: the degree of freedom has a position (x, y; the spin has none), a compile-time
+  // switch so that the loop carries no test.
+  template <bool HasX>
   Moved correct_predict_dof(std::size_t begin, std::size_t end, double* __restrict x0,
                             double* __restrict v, double* __restrict f,
                             const double* __restrict inv_m, double body, Derivatives& d) {
@@ -125,7 +129,7 @@ class Gear5 final : public Integrator {
       const double ac = std::fabs(c0 * e);
       mc = mc > ac ? mc : ac;
       const double step = q1 + q2 + q3 + q4 + q5;
-      if (x0) x0[i] = (x0[i] + c0 * e) + step;
+      if constexpr (HasX) x0[i] = (x0[i] + c0 * e) + step;
       const double ap = std::fabs(step);
       mp = mp > ap ? mp : ap;
       q1 += 2.0 * q2 + 3.0 * q3 + 4.0 * q4 + 5.0 * q5;
@@ -176,6 +180,7 @@ class Gear5 final : public Integrator {
   }
 
   // delta = h^2/2 (f / m + a) - r2, distributed with Gear's coefficients.
+  template <bool HasX>
   double correct_dof(std::size_t begin, std::size_t end, double* __restrict x0,
                      double* __restrict v, const double* __restrict f,
                      const double* __restrict inv_m, double body, Derivatives& d) {
@@ -189,7 +194,7 @@ class Gear5 final : public Integrator {
 #pragma omp simd reduction(max : moved)
     for (std::size_t i = begin; i < end; ++i) {
       const double e = h2_half * (f[i] * inv_m[i] + body) - r2[i];
-      if (x0) x0[i] += c0 * e;
+      if constexpr (HasX) x0[i] += c0 * e;
       r1[i] += c1 * e;
       r2[i] += e;  // c2 = 1
       r3[i] += c3 * e;
