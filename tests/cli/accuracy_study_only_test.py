@@ -1,0 +1,84 @@
+"""bench/accuracy_study.py --only: one setting re-measured into a stored study, the other rows
+kept as they were, on the study's 60-grain smoke layer (a real daemon, 6 short runs).
+One check per test function (ctest: accuracy_study_only.<check>):
+    python3 -m pytest -c tests/pytest.ini tests/cli/accuracy_study_only_test.py --build-dir BUILD"""
+import copy
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+here = os.path.dirname(os.path.abspath(__file__))
+STUDY = os.path.join(here, "..", "..", "bench", "accuracy_study.py")
+CHOSEN = "k_n (N/m)=1e3"  # in the smoke configuration's settings
+
+# A stored study as the tool writes it, its rows marked so a test sees which were replaced.
+STORED = {
+    "date": "2026-01-01", "amplitude": 0.03, "grid": [], "exponent_points": [],
+    "rows": [
+        {"knob": "k_n (N/m)", "value": "1e3", "best": False, "fc": 9.0, "mark": "old"},
+        {"knob": "k_n (N/m)", "value": "1e4", "best": False, "fc": 8.0, "mark": "kept"},
+        {"knob": "solid runs", "value": "stop when solid", "best": False, "fc": 7.0,
+         "mark": "kept"},
+    ],
+}
+
+
+def run_study(build_dir, out, *args):
+    return subprocess.run([sys.executable, STUDY, build_dir, "--smoke", "--workers", "2",
+                           "--out", out, "--db", os.path.join(out, "db"), *args],
+                          capture_output=True, text=True, timeout=600)
+
+
+@pytest.fixture(scope="module")
+def remeasured(build_dir, tmp_path_factory):
+    out = str(tmp_path_factory.mktemp("study"))
+    with open(os.path.join(out, "accuracy_study.json"), "w") as f:
+        json.dump(STORED, f)
+    r = run_study(build_dir, out, "--only", CHOSEN)
+    assert r.returncode == 0, f"accuracy_study.py --only exits {r.returncode}: {r.stderr[-2000:]}"
+    with open(os.path.join(out, "accuracy_study.json")) as f:
+        return json.load(f)
+
+
+def test_the_chosen_row_is_measured_again(remeasured):
+    rows = [r for r in remeasured["rows"] if (r["knob"], r["value"]) == ("k_n (N/m)", "1e3")]
+    assert len(rows) == 1, remeasured["rows"]
+    row = rows[0]
+    assert "mark" not in row, row  # the stored row is gone, not merged into
+    # Three grid points are plumbing, not physics: f_c, or the analysis's reason why not.
+    assert row["points"] == 3, row
+    assert (row["fc"] is not None and row["fc"] > 0) or row.get("why"), row
+    assert row["cost"]["runs"] == 6 and row["cost"]["cpu_seconds"] > 0, row["cost"]
+    assert row["measured"] and row["job"], row
+
+
+def test_the_other_rows_are_kept_in_their_order(remeasured):
+    assert [(r["knob"], r["value"]) for r in remeasured["rows"]] == \
+        [(r["knob"], r["value"]) for r in STORED["rows"]]
+    kept = [r for r in remeasured["rows"] if r.get("mark") == "kept"]
+    assert kept == [r for r in STORED["rows"] if r["mark"] == "kept"], kept
+    rest = copy.deepcopy(remeasured)
+    del rest["rows"], rest["remeasured"]
+    assert rest == {k: v for k, v in STORED.items() if k != "rows"}, rest
+
+
+def test_the_study_says_what_was_measured_again(remeasured):
+    (m,) = remeasured["remeasured"]
+    assert (m["knob"], m["value"]) == ("k_n (N/m)", "1e3"), m
+    assert m["cpu_seconds"] > 0 and m["date"], m
+
+
+def test_an_unknown_setting_is_refused_before_anything_runs(build_dir, tmp_path):
+    r = run_study(build_dir, str(tmp_path), "--only", "preset=fast")
+    assert r.returncode != 0
+    assert "'preset=fast'" in r.stderr and "allowed:" in r.stderr and CHOSEN in r.stderr, r.stderr
+    assert not os.path.exists(tmp_path / "db"), "a daemon database was made for a refused setting"
+
+
+def test_without_a_stored_study_it_says_so(build_dir, tmp_path):
+    r = run_study(build_dir, str(tmp_path), "--only", CHOSEN)
+    assert r.returncode != 0
+    assert "no accuracy_study.json" in r.stderr, r.stderr
