@@ -83,6 +83,9 @@ target_link_libraries(granlab_analysis PUBLIC granlab_engine Eigen3::Eigen PRIVA
 foreach(layer scene engine analysis)
   target_compile_options(granlab_${layer} PRIVATE -O3 -fopenmp-simd)
 endforeach()
+# The engine never reads errno: without it a square root is one instruction, not a test of the
+# argument and a call kept for errno on every contact. The same correctly rounded results.
+target_compile_options(granlab_engine PRIVATE -fno-math-errno)
 # GCC 12 reports a false -Wmaybe-uninitialized inside its own AVX-512 headers when Eigen's
 # eigenvalue solver is vectorised; the warning is about the compiler's header, not our code.
 set_source_files_properties(engine/stability_bound.cpp analysis/line_fit.cpp

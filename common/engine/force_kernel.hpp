@@ -118,28 +118,22 @@ class ContactForceKernel final : public ForceKernel {
 
     const double* x = s.x.data();
     const double* y = s.y.data();
-    const double* r = s.radius.data();
-    const std::uint32_t* pi = nl.pair_i.data();
-    const std::uint32_t* pj = nl.pair_j.data();
-    const std::int8_t* image = nl.pair_image.data();
-    const double length = nl.length();
     const std::size_t first = nl.pair_start[begin], last = nl.pair_start[end];
-    const Pair* coef = pair_coefficients(s, nl);
+    const Candidate* c = candidates(s, nl);
     const Operands o = operands(s);
     // One flat loop: a branch-free contacts-first split measured slower (docs/PERFORMANCE.md).
     for (std::size_t k = first; k < last; ++k) {
-      const std::uint32_t i = pi[k], j = pj[k];
+      const std::uint32_t i = c[k].i, j = c[k].j;
       if constexpr (Part == Split::lower)
         if (j >= split) continue;
       if constexpr (Part == Split::upper)
         if (j < split) continue;
-      const double dx = x[i] - x[j] + double(image[k]) * length;
+      const double dx = x[i] - x[j] + c[k].shift;
       const double dy = y[i] - y[j];
-      const double rs = r[i] + r[j];
       const double d2 = dx * dx + dy * dy;
-      if (d2 < rs * rs) {
+      if (d2 < c[k].reach2) {
         ++contacts;
-        grain_contact(o, i, j, dx, dy, d2, rs, coef[k], excess);
+        grain_contact(o, i, j, dx, dy, d2, c[k].coef, excess);
       }
     }
     if constexpr (Bottom != BottomKind::none && Part != Split::lower)
@@ -148,19 +142,28 @@ class ContactForceKernel final : public ForceKernel {
     tally.overlap_excess = excess;
   }
 
-  // A pair's coefficients depend only on the two grains' masses and radii: computed once per
-  // list build (a square root and a division saved on every contact of every step).
-  const Pair* pair_coefficients(const GrainState& s, const NeighborList& nl) const {
+  // What the loop reads of a candidate pair, in one record: its grains, its image shift
+  // (pair_image · L), its squared contact distance (r_i + r_j)^2 and its law's coefficients,
+  // which depend only on the two grains' masses and radii. Built once per list build: the
+  // same values the loop computed every step, so the same bits, in fewer loads and registers.
+  struct Candidate {
+    std::uint32_t i, j;
+    double shift, reach2;
+    Pair coef;
+  };
+  const Candidate* candidates(const GrainState& s, const NeighborList& nl) const {
     if (&nl != cached_list_ || nl.builds() != cached_build_) {
       cached_list_ = &nl;
       cached_build_ = nl.builds();
-      pair_coef_.resize(nl.pair_count());
+      candidates_.resize(nl.pair_count());
       for (std::size_t k = 0; k < nl.pair_count(); ++k) {
         const std::uint32_t i = nl.pair_i[k], j = nl.pair_j[k];
-        pair_coef_[k] = Law::pair(law_, s.inv_mass[i] + s.inv_mass[j], s.radius[i], s.radius[j]);
+        const double rs = s.radius[i] + s.radius[j];
+        candidates_[k] = {i, j, double(nl.pair_image[k]) * nl.length(), rs * rs,
+                          Law::pair(law_, s.inv_mass[i] + s.inv_mass[j], s.radius[i], s.radius[j])};
       }
     }
-    return pair_coef_.data();
+    return candidates_.data();
   }
 
   // What a contact reads and writes, as plain pointers and constants taken once per call:
@@ -181,12 +184,12 @@ class ContactForceKernel final : public ForceKernel {
   }
 
   void grain_contact(const Operands& s, std::uint32_t i, std::uint32_t j, double dx, double dy,
-                     double d2, double rs, const Pair& coef, double& excess) const {
+                     double d2, const Pair& coef, double& excess) const {
     const double dist = std::sqrt(d2);
     const double inv_dist = 1.0 / dist;
     const double nx = dx * inv_dist, ny = dy * inv_dist;
-    const double overlap = rs - dist;
     const double ri = s.radius[i], rj = s.radius[j];
+    const double overlap = (ri + rj) - dist;
     excess = std::max(excess, overlap - s.limit * std::min(ri, rj));
     const double dvx = s.vx[i] - s.vx[j], dvy = s.vy[i] - s.vy[j];
     const double vn = dvx * nx + dvy * ny;
@@ -274,7 +277,7 @@ class ContactForceKernel final : public ForceKernel {
   typename Law::Params law_;
   Pair strongest_{};
   std::vector<Pair> wall_;  // each grain's against the bottom
-  mutable std::vector<Pair> pair_coef_;
+  mutable std::vector<Candidate> candidates_;
   mutable const NeighborList* cached_list_ = nullptr;
   mutable std::int64_t cached_build_ = -1;
 };
