@@ -23,6 +23,7 @@ struct AnalyzeArgs {
   bool json = false;
   double fc = NAN, fc_sigma = 0.0;
   int next = 0;
+  std::string window;  // LOW:HIGH in Hz, either end may be empty
   double grain_diameter = 0.56e-3, bottom_diameter = 0.14e-3;
 };
 
@@ -64,9 +65,35 @@ int finish(const json& out, bool as_json, bool determinable, const std::string& 
   return determinable ? 0 : 4;
 }
 
+// --window LOW:HIGH (Hz; "1.45:", ":2.5" leave an end open) into the estimator's options.
+OnsetOptions onset_options(const std::string& window) {
+  OnsetOptions o;
+  if (window.empty()) return o;
+  const auto colon = window.find(':');
+  auto end = [&](const std::string& part) -> double {
+    if (part.empty()) return NAN;
+    std::size_t used = 0;
+    double f = NAN;
+    try {
+      f = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != part.size() || !std::isfinite(f) || f < 0)
+      throw InvalidInput(
+          {{"--window", "\"" + window + "\"", "LOW:HIGH in Hz, e.g. 1.45:2.5, 1.45: or :2.5"}});
+    return f;
+  };
+  if (colon == std::string::npos || window.find(':', colon + 1) != std::string::npos)
+    end("x");  // throws: the form is wrong
+  o.window_low = end(window.substr(0, colon));
+  o.window_high = end(window.substr(colon + 1));
+  return o;
+}
+
 int fc_command(const AnalyzeArgs& a) {
   const CsvTable t = load(a.file);
-  const CriticalFrequency r = critical_frequency(series_of(t, "T_gran"));
+  const CriticalFrequency r = critical_frequency(series_of(t, "T_gran"), onset_options(a.window));
   json out = to_json(r);
   std::ostringstream text;
   text.precision(4);
@@ -74,6 +101,11 @@ int fc_command(const AnalyzeArgs& a) {
     text << "f_c = " << pm(r.fc, " Hz") << " (fit; 95 % interval " << r.ci95_low << " – "
          << r.ci95_high << " Hz) from " << out["points_above_onset"] << " T_gran points above "
          << "onset, f >= " << out["above_onset_from"] << " Hz\n"
+         << "  window: " << out["window"]["from"] << " – " << out["window"]["to"] << " Hz, "
+         << (r.window_fixed ? "fixed by --window" : "chosen by the join rule");
+    if (const int above = out["window"]["points_above_window"]; above > 0)
+      text << "; " << above << " points above it not used";
+    text << "\n"
          << "  point selection moves f_c by up to " << r.selection_shift
          << " Hz; total σ = " << r.sigma_total << " Hz\n";
     for (const OnsetVariation& v : r.variations)
@@ -205,6 +237,10 @@ void add_analyze_commands(CLI::App& app, int& exit_code) {
                                        "E_kin [E_kin_err] as a cross-check"),
                     fc_command);
   fc->add_option("--next", args->next, "suggest this many frequencies to measure next");
+  fc->add_option("--window", args->window,
+                 "fit the line to the points in LOW:HIGH Hz only, all taken as above onset "
+                 "(e.g. 1.45:2.5; an end may be left open), instead of the join rule: to "
+                 "compare two series over the same window");
   auto* ex = common(an->add_subcommand("exponent",
                                        "λ of E_kin and T_gran (columns f_Hz, "
                                        "E_kin, T_gran, optional *_err)"),

@@ -154,6 +154,97 @@ TEST(CriticalFrequency, SelectionVariationsReported) {
   EXPECT_NEAR(r.sigma_total, std::hypot(r.fc.sigma, r.selection_shift), 1e-15);
 }
 
+OnsetOptions window(double low, double high) {
+  OnsetOptions o;
+  o.window_low = low;
+  o.window_high = high;
+  return o;
+}
+
+TEST(CriticalFrequencyWindow, FixedWindowFitsExactlyItsPoints) {
+  test::Truth t;
+  std::mt19937_64 rng(11);
+  const FrequencySeries s = test::synthetic_t_gran(t, test::sweep(t), rng, true);
+  const CriticalFrequency r = critical_frequency(s, window(1.2 * t.fc, 2.0 * t.fc));
+  ASSERT_TRUE(r.determinable) << r.reason;
+  EXPECT_TRUE(r.window_fixed);
+  std::vector<double> f, y, sigma;
+  for (const FrequencyPoint& p : r.series.points)
+    if (p.f >= 1.2 * t.fc && p.f <= 2.0 * t.fc) {
+      f.push_back(p.f);
+      y.push_back(p.value);
+      sigma.push_back(p.sigma);
+    }
+  ASSERT_GE(f.size(), 3u);
+  EXPECT_EQ(r.window_end - r.first_above_onset, int(f.size()));
+  EXPECT_EQ(r.series.points[size_t(r.first_above_onset)].f, f.front());
+  EXPECT_EQ(r.series.points[size_t(r.window_end - 1)].f, f.back());
+  EXPECT_EQ(r.fc.value, fit_line(f, y, sigma).root().value);
+  EXPECT_LT(r.window_end, int(r.series.points.size()));  // the points above 2 f_c are left out
+}
+
+TEST(CriticalFrequencyWindow, TheJoinRulesWindowGivenBackGivesTheSameFc) {
+  // The join rule's window, fixed by hand, is the same estimator: a second series analysed
+  // over that window is compared like with like.
+  const FrequencySeries s = test::reference_series("fig4b_Tgran_vs_f_A0_3cm.csv", "T_gran");
+  const CriticalFrequency rule = critical_frequency(s);
+  ASSERT_TRUE(rule.determinable);
+  EXPECT_FALSE(rule.window_fixed);
+  EXPECT_EQ(rule.window_end, int(rule.series.points.size()));
+  const double from = rule.series.points[size_t(rule.first_above_onset)].f;
+  const double to = rule.series.points.back().f;
+  const CriticalFrequency fixed = critical_frequency(s, window(from, to));
+  ASSERT_TRUE(fixed.determinable) << fixed.reason;
+  EXPECT_EQ(fixed.fc.value, rule.fc.value);
+  EXPECT_EQ(fixed.fc.sigma, rule.fc.sigma);
+}
+
+TEST(CriticalFrequencyWindow, ConvexSeriesFcDependsOnTheWindow) {
+  // T_gran = a (f - f_c) + b (f - f_c)^2: a chord through higher points is steeper and
+  // crosses zero higher, so the window moves f_c.
+  FrequencySeries s{"T_gran", {}};
+  const double fc = 1.4;
+  for (double f = 1.0; f < 3.05; f += 0.1)
+    s.points.push_back({f, f <= fc ? 0.0 : 3e-3 * (f - fc) + 2e-3 * (f - fc) * (f - fc), 1e-5});
+  const CriticalFrequency low = critical_frequency(s, window(1.45, 1.85));
+  const CriticalFrequency high = critical_frequency(s, window(2.2, 3.0));
+  ASSERT_TRUE(low.determinable && high.determinable);
+  EXPECT_GT(high.fc.value, low.fc.value + 0.2);
+  EXPECT_LT(std::abs(low.fc.value - fc), std::abs(high.fc.value - fc));
+}
+
+TEST(CriticalFrequencyWindow, TooFewPointsInTheWindowSaysSo) {
+  test::Truth t;
+  std::mt19937_64 rng(12);
+  const FrequencySeries s = test::synthetic_t_gran(t, test::sweep(t), rng, true);
+  const CriticalFrequency r = critical_frequency(s, window(1.5, 1.6));
+  EXPECT_FALSE(r.determinable);
+  EXPECT_NE(r.reason.find("the window 1.5 to 1.6 Hz holds 2"), std::string::npos) << r.reason;
+}
+
+TEST(CriticalFrequencyWindow, WindowWithNothingBelowIsNotBracketed) {
+  test::Truth t;
+  std::mt19937_64 rng(13);
+  const FrequencySeries s = test::synthetic_t_gran(t, test::sweep(t, 0, 14), rng, true);
+  const CriticalFrequency r =
+      critical_frequency(s, window(std::numeric_limits<double>::quiet_NaN(), 2.0 * t.fc));
+  EXPECT_FALSE(r.determinable);
+  EXPECT_NE(r.reason.find("no point lies below the window"), std::string::npos) << r.reason;
+}
+
+TEST(CriticalFrequencyWindow, ReversedWindowRefusedNamingIt) {
+  test::Truth t;
+  std::mt19937_64 rng(14);
+  const FrequencySeries s = test::synthetic_t_gran(t, test::sweep(t), rng, true);
+  try {
+    critical_frequency(s, window(2.5, 1.5));
+    ADD_FAILURE() << "accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.errors().front().path, "window");
+    EXPECT_EQ(e.errors().front().value, "2.5:1.5");
+  }
+}
+
 TEST(PowerLawOnset, SyntheticEkinGivesFcAndExponent) {
   test::Truth t;
   std::mt19937_64 rng(4);

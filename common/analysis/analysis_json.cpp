@@ -43,6 +43,17 @@ json constant(const ConstantOverAmplitudes& c) {
   return j;
 }
 
+// Which points the line went through, and who chose them: the estimator's window, so that two
+// f_c are compared over the same one (granlab analyze fc --window).
+json window_json(const CriticalFrequency& r) {
+  const auto& p = r.series.points;
+  return {{"rule", r.window_fixed ? "fixed" : "join"},
+          {"from", p[size_t(r.first_above_onset)].f},
+          {"to", p[size_t(r.window_end - 1)].f},
+          {"points", r.window_end - r.first_above_onset},
+          {"points_above_window", int(p.size()) - r.window_end}};
+}
+
 }  // namespace
 
 json to_json(const LineFit& f) {
@@ -66,7 +77,8 @@ json to_json(const CriticalFrequency& r) {
     j["fc"]["ci95"] = {r.ci95_low, r.ci95_high};
     j["line"] = to_json(r.line);
     j["above_onset_from"] = r.series.points[size_t(r.first_above_onset)].f;
-    j["points_above_onset"] = int(r.series.points.size()) - r.first_above_onset;
+    j["points_above_onset"] = r.window_end - r.first_above_onset;
+    j["window"] = window_json(r);
     j["residuals"] = r.residuals;
     j["variations"] = json::array();
     for (const OnsetVariation& v : r.variations)

@@ -5,8 +5,13 @@
 // the line; the next lower point joins while it lies above the line's current root and within
 // the line's 99.9 % prediction interval. The first point that fails ends the range, and the
 // points below it are the solid (or creeping) branch.
+//
+// Or the caller fixes the window: every point with window_low <= f <= window_high is on the
+// line, the others are not. T_gran is convex near onset, so which points enter the line moves
+// f_c: two analyses compare like with like only over the same window.
 #pragma once
 
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -22,6 +27,10 @@ struct OnsetOptions {
   // ~15 points above onset tested at 1 % each stops early in ~10 % of series, and those early
   // stops are the ones whose scatter estimate came out small (their error bars then lie).
   double join_probability = 0.999;
+  // A fixed window (Hz) instead of the join rule; NaN for an open end (both NaN: the rule).
+  double window_low = std::numeric_limits<double>::quiet_NaN();
+  double window_high = std::numeric_limits<double>::quiet_NaN();
+  bool fixed_window() const { return !std::isnan(window_low) || !std::isnan(window_high); }
 };
 
 // The same line fitted to a changed set of points: how much f_c depends on the choice.
@@ -44,7 +53,9 @@ struct CriticalFrequency {
   double ci95_high = std::numeric_limits<double>::quiet_NaN();
   LineFit line;
   FrequencySeries series;         // validated, sorted by f
-  int first_above_onset = 0;      // index of the lowest point on the line; the rest lie above it
+  int first_above_onset = 0;      // index of the lowest point on the line
+  int window_end = 0;             // one past the highest point on the line
+  bool window_fixed = false;      // the caller's window, not the join rule
   std::vector<double> residuals;  // of every point against the line (value − line)
   std::vector<OnsetVariation> variations;
   // When not determinable, what the data do say (NaN when they say nothing):

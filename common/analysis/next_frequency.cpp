@@ -51,7 +51,7 @@ std::vector<FrequencySuggestion> sigma_reducing(const CriticalFrequency& r,
   const FrequencySeries& s = r.series;
   Eigen::Matrix2d fisher = Eigen::Matrix2d::Zero();
   std::vector<double> weights;
-  for (size_t i = size_t(r.first_above_onset); i < s.points.size(); ++i) {
+  for (size_t i = size_t(r.first_above_onset); i < size_t(r.window_end); ++i) {
     const double w = s.has_sigma() ? 1.0 / (s.points[i].sigma * s.points[i].sigma) : 1.0;
     const Eigen::Vector2d row(1.0, s.points[i].f);
     fisher += w * row * row.transpose();

@@ -95,6 +95,31 @@ def test_fc_reads_standard_input(analyze, sweep):
     assert r.returncode == 0 and "f_c = " in r.stdout, (r.returncode, r.stdout, r.stderr)
 
 
+def test_fc_reports_the_join_rules_window(fc_out):
+    w = fc_out["window"]
+    assert w["rule"] == "join" and w["points"] == fc_out["points_above_onset"], w
+    assert w["from"] == fc_out["above_onset_from"] and w["points_above_window"] == 0, w
+
+
+def test_fc_window_given_back_reproduces_the_fc(analyze, sweep, fc_out):
+    w = fc_out["window"]
+    r = analyze(["fc", sweep, "--json", "--window", f"{w['from']!r}:{w['to']!r}"])
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert out["window"]["rule"] == "fixed" and out["fc"] == fc_out["fc"], (out["fc"], fc_out["fc"])
+
+
+def test_fc_narrow_window_leaves_the_higher_points_out_and_says_so(analyze, sweep):
+    r = analyze(["fc", sweep, "--window", "1.45:2.2"])
+    assert r.returncode == 0, r.stderr
+    assert "fixed by --window; 12 points above it not used" in r.stdout, r.stdout
+
+
+def test_fc_window_malformed_refused_naming_the_option(analyze, sweep):
+    r = analyze(["fc", sweep, "--window", "1.5-2.2"])
+    assert r.returncode == 2 and "--window" in r.stderr and "LOW:HIGH" in r.stderr, r.stderr
+
+
 @pytest.fixture
 def amps(tmp_path):
     """A0 in cm: two amplitudes give the constants but no slope."""
