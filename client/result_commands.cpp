@@ -61,6 +61,12 @@ void print_result(const nlohmann::json& r, const nlohmann::json& job) {
                     paper(kPaperLambdaEkin).c_str(), paper(kPaperLambdaTgran).c_str());
       if (a["fc"].is_null())
         std::cout << "           f_c: " << a["analysis"]["fc"].value("reason", "") << "\n";
+      else if (const auto& fc = a["analysis"]["fc"]; fc.contains("window"))
+        // Which points the line went through moves f_c (docs/analysis.md): always shown.
+        std::printf("           f_c's line: %d T_gran points, %.4g to %.4g Hz (%s rule)\n",
+                    fc["window"]["points"].get<int>(), fc["window"]["from"].get<double>(),
+                    fc["window"]["to"].get<double>(),
+                    fc["window"]["rule"].get<std::string>().c_str());
     }
   }
   if (r.contains("scaling") && !r["scaling"].is_null()) {

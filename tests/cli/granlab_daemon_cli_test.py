@@ -168,16 +168,35 @@ class TestLongJob:
         assert rc == 1 and "409" in err, (rc, err)
 
 
-def test_fc_wait_json_carries_units_and_tolerance(granlab, server):
-    rc, out, err = granlab("fc", "--preset", "ristow1997_quick", "--set", "grains.count=60", "--set",
-                           "channel.length=0.02016", "--set", "run.transient_cycles=0", "--set",
-                           "run.measured_cycles=1", "--amplitude", "30mm", "--tolerance", "10%",
-                           "--max-runs", "12", "--wait", "--json", *server)
+@pytest.fixture(scope="module")
+def fc_job(granlab, server):
+    return granlab("fc", "--preset", "ristow1997_quick", "--set", "grains.count=60", "--set",
+                   "channel.length=0.02016", "--set", "run.transient_cycles=0", "--set",
+                   "run.measured_cycles=1", "--amplitude", "30mm", "--tolerance", "10%",
+                   "--max-runs", "12", "--wait", "--json", *server)
+
+
+def test_fc_wait_json_carries_units_and_tolerance(fc_job):
+    rc, out, err = fc_job
     assert out, f"fc --wait --json printed nothing (exit {rc}): {err}"
     job = json.loads(out)
     assert job["kind"] == "fc_search", job["kind"]
     assert job["request"]["amplitude"] == 0.03 and job["request"]["tolerance"] == 0.1, job["request"]
     assert rc == (0 if job["state"] == "succeeded" else 5), f"{job['state']}, exit {rc}"
+
+
+def test_fc_result_names_the_points_of_its_line(granlab, server, fc_job):
+    job = json.loads(fc_job[1])
+    rc, out, _ = granlab("result", str(job["id"]), "--json", *server)
+    a = json.loads(out)["amplitudes"][0]
+    rc, text, _ = granlab("result", str(job["id"]), *server)
+    assert rc == 0, rc
+    if a["fc"] is None:  # the small layer's search may end undetermined: its reason is shown
+        assert "f_c: " + a["analysis"]["fc"]["reason"] in text, text
+    else:
+        w = a["analysis"]["fc"]["window"]
+        assert w["rule"] == "join" and w["points"] >= 3, w
+        assert f"f_c's line: {w['points']} T_gran points" in text, text
 
 
 def test_bad_unit_names_the_option_value_and_units(granlab, server):
