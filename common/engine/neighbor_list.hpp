@@ -43,8 +43,8 @@ class NeighborList {
   double length() const { return length_; }
 
   // Grain pairs, i < j: dx = x_i - x_j + pair_image · L. The image is −1, 0 or +1 (positions
-  // are wrapped every few thousand steps); one byte instead of a double shift per pair, which
-  // matters when a long channel's lists stream from L3 every step.
+  // are wrapped every few thousand steps). The force kernel turns each pair into its own
+  // record with the shift as a double (ContactForceKernel::Candidate), once per build.
   std::vector<std::uint32_t> pair_i, pair_j;
   std::vector<std::int8_t> pair_image;
   // Grain-bottom candidates: grain bottom_i with the glued sphere centred at (bottom_x, 0);
