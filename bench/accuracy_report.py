@@ -316,6 +316,11 @@ def main():
           f"{fmt(f.get('lambda_e_error'), '.3f')} | {fmt(f.get('lambda_t_error'), '.3f')} | "
           f"{'~' if f.get('cost_estimated') else ''}{fmt((f.get('cpu_seconds_per_amplitude') or math.nan) / 60, '.0f')} CPU-min"
           f"{' (estimated: ' + paper_how + ')' if f.get('cost_estimated') else ''} |")
+    if figs["paper"].get("cost_estimated"):
+        w("\nThe paper preset run for real at 3 cm, through a private granlabd, is "
+          "`bench/paper_preset_3cm.sh` (several hours on 2 cores; resumable on another machine "
+          "from the runs it has finished, `bench/data/paper_preset_3cm.sqlite`). Its measured "
+          "f_c, exponents and cost replace this row when it ends.")
     w("")
     with open(os.path.join(a.docs, "ACCURACY.md"), "w") as f:
         f.write("\n".join(md) + "\n")

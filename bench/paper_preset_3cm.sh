@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# The `paper` accuracy preset run for real: `granlab fc --accuracy paper --amplitude 3cm` through
+# a private granlabd with one worker per core. It takes longer than one sitting (~5 h on 2
+# cores: every run to its end, Gear at t_c/80, 5 + 10 cycles), so it is resumable across
+# machines:
+#   bench/paper_preset_3cm.sh [BUILD_DIR] run     start, or continue the search in var/paper-3cm
+#   bench/paper_preset_3cm.sh [BUILD_DIR] seed    copy the finished runs into bench/data/ (commit it)
+#   bench/paper_preset_3cm.sh [BUILD_DIR] report  the job's result and cost breakdown (markdown)
+# `run` on a fresh checkout starts from bench/data/paper_preset_3cm.sqlite when it exists: the
+# daemon requeues the job, keeps every finished run (cached by scene hash and engine version)
+# and simulates the rest. A run that was in progress when the seed was taken starts again.
+set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$top/build}
+action=${2:-run}
+dir=$top/var/paper-3cm
+seed=$top/bench/data/paper_preset_3cm.sqlite
+db=$dir/db.sqlite
+
+start_daemon() {
+  mkdir -p "$dir"
+  if [ ! -f "$db" ] && [ -f "$seed" ]; then
+    cp "$seed" "$db"
+    echo "paper-3cm: continuing from $seed" >&2
+  fi
+  rm -f "$dir/port"
+  # Lives 24 h at most: a forgotten benchmark must not hold the cores for ever.
+  timeout 24h "$build/server/granlabd" --port 0 --port-file "$dir/port" --database "$db" \
+    --workers 0 >>"$dir/daemon.log" 2>&1 &
+  echo $! >"$dir/daemon.pid"
+  for _ in $(seq 100); do [ -s "$dir/port" ] && break; sleep 0.1; done
+  [ -s "$dir/port" ] || { echo "granlabd did not start: $dir/daemon.log" >&2; exit 1; }
+  export GRANLAB_SERVER=http://127.0.0.1:$(cat "$dir/port")
+}
+
+job_id() {  # the search job of this database, if any (one per database)
+  [ -f "$db" ] || return 0
+  sqlite3 "file:$db?mode=ro" "SELECT id FROM jobs WHERE kind = 'fc_search' ORDER BY id LIMIT 1"
+}
+
+case $action in
+  run)
+    cmake --build "$build" --target granlabd granlab
+    start_daemon
+    trap 'kill "$(cat "$dir/daemon.pid")" 2>/dev/null || true' EXIT
+    id=$(job_id)
+    if [ -z "$id" ]; then
+      id=$("$build/client/granlab" fc --accuracy paper --amplitude 3cm)
+      echo "paper-3cm: submitted job $id" >&2
+    else
+      echo "paper-3cm: following job $id, resumed by granlabd" >&2
+    fi
+    "$build/client/granlab" watch "$id" || true
+    "$build/client/granlab" result "$id"
+    ;;
+  seed)
+    [ -f "$db" ] || { echo "no $db: nothing to seed" >&2; exit 1; }
+    mkdir -p "$(dirname "$seed")"
+    # An online backup: consistent while the daemon writes.
+    sqlite3 "$db" ".backup '$seed.tmp'"
+    # One self-contained file to commit (no -wal beside it); granlabd turns WAL back on.
+    sqlite3 "$seed.tmp" "PRAGMA journal_mode = DELETE" >/dev/null && mv "$seed.tmp" "$seed"
+    sqlite3 "file:$seed?mode=ro" \
+      "SELECT state, count(*), round(sum(cpu_seconds)) FROM runs GROUP BY state" |
+      sed 's/^/runs (state, count, CPU s): /'
+    ;;
+  report)
+    id=$(job_id)
+    [ -n "$id" ] || { echo "no search in $db" >&2; exit 1; }
+    python3 "$top/bench/search_breakdown.py" "$db" "$id"
+    ;;
+  *)
+    echo "usage: $0 [BUILD_DIR] run|seed|report" >&2
+    exit 2
+    ;;
+esac
