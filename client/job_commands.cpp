@@ -1,5 +1,6 @@
 #include "job_commands.hpp"
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -267,11 +268,19 @@ void add_job_commands(CLI::App& app, int& exit_code) {
             std::cout << job.dump(2) << "\n";
           } else {
             const auto& p = job["progress"];
+            const double done = p["steps_done"], planned = p["steps_planned"];
+            char steps[160];
+            std::snprintf(steps, sizeof steps, "steps %.3g of %.3g (%.1f %%), ETA %s", done,
+                          planned, planned > 0 ? 100.0 * done / planned : 0.0,
+                          p["eta_seconds"].is_null()
+                              ? "?"
+                              : duration_text(p["eta_seconds"].get<double>()).c_str());
             std::cout << "job " << job["id"] << " (" << job["kind"].get<std::string>()
                       << "): " << job["state"].get<std::string>() << "\n  runs " << p["runs_done"]
-                      << "/" << p["runs_planned"] << ", steps " << p["steps_done"] << " of "
-                      << p["steps_planned"] << "\n  created " << job["created"].get<std::string>()
-                      << ", updated " << job["updated"].get<std::string>() << "\n";
+                      << "/" << p["runs_planned"]
+                      << (p.value("more_runs_possible", false) ? "+" : "") << ", " << steps
+                      << "\n  created " << job["created"].get<std::string>() << ", updated "
+                      << job["updated"].get<std::string>() << "\n";
             if (job.contains("error"))
               std::cout << "  error: " << job["error"].get<std::string>() << "\n";
           }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -16,6 +17,9 @@ FollowDisplay display_for_stderr();  // bar on a terminal (unless NO_COLOR... ba
 // The job's final body, or nullopt when `timeout_seconds` (0: none) passed first.
 std::optional<nlohmann::json> follow_job(DaemonClient& client, long long job_id,
                                          FollowDisplay display, double timeout_seconds = 0);
+
+// "42s", "3m05s", "9h38m"; "?" when not known.
+std::string duration_text(double seconds);
 
 // The exit code for a job in this state (ok, cancelled, failed).
 int exit_code_for(const nlohmann::json& job);

@@ -4,6 +4,7 @@ One check per test function (ctest: granlab_daemon_cli.<check>):
     python3 -m pytest -c tests/pytest.ini tests/cli/granlab_daemon_cli_test.py --build-dir BUILD"""
 import json
 import os
+import re
 import subprocess
 
 import pytest
@@ -133,6 +134,11 @@ def test_jobs_table(granlab, server, waited_run):
 def test_show_json(granlab, server, waited_run):
     rc, out, _ = granlab("show", str(waited_run["job"]["id"]), "--json", *server)
     assert rc == 0 and json.loads(out)["id"] == waited_run["job"]["id"], (rc, out)
+
+
+def test_show_text_gives_steps_in_figures_with_share_and_eta(granlab, server, waited_run):
+    rc, out, _ = granlab("show", str(waited_run["job"]["id"]), *server)
+    assert rc == 0 and re.search(r"steps [0-9.e+]+ of [0-9.e+]+ \([0-9.]+ %\), ETA \S+", out), out
 
 
 @pytest.fixture(scope="module")
