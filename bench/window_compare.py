@@ -14,6 +14,7 @@ rerun simulates only what is missing. Prints a markdown table.
 import argparse
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -31,8 +32,15 @@ def scene(damping, f, a):
     return s
 
 
+def engine_version(build):
+    out = subprocess.run([os.path.join(build, "client", "granlab"), "version"],
+                         capture_output=True, text=True, check=True).stdout
+    return re.search(r"engine (\d+)", out).group(1)
+
+
 def simulate(build, s, cache):
-    key = json.dumps(s, sort_keys=True)
+    # Another engine version may give other numbers: its runs are not reused.
+    key = f"engine {cache['engine']}: " + json.dumps(s, sort_keys=True)
     if key not in cache["runs"]:
         with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as t:
             json.dump(s, t)
@@ -91,6 +99,7 @@ def main():
     if os.path.exists(a.cache):
         with open(a.cache) as f:
             cache = json.load(f)
+    cache["engine"] = engine_version(a.build)
     os.makedirs(os.path.dirname(os.path.abspath(a.cache)), exist_ok=True)
     work = tempfile.mkdtemp()
     csvs, own = {}, {}
@@ -131,8 +140,9 @@ def main():
             s = (values[0]["sigma"] ** 2 + values[1]["sigma"] ** 2) ** 0.5
             diff = f"{d:+.4f} ({d / s:+.1f}σ)"
         print(f"| {name} | " + " | ".join(cells) + f" | {diff} |")
-    cpu = sum(r["cpu_seconds"] for r in cache["runs"].values())
-    print(f"\n{len(cache['runs'])} runs in the cache, {cpu:.0f} s CPU in all.")
+    mine = [r for k, r in cache["runs"].items() if k.startswith(f"engine {cache['engine']}: ")]
+    cpu = sum(r["cpu_seconds"] for r in mine)
+    print(f"\n{len(mine)} runs of engine {cache['engine']} in the cache, {cpu:.0f} s CPU in all.")
 
 
 if __name__ == "__main__":
