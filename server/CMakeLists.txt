@@ -25,6 +25,7 @@ add_library(granlabd_core STATIC
   daemon/store/job_changes.cpp
   daemon/store/series_store.cpp
   daemon/store/settled_layer_store.cpp
+  daemon/store/checkpoint_store.cpp
   daemon/jobs/job_types.cpp
   daemon/jobs/job_request.cpp
   daemon/jobs/job_analysis.cpp

@@ -27,6 +27,7 @@ add_executable(granlab_tests
   final_state_test.cpp
   settle_key_test.cpp
   settle_reuse_test.cpp
+  drive_checkpoint_test.cpp
   enum_names_test.cpp
 )
 target_link_libraries(granlab_tests PRIVATE granlab_analysis GTest::gtest_main granlab_flags)
@@ -64,7 +65,8 @@ add_executable(granlabd_tests
   daemon/job_service_test.cpp
   daemon/fc_search_plan_test.cpp
   daemon/long_poll_test.cpp
-  daemon/settle_once_test.cpp)
+  daemon/settle_once_test.cpp
+  daemon/run_checkpoint_test.cpp)
 target_link_libraries(granlabd_tests PRIVATE granlabd_http GTest::gtest_main granlab_flags)
 gtest_discover_tests(granlabd_tests DISCOVERY_TIMEOUT 60)
 granlab_python_checks(granlab_daemon_cli cli/granlab_daemon_cli_test.py TIMEOUT 600)
@@ -75,6 +77,7 @@ set_tests_properties(cli_reference PROPERTIES LABELS process)  # runs the built 
 granlab_python_checks(client_examples cli/client_examples_test.py TIMEOUT 600)
 granlab_python_checks(granlabd_integration integration/granlabd_integration_test.py TIMEOUT 600)
 granlab_python_checks(deep_json integration/deep_json_test.py TIMEOUT 300)
+granlab_python_checks(checkpoint_kill integration/checkpoint_kill_test.py TIMEOUT 600)
 
 # Long physics checks: `ctest -L slow`, not in CI; results in docs/VALIDATION.md.
 add_test(NAME fc_stiffness_check

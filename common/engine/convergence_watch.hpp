@@ -46,6 +46,10 @@ class ConvergenceWatch {
   }
 
   bool stopped() const { return stop_.has_value(); }
+  // The last cycle it looked at: all a watch that has not stopped remembers, for a resumed
+  // run to continue from (drive_checkpoint.hpp).
+  int last_cycle_seen() const { return seen_; }
+  void restore(int last_cycle_seen) { seen_ = last_cycle_seen; }
   const std::optional<ConvergedStop>& evidence() const { return stop_; }
 
  private:

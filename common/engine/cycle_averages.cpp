@@ -8,17 +8,17 @@ namespace granlab {
 
 void CycleAverager::on_sample(const Sample& s) {
   if (s.cycle < 0) return;
-  while (int(cycles_.size()) <= s.cycle) {
-    cycles_.push_back({int(cycles_.size()), 0, 0.0, 0.0});
-    sum_e_.push_back(0.0);
-    sum_t_.push_back(0.0);
+  while (int(s_.cycles.size()) <= s.cycle) {
+    s_.cycles.push_back({int(s_.cycles.size()), 0, 0.0, 0.0});
+    s_.sum_e.push_back(0.0);
+    s_.sum_t.push_back(0.0);
   }
-  CycleMean& c = cycles_[s.cycle];
-  sum_e_[s.cycle] += s.e_kin;
-  sum_t_[s.cycle] += s.t_gran;
+  CycleMean& c = s_.cycles[s.cycle];
+  s_.sum_e[s.cycle] += s.e_kin;
+  s_.sum_t[s.cycle] += s.t_gran;
   ++c.samples;
-  c.e_kin = sum_e_[s.cycle] / c.samples;
-  c.t_gran = sum_t_[s.cycle] / c.samples;
+  c.e_kin = s_.sum_e[s.cycle] / c.samples;
+  c.t_gran = s_.sum_t[s.cycle] / c.samples;
 }
 
 Estimate mean_with_error(const std::vector<double>& v) {
@@ -63,8 +63,8 @@ Estimate mean_with_correlated_error(const std::vector<double>& v) {
 
 Estimate CycleAverager::over(int first, int count, double CycleMean::*field) const {
   std::vector<double> values;
-  for (int c = first; c < first + count && c < int(cycles_.size()); ++c)
-    if (cycles_[c].samples > 0) values.push_back(cycles_[c].*field);
+  for (int c = first; c < first + count && c < int(s_.cycles.size()); ++c)
+    if (s_.cycles[c].samples > 0) values.push_back(s_.cycles[c].*field);
   return mean_with_correlated_error(values);
 }
 

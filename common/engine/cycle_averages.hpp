@@ -3,6 +3,7 @@
 // scatter, corrected for correlation between consecutive cycles.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "engine/estimate.hpp"
@@ -18,8 +19,18 @@ struct CycleMean {
 
 class CycleAverager final : public SampleSink {
  public:
+  // The running sums, for a resumed run to continue from (drive_checkpoint.hpp).
+  struct State {
+    std::vector<CycleMean> cycles;
+    std::vector<double> sum_e, sum_t;  // per cycle: the sums the means are divided from
+  };
+
+  CycleAverager() = default;
+  explicit CycleAverager(State state) : s_(std::move(state)) {}
+  const State& state() const { return s_; }
+
   void on_sample(const Sample& s) override;
-  const std::vector<CycleMean>& cycles() const { return cycles_; }
+  const std::vector<CycleMean>& cycles() const { return s_.cycles; }
   // Mean over cycles [first, first + count) of the per-cycle means, with the standard error
   // (mean_with_correlated_error).
   Estimate e_kin(int first, int count) const;
@@ -27,8 +38,7 @@ class CycleAverager final : public SampleSink {
 
  private:
   Estimate over(int first, int count, double CycleMean::*field) const;
-  std::vector<CycleMean> cycles_;
-  std::vector<double> sum_e_, sum_t_;
+  State s_;
 };
 
 // Mean and standard error of independent values.

@@ -78,6 +78,7 @@ nlohmann::json to_json(const RunResult& r) {
   j["phases"] = {{"settle", phase(r.settle_phase)},
                  {"transient", phase(r.transient_phase)},
                  {"measured", phase(r.measured_phase)}};
+  if (r.resumed_at_step >= 0) j["resumed_at_step"] = r.resumed_at_step;
   if (r.watchdog) j["watchdog"] = to_json(*r.watchdog);
   if (r.converged_stop) {
     const ConvergedStop& c = *r.converged_stop;

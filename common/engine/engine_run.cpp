@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "engine/convergence_watch.hpp"
+#include "engine/engine_version.hpp"
 #include "engine/initial_state_check.hpp"
 #include "engine/measurement.hpp"
 #include "engine/settle_key.hpp"
@@ -51,7 +52,9 @@ enum class Phase { none, settle, transient, measured };
 
 class PhaseRunner {
  public:
-  PhaseRunner(Simulation& sim, const RunControl& ctl, RunResult& r) : sim_(sim), ctl_(ctl), r_(r) {}
+  PhaseRunner(Simulation& sim, const RunControl& ctl, RunResult& r, double cpu0,
+              std::chrono::steady_clock::time_point wall0)
+      : sim_(sim), ctl_(ctl), r_(r), cpu0_(cpu0), wall0_(wall0) {}
 
   void poll(const char* phase, std::int64_t done_before) {
     if (ctl_.cancel && ctl_.cancel->load(std::memory_order_relaxed)) throw Cancelled{};
@@ -135,17 +138,30 @@ class PhaseRunner {
   void drive(SampleSink& sink) {
     const Scene& sc = sim_.scene();
     const RunParameters& p = r_.params;
-    start_drive(sim_);
+    const DriveCheckpoint* from = ctl_.resume_from ? &*ctl_.resume_from : nullptr;
+    const bool driven = sc.drive.kind != DriveKind::none;
+    if (from) {
+      sim_.set_body_force(drive_body_force(sc));
+      sim_.resume(from->sim);
+    } else {
+      start_drive(sim_);
+    }
     in_drive_ = true;
-    begin_phase(Phase::transient);
-    Watchdog wd(sim_, sc.drive.kind != DriveKind::none, "drive");
+    begin_phase(from && from->measured ? Phase::measured : Phase::transient);
+    Watchdog wd =
+        from ? Watchdog(driven, "drive", from->watchdog) : Watchdog(sim_, driven, "drive");
 
     const std::int64_t total = ctl_.drive_steps ? *ctl_.drive_steps : p.drive_steps;
     const std::int64_t k = p.sample_interval;
-    CycleAverager averager;
+    CycleAverager averager = from ? CycleAverager(from->averages) : CycleAverager();
     SolidWatch solid(sc, !ctl_.drive_steps,
                      sc.settle.kinetic_tolerance * p.mass_mean * sc.gravity.g * sc.grains.diameter);
     ConvergenceWatch converged(sc, !ctl_.drive_steps);
+    if (from) {
+      solid.restore(from->solid);
+      converged.restore(from->convergence_cycle_seen);
+    }
+    std::int64_t samples = from ? from->samples : 0;
     auto emit = [&] {
       const int cycle = int(std::floor(sim_.time() * sc.drive.frequency));
       if (phase_ == Phase::transient && cycle >= sc.run.transient_cycles)
@@ -158,10 +174,45 @@ class PhaseRunner {
       averager.on_sample(s);
       solid.on_sample(s, sim_.state());
       converged.on_sample(s, averager);
+      ++samples;
     };
     const auto t0 = std::chrono::steady_clock::now();
-    emit();
-    std::int64_t last_check = 0;
+    const double drive_wall_before = from ? from->drive_wall_seconds : 0.0;
+    auto since = [](std::chrono::steady_clock::time_point t) {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    };
+    if (!from) emit();  // a resumed run emitted its step's sample before the checkpoint
+    std::int64_t last_check = from ? from->last_check : 0;
+    auto checkpoint = [&] {
+      DriveCheckpoint c;
+      c.engine_version = kEngineVersion;
+      c.settle_key = r_.settle_key;
+      c.total_drive_steps = total;
+      c.sim = sim_.checkpoint();
+      c.samples = samples;
+      c.last_check = last_check;
+      c.measured = phase_ == Phase::measured;
+      c.watchdog = wd.state();
+      c.averages = averager.state();
+      c.solid = solid.state();
+      c.convergence_cycle_seen = converged.last_cycle_seen();
+      c.settle_steps = r_.settle_steps;
+      c.settle_reused = r_.settle_reused;
+      c.reused_settle_steps = r_.reused_settle_steps;
+      c.reused_settle_cpu_seconds = r_.reused_settle_cpu_seconds;
+      c.settle_phase = r_.settle_phase;
+      c.transient_phase = r_.transient_phase;
+      c.measured_phase = r_.measured_phase;
+      PhaseCost& open = c.measured ? c.measured_phase : c.transient_phase;
+      open.steps += sim_.step() - phase_step0_;
+      open.cpu_seconds += cpu_now() - phase_cpu0_;
+      c.cpu_seconds = r_.cpu_seconds + cpu_now() - cpu0_;
+      c.wall_seconds = r_.wall_seconds + since(wall0_);
+      c.drive_wall_seconds = drive_wall_before + since(t0);
+      c.neighbor_builds = r_.neighbor_builds + sim_.neighbors().builds();
+      c.two_step_sweeps = r_.two_step_sweeps + sim_.two_step_sweeps();
+      return c;
+    };
     while (sim_.step() < total && !solid.stopped() && !converged.stopped()) {
       const std::int64_t next_sample = (sim_.step() / k + 1) * k;
       const std::int64_t target = std::min({total, next_sample, last_check + kCheckEvery});
@@ -170,11 +221,14 @@ class PhaseRunner {
       if (sim_.step() - last_check >= kCheckEvery || sim_.step() == total) {
         last_check = sim_.step();
         wd.check(sim_);
+        // Before the cancel check: a daemon that stops asks for one last checkpoint.
+        if (ctl_.on_checkpoint && ctl_.checkpoint_due && sim_.step() < total && !solid.stopped() &&
+            !converged.stopped() && ctl_.checkpoint_due(sim_.step()))
+          ctl_.on_checkpoint(checkpoint());
         poll("drive", r_.settle_steps);
       }
     }
-    r_.drive_wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r_.drive_wall_seconds = drive_wall_before + since(t0);
     r_.drive_steps = sim_.step();
     close_phase();
     r_.cycles = averager.cycles();
@@ -237,7 +291,9 @@ class PhaseRunner {
 
   Simulation& sim_;
   const RunControl& ctl_;
-  RunResult& r_;
+  RunResult& r_;  // its costs and counters hold a resumed run's totals before the resume
+  double cpu0_;
+  std::chrono::steady_clock::time_point wall0_;
   bool in_drive_ = false;
   Phase phase_ = Phase::none;
   double phase_cpu0_ = 0;
@@ -247,17 +303,24 @@ class PhaseRunner {
 
 }  // namespace
 
-void start_drive(Simulation& sim) {
-  const Scene& sc = sim.scene();
-  const double omega = 2.0 * std::numbers::pi * sc.drive.frequency;
+BodyForceModel drive_body_force(const Scene& sc) {
   BodyForceModel body;
   body.gy = -sc.gravity.g;
   if (sc.drive.kind != DriveKind::none) {
+    const double omega = 2.0 * std::numbers::pi * sc.drive.frequency;
     body.omega = omega;
     const double a = sc.drive.amplitude * omega * omega;  // -X''(t) = A0 w^2 sin(w t)
     (sc.drive.kind == DriveKind::horizontal ? body.drive_x : body.drive_y) = a;
+  }
+  return body;
+}
+
+void start_drive(Simulation& sim) {
+  const Scene& sc = sim.scene();
+  const BodyForceModel body = drive_body_force(sc);
+  if (sc.drive.kind != DriveKind::none) {
     // X(t) = A0 sin(w t): the container starts at full speed, the grains at rest in the lab.
-    const double kick = sc.drive.amplitude * omega;
+    const double kick = sc.drive.amplitude * body.omega;
     auto& v = sc.drive.kind == DriveKind::horizontal ? sim.state().vx : sim.state().vy;
     for (double& vi : v) vi -= kick;
   }
@@ -280,11 +343,49 @@ std::vector<GrainInit> settled_layer(const Scene& scene) {
   return settled;
 }
 
+namespace {
+
+// A checkpoint continues only the run that took it: the same scene (as far as the grain
+// count, the settle key and the drive's length tell), started no other way.
+void check_resumable(const DriveCheckpoint& c, const RunResult& r, std::int64_t total) {
+  if (c.settle_key != r.settle_key)
+    throw CheckpointRefused("checkpoint of settle key " + c.settle_key + ", this scene's is " +
+                            r.settle_key);
+  if (c.total_drive_steps != total || c.sim.step < 0 || c.sim.step >= total)
+    throw CheckpointRefused("checkpoint at drive step " + std::to_string(c.sim.step) + " of " +
+                            std::to_string(c.total_drive_steps) + ", this drive has " +
+                            std::to_string(total));
+}
+
+// The run before the checkpoint, as the run that took it counted it.
+void restore_progress(RunResult& r, const DriveCheckpoint& c) {
+  r.resumed_at_step = c.sim.step;
+  r.settle_steps = c.settle_steps;
+  r.settle_reused = c.settle_reused;
+  r.reused_settle_steps = c.reused_settle_steps;
+  r.reused_settle_cpu_seconds = c.reused_settle_cpu_seconds;
+  r.settle_phase = c.settle_phase;
+  r.transient_phase = c.transient_phase;
+  r.measured_phase = c.measured_phase;
+  r.cpu_seconds = c.cpu_seconds;
+  r.wall_seconds = c.wall_seconds;
+  r.neighbor_builds = c.neighbor_builds;
+  r.two_step_sweeps = c.two_step_sweeps;
+}
+
+}  // namespace
+
 RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl) {
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_now();
   RunResult r;
   r.effects = ctl.effects ? *ctl.effects : effects_for(scene);
+  const DriveCheckpoint* from = ctl.resume_from ? &*ctl.resume_from : nullptr;
+  if (from && (ctl.initial_state || ctl.settled_layer))
+    throw CheckpointRefused("run_scene: resume_from excludes initial_state and settled_layer");
+  if (from && from->sim.state.size() != std::size_t(scene.grains.count))
+    throw CheckpointRefused("checkpoint of " + std::to_string(from->sim.state.size()) +
+                            " grains for a scene of " + std::to_string(scene.grains.count));
   const SettledLayer* layer = ctl.settled_layer ? &*ctl.settled_layer : nullptr;
   if (layer && ctl.initial_state)
     throw std::invalid_argument("run_scene: initial_state and settled_layer are alternatives");
@@ -295,7 +396,10 @@ RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl)
   if (ctl.initial_state) check_initial_state(scene, *ctl.initial_state);
   const bool reuse = layer && layer->peak_speed <= Watchdog::speed_limit(scene, layer->start_speed);
   std::vector<GrainInit> packing;
-  if (!reuse && !ctl.initial_state) packing = initial_packing(scene);
+  if (from)
+    packing = grains_of(from->sim.state);  // the Simulation takes its state from the checkpoint
+  else if (!reuse && !ctl.initial_state)
+    packing = initial_packing(scene);
   const std::vector<GrainInit>& grains = reuse               ? layer->grains
                                          : ctl.initial_state ? *ctl.initial_state
                                                              : packing;
@@ -305,9 +409,15 @@ RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl)
   if (layer && layer->key != r.settle_key)
     throw std::invalid_argument("run_scene: the settled layer's key " + layer->key +
                                 " is not this scene's " + r.settle_key);
-  PhaseRunner runner(sim, ctl, r);
+  if (from) {
+    check_resumable(*from, r, ctl.drive_steps ? *ctl.drive_steps : r.params.drive_steps);
+    restore_progress(r, *from);
+  }
+  PhaseRunner runner(sim, ctl, r, cpu0, wall0);
   try {
-    if (reuse) {
+    if (from) {
+      // Settled and kicked before the checkpoint.
+    } else if (reuse) {
       r.settle_reused = true;
       r.reused_settle_steps = layer->settle_steps;
       r.reused_settle_cpu_seconds = layer->settle_cpu_seconds;
@@ -315,7 +425,7 @@ RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl)
       runner.settle();
       if (!ctl.initial_state) runner.offer_layer(r.settle_key);
     }
-    runner.report_settled();
+    if (!from) runner.report_settled();
     runner.drive(sink);
   } catch (const WatchdogTrip& t) {
     r.status = RunStatus::watchdog;
@@ -325,10 +435,11 @@ RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl)
     r.status = RunStatus::cancelled;
     runner.record_interrupted();
   }
-  r.neighbor_builds = sim.neighbors().builds();
-  r.two_step_sweeps = sim.two_step_sweeps();
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  r.cpu_seconds = cpu_now() - cpu0;
+  // Added to a resumed run's counts before the checkpoint (zero for a run from its start).
+  r.neighbor_builds += sim.neighbors().builds();
+  r.two_step_sweeps += sim.two_step_sweeps();
+  r.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  r.cpu_seconds += cpu_now() - cpu0;
   return r;
 }
 

@@ -13,6 +13,7 @@
 
 #include "engine/convergence_watch.hpp"
 #include "engine/cycle_averages.hpp"
+#include "engine/drive_checkpoint.hpp"
 #include "engine/effect_set.hpp"
 #include "engine/initial_packing.hpp"
 #include "engine/run_parameters.hpp"
@@ -56,6 +57,15 @@ struct RunControl {
   // Called once, before the drive, with the layer this run settled from the scene's own
   // packing (not for an initial_state), for a store of layers to serve later runs of its key.
   std::function<void(const SettledLayer&)> on_layer_settled;
+  // Checkpoints (drive_checkpoint.hpp): asked at every watchdog check of the drive with the
+  // drive's step; when it answers true, on_checkpoint gets the run's state at that step, the
+  // samples up to it already given to the sink.
+  std::function<bool(std::int64_t drive_step)> checkpoint_due;
+  std::function<void(const DriveCheckpoint&)> on_checkpoint;
+  // Continue a run from its checkpoint instead of starting it (no packing, no settling): the
+  // sink gets the samples after the checkpoint's `samples`. Refused (CheckpointRefused) for
+  // another settle key, grain count or drive length, or with initial_state or settled_layer.
+  std::optional<DriveCheckpoint> resume_from;
   std::optional<EffectSet> effects;  // instead of effects_for(scene)
   EngineTuning tuning;               // speed only
 };
@@ -66,12 +76,6 @@ struct EnumNames<RunStatus> {
   static constexpr std::array table{std::pair{RunStatus::completed, "completed"},
                                     std::pair{RunStatus::cancelled, "cancelled"},
                                     std::pair{RunStatus::watchdog, "stopped_by_watchdog"}};
-};
-
-// Thread CPU and steps of one phase of a run.
-struct PhaseCost {
-  std::int64_t steps = 0;
-  double cpu_seconds = 0;
 };
 
 struct RunResult {
@@ -99,6 +103,9 @@ struct RunResult {
   // packing, dt calibration, the kernel).
   PhaseCost settle_phase, transient_phase, measured_phase;
   std::optional<ConvergedStop> converged_stop;  // run.target_sigma ended the measurement
+  // Resumed from a checkpoint taken at this drive step (-1: ran from its start). The costs
+  // count the steps before it too, as the run that took the checkpoint measured them.
+  std::int64_t resumed_at_step = -1;
 };
 
 RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& control = {});
@@ -108,6 +115,8 @@ class Simulation;
 // force, the container's kick on the grains (X(t) = A0 sin wt starts at full speed), the clock
 // at step 0. For tools that step a Simulation themselves (bench/cycle_phases.cpp).
 void start_drive(Simulation& sim);
+// The drive's body force alone: gravity and the inertial -m X''(t).
+BodyForceModel drive_body_force(const Scene& scene);
 // The scene's layer at rest after the engine's own settling phase, as grains to start a
 // Simulation from. Throws std::runtime_error if settling does not complete (a watchdog).
 std::vector<GrainInit> settled_layer(const Scene& scene);

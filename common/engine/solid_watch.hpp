@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "engine/grain_state.hpp"
@@ -69,14 +70,25 @@ class SolidWatch {
   bool stopped() const { return stop_; }
   const SolidStop& evidence() const { return evidence_; }
 
- private:
   struct Quarter {
     long index = -1;
     std::vector<double> x, y;  // the grains at its first sample
     double e_sum = 0, t_sum = 0, e_max = 0, t_max = 0;
     int samples = 0;
   };
+  // The quarters a watch that has not stopped remembers, for a resumed run to continue from
+  // (drive_checkpoint.hpp).
+  struct State {
+    long current = -1;
+    std::array<Quarter, 5> quarters;
+  };
+  State state() const { return {current_, quarters_}; }
+  void restore(State state) {
+    current_ = state.current;
+    quarters_ = std::move(state.quarters);
+  }
 
+ private:
   // The window of the four quarters before `quarter`, if all four were seen.
   void check(long quarter, const GrainState& s) {
     const Quarter& start = quarters_[std::size_t((quarter - 4) % 5)];

@@ -16,11 +16,11 @@ Watchdog::Watchdog(const Simulation& sim, bool driven, std::string phase)
   const GrainState& s = sim.state();
   const double g = sc.gravity.g;
   for (std::size_t i = 0; i < s.size(); ++i)
-    start_speed_ = std::max(start_speed_, std::hypot(s.vx[i], s.vy[i]));
-  speed_limit_ = speed_limit(sc, start_speed_);
+    s_.start_speed = std::max(s_.start_speed, std::hypot(s.vx[i], s.vy[i]));
+  s_.speed_limit = speed_limit(sc, s_.start_speed);
   const double scale = double(s.size()) * sim.parameters().mass_mean * g * sc.grains.diameter +
                        total_energy(s, 0.0);
-  energy_limit_ = total_energy(s, g) + sc.watchdog.energy_growth * scale;
+  s_.energy_limit = total_energy(s, g) + sc.watchdog.energy_growth * scale;
 }
 
 double Watchdog::speed_limit(const Scene& sc, double v0) {
@@ -73,21 +73,21 @@ void Watchdog::check(Simulation& sim) {
   }
   for (std::size_t i = 0; i < n; ++i) {
     const double v = std::hypot(s.vx[i], s.vy[i]);
-    peak_speed_ = std::max(peak_speed_, v);
-    if (v > speed_limit_) {
+    s_.peak_speed = std::max(s_.peak_speed, v);
+    if (v > s_.speed_limit) {
       std::ostringstream m;
-      m << "speed " << v << " m/s above the limit " << speed_limit_
+      m << "speed " << v << " m/s above the limit " << s_.speed_limit
         << " m/s (watchdog.speed_factor x the drive's and gravity's speed scale)";
-      trip(sim, long(i), "speed", v, speed_limit_, m.str());
+      trip(sim, long(i), "speed", v, s_.speed_limit, m.str());
     }
   }
   if (!driven_) {
     const double e = total_energy(s, sim.scene().gravity.g);
-    if (e > energy_limit_) {
+    if (e > s_.energy_limit) {
       std::ostringstream m;
-      m << "total energy " << e << " J rose above " << energy_limit_
+      m << "total energy " << e << " J rose above " << s_.energy_limit
         << " J without a drive (numerical instability)";
-      trip(sim, -1, "energy", e, energy_limit_, m.str());
+      trip(sim, -1, "energy", e, s_.energy_limit, m.str());
     }
   }
 }

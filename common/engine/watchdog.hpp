@@ -32,14 +32,26 @@ class WatchdogTrip : public std::runtime_error {
 
 class Watchdog {
  public:
+  // What a watchdog remembers between checks: its limits, taken from the state it started
+  // from, and the fastest grain it has seen. A resumed run's watchdog continues from it.
+  struct State {
+    double energy_limit = 0;  // total energy allowed (undriven)
+    double speed_limit = 0;   // m/s
+    double start_speed = 0, peak_speed = 0;
+  };
+
   // Takes the reference energy and speed scale from the simulation's current state.
   Watchdog(const Simulation& sim, bool driven, std::string phase);
+  // Continues a watchdog of the same phase from its state (drive_checkpoint.hpp).
+  Watchdog(bool driven, std::string phase, const State& state)
+      : phase_(std::move(phase)), driven_(driven), s_(state) {}
+  const State& state() const { return s_; }
   void check(Simulation& sim);  // throws WatchdogTrip
 
   // The speed limit of a scene's watchdog that starts at start_speed (its fastest grain).
   static double speed_limit(const Scene& scene, double start_speed);
-  double start_speed() const { return start_speed_; }
-  double peak_speed() const { return peak_speed_; }  // the largest speed check() has seen
+  double start_speed() const { return s_.start_speed; }
+  double peak_speed() const { return s_.peak_speed; }  // the largest speed check() has seen
 
   [[noreturn]] void trip(const Simulation& sim, long grain, std::string quantity, double value,
                          double limit, std::string message) const;
@@ -47,9 +59,7 @@ class Watchdog {
  private:
   std::string phase_;
   bool driven_;
-  double energy_limit_ = 0;  // total energy allowed (undriven)
-  double speed_limit_ = 0;   // m/s
-  double start_speed_ = 0, peak_speed_ = 0;
+  State s_;
 };
 
 }  // namespace granlab

@@ -24,19 +24,21 @@ void apply_config_json(DaemonConfig& c, const nlohmann::json& j, const std::stri
   if (r.has("http_threads")) r.integer("http_threads", c.http_threads);
   if (r.has("log_level")) r.string("log_level", c.log_level);
   if (r.has("token_file")) r.string("token_file", c.token_file);
+  if (r.has("checkpoint_interval")) r.number("checkpoint_interval", c.checkpoint_interval, "s");
   if (r.has("body_limit")) {
     int bytes = 0;
     r.integer("body_limit", bytes);
     c.body_limit = std::size_t(std::max(0, bytes));
   }
-  static const char* known[] = {"bind",         "port",      "database",   "workers",
-                                "http_threads", "log_level", "body_limit", "token_file"};
+  static const char* known[] = {"bind",       "port",         "database",
+                                "workers",    "http_threads", "log_level",
+                                "body_limit", "token_file",   "checkpoint_interval"};
   if (j.is_object())
     for (const auto& [key, value] : j.items())
       if (std::find(std::begin(known), std::end(known), key) == std::end(known))
         errors.push_back({key, value.dump(),
                           "no such setting (known: bind, port, database, workers, http_threads, "
-                          "log_level, body_limit, token_file)"});
+                          "log_level, body_limit, token_file, checkpoint_interval)"});
   for (auto& e : errors) e.allowed += " (in " + source + ")";
   if (!errors.empty()) throw InvalidInput(errors);
 }
@@ -60,6 +62,15 @@ void apply_environment(DaemonConfig& c, const std::function<const char*(const ch
   integer("GRANLAB_PORT", c.port);
   integer("GRANLAB_WORKERS", c.workers);
   integer("GRANLAB_HTTP_THREADS", c.http_threads);
+  if (const char* v = env("GRANLAB_CHECKPOINT_INTERVAL")) {
+    char* end = nullptr;
+    const double s = std::strtod(v, &end);
+    if (*v == '\0' || *end != '\0')
+      errors.push_back(
+          {"GRANLAB_CHECKPOINT_INTERVAL", std::string("\"") + v + "\"", "a number of seconds"});
+    else
+      c.checkpoint_interval = s;
+  }
   if (!errors.empty()) throw InvalidInput(errors);
 }
 
@@ -72,6 +83,10 @@ void check_config(const DaemonConfig& c) {
   if (c.http_threads < 1 || c.http_threads > 64)
     errors.push_back({"http_threads", std::to_string(c.http_threads), "1 to 64"});
   if (c.database.empty()) errors.push_back({"database", "\"\"", "a file path"});
+  if (!(c.checkpoint_interval == 0 ||
+        (c.checkpoint_interval >= 0.1 && c.checkpoint_interval <= 86400)))
+    errors.push_back({"checkpoint_interval", nlohmann::json(c.checkpoint_interval).dump(),
+                      "0 (no checkpoints) or 0.1 to 86400 seconds"});
   if (c.body_limit < 1024)
     errors.push_back({"body_limit", std::to_string(c.body_limit), "at least 1024 bytes"});
   static const char* levels[] = {"trace", "debug", "info", "warn", "error"};

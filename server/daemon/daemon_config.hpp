@@ -1,6 +1,7 @@
 // granlabd's settings. Precedence, lowest first: built-in defaults (work on a laptop), the
 // JSON file of --config, the environment (GRANLAB_BIND, GRANLAB_PORT, GRANLAB_DATABASE,
-// GRANLAB_WORKERS, GRANLAB_HTTP_THREADS, GRANLAB_TOKEN_FILE), then command-line flags.
+// GRANLAB_WORKERS, GRANLAB_HTTP_THREADS, GRANLAB_TOKEN_FILE, GRANLAB_CHECKPOINT_INTERVAL), then
+// command-line flags.
 #pragma once
 
 #include <cstdint>
@@ -22,6 +23,9 @@ struct DaemonConfig {
   std::string port_file;  // write the bound port here once listening (tests, scripts)
   std::string log_level = "info";
   std::string token_file;  // when set, clients must send its token (see ApiInfo::token)
+  // Seconds of wall time between two checkpoints of a running run (0: none): a crash loses at
+  // most this much of each run's work.
+  double checkpoint_interval = 60;
 
   int resolved_workers() const;
 };

@@ -45,6 +45,8 @@ int main(int argc, char** argv) {
   app.add_option("--http-threads", flags.http_threads, "HTTP I/O threads (default 2)");
   app.add_option("--port-file", flags.port_file, "write the bound port to this file");
   app.add_option("--log-level", flags.log_level, "trace, debug, info, warn, error");
+  app.add_option("--checkpoint-interval", flags.checkpoint_interval,
+                 "seconds between checkpoints of a running run, 0 = none (default 60)");
   app.add_option("--token-file", flags.token_file,
                  "require the token in this file from every client (Authorization: Bearer)");
   try {
@@ -81,6 +83,7 @@ int main(int argc, char** argv) {
     if (app.count("--port-file")) config.port_file = flags.port_file;
     if (app.count("--log-level")) config.log_level = flags.log_level;
     if (app.count("--token-file")) config.token_file = flags.token_file;
+    if (app.count("--checkpoint-interval")) config.checkpoint_interval = flags.checkpoint_interval;
     check_config(config);
   } catch (const InvalidInput& e) {
     return refuse_config(e);
@@ -103,6 +106,7 @@ int main(int argc, char** argv) {
     JobStore jobs(db);
     SeriesStore series(db);
     JobService service(jobs, series, config.resolved_workers());
+    service.set_checkpoint_interval(config.checkpoint_interval);
     std::string token;
     if (!config.token_file.empty()) {
       std::ifstream in(config.token_file);
@@ -122,6 +126,11 @@ int main(int argc, char** argv) {
     server.start();
     spdlog::info("granlabd {} listening on {}:{}, database {}, {} workers", GRANLAB_VERSION,
                  config.bind, server.port(), config.database, service.workers());
+    if (config.checkpoint_interval > 0)
+      spdlog::info("running runs are checkpointed every {} s of wall time",
+                   config.checkpoint_interval);
+    else
+      spdlog::info("checkpoints are off: an interrupted run starts again from its first step");
     if (!config.port_file.empty()) std::ofstream(config.port_file) << server.port() << "\n";
 
     int sig = 0;

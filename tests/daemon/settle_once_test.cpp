@@ -148,6 +148,7 @@ TEST(Schema, AVersionOneDatabaseGainsSettledLayersAndKeepsItsJobs) {
   {
     SQLite::Database raw(tmp.path(), SQLite::OPEN_READWRITE);
     raw.exec("DROP TABLE settled_layers");
+    raw.exec("DROP TABLE run_checkpoints");  // schema 3
     raw.exec("UPDATE schema_version SET version = 1");
   }
   Database db(tmp.path());

@@ -27,6 +27,7 @@ JobService::JobService(JobStore& jobs, SeriesStore& series, int workers, JobLimi
     : jobs_(jobs),
       series_(series),
       settled_layers_(jobs.database()),
+      checkpoints_(jobs.database()),
       limits_(limits),
       pool_(workers, [this](const RunTask& t, const std::atomic<bool>& c) { execute(t, c); }) {}
 
@@ -128,6 +129,30 @@ void JobService::execute(const RunTask& task, const std::atomic<bool>& cancel) {
   }
 }
 
+std::optional<JobService::ResumePoint> JobService::usable_checkpoint(const RunRecord& run) {
+  const auto stored = checkpoints_.find(run.id);
+  if (!stored) return std::nullopt;
+  try {
+    DriveCheckpoint c = decode_checkpoint(stored->bytes);
+    if (c.samples != stored->samples)
+      throw CheckpointRefused("its row says " + std::to_string(stored->samples) +
+                              " samples, its state " + std::to_string(c.samples));
+    // Stored in one transaction with its samples: fewer means the series was changed since.
+    const std::int64_t have = series_.count(run.id);
+    if (have < c.samples)
+      throw CheckpointRefused("it follows " + std::to_string(c.samples) + " samples, " +
+                              std::to_string(have) + " are stored");
+    return ResumePoint{std::move(c), stored->created};
+  } catch (const CheckpointRefused& e) {
+    spdlog::warn(
+        "job={} run={}: its checkpoint of {} is refused ({}); the run starts again from "
+        "its first step",
+        run.job_id, run.id, stored->created, e.what());
+    checkpoints_.drop(run.id);
+    return std::nullopt;
+  }
+}
+
 bool JobService::reuse_stored(const RunRecord& run) {
   const auto cached = jobs_.cached_run(run.scene_hash, run.engine_version);
   if (!cached) return false;
@@ -179,18 +204,40 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
       s.live_.erase(id);
     }
   } live{*this, run->id};
+  const std::optional<ResumePoint> point = usable_checkpoint(*run);
+  std::optional<DriveCheckpoint> resume;
+  if (point) resume = point->checkpoint;
+  // Steps done before this process: not this process's work (steps_total_, the ETA's rate).
+  const std::int64_t resumed_steps = resume ? resume->settle_steps + resume->sim.step : 0;
   {
     std::lock_guard lock(live_mutex_);
-    live_[run->id] = {run->job_id, 0, std::chrono::steady_clock::now()};
+    LiveRun& l = live_[run->id];
+    l = LiveRun{};
+    l.job_id = run->job_id;
+    l.steps_done = l.steps_at_start = double(resumed_steps);
+    l.steps_planned = run->planned_steps;
+    l.started = std::chrono::steady_clock::now();
+    l.frequency = run->frequency;
+    if (point) {
+      l.checkpoint_step = point->checkpoint.sim.step;
+      l.checkpoint_time = point->created;
+      l.checkpoint_resumed = true;
+    }
   }
-  if (!jobs_.start_run(run->id)) return;  // cancelled between the two reads
-  spdlog::info("job={} run={} started: A0 = {} m, f = {} Hz, {:.3g} steps planned", run->job_id,
-               run->id, run->amplitude, run->frequency, run->planned_steps);
+  if (!jobs_.start_run(run->id, resume ? resume->samples : 0)) return;  // cancelled meanwhile
+  if (resume)
+    spdlog::info(
+        "job={} run={} resumed from its checkpoint at drive step {} of {} ({} samples "
+        "kept)",
+        run->job_id, run->id, resume->sim.step, resume->total_drive_steps, resume->samples);
+  else
+    spdlog::info("job={} run={} started: A0 = {} m, f = {} Hz, {:.3g} steps planned", run->job_id,
+                 run->id, run->amplitude, run->frequency, run->planned_steps);
   RunOutcome out;
-  std::int64_t counted = 0;
+  std::int64_t counted = resumed_steps;
   try {
     const Scene scene = parse_scene_text(run->scene);
-    StoreSampleSink sink(series_, run->id);
+    StoreSampleSink sink(series_, run->id, 4096, resume ? resume->samples : 0);
     RunControl control;
     control.cancel = &cancel;
     control.on_progress = [&](const Progress& p) {
@@ -199,12 +246,41 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
       std::lock_guard lock(live_mutex_);
       live_[run->id].steps_done = double(p.steps_done);
     };
-    // The layer settles once per settle key: from the store, or settled here and stored.
-    SettleOnce::Turn turn = scene.gravity.g > 0.0
+    const double every = checkpoint_seconds_.load();
+    auto last_checkpoint = std::chrono::steady_clock::now();
+    if (every > 0) {
+      // A daemon that stops takes one last checkpoint of each running run.
+      control.checkpoint_due = [&](std::int64_t) {
+        return pool_.stopping() ||
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint)
+                       .count() >= every;
+      };
+      control.on_checkpoint = [&](const DriveCheckpoint& c) {
+        sink.flush([&](Connection& conn) {
+          jobs_.database().fault_point("checkpoint:samples_stored");
+          CheckpointStore::write(conn, run->id, c);
+        });
+        last_checkpoint = std::chrono::steady_clock::now();
+        std::lock_guard lock(live_mutex_);
+        LiveRun& l = live_[run->id];
+        l.checkpoint_time = utc_now();
+        l.checkpoint_step = c.sim.step;
+        l.checkpoint_resumed = false;
+      };
+    }
+    // The layer settles once per settle key: from the store, or settled here and stored. A
+    // resumed run settled before its checkpoint.
+    SettleOnce::Turn turn = scene.gravity.g > 0.0 && !resume
                                 ? settle_once_.take_turn(settle_key(scene), cancel)
                                 : SettleOnce::Turn{};
-    if (turn.layer) control.settled_layer = std::move(turn.layer);
-    control.on_layer_settled = [&](const SettledLayer& l) { settle_once_.publish(l, turn.claim); };
+    if (resume) {
+      control.resume_from = std::move(resume);
+    } else {
+      if (turn.layer) control.settled_layer = std::move(turn.layer);
+      control.on_layer_settled = [&](const SettledLayer& l) {
+        settle_once_.publish(l, turn.claim);
+      };
+    }
     const RunResult res = run_scene(scene, sink, control);
     if (res.settle_reused)
       spdlog::info(
@@ -350,7 +426,8 @@ JobProgress JobService::progress(const JobRecord& job) {
     for (const auto& [id, live] : live_) {
       if (live.job_id == job.id) running_steps += live.steps_done;
       const double s = std::chrono::duration<double>(now - live.started).count();
-      if (s > 1 && live.steps_done > 0) live_rate += live.steps_done / s, ++live_engines;
+      const double done_here = live.steps_done - live.steps_at_start;
+      if (s > 1 && done_here > 0) live_rate += done_here / s, ++live_engines;
     }
   }
   p.steps_done = double(t.steps_ended) + running_steps;
@@ -385,6 +462,29 @@ nlohmann::json JobService::job_json(const JobRecord& job) {
                         {"eta_seconds", p.eta_seconds ? nlohmann::json(*p.eta_seconds) : nullptr},
                         {"more_runs_possible", p.more_runs_possible}}}};
   if (job.state == JobState::failed) j["error"] = job.error;
+  // Its engines now: where each run is, and when its last checkpoint was taken.
+  nlohmann::json running = nlohmann::json::array();
+  {
+    std::lock_guard lock(live_mutex_);
+    std::vector<std::int64_t> ids;
+    for (const auto& [id, live] : live_)
+      if (live.job_id == job.id) ids.push_back(id);
+    std::sort(ids.begin(), ids.end());
+    for (const auto id : ids) {
+      const LiveRun& live = live_.at(id);
+      nlohmann::json checkpoint = nullptr;
+      if (live.checkpoint_step >= 0)
+        checkpoint = {{"drive_step", live.checkpoint_step},
+                      {"time", live.checkpoint_time},
+                      {"resumed_from", live.checkpoint_resumed}};
+      running.push_back({{"run", id},
+                         {"frequency", live.frequency},
+                         {"steps_done", live.steps_done},
+                         {"steps_planned", live.steps_planned},
+                         {"last_checkpoint", checkpoint}});
+    }
+  }
+  j["running"] = std::move(running);
   return j;
 }
 
@@ -425,7 +525,7 @@ ServiceCounters JobService::counters() const {
   std::lock_guard lock(live_mutex_);
   for (const auto& [id, live] : live_) {
     const double s = std::chrono::duration<double>(now - live.started).count();
-    if (s > 0) c.steps_per_second += live.steps_done / s;
+    if (s > 0) c.steps_per_second += (live.steps_done - live.steps_at_start) / s;
   }
   return c;
 }

@@ -17,6 +17,7 @@
 #include "jobs/job_request.hpp"
 #include "jobs/run_pool.hpp"
 #include "jobs/settle_once.hpp"
+#include "store/checkpoint_store.hpp"
 #include "store/job_store.hpp"
 #include "store/series_store.hpp"
 #include "store/settled_layer_store.hpp"
@@ -62,6 +63,8 @@ class JobService {
   std::string job_text(const JobRecord& job);          // the whole job body, request included
   nlohmann::json job_json_full(const JobRecord& job);  // the same as JSON
   ServiceCounters counters() const;
+  // Wall seconds between two checkpoints of a running run; 0: none. Before start().
+  void set_checkpoint_interval(double seconds) { checkpoint_seconds_ = seconds; }
   bool has_running_engine(std::int64_t job_id) const;  // e.g. still stopping after a cancel
   int workers() const { return pool_.workers(); }
 
@@ -84,6 +87,8 @@ class JobService {
   JobStore& jobs_;
   SeriesStore& series_;
   SettledLayerStore settled_layers_;
+  CheckpointStore checkpoints_;
+  std::atomic<double> checkpoint_seconds_{60};
   SettleOnce settle_once_{settled_layers_};  // one settling per settle key at a time
   JobLimits limits_;
   std::mutex plan_mutex_;  // one job decision at a time: two runs ending together plan once
@@ -93,8 +98,21 @@ class JobService {
   struct LiveRun {
     std::int64_t job_id = 0;
     double steps_done = 0;
+    double steps_planned = 0;
     std::chrono::steady_clock::time_point started;
+    double steps_at_start = 0;          // a resumed run's steps before this process
+    std::string checkpoint_time;        // UTC of its last checkpoint ("" while it has none)
+    bool checkpoint_resumed = false;    // it is the one this process resumed the run from
+    std::int64_t checkpoint_step = -1;  // drive step of it
+    double frequency = 0;
   };
+  // The run's stored checkpoint if it continues the run (with the UTC it was stored); else
+  // none, and a refused one is dropped (logged).
+  struct ResumePoint {
+    DriveCheckpoint checkpoint;
+    std::string created;
+  };
+  std::optional<ResumePoint> usable_checkpoint(const RunRecord& run);
   mutable std::mutex live_mutex_;
   std::unordered_map<std::int64_t, LiveRun> live_;  // running engines, by run id
   // Scenes being simulated now, by hash, with the runs of the same scene waiting for them:

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "engine/engine_version.hpp"
+#include "store/checkpoint_store.hpp"
 #include "store/job_rows.hpp"
 #include "store/series_store.hpp"
 
@@ -116,7 +117,7 @@ std::vector<RunRecord> JobStore::add_runs(std::int64_t job_id, const std::vector
   return out;
 }
 
-bool JobStore::start_run(std::int64_t run_id) {
+bool JobStore::start_run(std::int64_t run_id, std::int64_t keep_samples) {
   std::int64_t job_id = 0;
   const bool started = db_.write([&](Connection& c) {
     const std::string now = utc_now();
@@ -129,11 +130,13 @@ bool JobStore::start_run(std::int64_t run_id) {
     job_id = q.getColumn(0).getInt64();
     while (q.executeStep()) {
     }
-    // An interrupted earlier attempt may have left samples: the run starts from scratch.
+    // An interrupted earlier attempt may have left samples: those past its checkpoint (all
+    // of them without one) go, and the run emits them again.
     auto& del = c.prepared("DELETE FROM samples WHERE id BETWEEN ? AND ?");
-    del.bind(1, sample_id(run_id, 0));
+    del.bind(1, sample_id(run_id, keep_samples));
     del.bind(2, sample_id(run_id, kMaxSamplesPerRun - 1));
     del.exec();
+    if (keep_samples == 0) CheckpointStore::drop(c, run_id);
     auto& del2 = c.prepared("DELETE FROM cycle_averages WHERE run_id = ?");
     del2.bind(1, run_id);
     del2.exec();
@@ -175,6 +178,7 @@ void JobStore::finish_run(std::int64_t run_id, const RunOutcome& o) {
     while (q.executeStep()) {
     }
     db_.fault_point("finish_run:updated");
+    CheckpointStore::drop(c, run_id);  // an ended run never resumes
     // The job's events tell each run's end too: what `granlab watch` shows as it happens.
     std::string what = "run " + std::to_string(run_id) +
                        " (f = " + nlohmann::json(frequency).dump() + " Hz) " + to_string(o.state);
@@ -282,6 +286,10 @@ bool JobStore::cancel_job(std::int64_t job_id, const std::string& message) {
     q.bind(1, now);
     q.bind(2, job_id);
     q.exec();
+    auto& drop = c.prepared(
+        "DELETE FROM run_checkpoints WHERE run_id IN (SELECT id FROM runs WHERE job_id = ?)");
+    drop.bind(1, job_id);
+    drop.exec();
     update_job(c, job_id, JobState::cancelled, "", now);
     add_event(c, job_id, JobState::cancelled, message, now);
     return true;

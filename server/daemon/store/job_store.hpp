@@ -38,15 +38,15 @@ class JobStore {
   std::vector<RunRecord> add_runs(std::int64_t job_id, const std::vector<NewRun>& runs,
                                   const std::string& why);
 
-  // Run queued -> running (and its job queued -> running on its first run). Drops samples a
-  // previous, interrupted attempt left.
-  // false when the run is no longer queued (cancelled meanwhile).
-  bool start_run(std::int64_t run_id);
+  // Run queued -> running (and its job queued -> running on its first run). Drops the samples
+  // a previous, interrupted attempt left from index `keep_samples` on; with 0 (a run from its
+  // first step) its checkpoint too. false when the run is no longer queued (cancelled).
+  bool start_run(std::int64_t run_id, std::int64_t keep_samples = 0);
   void finish_run(std::int64_t run_id, const RunOutcome& outcome);
   // The queued run takes the stored result of `source` (same scene hash and engine
   // version); false when it was no longer queued (cancelled meanwhile).
   bool reuse_run(std::int64_t run_id, const RunRecord& source);
-  // Running -> queued: the daemon stopped while the engine ran.
+  // Running -> queued: the daemon stopped while the engine ran (its checkpoint stays).
   void requeue_run(std::int64_t run_id, const std::string& why);
 
   void set_job_state(std::int64_t job_id, JobState state, const std::string& message);

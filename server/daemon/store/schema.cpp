@@ -112,6 +112,18 @@ CREATE TABLE settled_layers (
   UNIQUE (settle_key, engine_version)
 );
 )sql",
+    // 3: the last checkpoint of each running run (checkpoint_store.hpp), stored in one
+    // transaction with the samples up to it; dropped when the run ends.
+    R"sql(
+CREATE TABLE run_checkpoints (
+  run_id INTEGER PRIMARY KEY REFERENCES runs (id),
+  engine_version INTEGER NOT NULL,
+  step INTEGER NOT NULL,
+  samples INTEGER NOT NULL,
+  state BLOB NOT NULL,
+  created TEXT NOT NULL
+);
+)sql",
 };
 
 constexpr int kLatest = int(sizeof kMigrations / sizeof kMigrations[0]);

@@ -11,8 +11,9 @@ const std::vector<std::string>& series_columns() {
   return cols;
 }
 
-void SeriesStore::append(std::int64_t run_id, std::int64_t first, std::span<const Sample> samples) {
-  if (samples.empty()) return;
+void SeriesStore::append(std::int64_t run_id, std::int64_t first, std::span<const Sample> samples,
+                         const std::function<void(Connection&)>& also) {
+  if (samples.empty() && !also) return;
   if (first + std::int64_t(samples.size()) > kMaxSamplesPerRun)
     throw std::runtime_error("run " + std::to_string(run_id) + " has more than 2^32 samples");
   db_.write([&](Connection& c) {
@@ -39,6 +40,7 @@ void SeriesStore::append(std::int64_t run_id, std::int64_t first, std::span<cons
         throw std::runtime_error("storing samples of run " + std::to_string(run_id) + ": " +
                                  sqlite3_errmsg(c.db().getHandle()));
     }
+    if (also) also(c);
   });
 }
 
@@ -85,8 +87,9 @@ std::int64_t SeriesStore::count(std::int64_t run_id) {
   });
 }
 
-StoreSampleSink::StoreSampleSink(SeriesStore& store, std::int64_t run_id, std::size_t batch)
-    : store_(store), run_id_(run_id), batch_(batch) {
+StoreSampleSink::StoreSampleSink(SeriesStore& store, std::int64_t run_id, std::size_t batch,
+                                 std::int64_t first)
+    : store_(store), run_id_(run_id), batch_(batch), written_(first) {
   buffer_.reserve(batch_);
 }
 
@@ -95,8 +98,8 @@ void StoreSampleSink::on_sample(const Sample& s) {
   if (buffer_.size() >= batch_) flush();
 }
 
-void StoreSampleSink::flush() {
-  store_.append(run_id_, written_, buffer_);
+void StoreSampleSink::flush(const std::function<void(Connection&)>& also) {
+  store_.append(run_id_, written_, buffer_, also);
   written_ += std::int64_t(buffer_.size());
   buffer_.clear();
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -35,8 +36,10 @@ struct SeriesTable {
 class SeriesStore {
  public:
   explicit SeriesStore(Database& db) : db_(db) {}
-  // `first`: the index in the run of samples[0] (the sink counts them).
-  void append(std::int64_t run_id, std::int64_t first, std::span<const Sample> samples);
+  // `first`: the index in the run of samples[0] (the sink counts them). `also` runs in the
+  // same transaction (a checkpoint stored with the samples up to it).
+  void append(std::int64_t run_id, std::int64_t first, std::span<const Sample> samples,
+              const std::function<void(Connection&)>& also = {});
   SeriesTable read(const SeriesQuery& q);
   std::int64_t count(std::int64_t run_id);
 
@@ -48,9 +51,12 @@ class SeriesStore {
 // thread pays one transaction per `batch` samples.
 class StoreSampleSink final : public SampleSink {
  public:
-  StoreSampleSink(SeriesStore& store, std::int64_t run_id, std::size_t batch = 4096);
+  // `first`: the index of the first sample it will get (a resumed run's stored samples).
+  StoreSampleSink(SeriesStore& store, std::int64_t run_id, std::size_t batch = 4096,
+                  std::int64_t first = 0);
   void on_sample(const Sample& s) override;
-  void flush();
+  void flush(const std::function<void(Connection&)>& also = {});
+  std::int64_t count() const { return written_ + std::int64_t(buffer_.size()); }
 
  private:
   SeriesStore& store_;

@@ -1,0 +1,51 @@
+#include "store/checkpoint_store.hpp"
+
+#include "jobs/job_types.hpp"
+
+namespace granlab::daemon {
+
+void CheckpointStore::write(Connection& c, std::int64_t run_id, const DriveCheckpoint& checkpoint) {
+  const std::string bytes = encode_checkpoint(checkpoint);
+  auto& q = c.prepared(
+      "INSERT OR REPLACE INTO run_checkpoints (run_id, engine_version, step, samples, state, "
+      "created) VALUES (?, ?, ?, ?, ?, ?)");
+  q.bind(1, run_id);
+  q.bind(2, checkpoint.engine_version);
+  q.bind(3, checkpoint.sim.step);
+  q.bind(4, checkpoint.samples);
+  q.bind(5, bytes.data(), int(bytes.size()));
+  q.bind(6, utc_now());
+  q.exec();
+}
+
+std::optional<StoredCheckpoint> CheckpointStore::find(std::int64_t run_id) {
+  return db_.read([&](Connection& c) -> std::optional<StoredCheckpoint> {
+    auto& q = c.prepared(
+        "SELECT engine_version, step, samples, state, created FROM run_checkpoints "
+        "WHERE run_id = ?");
+    q.bind(1, run_id);
+    if (!q.executeStep()) return std::nullopt;
+    StoredCheckpoint s;
+    s.run_id = run_id;
+    s.engine_version = q.getColumn(0).getInt();
+    s.step = q.getColumn(1).getInt64();
+    s.samples = q.getColumn(2).getInt64();
+    const auto state = q.getColumn(3);
+    s.bytes.assign(static_cast<const char*>(state.getBlob()), std::size_t(state.getBytes()));
+    s.created = q.getColumn(4).getString();
+    q.reset();
+    return s;
+  });
+}
+
+void CheckpointStore::drop(Connection& c, std::int64_t run_id) {
+  auto& q = c.prepared("DELETE FROM run_checkpoints WHERE run_id = ?");
+  q.bind(1, run_id);
+  q.exec();
+}
+
+void CheckpointStore::drop(std::int64_t run_id) {
+  db_.write([&](Connection& c) { drop(c, run_id); });
+}
+
+}  // namespace granlab::daemon
