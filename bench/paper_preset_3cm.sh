@@ -8,7 +8,8 @@
 #   bench/paper_preset_3cm.sh [BUILD_DIR] report  the job's result and cost breakdown (markdown)
 # `run` on a fresh checkout starts from bench/data/paper_preset_3cm.sqlite when it exists: the
 # daemon requeues the job, keeps every finished run (cached by scene hash and engine version)
-# and simulates the rest. A run that was in progress when the seed was taken starts again.
+# and simulates the rest. A run that was in progress when the seed was taken continues from
+# its last checkpoint (granlabd checkpoints every 60 s), not from its first step.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$top/build}

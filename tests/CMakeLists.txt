@@ -78,6 +78,7 @@ granlab_python_checks(client_examples cli/client_examples_test.py TIMEOUT 600)
 granlab_python_checks(granlabd_integration integration/granlabd_integration_test.py TIMEOUT 600)
 granlab_python_checks(deep_json integration/deep_json_test.py TIMEOUT 300)
 granlab_python_checks(checkpoint_kill integration/checkpoint_kill_test.py TIMEOUT 600)
+granlab_python_checks(kill_loop integration/kill_loop_test.py TIMEOUT 900)
 
 # Long physics checks: `ctest -L slow`, not in CI; results in docs/VALIDATION.md.
 add_test(NAME fc_stiffness_check
