@@ -13,6 +13,7 @@
 #include "scene/field_error.hpp"
 #include "scene/json_bounded_parse.hpp"
 #include "server_reply_output.hpp"
+#include "set_assignment.hpp"
 
 namespace granlab::client {
 
@@ -51,31 +52,8 @@ void guarded(int& exit_code, Fn&& fn) {
 
 // `--set a.b=value`: value as JSON when it parses (1e4, true, "x"), else as a string.
 void apply_set(nlohmann::json& scene, const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw InvalidInput({{"--set", "\"" + assignment + "\"", "KEY=VALUE, e.g. contact.kn=1e4"}});
-  nlohmann::json value;
-  try {
-    value = parse_json_bounded(assignment.substr(eq + 1));
-  } catch (const JsonTooDeep& e) {  // JSON, but too deep to be taken as a value or a string
-    throw InvalidInput({{"--set " + assignment.substr(0, eq), e.found(), JsonTooDeep::allowed()}});
-  } catch (const nlohmann::json::exception&) {
-    value = assignment.substr(eq + 1);
-  }
-  nlohmann::json* node = &scene;
-  std::string key = assignment.substr(0, eq);
-  std::size_t start = 0;
-  for (;;) {
-    const auto dot = key.find('.', start);
-    const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
-    if (dot == std::string::npos) {
-      (*node)[part] = value;
-      return;
-    }
-    node = &(*node)[part];
-    if (!node->is_object()) *node = nlohmann::json::object();
-    start = dot + 1;
-  }
+  const auto [key, value] = parse_assignment(assignment);
+  set_field(scene, key, value);
 }
 
 struct SceneOptions {

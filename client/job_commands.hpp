@@ -1,5 +1,6 @@
 // The commands that talk to granlabd: submit, fc, jobs, show, watch, wait, cancel, result,
-// series, server status. Every one takes --json (the API's own JSON) and --server.
+// series, server status; and reproduce (a paper's study). Every one takes --json (the API's own
+// JSON) and --server.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -9,5 +10,6 @@ namespace granlab::client {
 void add_job_commands(CLI::App& app, int& exit_code);
 void add_result_commands(CLI::App& app, int& exit_code);
 void add_plot_command(CLI::App& app, int& exit_code);
+void add_reproduce_command(CLI::App& app, int& exit_code);
 
 }  // namespace granlab::client

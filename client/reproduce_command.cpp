@@ -1,0 +1,127 @@
+// `granlab reproduce ristow1997`: the paper's study through granlabd (study_plan.hpp), followed
+// to its end, then its numbers (results.json) and the report (REPRODUCTION.md).
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "connection_options.hpp"
+#include "exit_codes.hpp"
+#include "job_commands.hpp"
+#include "quantity_text.hpp"
+#include "scene/accuracy_presets.hpp"
+#include "scene/field_error.hpp"
+#include "set_assignment.hpp"
+#include "study_driver.hpp"
+#include "study_report.hpp"
+#include "study_results.hpp"
+
+namespace granlab::client {
+
+namespace {
+
+struct ReproduceOptions {
+  ConnectionOptions connection;
+  std::string study, accuracy = "standard", state, report, amplitudes, timeout;
+  std::vector<std::string> sets;
+  bool no_wait = false, no_sensitivity = false, json = false;
+};
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+int reproduce(const ReproduceOptions& o, const std::string& command) {
+  StudyOptions so;
+  so.accuracy = o.accuracy;
+  for (const auto& s : o.sets) so.sets.push_back(parse_assignment(s));
+  if (!o.amplitudes.empty()) so.amplitudes = parse_lengths(o.amplitudes, "--amplitudes");
+  so.sensitivity = !o.no_sensitivity;
+  StudyPlan plan = study_plan(o.study, so);
+  std::cerr << "study " << plan.name << ": " << plan.items.size() << " jobs, accuracy preset "
+            << accuracy_summary_line(accuracy_preset(o.accuracy)) << "\n";
+  DaemonClient client(o.connection.resolve());
+  const std::string state = o.state.empty() ? default_study_state(plan) : o.state;
+  StudyDriver driver(client, plan, state);
+  const double limit = o.timeout.empty() ? 0 : parse_duration(o.timeout, "--timeout");
+  const StudyStatus status = driver.run(!o.no_wait, display_for_stderr(), limit);
+  std::cerr << "study state: " << state << "\n";
+  if (!status.finished()) {
+    if (o.no_wait) return kExitOk;
+    std::cerr << "granlab: the study is still running after " << o.timeout
+              << "; run the same command again to follow it\n";
+    return kExitTimeout;
+  }
+  const nlohmann::json results = study_results(driver.plan(), status);
+  if (!o.report.empty()) {
+    const std::filesystem::path dir(o.report);
+    write_file(dir / "reproduction" / "results.json", results.dump(2) + "\n");
+    write_file(dir / "REPRODUCTION.md", study_report_markdown(results, command));
+    std::cerr << "wrote " << (dir / "REPRODUCTION.md").string() << " and "
+              << (dir / "reproduction" / "results.json").string() << "\n";
+  }
+  if (o.json)
+    std::cout << results.dump(2) << "\n";
+  else
+    std::cout << study_report_markdown(results, command);
+  int failed = 0;
+  for (const auto& [key, job] : status.jobs)
+    if (job.state == "failed") ++failed;
+  if (failed)
+    std::cerr << "granlab: " << failed << " of the study's jobs failed (see the report)\n";
+  return failed ? kExitJobFailed : kExitOk;
+}
+
+}  // namespace
+
+void add_reproduce_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand(
+      "reproduce", "run a paper's whole study through granlabd and report it beside the paper");
+  auto o = std::make_shared<ReproduceOptions>();
+  o->connection.add_to(cmd);
+  cmd->add_option("study", o->study, "the study: ristow1997")->required();
+  cmd->add_option("--accuracy", o->accuracy,
+                  "accuracy preset of every run: quick, standard (default) or paper");
+  cmd->add_option("--set", o->sets, "override a field of every scene: KEY=VALUE");
+  cmd->add_option("--amplitudes", o->amplitudes,
+                  "only these amplitudes, e.g. 1cm,3cm,7cm (default: the paper's 13)");
+  cmd->add_flag("--no-sensitivity", o->no_sensitivity,
+                "skip the sensitivity searches and the high-ε sweep at 3 cm");
+  cmd->add_option("--state", o->state,
+                  "file remembering the study's jobs (default var/studies/STUDY-ACCURACY.json)");
+  cmd->add_option("--report", o->report,
+                  "write DIR/REPRODUCTION.md and DIR/reproduction/results.json (e.g. docs)");
+  cmd->add_flag("--no-wait", o->no_wait, "submit what can be submitted and return");
+  cmd->add_option("--timeout", o->timeout, "stop following after 90s, 30m, 4h (exit 3)");
+  cmd->add_flag("--json", o->json, "print the results as JSON instead of the report");
+  cmd->callback([&exit_code, o, cmd] {
+    std::string command = "granlab reproduce " + o->study + " --accuracy " + o->accuracy;
+    for (const auto& s : o->sets) command += " --set " + s;
+    if (!o->amplitudes.empty()) command += " --amplitudes " + o->amplitudes;
+    if (o->no_sensitivity) command += " --no-sensitivity";
+    if (!o->report.empty()) command += " --report " + o->report;
+    (void)cmd;
+    try {
+      exit_code = reproduce(*o, command);
+    } catch (const InvalidInput& e) {
+      std::cerr << "granlab: refused:\n";
+      for (const auto& fe : e.errors()) std::cerr << "  " << fe.message() << "\n";
+      exit_code = kExitError;
+    } catch (const ServerRefused& e) {
+      std::cerr << "granlab: " << e.what() << "\n";
+      exit_code = e.status() == 401 || e.status() == 403 ? kExitAuth : kExitError;
+    } catch (const std::exception& e) {
+      std::cerr << "granlab: " << e.what() << "\n";
+      exit_code = kExitError;
+    }
+  });
+}
+
+}  // namespace granlab::client

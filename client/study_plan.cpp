@@ -1,0 +1,121 @@
+#include "study_plan.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "scene/accuracy_presets.hpp"
+#include "scene/field_error.hpp"
+#include "scene/scene_presets.hpp"
+#include "set_assignment.hpp"
+
+namespace granlab::client {
+
+namespace {
+
+constexpr double kSensitivityAmplitude = 0.03;  // m: the paper's sensitivity statements
+// ε of the high-ε sweep: above the exponent fits' ε_max = 3, up to the paper's "very high
+// excitation", half a decade for a line of its own.
+const std::vector<double> kHighEpsilon = {3.0, 4.0, 5.0, 6.5, 8.0, 10.0};
+
+const nlohmann::json& field(const nlohmann::json& scene, const std::string& dotted) {
+  const nlohmann::json* node = &scene;
+  std::size_t start = 0;
+  for (;;) {
+    const auto dot = dotted.find('.', start);
+    const std::string part = dotted.substr(start, dot == std::string::npos ? dot : dot - start);
+    static const nlohmann::json none;
+    if (!node->is_object() || !node->contains(part)) return none;
+    node = &(*node)[part];
+    if (dot == std::string::npos) return *node;
+    start = dot + 1;
+  }
+}
+
+}  // namespace
+
+std::string amplitude_key(double a0) {
+  char text[48];
+  std::snprintf(text, sizeof text, "fc/A0=%gcm", std::round(a0 * 1e6) / 1e4);
+  return text;
+}
+
+const StudyItem* StudyPlan::find(const std::string& key) const {
+  for (const auto& item : items)
+    if (item.key == key) return &item;
+  return nullptr;
+}
+
+StudyPlan study_plan(const std::string& name, const StudyOptions& o) {
+  if (name != "ristow1997")
+    throw InvalidInput({{"study", "\"" + name + "\"", "\"ristow1997\" (the paper's study)"}});
+  accuracy_preset(o.accuracy);  // throws InvalidInput naming the presets
+  StudyPlan plan{name, o, {}};
+  nlohmann::json base = {{"preset", "ristow1997"}, {"accuracy", o.accuracy}};
+  for (const auto& [key, value] : o.sets) set_field(base, key, value);
+  auto fc_search = [](nlohmann::json scene, double a0) {
+    return nlohmann::json{{"kind", "fc_search"}, {"scene", std::move(scene)}, {"amplitude", a0}};
+  };
+  for (double a0 : o.amplitudes)
+    plan.items.push_back(
+        {amplitude_key(a0), "f_c and the exponents at A0", fc_search(base, a0), "", {}});
+  if (!o.sensitivity) return plan;
+
+  // The layer's length and grains as the base scene has them (the preset's unless set).
+  const nlohmann::json preset = preset_json("ristow1997");
+  const nlohmann::json& set_length = field(base, "channel.length");
+  const nlohmann::json& set_count = field(base, "grains.count");
+  const double length =
+      set_length.is_number() ? set_length.get<double>() : preset["channel"]["length"].get<double>();
+  const int count =
+      set_count.is_number() ? set_count.get<int>() : preset["grains"]["count"].get<int>();
+  struct Variant {
+    std::string key, claim;
+    std::vector<std::pair<std::string, nlohmann::json>> fields;
+  };
+  const double paper_length = preset["channel"]["length"];  // 10.08 cm
+  std::vector<Variant> variants = {{"sensitivity/mu=0",
+                                    "μ = 0 lowers f_c by roughly 0.5 Hz",
+                                    {{"friction.mu", 0.0}, {"friction.mu_wall", 0.0}}},
+                                   {"sensitivity/mu=1",
+                                    "μ = 1 raises f_c by up to 1 Hz",
+                                    {{"friction.mu", 1.0}, {"friction.mu_wall", 1.0}}},
+                                   {"sensitivity/e_n=0.9",
+                                    "e_n does not change f_c (it changes E_kin and T_gran)",
+                                    {{"contact.restitution", 0.9}}}};
+  for (double paper_l : {0.0756, 0.1512}) {
+    // The same depth of layer: grains in proportion to the length.
+    const double scale = paper_l / paper_length;
+    char key[48];
+    std::snprintf(key, sizeof key, "sensitivity/L=%gcm", paper_l * 100);
+    variants.push_back(
+        {key,
+         "the system size changes neither f_c nor E_kin and T_gran",
+         {{"channel.length", length * scale}, {"grains.count", int(std::lround(count * scale))}}});
+  }
+  for (const auto& v : variants) {
+    nlohmann::json scene = base;
+    for (const auto& [k, value] : v.fields) set_field(scene, k, value);
+    plan.items.push_back({v.key, v.claim, fc_search(scene, kSensitivityAmplitude), "", {}});
+  }
+  // The high-ε regime at 3 cm: frequencies from that amplitude's own f_c, once it is known.
+  StudyItem high{"high_eps/A0=3cm",
+                 "another exponent for ε > 3",
+                 nullptr,
+                 amplitude_key(kSensitivityAmplitude),
+                 {}};
+  high.plan_after = [base](const nlohmann::json& result) -> nlohmann::json {
+    const auto& a = result["amplitudes"];
+    if (!a.is_array() || a.empty() || !a[0]["fc"].is_object()) return nullptr;
+    const double fc = a[0]["fc"]["value"];
+    nlohmann::json f = nlohmann::json::array();
+    for (double e : kHighEpsilon) f.push_back(fc * (1 + e));
+    return {{"kind", "sweep"},
+            {"scene", base},
+            {"amplitudes", {kSensitivityAmplitude}},
+            {"frequencies", f}};
+  };
+  if (plan.find(high.after)) plan.items.push_back(std::move(high));
+  return plan;
+}
+
+}  // namespace granlab::client

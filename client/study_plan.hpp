@@ -1,0 +1,54 @@
+// The paper's study as a list of jobs (`granlab reproduce ristow1997`): one f_c search per
+// amplitude of the paper (0.5 to 9 cm), the sensitivity searches at 3 cm (μ = 0 and 1,
+// another e_n, L = 7.56 and 15.12 cm), and, once the 3 cm search has its f_c, a sweep at
+// ε = 3 to 10 there for the high-ε exponent. Plain data: the driver submits the requests,
+// the daemon caches their runs, so planning the same study again costs nothing.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace granlab::client {
+
+inline const std::vector<double>& paper_amplitudes() {  // m
+  static const std::vector<double> a = {0.005, 0.0075, 0.01, 0.0125, 0.015, 0.02, 0.03,
+                                        0.04,  0.045,  0.05, 0.06,   0.07,  0.09};
+  return a;
+}
+
+struct StudyItem {
+  std::string key;         // stable: the study's state file and results name items by it
+  std::string claim;       // what of the paper it measures
+  nlohmann::json request;  // the job body; null until `after` has its result
+  // For an item planned from another's result: that item's key, and the request from its
+  // job's result.
+  std::string after;
+  std::function<nlohmann::json(const nlohmann::json& result)> plan_after;
+};
+
+struct StudyOptions {
+  std::string accuracy = "standard";
+  // Field overrides for every scene (KEY=VALUE as `--set`): e.g. a smaller layer for a test.
+  std::vector<std::pair<std::string, nlohmann::json>> sets;
+  std::vector<double> amplitudes = paper_amplitudes();
+  bool sensitivity = true;
+};
+
+struct StudyPlan {
+  std::string name;  // "ristow1997"
+  StudyOptions options;
+  std::vector<StudyItem> items;
+  const StudyItem* find(const std::string& key) const;
+};
+
+// Throws InvalidInput for an unknown study or accuracy preset.
+StudyPlan study_plan(const std::string& name, const StudyOptions& options);
+
+// "fc/A0=3cm" for 0.03.
+std::string amplitude_key(double a0);
+
+}  // namespace granlab::client

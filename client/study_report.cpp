@@ -1,0 +1,169 @@
+#include "study_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <sstream>
+
+#include "paper_values.hpp"
+
+namespace granlab::client {
+
+namespace {
+
+using nlohmann::json;
+
+struct Ours {
+  double value = NAN, sigma = NAN;
+  bool known() const { return std::isfinite(value); }
+};
+
+Ours ours(const json& j) {
+  Ours o;
+  if (j.is_object() && j.contains("value") && j["value"].is_number()) o.value = j["value"];
+  if (j.is_object() && j.contains("sigma") && j["sigma"].is_number()) o.sigma = j["sigma"];
+  return o;
+}
+
+std::string num(double x, int digits = 3) {
+  if (!std::isfinite(x)) return "—";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*g", digits, x);
+  return b;
+}
+
+std::string with_sigma(const Ours& o, const char* unit = "") {
+  if (!o.known()) return "not determined";
+  return num(o.value, 4) + " ± " + num(o.sigma, 2) + unit;
+}
+
+// Agreement in units of the combined σ (the paper's own, when it gives one).
+std::string verdict(const Ours& o, double paper, std::optional<double> paper_sigma = {}) {
+  if (!o.known()) return "—";
+  const double s = std::hypot(std::isfinite(o.sigma) ? o.sigma : 0.0, paper_sigma.value_or(0.0));
+  if (!(s > 0)) return "no σ";
+  const double z = std::fabs(o.value - paper) / s;
+  char b[64];
+  std::snprintf(b, sizeof b, z <= 2 ? "agrees (%.1fσ)" : "**differs by %.1fσ**", z);
+  return b;
+}
+
+class Table {
+ public:
+  explicit Table(std::ostringstream& out) : out_(out) {
+    out_ << "| claim of the paper | paper | granlab | verdict |\n|---|---|---|---|\n";
+  }
+  void row(const std::string& claim, const std::string& paper, const std::string& mine,
+           const std::string& v) {
+    out_ << "| " << claim << " | " << paper << " | " << mine << " | " << v << " |\n";
+  }
+
+ private:
+  std::ostringstream& out_;
+};
+
+}  // namespace
+
+std::string study_report_markdown(const json& r, const std::string& command) {
+  std::ostringstream out;
+  out << "# Reproducing Ristow (1997) through granlab\n\n"
+      << "Regenerated from the stored results by `" << command << "`; every number below is\n"
+      << "also in `docs/reproduction/results.json`. Accuracy preset **"
+      << r["preset"].get<std::string>() << "**: " << r["accuracy"]["summary"].get<std::string>()
+      << ".\n\n";
+  Table t(out);
+  const json& amps = r["amplitudes"];
+  auto fc_at = [&](double a0) {
+    for (const json& a : amps)
+      if (std::fabs(a["A0_m"].get<double>() - a0) < 1e-9) return ours(a["fc"]);
+    return Ours{};
+  };
+  for (double a0 : {0.07, 0.03}) {
+    const Ours o = fc_at(a0);
+    t.row("f_c at A0 = " + num(a0 * 100) + " cm (T_gran extrapolation)",
+          num(paper_fc(a0)->value) + " Hz", with_sigma(o, " Hz"), verdict(o, paper_fc(a0)->value));
+  }
+  const json& sc = r["scaling"];
+  if (sc.is_object()) {
+    const Ours slope = ours(sc.value("slope", json()));
+    t.row("log f_c against log A0: slope (A0 f_c² = const.)", "−0.5", with_sigma(slope),
+          verdict(slope, kPaperScalingSlope));
+    const json& k = sc["a0_fc2"];
+    t.row("A0 f_c² the same at every amplitude", "const.",
+          with_sigma(ours(k), " m Hz²") + ", χ²/dof = " + num(k.value("chi2", NAN)) + "/" +
+              std::to_string(k.value("dof", 0)),
+          k.value("dof", 0) > 0 && k["chi2"].is_number()
+              ? (k["chi2"].get<double>() / k["dof"].get<int>() <= 2 ? "agrees" : "**differs**")
+              : "—");
+    t.row("Γ'_c implied by f_c (A0 ω_c²/(g tan Θ), Θ = 11.5°)", "≈ 1.15 (from its f_c)",
+          with_sigma(ours(sc["gamma_c"])), verdict(ours(sc["gamma_c"]), 1.15));
+  }
+  const json& col = r["collapse"];
+  if (col.contains("gamma_c_omega2"))
+    t.row("Γ'_c where E_kin/A0 against Γ' crosses zero (the figure's ω² axis)", "≈ 1.07",
+          with_sigma(ours(col["gamma_c_omega2"])),
+          verdict(ours(col["gamma_c_omega2"]), kPaperGammaC));
+  const Ours le = ours(r["exponent_means"]["e_kin"]), lt = ours(r["exponent_means"]["t_gran"]);
+  t.row("λ(E_kin), mean over amplitudes", "1.25 ± 0.15", with_sigma(le),
+        verdict(le, kPaperLambdaEkin.value, kPaperLambdaEkin.sigma));
+  t.row("λ(T_gran), mean over amplitudes", "1.0 ± 0.15", with_sigma(lt),
+        verdict(lt, kPaperLambdaTgran.value, kPaperLambdaTgran.sigma));
+  for (const char* name : {"e_kin", "t_gran"}) {
+    const json& m = r["exponent_means"][name];
+    if (m.is_object() && m["dof"].get<int>() > 0)
+      t.row(std::string("no trend of λ(") + (name[0] == 'e' ? "E_kin" : "T_gran") + ") with A0",
+            "none seen",
+            "χ²/dof = " + num(m["chi2"].get<double>()) + "/" + std::to_string(m["dof"].get<int>()),
+            m["chi2"].get<double>() / m["dof"].get<int>() <= 2 ? "agrees" : "**differs**");
+  }
+  const json& he = r["high_epsilon"];
+  if (he.is_object() && he.contains("above_3")) {
+    const Ours above = ours(he["above_3"]["e_kin"]), below = ours(he["below_3"]["e_kin"]);
+    t.row("λ(E_kin) changes for ε > 3 at 3 cm", "another exponent",
+          with_sigma(above) + " above, " + with_sigma(below) + " below",
+          above.known() && below.known()
+              ? (verdict(above, below.value, below.sigma).rfind("agrees", 0) == 0 ? "no change seen"
+                                                                                  : "changes")
+              : "—");
+  }
+  const json& sens = r["sensitivity"];
+  const struct {
+    const char* key;
+    const char* paper;
+    double expected;
+  } claims[] = {{"mu=0", "lower by roughly 0.5 Hz", -0.5},
+                {"mu=1", "higher by up to 1 Hz", 1.0},
+                {"e_n=0.9", "unchanged", 0.0},
+                {"L=7.56cm", "unchanged", 0.0},
+                {"L=15.12cm", "unchanged", 0.0}};
+  for (const auto& c : claims) {
+    if (!sens.contains(c.key)) continue;
+    const Ours shift = ours(sens[c.key]["shift"]);
+    std::string v = verdict(shift, c.expected);
+    // "up to 1 Hz": any rise no larger than that agrees.
+    if (c.expected > 0 && shift.known() && shift.value > 0 && shift.value <= c.expected)
+      v = "agrees (a rise within it)";
+    t.row(std::string("f_c shift at 3 cm, ") + c.key, c.paper, with_sigma(shift, " Hz"), v);
+  }
+  t.row("no hysteresis at 3 cm (f up against f down)", "none found",
+        r["hysteresis"].value("computed", false) ? "see below" : "not computed", "—");
+  out << "\nVerdicts: |granlab − paper| over the combined σ (the paper's where it gives one);\n"
+      << "\"agrees\" within 2σ. The preset's own systematic error (measured in docs/ACCURACY.md)\n"
+      << "is not in σ: " << r["accuracy"]["summary"].get<std::string>() << ".\n";
+  if (!r["hysteresis"].value("computed", false))
+    out << "\nHysteresis: " << r["hysteresis"]["reason"].get<std::string>() << ".\n";
+  out << "\n## f_c and the exponents at each amplitude\n\n"
+      << "| A0 (cm) | f_c (Hz) | λ(E_kin) | λ(T_gran) | job |\n|---:|---|---|---|---:|\n";
+  for (const json& a : amps)
+    out << "| " << num(a["A0_m"].get<double>() * 100) << " | " << with_sigma(ours(a["fc"])) << " | "
+        << with_sigma(ours(a["exponents"]["e_kin"])) << " | "
+        << with_sigma(ours(a["exponents"]["t_gran"])) << " | "
+        << (a.contains("job") ? std::to_string(a["job"].get<long long>()) : "—") << " |\n";
+  const json& cost = r["cost"];
+  out << "\nCost: " << num(cost["cpu_seconds"].get<double>() / 3600, 3) << " CPU-hours in "
+      << cost["runs"].get<long long>() << " runs (" << cost["cached_runs"].get<long long>()
+      << " served from stored results).\n";
+  return out.str();
+}
+
+}  // namespace granlab::client

@@ -1,0 +1,216 @@
+#include "study_results.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "analysis/amplitude_scaling.hpp"
+#include "analysis/analysis_json.hpp"
+#include "analysis/line_fit.hpp"
+#include "scene/accuracy_presets.hpp"
+
+namespace granlab::client {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr double kBaseAmplitude = 0.03;
+const double kCollapseAmplitudes[] = {0.01, 0.03, 0.07};
+
+json vs(double value, double sigma) {
+  return {{"value", std::isfinite(value) ? json(value) : json(nullptr)},
+          {"sigma", std::isfinite(sigma) ? json(sigma) : json(nullptr)}};
+}
+
+bool has_value(const json& j) {
+  return j.is_object() && j.contains("value") && j["value"].is_number();
+}
+
+// The job's one amplitude entry of its result (fc, exponents, analysis), or null.
+json amplitude_entry(const StudyJob& job) {
+  if (!job.result.is_object() || !job.result.contains("amplitudes")) return nullptr;
+  const json& a = job.result["amplitudes"];
+  return a.is_array() && !a.empty() ? a[0] : json(nullptr);
+}
+
+struct Point {
+  double f, e_kin, t_gran;
+};
+std::vector<Point> points_of(const StudyJob& job) {
+  std::vector<Point> p;
+  if (!job.runs.is_array()) return p;
+  for (const json& r : job.runs)
+    if (r.value("state", "") == "succeeded" && has_value(r["e_kin"]) && has_value(r["t_gran"]))
+      p.push_back({r["frequency"], r["e_kin"]["value"], r["t_gran"]["value"]});
+  std::sort(p.begin(), p.end(), [](const Point& a, const Point& b) { return a.f < b.f; });
+  return p;
+}
+
+// Weighted mean over amplitudes of one exponent, with the χ² of "the same at every A0".
+json exponent_mean(const json& amplitudes, const char* name) {
+  double sw = 0, swx = 0;
+  std::vector<std::pair<double, double>> v;
+  for (const json& a : amplitudes) {
+    const json& e = a["exponents"][name];
+    if (!has_value(e) || !e["sigma"].is_number() || !(e["sigma"].get<double>() > 0)) continue;
+    v.emplace_back(e["value"], e["sigma"]);
+  }
+  for (auto [x, s] : v) sw += 1 / (s * s), swx += x / (s * s);
+  if (v.empty()) return nullptr;
+  const double mean = swx / sw;
+  double chi2 = 0;
+  for (auto [x, s] : v) chi2 += (x - mean) * (x - mean) / (s * s);
+  json j = vs(mean, std::sqrt(1 / sw));
+  j["chi2"] = chi2;
+  j["dof"] = int(v.size()) - 1;
+  j["amplitudes"] = int(v.size());
+  return j;
+}
+
+// E_kin/A0 against Γ' = A0 f²/(g tan Θ) near onset (0 < ε ≤ 1 at each amplitude's own f_c):
+// the straight line's zero, on the text's axis (f²) and on the figure's (ω²).
+json collapse(const StudyPlan& plan, const StudyStatus& status, double tan_theta, double g) {
+  std::vector<AmplitudeCurve> curves;
+  std::vector<double> x, y;
+  json used = json::array();
+  for (double a0 : kCollapseAmplitudes) {
+    const auto it = status.jobs.find(amplitude_key(a0));
+    if (!plan.find(amplitude_key(a0)) || it == status.jobs.end()) continue;
+    const json a = amplitude_entry(it->second);
+    if (a.is_null() || !has_value(a["fc"])) continue;
+    const double fc = a["fc"]["value"];
+    AmplitudeCurve c{a0, {}, {}};
+    for (const Point& p : points_of(it->second)) {
+      c.f.push_back(p.f);
+      c.e_kin.push_back(p.e_kin);
+      const double eps = (p.f - fc) / fc;
+      if (eps > 0 && eps <= 1) {
+        x.push_back(a0 * p.f * p.f / (g * tan_theta));
+        y.push_back(p.e_kin / a0);
+      }
+    }
+    curves.push_back(std::move(c));
+    used.push_back(a0);
+  }
+  json j = {{"amplitudes_m", used}, {"rule", "points with 0 < ε ≤ 1 at each amplitude's f_c"}};
+  if (curves.size() >= 2) j["quality"] = to_json(collapse_quality(curves));
+  if (x.size() >= 3) {
+    const LineFit line = fit_line(x, y, {});
+    const Estimate zero = line.root();
+    const double four_pi2 = 4 * std::numbers::pi * std::numbers::pi;
+    j["gamma_c_f2"] = vs(zero.value, zero.sigma);
+    j["gamma_c_omega2"] = vs(four_pi2 * zero.value, four_pi2 * zero.sigma);
+    j["points"] = int(x.size());
+  }
+  return j;
+}
+
+// λ above ε = 3 at 3 cm, from the high-ε sweep, against the fit below it.
+json high_epsilon(const StudyStatus& status) {
+  const auto sweep = status.jobs.find("high_eps/A0=3cm");
+  const auto base = status.jobs.find(amplitude_key(kBaseAmplitude));
+  if (sweep == status.jobs.end() || base == status.jobs.end()) return nullptr;
+  const json a = amplitude_entry(base->second);
+  if (a.is_null() || !has_value(a["fc"])) return nullptr;
+  const double fc = a["fc"]["value"];
+  json j = {{"fc_used", a["fc"]}, {"below_3", a["exponents"]}};
+  for (const char* name : {"e_kin", "t_gran"}) {
+    std::vector<double> x, y;
+    for (const Point& p : points_of(sweep->second)) {
+      const double eps = (p.f - fc) / fc;
+      const double h = std::string(name) == "e_kin" ? p.e_kin : p.t_gran;
+      if (eps >= 3 && h > 0) x.push_back(std::log(eps)), y.push_back(std::log(h));
+    }
+    if (x.size() < 3) {
+      j["above_3"][name] = nullptr;
+      continue;
+    }
+    const LineFit line = fit_line(x, y, {});
+    j["above_3"][name] = vs(line.slope, std::sqrt(line.cov(1, 1)));
+    j["above_3"]["points"] = int(x.size());
+  }
+  return j;
+}
+
+}  // namespace
+
+json study_results(const StudyPlan& plan, const StudyStatus& status) {
+  json out = {{"study", plan.name}, {"preset", plan.options.accuracy}};
+  const AccuracyPreset& preset = accuracy_preset(plan.options.accuracy);
+  out["accuracy"] = {{"summary", accuracy_summary_line(preset)}, {"figures", preset.figures}};
+  json amplitudes = json::array();
+  std::vector<AmplitudePoint> points;
+  double cpu = 0;
+  long long runs = 0, cached = 0;
+  for (const auto& [key, job] : status.jobs) {
+    if (!job.result.is_object() || !job.result.contains("cost")) continue;
+    cpu += job.result["cost"].value("cpu_seconds", 0.0);
+    runs += job.result["cost"].value("runs", 0);
+    cached += job.result["cost"].value("cached_runs", 0);
+  }
+  for (double a0 : plan.options.amplitudes) {
+    const auto it = status.jobs.find(amplitude_key(a0));
+    json entry = {
+        {"A0_m", a0}, {"fc", nullptr}, {"exponents", {{"e_kin", nullptr}, {"t_gran", nullptr}}}};
+    if (it != status.jobs.end()) {
+      entry["job"] = it->second.id;
+      entry["state"] = it->second.state;
+      const json a = amplitude_entry(it->second);
+      if (!a.is_null()) {
+        entry["fc"] = a["fc"];
+        entry["exponents"] = a["exponents"];
+        if (has_value(a["fc"]))
+          points.push_back({a0, a["fc"]["value"],
+                            a["fc"]["sigma"].is_number() ? a["fc"]["sigma"].get<double>() : 0.0});
+      }
+    }
+    amplitudes.push_back(entry);
+  }
+  out["amplitudes"] = amplitudes;
+  PocketGeometry geo;  // the preset's grains and bottom row
+  if (points.size() >= 2) {
+    const AmplitudeScaling s = amplitude_scaling(points, geo);
+    out["scaling"] = to_json(s);
+    // Γ'_c as the text writes it (f²): the figure's axis (ω²) divided by 4π².
+    const double four_pi2 = 4 * std::numbers::pi * std::numbers::pi;
+    out["scaling"]["gamma_c_f2"] =
+        vs(s.gamma_c.mean.value / four_pi2, s.gamma_c.mean.sigma / four_pi2);
+  } else {
+    out["scaling"] = nullptr;
+  }
+  out["exponent_means"] = {{"e_kin", exponent_mean(amplitudes, "e_kin")},
+                           {"t_gran", exponent_mean(amplitudes, "t_gran")}};
+  out["collapse"] = collapse(plan, status, std::tan(geo.theta()), geo.g);
+  out["high_epsilon"] = high_epsilon(status);
+  json sensitivity = json::object();
+  const auto base = status.jobs.find(amplitude_key(kBaseAmplitude));
+  const json base_fc = base == status.jobs.end() ? json(nullptr) : amplitude_entry(base->second);
+  for (const StudyItem& item : plan.items) {
+    if (item.key.rfind("sensitivity/", 0) != 0) continue;
+    const std::string name = item.key.substr(12);
+    json s = {{"claim", item.claim}, {"fc", nullptr}, {"shift", nullptr}};
+    const auto it = status.jobs.find(item.key);
+    const json a = it == status.jobs.end() ? json(nullptr) : amplitude_entry(it->second);
+    if (!a.is_null() && has_value(a["fc"])) {
+      s["fc"] = a["fc"];
+      if (!base_fc.is_null() && has_value(base_fc["fc"])) {
+        const double d = a["fc"]["value"].get<double>() - base_fc["fc"]["value"].get<double>();
+        const double s1 = a["fc"]["sigma"].is_number() ? a["fc"]["sigma"].get<double>() : NAN;
+        const double s0 =
+            base_fc["fc"]["sigma"].is_number() ? base_fc["fc"]["sigma"].get<double>() : NAN;
+        s["shift"] = vs(d, std::hypot(s1, s0));
+      }
+      s["exponents"] = a["exponents"];
+    }
+    sensitivity[name] = s;
+  }
+  out["sensitivity"] = sensitivity;
+  out["hysteresis"] = {{"computed", false},
+                       {"reason",
+                        "needs runs started from the previous run's end state, which "
+                        "granlabd's job kinds do not chain yet"}};
+  out["cost"] = {{"cpu_seconds", cpu}, {"runs", runs}, {"cached_runs", cached}};
+  return out;
+}
+
+}  // namespace granlab::client
