@@ -1,5 +1,6 @@
 #include "study_plan.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -16,6 +17,8 @@ constexpr double kSensitivityAmplitude = 0.03;  // m: the paper's sensitivity st
 // ε of the high-ε sweep: above the exponent fits' ε_max = 3, up to the paper's "very high
 // excitation", half a decade for a line of its own.
 const std::vector<double> kHighEpsilon = {3.0, 4.0, 5.0, 6.5, 8.0, 10.0};
+// f/f_c of the hysteresis chains: through the transition, both ways.
+const std::vector<double> kHysteresisRatios = {0.8, 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.3};
 
 const nlohmann::json& field(const nlohmann::json& scene, const std::string& dotted) {
   const nlohmann::json* node = &scene;
@@ -114,7 +117,30 @@ StudyPlan study_plan(const std::string& name, const StudyOptions& o) {
             {"amplitudes", {kSensitivityAmplitude}},
             {"frequencies", f}};
   };
-  if (plan.find(high.after)) plan.items.push_back(std::move(high));
+  if (!plan.find(high.after)) return plan;
+  plan.items.push_back(std::move(high));
+  // Hysteresis at 3 cm: f up and f down through f_c, each run from the previous one's end.
+  for (const bool up : {true, false}) {
+    StudyItem h{up ? "hysteresis/up" : "hysteresis/down",
+                "no hysteresis: f increasing and decreasing give the same curve",
+                nullptr,
+                amplitude_key(kSensitivityAmplitude),
+                {}};
+    h.plan_after = [base, up](const nlohmann::json& result) -> nlohmann::json {
+      const auto& a = result["amplitudes"];
+      if (!a.is_array() || a.empty() || !a[0]["fc"].is_object()) return nullptr;
+      const double fc = a[0]["fc"]["value"];
+      nlohmann::json f = nlohmann::json::array();
+      for (double r : kHysteresisRatios) f.push_back(fc * r);
+      if (!up) std::reverse(f.begin(), f.end());
+      return {{"kind", "sweep"},
+              {"scene", base},
+              {"amplitudes", {kSensitivityAmplitude}},
+              {"frequencies", f},
+              {"chain", true}};
+    };
+    plan.items.push_back(std::move(h));
+  }
   return plan;
 }
 

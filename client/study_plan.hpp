@@ -1,8 +1,9 @@
 // The paper's study as a list of jobs (`granlab reproduce ristow1997`): one f_c search per
 // amplitude of the paper (0.5 to 9 cm), the sensitivity searches at 3 cm (μ = 0 and 1,
 // another e_n, L = 7.56 and 15.12 cm), and, once the 3 cm search has its f_c, a sweep at
-// ε = 3 to 10 there for the high-ε exponent. Plain data: the driver submits the requests,
-// the daemon caches their runs, so planning the same study again costs nothing.
+// ε = 3 to 10 there for the high-ε exponent and two chained sweeps through f_c, f up and f
+// down, each run from the previous one's end state, for hysteresis. Plain data: the driver submits
+// the requests, the daemon caches their runs, so planning the same study again costs nothing.
 #pragma once
 
 #include <functional>

@@ -145,13 +145,29 @@ std::string study_report_markdown(const json& r, const std::string& command) {
       v = "agrees (a rise within it)";
     t.row(std::string("f_c shift at 3 cm, ") + c.key, c.paper, with_sigma(shift, " Hz"), v);
   }
-  t.row("no hysteresis at 3 cm (f up against f down)", "none found",
-        r["hysteresis"].value("computed", false) ? "see below" : "not computed", "—");
+  const json& hy = r["hysteresis"];
+  for (const char* name : {"t_gran", "e_kin"}) {
+    const json h = hy.value(name, json());
+    const std::string q = name[0] == 't' ? "T_gran" : "E_kin";
+    if (!hy.value("computed", false) || !h.is_object() || !h.value("determinable", false)) {
+      t.row("no hysteresis of " + q + " at 3 cm (f up against f down)", "none found",
+            "not determined" + (h.is_object() && h.contains("reason")
+                                    ? ": " + h["reason"].get<std::string>()
+                                    : std::string()),
+            "—");
+      continue;
+    }
+    t.row("no hysteresis of " + q + " at 3 cm (f up against f down)", "none found",
+          "largest |up − down| = " + num(h["max_abs_z"].get<double>(), 2) + "σ at " +
+              num(h["f_at_max"].get<double>(), 4) + " Hz, " + std::to_string(h["compared"].size()) +
+              " frequencies (threshold " + num(h["threshold_z"].get<double>(), 3) + "σ)",
+          h["hysteretic"].get<bool>() ? "**hysteretic**" : "agrees (none)");
+  }
   out << "\nVerdicts: |granlab − paper| over the combined σ (the paper's where it gives one);\n"
       << "\"agrees\" within 2σ. The preset's own systematic error (measured in docs/ACCURACY.md)\n"
       << "is not in σ: " << r["accuracy"]["summary"].get<std::string>() << ".\n";
-  if (!r["hysteresis"].value("computed", false))
-    out << "\nHysteresis: " << r["hysteresis"]["reason"].get<std::string>() << ".\n";
+  if (!hy.value("computed", false))
+    out << "\nHysteresis: " << hy.value("reason", std::string("not computed")) << ".\n";
   out << "\n## f_c and the exponents at each amplitude\n\n"
       << "| A0 (cm) | f_c (Hz) | λ(E_kin) | λ(T_gran) | job |\n|---:|---|---|---|---:|\n";
   for (const json& a : amps)

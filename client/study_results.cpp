@@ -5,8 +5,10 @@
 
 #include "analysis/amplitude_scaling.hpp"
 #include "analysis/analysis_json.hpp"
+#include "analysis/hysteresis.hpp"
 #include "analysis/line_fit.hpp"
 #include "scene/accuracy_presets.hpp"
+#include "scene/field_error.hpp"
 
 namespace granlab::client {
 
@@ -132,6 +134,34 @@ json high_epsilon(const StudyStatus& status) {
   return j;
 }
 
+// f up against f down at 3 cm, each point from the previous run's end state.
+json hysteresis_of(const StudyStatus& status) {
+  const auto up = status.jobs.find("hysteresis/up");
+  const auto down = status.jobs.find("hysteresis/down");
+  if (up == status.jobs.end() || down == status.jobs.end() || !up->second.runs.is_array() ||
+      !down->second.runs.is_array())
+    return {{"computed", false}, {"reason", "the chained sweeps at 3 cm did not run"}};
+  json j = {{"computed", true}, {"jobs", {up->second.id, down->second.id}}};
+  for (const char* name : {"t_gran", "e_kin"}) {
+    auto series = [&](const StudyJob& job) {
+      FrequencySeries s;
+      s.quantity = std::string(name) == "t_gran" ? "T_gran" : "E_kin";
+      for (const json& r : job.runs)
+        if (r.value("state", "") == "succeeded" && has_value(r[name]))
+          s.points.push_back({r["frequency"], r[name]["value"],
+                              r[name]["sigma"].is_number() ? r[name]["sigma"].get<double>() : 0.0});
+      return s;
+    };
+    try {
+      j[name] = to_json(hysteresis(series(up->second), series(down->second)));
+    } catch (const InvalidInput& e) {
+      // Runs of one measured cycle have no error bar, and the test needs them.
+      j[name] = {{"determinable", false}, {"reason", e.errors().front().message()}};
+    }
+  }
+  return j;
+}
+
 }  // namespace
 
 json study_results(const StudyPlan& plan, const StudyStatus& status) {
@@ -205,10 +235,7 @@ json study_results(const StudyPlan& plan, const StudyStatus& status) {
     sensitivity[name] = s;
   }
   out["sensitivity"] = sensitivity;
-  out["hysteresis"] = {{"computed", false},
-                       {"reason",
-                        "needs runs started from the previous run's end state, which "
-                        "granlabd's job kinds do not chain yet"}};
+  out["hysteresis"] = hysteresis_of(status);
   out["cost"] = {{"cpu_seconds", cpu}, {"runs", runs}, {"cached_runs", cached}};
   return out;
 }

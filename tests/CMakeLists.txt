@@ -67,7 +67,8 @@ add_executable(granlabd_tests
   daemon/fc_search_plan_test.cpp
   daemon/long_poll_test.cpp
   daemon/settle_once_test.cpp
-  daemon/run_checkpoint_test.cpp)
+  daemon/run_checkpoint_test.cpp
+  daemon/chained_sweep_test.cpp)
 target_link_libraries(granlabd_tests PRIVATE granlabd_http GTest::gtest_main granlab_flags)
 gtest_discover_tests(granlabd_tests DISCOVERY_TIMEOUT 60)
 granlab_python_checks(granlab_daemon_cli cli/granlab_daemon_cli_test.py TIMEOUT 600)

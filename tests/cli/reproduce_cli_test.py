@@ -1,5 +1,6 @@
 """`granlab reproduce ristow1997` against a real granlabd, on a 60-grain layer at 1, 3 and 7 cm
-with the sensitivity searches and the high-ε sweep (about a minute on 2 cores): a first call
+with the sensitivity searches, the high-ε sweep and the hysteresis chains (about a minute on
+2 cores): a first call
 stopped by --timeout, a second that continues the same jobs to the end and writes the report
 and results.json, a third that finds everything done and submits nothing. One check per test
 function (ctest: reproduce_cli.<check>):
@@ -14,7 +15,7 @@ import pytest
 SMALL = ["--accuracy", "quick", "--set", "grains.count=60", "--set", "channel.length=0.02016",
          "--set", "run.transient_cycles=0", "--set", "run.measured_cycles=1",
          "--amplitudes", "1cm,3cm,7cm"]
-ITEMS = 3 + 5 + 1  # amplitudes, sensitivity searches, the high-ε sweep
+ITEMS = 3 + 5 + 1 + 2  # amplitudes, sensitivity searches, the high-ε sweep, two hysteresis chains
 
 
 @pytest.fixture(scope="module")
@@ -82,13 +83,18 @@ def test_results_json_has_every_number_the_issue_names(study):
     assert r["sensitivity"]["mu=0"]["shift"]["value"] < 0 < r["sensitivity"]["mu=1"]["shift"]["value"]
     assert r["high_epsilon"]["above_3"]["points"] == 6
     assert r["collapse"]["amplitudes_m"] == [0.01, 0.03, 0.07]
+    # The chains ran (8 points each way); one measured cycle gives no error bars, which the
+    # comparison needs, and the result says so.
+    h = r["hysteresis"]
+    assert h["computed"] and len(h["jobs"]) == 2, h
+    assert not h["t_gran"]["determinable"] and "sigma" in h["t_gran"]["reason"], h
 
 
 def test_the_report_has_a_row_per_claim_with_a_verdict(study):
     text = study["report"]
     for claim in ("f_c at A0 = 7 cm", "f_c at A0 = 3 cm", "slope", "Γ'_c", "λ(E_kin)",
                   "λ(T_gran)", "ε > 3", "mu=0", "mu=1", "e_n=0.9", "L=7.56cm", "L=15.12cm",
-                  "hysteresis"):
+                  "hysteresis of T_gran", "hysteresis of E_kin"):
         assert claim in text, claim
     assert "agrees" in text or "differs" in text
     assert f"{study['results']['amplitudes'][1]['fc']['value']:.4g}" in text

@@ -149,6 +149,8 @@ TEST(Schema, AVersionOneDatabaseGainsSettledLayersAndKeepsItsJobs) {
     SQLite::Database raw(tmp.path(), SQLite::OPEN_READWRITE);
     raw.exec("DROP TABLE settled_layers");
     raw.exec("DROP TABLE run_checkpoints");  // schema 3
+    raw.exec("DROP TABLE run_final_states");  // schema 4
+    raw.exec("ALTER TABLE runs DROP COLUMN chained");
     raw.exec("UPDATE schema_version SET version = 1");
   }
   Database db(tmp.path());

@@ -107,6 +107,7 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
     case JobKind::sweep:
       r.amplitudes = positive_list(body, "amplitudes", "m", 100, errors);
       r.frequencies = positive_list(body, "frequencies", "Hz", 1000, errors);
+      if (top.has("chain")) top.boolean("chain", r.chain);
       if (!r.amplitudes.empty() && !r.frequencies.empty() &&
           double(r.amplitudes.size()) * double(r.frequencies.size()) > limits.max_runs_per_job)
         errors.push_back({"frequencies",
@@ -145,7 +146,8 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
     // "preset" is what to_json() stores beside the scene; a stored request reads back.
     static const std::vector<std::string> common = {"kind", "scene", "preset"};
     std::vector<std::string> allowed = common;
-    if (r.kind == JobKind::sweep) allowed.insert(allowed.end(), {"amplitudes", "frequencies"});
+    if (r.kind == JobKind::sweep)
+      allowed.insert(allowed.end(), {"amplitudes", "frequencies", "chain"});
     if (r.kind == JobKind::fc_search)
       allowed.insert(allowed.end(), {"amplitude", "tolerance", "max_runs", "exponent_points"});
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
@@ -185,6 +187,7 @@ nlohmann::json to_json(const JobRequest& r) {
   if (r.kind == JobKind::sweep) {
     j["amplitudes"] = r.amplitudes;
     j["frequencies"] = r.frequencies;
+    if (r.chain) j["chain"] = true;  // absent when false: earlier stored requests read the same
   }
   if (r.kind == JobKind::fc_search) {
     j["amplitude"] = r.amplitude;

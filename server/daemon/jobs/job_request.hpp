@@ -22,6 +22,9 @@ struct JobRequest {
   std::string preset;    // the preset the scene started from (not part of its identity)
   // sweep
   std::vector<double> amplitudes, frequencies;
+  // Run the frequencies in the order given, each from the previous run's end state (at each
+  // amplitude; the first from the settled layer): f up against f down for hysteresis.
+  bool chain = false;
   // fc_search
   double amplitude = 0;
   double tolerance = 0.02;  // relative σ(f_c)/f_c to reach

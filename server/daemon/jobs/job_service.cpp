@@ -11,6 +11,7 @@
 #include "jobs/job_analysis.hpp"
 #include "scene/field_error.hpp"
 #include "scene/scene_json.hpp"
+#include "scene/sha256.hpp"
 
 namespace granlab::daemon {
 
@@ -44,6 +45,7 @@ void JobService::start() {
     for (const auto& r : runs)
       if (r.state == RunState::queued) queued.push_back(r);
     spdlog::info("job={} resumed: {} of {} runs queued", job.id, queued.size(), runs.size());
+    queued = startable(runs);
     if (queued.empty())
       after_run(job.id);  // stopped between its last run and the decision on it
     else
@@ -63,8 +65,20 @@ JobRecord JobService::submit(const nlohmann::json& body) {
                               RunPurpose::point));
       break;
     case JobKind::sweep:
-      for (double a : req.amplitudes)
-        for (double f : req.frequencies) runs.push_back(plan_run(req, a, f, RunPurpose::point));
+      for (double a : req.amplitudes) {
+        std::string chain = "chain";
+        for (double f : req.frequencies) {
+          NewRun n = plan_run(req, a, f, RunPurpose::point);
+          if (req.chain) {
+            // Its identity is its scene after every scene of the chain before it: the same
+            // chain again is served from the store run by run, and never an unchained run.
+            n.chained = true;
+            chain = sha256_hex(chain + "|" + n.scene_hash);
+            n.scene_hash = chain;
+          }
+          runs.push_back(std::move(n));
+        }
+      }
       break;
     case JobKind::fc_search: {
       const double f0 = force_balance_frequency(scene, req.amplitude);
@@ -81,8 +95,22 @@ JobRecord JobService::submit(const nlohmann::json& body) {
     parsed_.emplace(job.id, ParsedJob{req, std::move(scene)});
   }
   spdlog::info("job={} accepted: {} with {} runs", job.id, to_string(job.kind), runs.size());
-  queue_runs(jobs_.runs(job.id));
+  queue_runs(startable(jobs_.runs(job.id)));
   return job;
+}
+
+std::vector<RunRecord> JobService::startable(const std::vector<RunRecord>& runs) {
+  std::vector<RunRecord> out;
+  const bool chained =
+      std::any_of(runs.begin(), runs.end(), [](const RunRecord& r) { return r.chained; });
+  for (const auto& r : runs) {
+    // A chain runs one at a time, in order: nothing while one of it runs.
+    if (chained && r.state == RunState::running) return {};
+    if (r.state != RunState::queued) continue;
+    out.push_back(r);
+    if (chained) break;
+  }
+  return out;
 }
 
 void JobService::queue_runs(const std::vector<RunRecord>& runs) {
@@ -151,6 +179,20 @@ std::optional<JobService::ResumePoint> JobService::usable_checkpoint(const RunRe
     checkpoints_.drop(run.id);
     return std::nullopt;
   }
+}
+
+std::optional<std::vector<GrainInit>> JobService::chain_start_of(const RunRecord& run) {
+  const auto before = jobs_.chain_predecessor(run);
+  if (!before) return std::nullopt;  // the first of its chain: from the settled layer
+  if (before->state != RunState::succeeded)
+    throw std::runtime_error("its predecessor in the chain, run " + std::to_string(before->id) +
+                             ", ended " + std::string(to_string(before->state)) +
+                             ": no state to start from");
+  auto state = jobs_.final_state(*before);
+  if (!state)
+    throw std::runtime_error("its predecessor in the chain, run " + std::to_string(before->id) +
+                             ", stored no end state");
+  return state;
 }
 
 bool JobService::reuse_stored(const RunRecord& run) {
@@ -268,13 +310,22 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
         l.checkpoint_resumed = false;
       };
     }
+    // A chained run after the first starts from its predecessor's end state (a resumed one
+    // from its checkpoint, which has it).
+    std::optional<std::vector<GrainInit>> chain_start;
+    if (run->chained && !resume) chain_start = chain_start_of(*run);
+    if (run->chained)
+      control.on_finished = [&](const GrainState& g) { out.final_state = grains_of(g); };
     // The layer settles once per settle key: from the store, or settled here and stored. A
     // resumed run settled before its checkpoint.
-    SettleOnce::Turn turn = scene.gravity.g > 0.0 && !resume
+    SettleOnce::Turn turn = scene.gravity.g > 0.0 && !resume && !chain_start
                                 ? settle_once_.take_turn(settle_key(scene), cancel)
                                 : SettleOnce::Turn{};
     if (resume) {
       control.resume_from = std::move(resume);
+    } else if (chain_start) {
+      control.initial_state = std::move(chain_start);
+      control.settle_initial_state = false;  // the drive goes on from where the last one ended
     } else {
       if (turn.layer) control.settled_layer = std::move(turn.layer);
       control.on_layer_settled = [&](const SettledLayer& l) {
@@ -356,7 +407,10 @@ void JobService::decide(std::int64_t job_id) {
   }
   const auto runs = jobs_.runs(job_id);
   for (const auto& r : runs)
-    if (r.state == RunState::queued || r.state == RunState::running) return;
+    if (r.state == RunState::queued || r.state == RunState::running) {
+      if (r.chained) queue_runs(startable(runs));  // the chain's next run, if none runs
+      return;
+    }
   ++decisions_;
   try {
     const ParsedJob& p = parsed(*job);

@@ -72,6 +72,9 @@ class JobService {
   void execute(const RunTask& task, const std::atomic<bool>& cancel);
   void run_task(const RunTask& task, const std::atomic<bool>& cancel);
   bool reuse_stored(const RunRecord& run);  // true: the run took (or lost) a stored result
+  // A chained run's start: its predecessor's end state; none for the first of its chain.
+  // Throws std::runtime_error when the predecessor failed or stored no state.
+  std::optional<std::vector<GrainInit>> chain_start_of(const RunRecord& run);
   void after_run(std::int64_t job_id);      // the job's next step, under plan_mutex_
   void decide(std::int64_t job_id);
   // A job's request and scene, parsed once: kept from submit(), or read from the stored
@@ -83,6 +86,9 @@ class JobService {
   const ParsedJob& parsed(const JobRecord& job);
   void finish(const JobRecord& job, const ParsedJob& p, const std::vector<RunRecord>& runs);
   void queue_runs(const std::vector<RunRecord>& runs);
+  // The runs to queue now: every queued one, or for a chained sweep its next one (none while
+  // one of it runs).
+  static std::vector<RunRecord> startable(const std::vector<RunRecord>& runs);
 
   JobStore& jobs_;
   SeriesStore& series_;

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/cycle_averages.hpp"
+#include "engine/initial_packing.hpp"
 #include "scene/enum_names.hpp"
 
 namespace granlab::daemon {
@@ -83,6 +84,7 @@ struct NewRun {
   std::string scene;  // canonical JSON text
   std::string scene_hash;
   double planned_steps = 0;
+  bool chained = false;  // starts from the end state of the job's previous run at its amplitude
 };
 
 struct RunRecord {
@@ -94,6 +96,7 @@ struct RunRecord {
   std::string scene, scene_hash;
   int engine_version = 0;
   std::optional<std::int64_t> cached_from;  // the run whose stored result this one reuses
+  bool chained = false;                     // of a chained sweep (NewRun::chained)
   Estimate e_kin, t_gran;                   // valid when succeeded
   std::int64_t steps = 0;
   double planned_steps = 0;
@@ -122,6 +125,7 @@ struct RunOutcome {
   double cpu_seconds = 0, wall_seconds = 0;
   nlohmann::json summary;
   std::vector<CycleMean> cycles;
+  std::vector<GrainInit> final_state;  // a chained run's end state, stored with its end
 };
 
 nlohmann::json to_json(const RunRecord& r);   // the API's run body

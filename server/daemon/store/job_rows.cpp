@@ -57,6 +57,7 @@ RunRecord read_run(SQLite::Statement& q) {
   r.finished = q.getColumn(24).getString();
   if (!q.getColumn(25).isNull()) r.started_seconds = q.getColumn(25).getDouble();
   if (!q.getColumn(26).isNull()) r.finished_seconds = q.getColumn(26).getDouble();
+  r.chained = q.getColumn(27).getInt() != 0;
   return r;
 }
 

@@ -19,7 +19,7 @@ inline const char* const kRunColumns =
     // started and finished ("2026-12-14T19:02:03.123Z") as seconds since the epoch with their
     // milliseconds, NULL while empty: SQLite does the calendar arithmetic.
     "unixepoch(started) + (strftime('%f', started) - strftime('%S', started)), "
-    "unixepoch(finished) + (strftime('%f', finished) - strftime('%S', finished))";
+    "unixepoch(finished) + (strftime('%f', finished) - strftime('%S', finished)), chained";
 
 // A state as an SQL literal ('queued') and the ended or open states as an SQL list, spelled by
 // the state's name table (the names hold no quote to escape).

@@ -8,6 +8,7 @@
 #include "store/checkpoint_store.hpp"
 #include "store/job_rows.hpp"
 #include "store/series_store.hpp"
+#include "store/settled_layer_store.hpp"
 
 namespace granlab::daemon {
 
@@ -42,8 +43,8 @@ std::vector<RunRecord> insert_runs(Connection& c, std::int64_t job_id,
   for (const NewRun& n : runs) {
     auto& q = c.prepared(
         "INSERT INTO runs (job_id, amplitude, frequency, purpose, state, scene, scene_hash, "
-        "engine_version, planned_steps, created) VALUES (?, ?, ?, ?, " +
-        sql(RunState::queued) + ", ?, ?, ?, ?, ?)");
+        "engine_version, planned_steps, created, chained) VALUES (?, ?, ?, ?, " +
+        sql(RunState::queued) + ", ?, ?, ?, ?, ?, ?)");
     q.bind(1, job_id);
     q.bind(2, n.amplitude);
     q.bind(3, n.frequency);
@@ -53,6 +54,7 @@ std::vector<RunRecord> insert_runs(Connection& c, std::int64_t job_id,
     q.bind(7, kEngineVersion);
     q.bind(8, n.planned_steps);
     q.bind(9, now);
+    q.bind(10, n.chained ? 1 : 0);
     q.exec();
     RunRecord r;
     r.id = c.db().getLastInsertRowid();
@@ -65,6 +67,7 @@ std::vector<RunRecord> insert_runs(Connection& c, std::int64_t job_id,
     r.engine_version = kEngineVersion;
     r.planned_steps = n.planned_steps;
     r.created = now;
+    r.chained = n.chained;
     out.push_back(std::move(r));
   }
   return out;
@@ -179,6 +182,15 @@ void JobStore::finish_run(std::int64_t run_id, const RunOutcome& o) {
     }
     db_.fault_point("finish_run:updated");
     CheckpointStore::drop(c, run_id);  // an ended run never resumes
+    if (!o.final_state.empty()) {
+      const std::vector<unsigned char> blob = encode_grains(o.final_state);
+      auto& fin = c.prepared(
+          "INSERT OR REPLACE INTO run_final_states (run_id, grains, state) VALUES (?, ?, ?)");
+      fin.bind(1, run_id);
+      fin.bind(2, std::int64_t(o.final_state.size()));
+      fin.bind(3, blob.data(), int(blob.size()));
+      fin.exec();
+    }
     // The job's events tell each run's end too: what `granlab watch` shows as it happens.
     std::string what = "run " + std::to_string(run_id) +
                        " (f = " + nlohmann::json(frequency).dump() + " Hz) " + to_string(o.state);

@@ -66,6 +66,11 @@ class JobStore {
   std::optional<RunRecord> run(std::int64_t id);
   std::vector<RunRecord> runs(std::int64_t job_id);
   std::optional<RunRecord> cached_run(const std::string& scene_hash, int engine_version);
+  // A chained run's predecessor: the job's previous chained run at the same amplitude (none
+  // for the first of its chain).
+  std::optional<RunRecord> chain_predecessor(const RunRecord& run);
+  // The end state a chained run stored (following cached_from to the run that computed it).
+  std::optional<std::vector<GrainInit>> final_state(const RunRecord& run);
   RunTotals run_totals(std::int64_t job_id);
   std::vector<JobEvent> events(std::int64_t job_id, std::int64_t after_id = 0);
   std::optional<nlohmann::json> result(std::int64_t job_id);

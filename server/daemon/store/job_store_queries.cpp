@@ -3,6 +3,7 @@
 
 #include "store/job_rows.hpp"
 #include "store/job_store.hpp"
+#include "store/settled_layer_store.hpp"
 
 namespace granlab::daemon {
 
@@ -76,6 +77,35 @@ std::optional<RunRecord> JobStore::cached_run(const std::string& hash, int engin
     q.bind(2, engine_version);
     if (!q.executeStep()) return std::nullopt;
     return read_run(q);
+  });
+}
+
+std::optional<RunRecord> JobStore::chain_predecessor(const RunRecord& run) {
+  return db_.read([&](Connection& c) -> std::optional<RunRecord> {
+    auto& q = c.prepared(std::string("SELECT ") + kRunColumns +
+                         " FROM runs WHERE job_id = ? AND amplitude = ? AND chained = 1 AND id < ? "
+                         "ORDER BY id DESC LIMIT 1");
+    q.bind(1, run.job_id);
+    q.bind(2, run.amplitude);
+    q.bind(3, run.id);
+    if (!q.executeStep()) return std::nullopt;
+    RunRecord r = read_run(q);
+    q.reset();
+    return r;
+  });
+}
+
+std::optional<std::vector<GrainInit>> JobStore::final_state(const RunRecord& run) {
+  return db_.read([&](Connection& c) -> std::optional<std::vector<GrainInit>> {
+    auto& q = c.prepared("SELECT grains, state FROM run_final_states WHERE run_id = ?");
+    q.bind(1, run.cached_from.value_or(run.id));
+    if (!q.executeStep()) return std::nullopt;
+    const std::int64_t grains = q.getColumn(0).getInt64();
+    const auto state = q.getColumn(1);
+    const auto* bytes = static_cast<const unsigned char*>(state.getBlob());
+    const std::vector<unsigned char> blob(bytes, bytes + state.getBytes());
+    q.reset();
+    return decode_grains(blob, grains);
   });
 }
 

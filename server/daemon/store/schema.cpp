@@ -124,6 +124,16 @@ CREATE TABLE run_checkpoints (
   created TEXT NOT NULL
 );
 )sql",
+    // 4: chained sweeps (each run starts from the previous run's end state): the flag on their
+    // runs, and the end state of each such run, in the settled layers' grain encoding.
+    R"sql(
+ALTER TABLE runs ADD COLUMN chained INTEGER NOT NULL DEFAULT 0;
+CREATE TABLE run_final_states (
+  run_id INTEGER PRIMARY KEY REFERENCES runs (id),
+  grains INTEGER NOT NULL,
+  state BLOB NOT NULL
+);
+)sql",
 };
 
 constexpr int kLatest = int(sizeof kMigrations / sizeof kMigrations[0]);
