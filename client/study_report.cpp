@@ -168,6 +168,29 @@ std::string study_report_markdown(const json& r, const std::string& command) {
       << "is not in σ: " << r["accuracy"]["summary"].get<std::string>() << ".\n";
   if (!hy.value("computed", false))
     out << "\nHysteresis: " << hy.value("reason", std::string("not computed")) << ".\n";
+  const json& causes = r.value("causes", json::object());
+  if (!causes.empty()) {
+    out << "\n## f_c at 3 cm: candidate causes of a difference from the paper\n\n"
+        << "Each is an f_c search at 3 cm with one thing changed; the shift is against the\n"
+        << "study's own 3 cm search (" << with_sigma(fc_at(0.03), " Hz") << "), σ of the two\n"
+        << "searches combined.\n\n| change | what it tests | f_c (Hz) | shift (Hz) | in σ |\n"
+        << "|---|---|---|---|---:|\n";
+    for (const auto& [name, c] : causes.items()) {
+      if (name == "seeds") continue;
+      const Ours shift = ours(c["shift"]);
+      out << "| " << name << " | " << c.value("claim", "") << " | " << with_sigma(ours(c["fc"]))
+          << " | " << with_sigma(shift) << " | "
+          << (shift.known() && shift.sigma > 0 ? num(shift.value / shift.sigma, 2) : "—") << " |\n";
+    }
+    if (causes.contains("seeds")) {
+      const json& s = causes["seeds"];
+      out << "\nSeeds: f_c over " << s["fc"].size() << " packings has a standard deviation of "
+          << num(s["standard_deviation"].get<double>()) << " Hz against a mean σ of "
+          << num(s["mean_sigma"].get<double>()) << " Hz (ratio "
+          << num(s["spread_over_sigma"].get<double>(), 2)
+          << "): a ratio near 1 means each search's σ covers the packing's randomness.\n";
+    }
+  }
   out << "\n## f_c and the exponents at each amplitude\n\n"
       << "| A0 (cm) | f_c (Hz) | λ(E_kin) | λ(T_gran) | job |\n|---:|---|---|---|---:|\n";
   for (const json& a : amps)

@@ -215,9 +215,14 @@ json study_results(const StudyPlan& plan, const StudyStatus& status) {
   json sensitivity = json::object();
   const auto base = status.jobs.find(amplitude_key(kBaseAmplitude));
   const json base_fc = base == status.jobs.end() ? json(nullptr) : amplitude_entry(base->second);
+  json causes = json::object();
+  std::vector<std::pair<double, double>> seeds;  // f_c and σ of each seed, the base's first
+  if (!base_fc.is_null() && has_value(base_fc["fc"]) && base_fc["fc"]["sigma"].is_number())
+    seeds.emplace_back(base_fc["fc"]["value"], base_fc["fc"]["sigma"]);
   for (const StudyItem& item : plan.items) {
-    if (item.key.rfind("sensitivity/", 0) != 0) continue;
-    const std::string name = item.key.substr(12);
+    const bool cause = item.key.rfind("cause/", 0) == 0;
+    if (!cause && item.key.rfind("sensitivity/", 0) != 0) continue;
+    const std::string name = item.key.substr(item.key.find('/') + 1);
     json s = {{"claim", item.claim}, {"fc", nullptr}, {"shift", nullptr}};
     const auto it = status.jobs.find(item.key);
     const json a = it == status.jobs.end() ? json(nullptr) : amplitude_entry(it->second);
@@ -231,10 +236,29 @@ json study_results(const StudyPlan& plan, const StudyStatus& status) {
         s["shift"] = vs(d, std::hypot(s1, s0));
       }
       s["exponents"] = a["exponents"];
+      if (name.rfind("seed=", 0) == 0 && a["fc"]["sigma"].is_number())
+        seeds.emplace_back(a["fc"]["value"], a["fc"]["sigma"]);
     }
-    sensitivity[name] = s;
+    (cause ? causes : sensitivity)[name] = s;
   }
   out["sensitivity"] = sensitivity;
+  if (seeds.size() >= 3) {
+    // The scatter of f_c over seeds against the σ each search reports.
+    double mean = 0, sigma_mean = 0, ss = 0;
+    for (auto [f, s] : seeds) mean += f, sigma_mean += s;
+    mean /= double(seeds.size());
+    sigma_mean /= double(seeds.size());
+    for (auto [f, s] : seeds) ss += (f - mean) * (f - mean);
+    const double sd = std::sqrt(ss / double(seeds.size() - 1));
+    json values = json::array();
+    for (auto [f, s] : seeds) values.push_back(vs(f, s));
+    causes["seeds"] = {{"fc", values},
+                       {"mean", mean},
+                       {"standard_deviation", sd},
+                       {"mean_sigma", sigma_mean},
+                       {"spread_over_sigma", sd / sigma_mean}};
+  }
+  out["causes"] = causes;
   out["hysteresis"] = hysteresis_of(status);
   out["cost"] = {{"cpu_seconds", cpu}, {"runs", runs}, {"cached_runs", cached}};
   return out;
