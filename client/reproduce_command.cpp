@@ -93,7 +93,7 @@ void add_reproduce_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--amplitudes", o->amplitudes,
                   "only these amplitudes, e.g. 1cm,3cm,7cm (default: the paper's 13)");
   cmd->add_flag("--no-sensitivity", o->no_sensitivity,
-                "skip the sensitivity searches and the high-ε sweep at 3 cm");
+                "skip the work at 3 cm beyond its f_c search: sensitivity, causes, high ε, hysteresis");
   cmd->add_option("--state", o->state,
                   "file remembering the study's jobs (default var/studies/STUDY-ACCURACY.json)");
   cmd->add_option("--report", o->report,
