@@ -13,6 +13,7 @@
 #include "scene/field_error.hpp"
 #include "set_assignment.hpp"
 #include "study_driver.hpp"
+#include "study_figures.hpp"
 #include "study_report.hpp"
 #include "study_results.hpp"
 
@@ -63,14 +64,15 @@ int reproduce(const ReproduceOptions& o, const std::string& command) {
   if (!o.report.empty()) {
     const std::filesystem::path dir(o.report);
     write_file(dir / "reproduction" / "results.json", results.dump(2) + "\n");
-    write_file(dir / "REPRODUCTION.md", study_report_markdown(results, command));
+    const auto figures = write_study_figures(status, results, dir / "reproduction");
+    write_file(dir / "REPRODUCTION.md", study_report_markdown(results, command, figures));
     std::cerr << "wrote " << (dir / "REPRODUCTION.md").string() << " and "
               << (dir / "reproduction" / "results.json").string() << "\n";
   }
   if (o.json)
     std::cout << results.dump(2) << "\n";
   else
-    std::cout << study_report_markdown(results, command);
+    std::cout << study_report_markdown(results, command, {});
   int failed = 0;
   for (const auto& [key, job] : status.jobs)
     if (job.state == "failed") ++failed;

@@ -64,7 +64,8 @@ class Table {
 
 }  // namespace
 
-std::string study_report_markdown(const json& r, const std::string& command) {
+std::string study_report_markdown(const json& r, const std::string& command,
+                                  const std::vector<std::string>& figures) {
   std::ostringstream out;
   out << "# Reproducing Ristow (1997) through granlab\n\n"
       << "Regenerated from the stored results by `" << command << "`; every number below is\n"
@@ -198,6 +199,10 @@ std::string study_report_markdown(const json& r, const std::string& command) {
         << with_sigma(ours(a["exponents"]["e_kin"])) << " | "
         << with_sigma(ours(a["exponents"]["t_gran"])) << " | "
         << (a.contains("job") ? std::to_string(a["job"].get<long long>()) : "—") << " |\n";
+  if (!figures.empty()) {
+    out << "\n## Figures (our data, in the style of the paper's)\n\n";
+    for (const auto& f : figures) out << "![" << f << "](reproduction/" << f << ")\n\n";
+  }
   const json& cost = r["cost"];
   out << "\nCost: " << num(cost["cpu_seconds"].get<double>() / 3600, 3) << " CPU-hours in "
       << cost["runs"].get<long long>() << " runs (" << cost["cached_runs"].get<long long>()

@@ -4,12 +4,15 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 namespace granlab::client {
 
 // `command`: the command line that produced the results, printed in the report.
-std::string study_report_markdown(const nlohmann::json& results, const std::string& command);
+// `figures`: PNG names in reproduction/ beside the report (study_figures.hpp), shown at its end.
+std::string study_report_markdown(const nlohmann::json& results, const std::string& command,
+                                  const std::vector<std::string>& figures);
 
 }  // namespace granlab::client

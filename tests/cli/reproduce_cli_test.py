@@ -101,6 +101,11 @@ def test_the_report_has_a_row_per_claim_with_a_verdict(study):
                   "damping=mean_pair", "Seeds:"):
         assert claim in text, claim
     assert "agrees" in text or "differs" in text
+    for figure in ("tgran_ekin_vs_f.png", "fc_vs_amplitude.png", "collapse.png",
+                   "epsilon_e_kin.png", "epsilon_t_gran.png"):
+        png = study["work"] / "docs" / "reproduction" / figure
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", figure
+        assert f"(reproduction/{figure})" in text, figure
     assert f"{study['results']['amplitudes'][1]['fc']['value']:.4g}" in text
 
 
