@@ -141,9 +141,14 @@ std::string study_report_markdown(const json& r, const std::string& command,
     if (!sens.contains(c.key)) continue;
     const Ours shift = ours(sens[c.key]["shift"]);
     std::string v = verdict(shift, c.expected);
-    // "up to 1 Hz": any rise no larger than that agrees.
+    // "up to 1 Hz": any rise no larger than that agrees. "Roughly 0.5 Hz": within a quarter
+    // of it, the paper giving no error.
     if (c.expected > 0 && shift.known() && shift.value > 0 && shift.value <= c.expected)
       v = "agrees (a rise within it)";
+    if (c.expected < 0 && shift.known() &&
+        std::fabs(shift.value - c.expected) <= 0.25 * -c.expected)
+      v = "agrees (" + num(100 * std::fabs(shift.value / c.expected - 1), 2) +
+          " % from \"roughly\", within 25 %)";
     t.row(std::string("f_c shift at 3 cm, ") + c.key, c.paper, with_sigma(shift, " Hz"), v);
   }
   const json& hy = r["hysteresis"];
@@ -161,7 +166,12 @@ std::string study_report_markdown(const json& r, const std::string& command,
     t.row("no hysteresis of " + q + " at 3 cm (f up against f down)", "none found",
           "largest |up − down| = " + num(h["max_abs_z"].get<double>(), 2) + "σ at " +
               num(h["f_at_max"].get<double>(), 4) + " Hz, " + std::to_string(h["compared"].size()) +
-              " frequencies (threshold " + num(h["threshold_z"].get<double>(), 3) + "σ)",
+              " frequencies (threshold " + num(h["threshold_z"].get<double>(), 3) + "σ)" +
+              (h.contains("max_abs_z_above_fc")
+                   ? "; above f_c at most " + num(h["max_abs_z_above_fc"].get<double>(), 2) +
+                         "σ, at or below it " +
+                         num(h["max_abs_z_at_or_below_fc"].get<double>(), 2) + "σ"
+                   : std::string()),
           h["hysteretic"].get<bool>() ? "**hysteretic**" : "agrees (none)");
   }
   out << "\nVerdicts: |granlab − paper| over the combined σ (the paper's where it gives one);\n"
@@ -169,6 +179,12 @@ std::string study_report_markdown(const json& r, const std::string& command,
       << "is not in σ: " << r["accuracy"]["summary"].get<std::string>() << ".\n";
   if (!hy.value("computed", false))
     out << "\nHysteresis: " << hy.value("reason", std::string("not computed")) << ".\n";
+  else
+    out << "\nHysteresis compares, at each frequency of two chained sweeps through f_c (f up, f\n"
+        << "down; each run from the previous run's end state), the runs' means over the preset's\n"
+        << "measured cycles after its transient cycles. A difference can also mean that after a\n"
+        << "step in f the layer relaxes more slowly than the transient lasts (critical slowing\n"
+        << "down near f_c); the paper does not say how long its runs at each f were.\n";
   const json& causes = r.value("causes", json::object());
   if (!causes.empty()) {
     out << "\n## f_c at 3 cm: candidate causes of a difference from the paper\n\n"

@@ -154,6 +154,17 @@ json hysteresis_of(const StudyStatus& status) {
     };
     try {
       j[name] = to_json(hysteresis(series(up->second), series(down->second)));
+      // Where the branches part: in the fluid above f_c, or in the solid at and below it.
+      const json base = amplitude_entry(status.jobs.at(amplitude_key(kBaseAmplitude)));
+      if (j[name].contains("compared") && has_value(base["fc"])) {
+        const double fc = base["fc"]["value"];
+        double above = 0, below = 0;
+        for (const json& p : j[name]["compared"])
+          (p["f"].get<double>() > fc ? above : below) =
+              std::max(p["f"].get<double>() > fc ? above : below, std::fabs(p["z"].get<double>()));
+        j[name]["max_abs_z_above_fc"] = above;
+        j[name]["max_abs_z_at_or_below_fc"] = below;
+      }
     } catch (const InvalidInput& e) {
       // Runs of one measured cycle have no error bar, and the test needs them.
       j[name] = {{"determinable", false}, {"reason", e.errors().front().message()}};
