@@ -55,5 +55,33 @@ TEST(JobService, StoredRequestIsParsedOncePerJob) {
   EXPECT_EQ(service.counters().request_parses, 1);
 }
 
+// A sweep with one failing point ends failed, with a result for the points it has and the
+// failed one listed under `missing` with its error.
+TEST(JobService, ASweepsFailedPointIsListedAsMissingWithItsError) {
+  test::TempDatabase tmp;
+  Database db{tmp.path()};
+  JobStore jobs{db};
+  SeriesStore series{db};
+  const JobRequest req = parse_job_request({{"kind", "sweep"},
+                                            {"scene", test::small_scene()},
+                                            {"amplitudes", {0.03}},
+                                            {"frequencies", {2.0, 2.5}}});
+  const JobRecord job =
+      jobs.create_job(JobKind::sweep, to_json(req),
+                      {plan_run(req, 0.03, 2.0, RunPurpose::point), failing_run(2.5)});
+  JobService service{jobs, series, 2};
+  service.start();
+  ASSERT_TRUE(test::eventually([&] { return is_terminal(jobs.job(job.id)->state); }, 120));
+  EXPECT_EQ(jobs.job(job.id)->state, JobState::failed);
+  const auto result = jobs.result(job.id);
+  ASSERT_TRUE(result.has_value());
+  const json& r = *result;
+  ASSERT_EQ(r["missing"].size(), 1u) << r.dump();
+  EXPECT_EQ(r["missing"][0]["frequency"], 2.5);
+  EXPECT_EQ(r["missing"][0]["state"], "failed");
+  EXPECT_NE(r["missing"][0]["error"].get<std::string>().find("engine error"), std::string::npos);
+  EXPECT_EQ(r["amplitudes"][0]["points"], 1);
+}
+
 }  // namespace
 }  // namespace granlab::daemon

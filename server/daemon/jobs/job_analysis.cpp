@@ -114,6 +114,17 @@ nlohmann::json job_result(JobKind kind, const Scene& scene, const std::vector<Ru
     per.push_back(std::move(j));
   }
   result["amplitudes"] = per;
+  // The points the analysis lacks, and why: a failed run (a watchdog's diagnostic, an engine
+  // error) leaves the rest of a sweep standing, and its absence is said, not hidden.
+  nlohmann::json missing = nlohmann::json::array();
+  for (const RunRecord& r : runs)
+    if (r.state == RunState::failed || r.state == RunState::cancelled)
+      missing.push_back({{"run", r.id},
+                         {"amplitude", r.amplitude},
+                         {"frequency", r.frequency},
+                         {"state", to_string(r.state)},
+                         {"error", r.error}});
+  result["missing"] = missing;
   if (scaling_points.size() >= 2) {
     PocketGeometry geo;
     geo.grain_diameter = scene.grains.diameter;
