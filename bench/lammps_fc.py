@@ -1,0 +1,126 @@
+"""f_c at A0 = 3 cm from an independent engine: LAMMPS on the anchor's deck (issue 20).
+
+Runs ../shared/anchors/lammps/in.shake (one γ_n for every contact, from the mean pair, like
+granlab's `contact.damping: "mean_pair"`; velocity Verlet at t_c/50; its own settled layer) at
+the frequencies of bench/window_compare.py, averages the container-frame T_gran over whole
+cycles after the transient, and reads f_c with `granlab analyze fc` — by the join rule, and
+over the fixed windows bench/window_compare.py reports granlab's f_c over, so the two engines
+compare over the same points.
+
+    lammps_fc.py BUILD_DIR [--frequencies 1.0,1.3,1.45,1.6,2.0,2.5] [--jobs 2] [--cache FILE]
+                 [--smoke]
+
+Each run's cycle means are kept in the cache (default var/lammps-fc.json) under its settings,
+so a rerun simulates only what is missing. Prints a markdown table.
+"""
+import argparse
+import concurrent.futures
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ANCHOR = os.path.join(HERE, "..", "..", "shared", "anchors", "lammps")
+sys.path.insert(0, HERE)
+from window_compare import analyze, write_csv  # noqa: E402
+
+
+def params(kn, spc):
+    out = subprocess.run([sys.executable, os.path.join(ANCHOR, "params.py"), str(kn), str(spc)],
+                         capture_output=True, text=True, check=True).stdout.split()
+    return out, float(out[out.index("dt") + 1])
+
+
+def simulate(f, a):
+    """Cycle means of T_gran and E_kin over the measured cycles of one LAMMPS run."""
+    var, dt = params(a.kn, 50)
+    per_sample = max(1, round(1.0 / (f * dt * a.samples_per_cycle)))
+    work = tempfile.mkdtemp(prefix="lammps_fc_")
+    subprocess.run(["cp", os.path.join(ANCHOR, "in.common"), work], check=True)
+    data = os.path.join(ANCHOR, "settled_k1e4.data" if a.kn == 1e4 else "settled_k1e6.data")
+    cycles = a.transient + a.measured
+    subprocess.run(["lmp", "-in", os.path.join(ANCHOR, "in.shake"), *var, "-var", "datain", data,
+                    "-var", "A", "0.03", "-var", "f", repr(f), "-var", "ncyc", str(cycles),
+                    "-var", "nout", str(per_sample), "-var", "tsfile", "ts.dat",
+                    "-var", "skin", "0.02e-3", "-var", "nevery", "10", "-var", "e2dgrp", "mobile",
+                    "-log", "log", "-screen", "none"],
+                   cwd=work, check=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
+    sums = {}
+    with open(os.path.join(work, "ts.dat")) as ts:
+        for line in ts:
+            if line.startswith("#"):
+                continue
+            _, t, ekin, tgran = (float(x) for x in line.split()[:4])
+            c = int(math.floor(t * f))
+            if a.transient <= c < cycles:
+                s = sums.setdefault(c, [0.0, 0.0, 0])
+                s[0] += ekin
+                s[1] += tgran
+                s[2] += 1
+    subprocess.run(["rm", "-rf", work], check=True)
+    means = [(s[0] / s[2], s[1] / s[2]) for _, s in sorted(sums.items())]
+
+    def estimate(values):
+        m = sum(values) / len(values)
+        sd = math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1)) if len(values) > 1 else None
+        return {"value": m, "sigma": sd / math.sqrt(len(values)) if sd is not None else None}
+
+    return {"e_kin": estimate([e for e, _ in means]), "t_gran": estimate([t for _, t in means]),
+            "cycles": len(means)}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("build")
+    ap.add_argument("--frequencies", default="1.0,1.3,1.45,1.6,2.0,2.5")
+    ap.add_argument("--kn", type=float, default=1e4)
+    ap.add_argument("--transient", type=int, default=2)
+    ap.add_argument("--measured", type=int, default=3)
+    ap.add_argument("--samples-per-cycle", type=int, default=100)
+    ap.add_argument("--jobs", type=int, default=2, help="LAMMPS processes at once")
+    ap.add_argument("--cache", default=os.path.join(HERE, "..", "var", "lammps-fc.json"))
+    ap.add_argument("--smoke", action="store_true", help="one frequency, 1 + 1 cycles (~1 min)")
+    a = ap.parse_args()
+    if a.smoke:
+        a.frequencies, a.transient, a.measured = "2.5", 1, 1
+    freqs = [float(x) for x in a.frequencies.split(",")]
+    cache = {}
+    if os.path.exists(a.cache):
+        with open(a.cache) as f:
+            cache = json.load(f)
+    key = lambda f: f"kn {a.kn:g}, {a.transient}+{a.measured} cycles, {a.samples_per_cycle}/cycle, f {f!r}"
+    todo = [f for f in freqs if key(f) not in cache]
+    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        for f, r in zip(todo, pool.map(lambda f: simulate(f, a), todo)):
+            cache[key(f)] = r
+            os.makedirs(os.path.dirname(os.path.abspath(a.cache)), exist_ok=True)
+            with open(a.cache, "w") as out:
+                json.dump(cache, out, indent=1)
+            print(f"  LAMMPS {f:g} Hz: T_gran {r['t_gran']['value']:.4g}", file=sys.stderr)
+    points = [(f, cache[key(f)]) for f in freqs]
+    work = tempfile.mkdtemp()
+    csv = os.path.join(work, "lammps.csv")
+    write_csv(csv, points)
+    print(f"LAMMPS (anchor deck, one γ_n, Verlet t_c/50), k_n = {a.kn:g} N/m, {a.transient} + "
+          f"{a.measured} cycles, A0 = 3 cm, f = {a.frequencies} Hz\n")
+    print("| points | T_gran (J per grain) |\n|---:|---|")
+    for f, r in points:
+        t = r["t_gran"]
+        print(f"| {f:g} Hz | {t['value']:.4g}" + (f" ± {t['sigma']:.2g}" if t["sigma"] else "") + " |")
+    print("\n| window | LAMMPS f_c (Hz) | its line |\n|---|---:|---|")
+    # The join rule, and the two windows bench/window_compare.py reports granlab's f_c over
+    # (docs/VALIDATION.md): the same points for both engines.
+    for name, window in (("join rule", None), ("fixed 1.6–2.5 Hz", (1.6, 2.5)),
+                         ("fixed 1.45–2.5 Hz", (1.45, 2.5))):
+        f, line = analyze(a.build, csv, window)
+        text = line if isinstance(line, str) else (
+            f"{line['from']:.4g}–{line['to']:.4g} Hz, {line['points']} points")
+        print(f"| {name} | " + (f"{f['value']:.4f} ± {f['sigma']:.4f}" if f else "—") +
+              f" | {text} |")
+
+
+if __name__ == "__main__":
+    main()
