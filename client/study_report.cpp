@@ -174,6 +174,11 @@ std::string study_report_markdown(const json& r, const std::string& command,
                    : std::string()),
           h["hysteretic"].get<bool>() ? "**hysteretic**" : "agrees (none)");
   }
+  if (hy.contains("fc") && hy["fc"].contains("difference"))
+    t.row("the same f_c with f increasing and decreasing at 3 cm", "no hysteresis",
+          "up " + with_sigma(ours(hy["fc"]["up"]), " Hz") + ", down " +
+              with_sigma(ours(hy["fc"]["down"]), " Hz"),
+          verdict(ours(hy["fc"]["difference"]), 0.0));
   out << "\nVerdicts: |granlab − paper| over the combined σ (the paper's where it gives one);\n"
       << "\"agrees\" within 2σ. The preset's own systematic error (measured in docs/ACCURACY.md)\n"
       << "is not in σ: " << r["accuracy"]["summary"].get<std::string>() << ".\n";

@@ -5,6 +5,7 @@
 
 #include "analysis/amplitude_scaling.hpp"
 #include "analysis/analysis_json.hpp"
+#include "analysis/critical_frequency.hpp"
 #include "analysis/hysteresis.hpp"
 #include "analysis/line_fit.hpp"
 #include "scene/accuracy_presets.hpp"
@@ -152,6 +153,27 @@ json hysteresis_of(const StudyStatus& status) {
                               r[name]["sigma"].is_number() ? r[name]["sigma"].get<double>() : 0.0});
       return s;
     };
+    // The transition point itself, read from each branch alone (T_gran, as the paper reads it).
+    if (std::string(name) == "t_gran") {
+      json fc_branch = json::object();
+      for (const auto& [branch, job] :
+           {std::pair{"up", &up->second}, std::pair{"down", &down->second}}) {
+        try {
+          const CriticalFrequency c = critical_frequency(validated(series(*job)));
+          fc_branch[branch] = c.determinable ? vs(c.fc.value, c.sigma_total) : json(nullptr);
+        } catch (const InvalidInput&) {
+          fc_branch[branch] = nullptr;
+        }
+      }
+      auto sigma = [](const json& e) {
+        return e["sigma"].is_number() ? e["sigma"].get<double>() : NAN;
+      };
+      if (has_value(fc_branch["up"]) && has_value(fc_branch["down"]))
+        fc_branch["difference"] =
+            vs(fc_branch["up"]["value"].get<double>() - fc_branch["down"]["value"].get<double>(),
+               std::hypot(sigma(fc_branch["up"]), sigma(fc_branch["down"])));
+      j["fc"] = fc_branch;
+    }
     try {
       j[name] = to_json(hysteresis(series(up->second), series(down->second)));
       // Where the branches part: in the fluid above f_c, or in the solid at and below it.
