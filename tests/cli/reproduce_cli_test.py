@@ -1,9 +1,9 @@
 """`granlab reproduce ristow1997` against a real granlabd, on a 60-grain layer at 1, 3 and 7 cm
-with the sensitivity searches, the high-ε sweep and the hysteresis chains (about a minute on
-2 cores): a first call
-stopped by --timeout, a second that continues the same jobs to the end and writes the report
-and results.json, a third that finds everything done and submits nothing. One check per test
-function (ctest: reproduce_cli.<check>):
+with the sensitivity and cause searches, the high-ε sweep and the hysteresis chains (one to
+three minutes on 2 cores): a first call stopped by --timeout, a second that continues the same
+jobs to the end and writes the report, its figures and results.json, a third that finds
+everything done and submits nothing. The checks on that study share it: one ctest entry,
+reproduce_cli.TestReproduce. Bad input is reproduce_cli.an_unknown_study_or_preset_...
     python3 -m pytest -c tests/pytest.ini tests/cli/reproduce_cli_test.py --build-dir BUILD"""
 import json
 import os
@@ -48,78 +48,82 @@ def study(build_dir, daemon, tmp_path_factory):
     return s
 
 
-def test_a_study_stopped_by_its_timeout_exits_3_and_keeps_its_jobs(study):
-    first = study["first"]
-    assert first["rc"] == 3, first
-    assert "run the same command again" in first["err"], first["err"]
-    assert 0 < len(study["jobs_after_first"]) <= ITEMS
-    assert json.load(open(study["state"]))["study"] == "ristow1997"
+class TestReproduce:
+    """One study, one ctest entry (reproduce_cli.TestReproduce): its checks share it."""
+
+    def test_a_study_stopped_by_its_timeout_exits_3_and_keeps_its_jobs(self, study):
+        first = study["first"]
+        assert first["rc"] == 3, first
+        assert "run the same command again" in first["err"], first["err"]
+        assert 0 < len(study["jobs_after_first"]) <= ITEMS
+        assert json.load(open(study["state"]))["study"] == "ristow1997"
 
 
-def test_the_second_call_continues_the_same_jobs_to_the_end(study):
-    second = study["second"]
-    assert second["rc"] == 0, second["err"]
-    first_jobs = study["jobs_after_first"]
-    assert study["jobs_after_second"][:len(first_jobs)] == first_jobs
-    assert len(study["jobs_after_second"]) == ITEMS, "a job was submitted twice"
+    def test_the_second_call_continues_the_same_jobs_to_the_end(self, study):
+        second = study["second"]
+        assert second["rc"] == 0, second["err"]
+        first_jobs = study["jobs_after_first"]
+        assert study["jobs_after_second"][:len(first_jobs)] == first_jobs
+        assert len(study["jobs_after_second"]) == ITEMS, "a job was submitted twice"
 
 
-def test_results_json_has_every_number_the_issue_names(study):
-    r = study["results"]
-    assert r["preset"] == "quick" and r["cost"]["runs"] > 0
-    assert [a["A0_m"] for a in r["amplitudes"]] == [0.01, 0.03, 0.07]
-    for a in r["amplitudes"]:
-        assert set(a["fc"]) == {"value", "sigma"} and a["fc"]["value"] > 0, a
-        for q in ("e_kin", "t_gran"):
-            assert set(a["exponents"][q]) == {"value", "sigma"}, a
-    # f_c falls with A0: the 60-grain layer still shows the paper's ordering.
-    fcs = [a["fc"]["value"] for a in r["amplitudes"]]
-    assert fcs == sorted(fcs, reverse=True), fcs
-    assert set(r["scaling"]["slope"]) == {"value", "sigma"}
-    assert -1.0 < r["scaling"]["slope"]["value"] < 0.0, r["scaling"]["slope"]
-    for key in ("mu=0", "mu=1", "e_n=0.9", "L=7.56cm", "L=15.12cm"):
-        assert set(r["sensitivity"][key]["shift"]) == {"value", "sigma"}, key
-    # Friction raises f_c: μ = 0 below the base search, μ = 1 above it.
-    assert r["sensitivity"]["mu=0"]["shift"]["value"] < 0 < r["sensitivity"]["mu=1"]["shift"]["value"]
-    assert r["high_epsilon"]["above_3"]["points"] == 6
-    assert r["collapse"]["amplitudes_m"] == [0.01, 0.03, 0.07]
-    for key in ("damping=mean_pair", "cycles=10", "gear5", "bottom=0.12mm"):
-        assert set(r["causes"][key]["shift"]) == {"value", "sigma"}, key
-    assert len(r["causes"]["seeds"]["fc"]) == 5 and r["causes"]["seeds"]["standard_deviation"] > 0
-    # The chains ran (8 points each way); one measured cycle gives no error bars, which the
-    # comparison needs, and the result says so.
-    h = r["hysteresis"]
-    assert h["computed"] and len(h["jobs"]) == 2, h
-    assert not h["t_gran"]["determinable"] and "sigma" in h["t_gran"]["reason"], h
+    def test_results_json_has_every_number_the_issue_names(self, study):
+        r = study["results"]
+        assert r["preset"] == "quick" and r["cost"]["runs"] > 0
+        assert [a["A0_m"] for a in r["amplitudes"]] == [0.01, 0.03, 0.07]
+        for a in r["amplitudes"]:
+            assert set(a["fc"]) == {"value", "sigma"} and a["fc"]["value"] > 0, a
+            for q in ("e_kin", "t_gran"):
+                assert set(a["exponents"][q]) == {"value", "sigma"}, a
+        # f_c falls with A0: the 60-grain layer still shows the paper's ordering.
+        fcs = [a["fc"]["value"] for a in r["amplitudes"]]
+        assert fcs == sorted(fcs, reverse=True), fcs
+        assert set(r["scaling"]["slope"]) == {"value", "sigma"}
+        assert -1.0 < r["scaling"]["slope"]["value"] < 0.0, r["scaling"]["slope"]
+        for key in ("mu=0", "mu=1", "e_n=0.9", "L=7.56cm", "L=15.12cm"):
+            assert set(r["sensitivity"][key]["shift"]) == {"value", "sigma"}, key
+        # Friction raises f_c: μ = 0 below the base search, μ = 1 above it.
+        assert r["sensitivity"]["mu=0"]["shift"]["value"] < 0 < r["sensitivity"]["mu=1"]["shift"]["value"]
+        assert r["high_epsilon"]["above_3"]["points"] == 6
+        assert r["collapse"]["amplitudes_m"] == [0.01, 0.03, 0.07]
+        for key in ("damping=mean_pair", "cycles=10", "gear5", "bottom=0.12mm"):
+            assert set(r["causes"][key]["shift"]) == {"value", "sigma"}, key
+        assert len(r["causes"]["seeds"]["fc"]) == 5 and r["causes"]["seeds"]["standard_deviation"] > 0
+        # The chains ran (8 points each way); one measured cycle gives no error bars, which the
+        # comparison needs, and the result says so.
+        h = r["hysteresis"]
+        assert h["computed"] and len(h["jobs"]) == 2, h
+        assert not h["t_gran"]["determinable"] and "sigma" in h["t_gran"]["reason"], h
 
 
-def test_the_report_has_a_row_per_claim_with_a_verdict(study):
-    text = study["report"]
-    for claim in ("f_c at A0 = 7 cm", "f_c at A0 = 3 cm", "slope", "Γ'_c", "λ(E_kin)",
-                  "λ(T_gran)", "ε > 3", "mu=0", "mu=1", "e_n=0.9", "L=7.56cm", "L=15.12cm",
-                  "hysteresis of T_gran", "hysteresis of E_kin", "candidate causes",
-                  "damping=mean_pair", "Seeds:"):
-        assert claim in text, claim
-    assert "agrees" in text or "differs" in text
-    for figure in ("tgran_ekin_vs_f.png", "fc_vs_amplitude.png", "collapse.png",
-                   "epsilon_e_kin.png", "epsilon_t_gran.png"):
-        png = study["work"] / "docs" / "reproduction" / figure
-        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", figure
-        assert f"(reproduction/{figure})" in text, figure
-    assert f"{study['results']['amplitudes'][1]['fc']['value']:.4g}" in text
+    def test_the_report_has_a_row_per_claim_with_a_verdict(self, study):
+        text = study["report"]
+        for claim in ("f_c at A0 = 7 cm", "f_c at A0 = 3 cm", "slope", "Γ'_c", "λ(E_kin)",
+                      "λ(T_gran)", "ε > 3", "mu=0", "mu=1", "e_n=0.9", "L=7.56cm", "L=15.12cm",
+                      "hysteresis of T_gran", "hysteresis of E_kin", "candidate causes",
+                      "damping=mean_pair", "Seeds:"):
+            assert claim in text, claim
+        assert "agrees" in text or "differs" in text
+        for figure in ("tgran_ekin_vs_f.png", "fc_vs_amplitude.png", "collapse.png",
+                       "epsilon_e_kin.png", "epsilon_t_gran.png"):
+            png = study["work"] / "docs" / "reproduction" / figure
+            assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", figure
+            assert f"(reproduction/{figure})" in text, figure
+        assert f"{study['results']['amplitudes'][1]['fc']['value']:.4g}" in text
 
 
-def test_a_third_call_submits_nothing_and_gives_the_same_numbers(study):
-    third = study["third"]
-    assert third["rc"] == 0, third["err"]
-    assert study["jobs_after_third"] == study["jobs_after_second"]
-    assert json.loads(third["out"]) == study["results"]
-    assert third["seconds"] < 10, third["seconds"]
+    def test_a_third_call_submits_nothing_and_gives_the_same_numbers(self, study):
+        third = study["third"]
+        assert third["rc"] == 0, third["err"]
+        assert study["jobs_after_third"] == study["jobs_after_second"]
+        assert json.loads(third["out"]) == study["results"]
+        assert third["seconds"] < 10, third["seconds"]
 
 
-def test_an_unknown_study_or_preset_is_refused_naming_it(study):
+def test_an_unknown_study_or_preset_is_refused_naming_it(build_dir, daemon):
     for args, named in ((["ristow1998"], "ristow1998"),
                         (["ristow1997", "--accuracy", "fast"], "fast")):
-        p = subprocess.run([study["binary"], "reproduce", *args], capture_output=True, text=True,
-                           timeout=30, env=study["env"])
+        p = subprocess.run([os.path.join(build_dir, "client", "granlab"), "reproduce", *args],
+                           capture_output=True, text=True, timeout=30,
+                           env=dict(os.environ, GRANLAB_SERVER=f"http://127.0.0.1:{daemon.port}"))
         assert p.returncode == 1 and named in p.stderr and "allowed" in p.stderr, p.stderr
