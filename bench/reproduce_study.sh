@@ -6,6 +6,7 @@
 #                                                          docs/REPRODUCTION.md and
 #                                                          docs/reproduction/results.json
 #   bench/reproduce_study.sh [BUILD_DIR] [ACCURACY] seed    copy the database to bench/data/
+#                                                          (without the time series once done)
 # `run` on a fresh checkout starts from bench/data/study_ACCURACY.sqlite and the state file
 # beside it when they exist: finished runs are served from the store, running ones continue
 # from their checkpoints. ACCURACY defaults to quick.
@@ -44,6 +45,13 @@ case $action in
     [ -f "$db" ] || { echo "no $db: nothing to seed" >&2; exit 1; }
     mkdir -p "$(dirname "$seed")"
     sqlite3 "$db" ".backup '$seed.tmp'"
+    # A finished study needs its runs' results, not their time series (tens of MB): those go,
+    # unless a run is still open and will resume from its checkpoint and samples.
+    open=$(sqlite3 "$seed.tmp" "SELECT count(*) FROM runs WHERE state IN ('queued', 'running')")
+    if [ "$open" = 0 ]; then
+      sqlite3 "$seed.tmp" "DELETE FROM samples; DELETE FROM run_checkpoints; VACUUM"
+      echo "study finished: seed without the time series" >&2
+    fi
     sqlite3 "$seed.tmp" "PRAGMA journal_mode = DELETE" >/dev/null && mv "$seed.tmp" "$seed"
     cp "$state" "$seed.state.json"
     sqlite3 "file:$seed?mode=ro" "SELECT state, count(*) FROM jobs GROUP BY state" |
