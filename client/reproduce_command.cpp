@@ -25,7 +25,7 @@ struct ReproduceOptions {
   ConnectionOptions connection;
   std::string study, accuracy = "standard", state, report, amplitudes, timeout;
   std::vector<std::string> sets;
-  bool no_wait = false, no_sensitivity = false, json = false;
+  bool no_wait = false, no_sensitivity = false, no_causes = false, json = false;
 };
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
@@ -45,6 +45,7 @@ int reproduce(const ReproduceOptions& o, const std::string& command) {
   for (const auto& s : o.sets) so.sets.push_back(parse_assignment(s));
   if (!o.amplitudes.empty()) so.amplitudes = parse_lengths(o.amplitudes, "--amplitudes");
   so.sensitivity = !o.no_sensitivity;
+  so.causes = !o.no_causes;
   StudyPlan plan = study_plan(o.study, so);
   std::cerr << "study " << plan.name << ": " << plan.items.size() << " jobs, accuracy preset "
             << accuracy_summary_line(accuracy_preset(o.accuracy)) << "\n";
@@ -96,6 +97,8 @@ void add_reproduce_command(CLI::App& app, int& exit_code) {
                   "only these amplitudes, e.g. 1cm,3cm,7cm (default: the paper's 13)");
   cmd->add_flag("--no-sensitivity", o->no_sensitivity,
                 "skip the work at 3 cm beyond its f_c search: sensitivity, causes, high ε, hysteresis");
+  cmd->add_flag("--no-causes", o->no_causes,
+                "skip the candidate-cause searches at 3 cm (γ_n, cycles, Gear, bottom row, seeds)");
   cmd->add_option("--state", o->state,
                   "file remembering the study's jobs (default var/studies/STUDY-ACCURACY.json)");
   cmd->add_option("--report", o->report,
@@ -108,6 +111,7 @@ void add_reproduce_command(CLI::App& app, int& exit_code) {
     for (const auto& s : o->sets) command += " --set " + s;
     if (!o->amplitudes.empty()) command += " --amplitudes " + o->amplitudes;
     if (o->no_sensitivity) command += " --no-sensitivity";
+    if (o->no_causes) command += " --no-causes";
     if (!o->report.empty()) command += " --report " + o->report;
     (void)cmd;
     try {

@@ -98,21 +98,23 @@ StudyPlan study_plan(const std::string& name, const StudyOptions& o) {
   // Candidate causes of a difference from the paper's f_c at 3 cm, each a search of its own:
   // the reading of γ_n (the paper's eq. (1) has one), more measured cycles, its integrator,
   // another bottom row, and other seeds (is the spread of f_c larger than its σ?).
-  variants.push_back({"cause/damping=mean_pair",
-                      "one γ_n for every contact, as eq. (1) writes it",
-                      {{"contact.damping", "mean_pair"}}});
-  variants.push_back({"cause/cycles=10",
-                      "10 measured cycles (the paper averages 5 to 10)",
-                      {{"run.measured_cycles", 10}}});
-  variants.push_back({"cause/gear5",
-                      "the paper's integrator, Gear's predictor-corrector",
-                      {{"integrator.kind", "gear5"}, {"integrator.steps_per_contact", "auto"}}});
-  variants.push_back({"cause/bottom=0.12mm",
-                      "a bottom row of 0.12 mm spheres instead of 0.14",
-                      {{"bottom.diameter", 0.12e-3}}});
-  for (int seed = 2; seed <= 5; ++seed)
-    variants.push_back(
-        {"cause/seed=" + std::to_string(seed), "another random packing", {{"seed", seed}}});
+  if (o.causes) {
+    variants.push_back({"cause/damping=mean_pair",
+                        "one γ_n for every contact, as eq. (1) writes it",
+                        {{"contact.damping", "mean_pair"}}});
+    variants.push_back({"cause/cycles=10",
+                        "10 measured cycles (the paper averages 5 to 10)",
+                        {{"run.measured_cycles", 10}}});
+    variants.push_back({"cause/gear5",
+                        "the paper's integrator, Gear's predictor-corrector",
+                        {{"integrator.kind", "gear5"}, {"integrator.steps_per_contact", "auto"}}});
+    variants.push_back({"cause/bottom=0.12mm",
+                        "a bottom row of 0.12 mm spheres instead of 0.14",
+                        {{"bottom.diameter", 0.12e-3}}});
+    for (int seed = 2; seed <= 5; ++seed)
+      variants.push_back(
+          {"cause/seed=" + std::to_string(seed), "another random packing", {{"seed", seed}}});
+  }
   for (const auto& v : variants) {
     nlohmann::json scene = base;
     for (const auto& [k, value] : v.fields) set_field(scene, k, value);

@@ -37,6 +37,7 @@ struct StudyOptions {
   std::vector<std::pair<std::string, nlohmann::json>> sets;
   std::vector<double> amplitudes = paper_amplitudes();
   bool sensitivity = true;
+  bool causes = true;  // the candidate-cause searches at 3 cm (with sensitivity only)
 };
 
 struct StudyPlan {

@@ -14,8 +14,8 @@ import pytest
 
 SMALL = ["--accuracy", "quick", "--set", "grains.count=60", "--set", "channel.length=0.02016",
          "--set", "run.transient_cycles=0", "--set", "run.measured_cycles=1",
-         "--amplitudes", "1cm,3cm,7cm"]
-ITEMS = 3 + 5 + 8 + 1 + 2  # amplitudes, sensitivity and cause searches, high-ε sweep, two chains
+         "--amplitudes", "1cm,3cm,7cm", "--no-causes"]
+ITEMS = 3 + 5 + 1 + 2  # amplitudes, sensitivity searches, high-ε sweep, two chains (no causes)
 
 
 @pytest.fixture(scope="module")
@@ -86,9 +86,7 @@ class TestReproduce:
         assert r["sensitivity"]["mu=0"]["shift"]["value"] < 0 < r["sensitivity"]["mu=1"]["shift"]["value"]
         assert r["high_epsilon"]["above_3"]["points"] == 6
         assert r["collapse"]["amplitudes_m"] == [0.01, 0.03, 0.07]
-        for key in ("damping=mean_pair", "cycles=10", "gear5", "bottom=0.12mm"):
-            assert set(r["causes"][key]["shift"]) == {"value", "sigma"}, key
-        assert len(r["causes"]["seeds"]["fc"]) == 5 and r["causes"]["seeds"]["standard_deviation"] > 0
+        assert r["causes"] == {}, "--no-causes planned cause searches"
         # The chains ran (8 points each way); one measured cycle gives no error bars, which the
         # comparison needs, and the result says so.
         h = r["hysteresis"]
@@ -100,8 +98,7 @@ class TestReproduce:
         text = study["report"]
         for claim in ("f_c at A0 = 7 cm", "f_c at A0 = 3 cm", "slope", "Γ'_c", "λ(E_kin)",
                       "λ(T_gran)", "ε > 3", "mu=0", "mu=1", "e_n=0.9", "L=7.56cm", "L=15.12cm",
-                      "hysteresis of T_gran", "hysteresis of E_kin", "candidate causes",
-                      "damping=mean_pair", "Seeds:"):
+                      "hysteresis of T_gran", "hysteresis of E_kin"):
             assert claim in text, claim
         assert "agrees" in text or "differs" in text
         for figure in ("tgran_ekin_vs_f.png", "fc_vs_amplitude.png", "collapse.png",

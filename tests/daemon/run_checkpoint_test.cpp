@@ -21,9 +21,9 @@ namespace {
 
 using nlohmann::json;
 
-// Four cycles at 2 Hz: a few seconds of engine time, long enough for several 0.1 s checkpoints.
+// Four cycles at 5 Hz: a second or two of engine time, several 0.1 s checkpoints.
 json long_scene(const char* integrator = "verlet") {
-  json s = test::small_scene(2.0);
+  json s = test::small_scene(5.0);
   s["run"] = {{"transient_cycles", 1}, {"measured_cycles", 3}};
   s["integrator"] = {{"kind", integrator}};
   return s;
