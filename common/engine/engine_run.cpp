@@ -48,6 +48,19 @@ bool wraps_once(const GrainState& s, double length) {
   return true;
 }
 
+// The run's bookkeeping a checkpoint carries, field by field: fn(result's, checkpoint's), so
+// taking a checkpoint and resuming from one copy the same list in opposite directions.
+template <class Result, class Checkpoint, class Fn>
+void progress_fields(Result& r, Checkpoint& c, Fn fn) {
+  fn(r.settle_steps, c.settle_steps);
+  fn(r.settle_reused, c.settle_reused);
+  fn(r.reused_settle_steps, c.reused_settle_steps);
+  fn(r.reused_settle_cpu_seconds, c.reused_settle_cpu_seconds);
+  fn(r.settle_phase, c.settle_phase);
+  fn(r.transient_phase, c.transient_phase);
+  fn(r.measured_phase, c.measured_phase);
+}
+
 enum class Phase { none, settle, transient, measured };
 
 class PhaseRunner {
@@ -196,13 +209,7 @@ class PhaseRunner {
       c.averages = averager.state();
       c.solid = solid.state();
       c.convergence_cycle_seen = converged.last_cycle_seen();
-      c.settle_steps = r_.settle_steps;
-      c.settle_reused = r_.settle_reused;
-      c.reused_settle_steps = r_.reused_settle_steps;
-      c.reused_settle_cpu_seconds = r_.reused_settle_cpu_seconds;
-      c.settle_phase = r_.settle_phase;
-      c.transient_phase = r_.transient_phase;
-      c.measured_phase = r_.measured_phase;
+      progress_fields(r_, c, [](const auto& from, auto& to) { to = from; });
       PhaseCost& open = c.measured ? c.measured_phase : c.transient_phase;
       open.steps += sim_.step() - phase_step0_;
       open.cpu_seconds += cpu_now() - phase_cpu0_;
@@ -360,13 +367,7 @@ void check_resumable(const DriveCheckpoint& c, const RunResult& r, std::int64_t 
 // The run before the checkpoint, as the run that took it counted it.
 void restore_progress(RunResult& r, const DriveCheckpoint& c) {
   r.resumed_at_step = c.sim.step;
-  r.settle_steps = c.settle_steps;
-  r.settle_reused = c.settle_reused;
-  r.reused_settle_steps = c.reused_settle_steps;
-  r.reused_settle_cpu_seconds = c.reused_settle_cpu_seconds;
-  r.settle_phase = c.settle_phase;
-  r.transient_phase = c.transient_phase;
-  r.measured_phase = c.measured_phase;
+  progress_fields(r, c, [](auto& to, const auto& from) { to = from; });
   r.cpu_seconds = c.cpu_seconds;
   r.wall_seconds = c.wall_seconds;
   r.neighbor_builds = c.neighbor_builds;
