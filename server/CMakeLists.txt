@@ -17,6 +17,7 @@ find_package(SQLiteCpp REQUIRED)
 find_package(spdlog REQUIRED)
 add_library(granlabd_core STATIC
   daemon/daemon_config.cpp
+  daemon/token_file.cpp
   daemon/store/database.cpp
   daemon/store/schema.cpp
   daemon/store/job_store.cpp
@@ -27,6 +28,7 @@ add_library(granlabd_core STATIC
   daemon/store/settled_layer_store.cpp
   daemon/store/checkpoint_store.cpp
   daemon/jobs/job_types.cpp
+  daemon/jobs/job_limits.cpp
   daemon/jobs/job_request.cpp
   daemon/jobs/job_analysis.cpp
   daemon/jobs/fc_search_plan.cpp

@@ -68,7 +68,8 @@ add_executable(granlabd_tests
   daemon/long_poll_test.cpp
   daemon/settle_once_test.cpp
   daemon/run_checkpoint_test.cpp
-  daemon/chained_sweep_test.cpp)
+  daemon/chained_sweep_test.cpp
+  daemon/access_control_test.cpp)
 target_link_libraries(granlabd_tests PRIVATE granlabd_http GTest::gtest_main granlab_flags)
 gtest_discover_tests(granlabd_tests DISCOVERY_TIMEOUT 60)
 granlab_python_checks(granlab_daemon_cli cli/granlab_daemon_cli_test.py TIMEOUT 600)
@@ -81,6 +82,7 @@ granlab_python_checks(granlabd_integration integration/granlabd_integration_test
 granlab_python_checks(deep_json integration/deep_json_test.py TIMEOUT 300)
 granlab_python_checks(checkpoint_kill integration/checkpoint_kill_test.py TIMEOUT 600)
 granlab_python_checks(kill_loop integration/kill_loop_test.py TIMEOUT 900)
+granlab_python_checks(connection_limits integration/connection_limits_test.py TIMEOUT 300)
 
 # Long physics checks: `ctest -L slow`, not in CI; results in docs/VALIDATION.md.
 add_test(NAME fc_stiffness_check

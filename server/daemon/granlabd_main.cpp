@@ -19,6 +19,7 @@
 #include "scene/field_error.hpp"
 #include "scene/json_bounded_parse.hpp"
 #include "store/database.hpp"
+#include "token_file.hpp"
 
 using namespace granlab;
 using namespace granlab::daemon;
@@ -43,12 +44,17 @@ int main(int argc, char** argv) {
   app.add_option("--database", flags.database, "SQLite file (default ./var/granlab.db)");
   app.add_option("--workers", flags.workers, "engine threads, 0 = one per core (default)");
   app.add_option("--http-threads", flags.http_threads, "HTTP I/O threads (default 2)");
+  app.add_option("--max-connections", flags.max_connections,
+                 "connections served at once; more are answered 429 (default 512)");
   app.add_option("--port-file", flags.port_file, "write the bound port to this file");
   app.add_option("--log-level", flags.log_level, "trace, debug, info, warn, error");
   app.add_option("--checkpoint-interval", flags.checkpoint_interval,
                  "seconds between checkpoints of a running run, 0 = none (default 60)");
   app.add_option("--token-file", flags.token_file,
-                 "require the token in this file from every client (Authorization: Bearer)");
+                 "require the token in this file from every client (Authorization: Bearer); "
+                 "the file must be readable by its owner only");
+  app.add_flag("--public-reads", flags.public_reads,
+               "with --token-file: serve GET requests without the token");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -56,6 +62,7 @@ int main(int argc, char** argv) {
   }
 
   DaemonConfig config;
+  std::string token;
   try {
     if (!config_path.empty()) {
       std::ifstream in(config_path);
@@ -81,12 +88,18 @@ int main(int argc, char** argv) {
     if (app.count("--workers")) config.workers = flags.workers;
     if (app.count("--http-threads")) config.http_threads = flags.http_threads;
     if (app.count("--port-file")) config.port_file = flags.port_file;
+    if (app.count("--max-connections")) config.max_connections = flags.max_connections;
     if (app.count("--log-level")) config.log_level = flags.log_level;
     if (app.count("--token-file")) config.token_file = flags.token_file;
+    if (app.count("--public-reads")) config.public_reads = flags.public_reads;
     if (app.count("--checkpoint-interval")) config.checkpoint_interval = flags.checkpoint_interval;
     check_config(config);
+    if (!config.token_file.empty()) token = read_token_file(config.token_file);
   } catch (const InvalidInput& e) {
     return refuse_config(e);
+  } catch (const std::runtime_error& e) {  // the token file's reason
+    std::cerr << "granlabd: configuration refused:\n  " << e.what() << "\n";
+    return 2;
   }
 
   auto logger = spdlog::stderr_logger_mt("granlabd");
@@ -105,27 +118,24 @@ int main(int argc, char** argv) {
     Database db(config.database);
     JobStore jobs(db);
     SeriesStore series(db);
-    JobService service(jobs, series, config.resolved_workers());
+    JobService service(jobs, series, config.resolved_workers(), config.limits);
     service.set_checkpoint_interval(config.checkpoint_interval);
-    std::string token;
-    if (!config.token_file.empty()) {
-      std::ifstream in(config.token_file);
-      if (!in) throw std::runtime_error("cannot read --token-file " + config.token_file);
-      std::getline(in, token);
-      if (token.empty())
-        throw std::runtime_error("--token-file " + config.token_file + " is empty");
-    }
-    ApiHandler api(service, jobs, series, db, {GRANLAB_VERSION, config.database, token});
+    ApiHandler api(service, jobs, series, db,
+                   {GRANLAB_VERSION, config.database, token, config.public_reads});
     HttpServerOptions http;
     http.bind = config.bind;
     http.port = std::uint16_t(config.port);
     http.threads = config.http_threads;
     http.body_limit = config.body_limit;
+    http.max_connections = config.max_connections;
     HttpServer server(http, [&api](const HttpRequest& r) { return api.handle(r); });
     service.start();
     server.start();
     spdlog::info("granlabd {} listening on {}:{}, database {}, {} workers", GRANLAB_VERSION,
                  config.bind, server.port(), config.database, service.workers());
+    spdlog::info("access: {}", token.empty()         ? "no token (loopback only)"
+                               : config.public_reads ? "token for submissions and cancellations"
+                                                     : "token for every request");
     if (config.checkpoint_interval > 0)
       spdlog::info("running runs are checkpointed every {} s of wall time",
                    config.checkpoint_interval);

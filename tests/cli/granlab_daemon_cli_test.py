@@ -242,6 +242,7 @@ def token_server(build_dir, workdir):
     """A daemon that wants a token."""
     token_file = workdir / "token"
     token_file.write_text("lab-token-123\n")
+    token_file.chmod(0o600)
     d = Daemon(build_dir, extra_args=["--token-file", str(token_file)]).start()
     yield {"server": ["--server", f"http://127.0.0.1:{d.port}"], "token_file": str(token_file)}
     d.stop()

@@ -232,6 +232,7 @@ def test_metrics_in_prometheus_text(daemon, finished_run):
 def token_daemon(build_dir, tmp_path_factory):
     token_file = tmp_path_factory.mktemp("token") / "token"
     token_file.write_text("lab-token-123\n")
+    token_file.chmod(0o600)
     d = Daemon(build_dir, extra_args=["--token-file", str(token_file)]).start()
     yield d
     d.kill()
@@ -249,6 +250,45 @@ def test_with_the_token_accepted(token_daemon):
 
 def test_health_and_openapi_open_without_the_token(token_daemon):
     assert [token_daemon.request("GET", path)[0] for path in ("/v1/health", "/v1/openapi.json")] == [200, 200]
+
+
+def refusal(build_dir, *args):
+    p = subprocess.run([os.path.join(build_dir, "server", "granlabd"), *args],
+                       capture_output=True, text=True, timeout=10)
+    return p.returncode, p.stderr
+
+
+def test_an_open_address_without_a_token_is_refused_before_listening(build_dir, tmp_path):
+    code, err = refusal(build_dir, "--bind", "0.0.0.0", "--port", "0", "--database", str(tmp_path / "db"))
+    assert code == 2 and 'bind: got "0.0.0.0"' in err and "unless token_file is set" in err, (code, err)
+    assert not (tmp_path / "db").exists()
+
+
+def test_a_token_file_others_can_read_is_refused_with_its_mode(build_dir, tmp_path):
+    token_file = tmp_path / "token"
+    token_file.write_text("lab-token-123\n")
+    token_file.chmod(0o644)
+    code, err = refusal(build_dir, "--token-file", str(token_file), "--port", "0",
+                        "--database", str(tmp_path / "db"))
+    assert code == 2 and "(mode 0644)" in err and f"chmod 600 {token_file}" in err, (code, err)
+    assert "lab-token-123" not in err
+
+
+def test_public_reads_serve_gets_and_keep_submissions_behind_the_token(build_dir, tmp_path):
+    token_file = tmp_path / "token"
+    token_file.write_text("lab-token-123\n")
+    token_file.chmod(0o600)
+    d = Daemon(build_dir, workdir=str(tmp_path),
+               extra_args=["--token-file", str(token_file), "--public-reads"]).start()
+    try:
+        assert d.request("GET", "/v1/jobs")[0] == 200
+        status, p, _ = d.request("POST", "/v1/jobs", {"kind": "run", "scene": small_scene()})
+        assert status == 401, (status, p)
+        assert d.get("/v1/jobs")["jobs"] == []
+    finally:
+        d.kill()
+    log = d.log_text()
+    assert "token for submissions and cancellations" in log and "lab-token-123" not in log, log
 
 
 # --- cancel, stop, restart, crash -------------------------------------------------------

@@ -116,7 +116,15 @@ HttpResponse ApiHandler::submit(const HttpRequest& req) {
         400, "body is not JSON",
         {{"", "text that is not JSON", std::string("a JSON object (") + e.what() + ")"}});
   }
-  const JobRecord job = service_.submit(body);
+  JobRecord job;
+  try {
+    job = service_.submit(body);
+  } catch (const QueueFull& e) {
+    // The queue drains by itself, so a script may retry; a minute keeps it from spinning.
+    HttpResponse busy = problem(429, "queue full", e.what());
+    busy.headers.emplace_back("Retry-After", "60");
+    return busy;
+  }
   HttpResponse r = json_response(202, service_.job_json_full(job));
   r.headers.emplace_back("Location", "/v1/jobs/" + std::to_string(job.id));
   return r;

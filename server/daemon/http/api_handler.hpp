@@ -22,6 +22,7 @@ struct ApiInfo {
   // When not empty, every request but GET /v1/health and /v1/openapi.json must carry
   // "Authorization: Bearer <token>".
   std::string token;
+  bool public_reads = false;  // with a token: GETs are served without it
 };
 
 class ApiHandler {

@@ -52,7 +52,8 @@ HttpResponse ApiHandler::dispatch(const HttpRequest& req, const RequestTarget& t
   const auto& table = routes();
   const bool open = std::any_of(table.begin(), table.end(),
                                 [&](const Route& r) { return r.open && t.path == r.pattern; });
-  if (!info_.token.empty() && !open) {
+  // Reads may be public; what changes the server (submit, cancel) always needs the token.
+  if (!info_.token.empty() && !open && !(info_.public_reads && req.method == "GET")) {
     const std::string prefix = "Bearer ";
     const bool given = req.authorization.rfind(prefix, 0) == 0;
     if (!given || !same_secret(req.authorization.substr(prefix.size()), info_.token)) {

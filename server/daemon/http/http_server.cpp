@@ -1,5 +1,6 @@
 #include "http/http_server.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <thread>
@@ -29,10 +30,20 @@ namespace {
 // One connection: read, handle, write, repeat while keep-alive. All on one strand.
 class Session : public std::enable_shared_from_this<Session> {
  public:
-  Session(tcp::socket socket, const HttpServer::Handler& handler, const HttpServerOptions& opt)
-      : stream_(std::move(socket)), timer_(stream_.get_executor()), handler_(handler), opt_(opt) {}
+  // `live` counts the sessions; a session opened over opt.max_connections only says 429.
+  Session(tcp::socket socket, const HttpServer::Handler& handler, const HttpServerOptions& opt,
+          std::atomic<int>& live)
+      : stream_(std::move(socket)),
+        timer_(stream_.get_executor()),
+        handler_(handler),
+        opt_(opt),
+        live_(live),
+        over_limit_(live.fetch_add(1) >= opt.max_connections) {}
   // A session still waiting when the server stops: its wake must not outlive it.
-  ~Session() { stop_waiting(); }
+  ~Session() {
+    stop_waiting();
+    live_.fetch_sub(1);
+  }
 
   void run() {
     asio::dispatch(stream_.get_executor(), [self = shared_from_this()] { self->read(); });
@@ -42,7 +53,7 @@ class Session : public std::enable_shared_from_this<Session> {
   void read() {
     parser_.emplace();
     parser_->body_limit(opt_.body_limit);
-    stream_.expires_after(std::chrono::seconds(opt_.read_timeout_seconds));
+    stream_.expires_after(std::chrono::seconds(over_limit_ ? 2 : opt_.read_timeout_seconds));
     http::async_read(
         stream_, buffer_, *parser_,
         [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_read(ec); });
@@ -74,6 +85,10 @@ class Session : public std::enable_shared_from_this<Session> {
     keep_alive_ = msg.keep_alive();
     version_ = msg.version();
     deadline_.reset();
+    if (over_limit_) {
+      keep_alive_ = false;
+      return write(too_many_connections(opt_.max_connections));
+    }
     respond();
   }
 
@@ -152,6 +167,8 @@ class Session : public std::enable_shared_from_this<Session> {
   std::optional<http::request_parser<http::string_body>> parser_;
   const HttpServer::Handler& handler_;
   const HttpServerOptions& opt_;
+  std::atomic<int>& live_;
+  const bool over_limit_;
   HttpRequest request_;
   bool keep_alive_ = true;
   unsigned version_ = 11;
@@ -169,6 +186,7 @@ struct HttpServer::Impl {
   tcp::acceptor acceptor{asio::make_strand(ioc)};
   asio::steady_timer accept_backoff{acceptor.get_executor()};
   std::vector<std::thread> threads;
+  std::atomic<int> sessions{0};
   bool stopped = false;
 
   void accept() {
@@ -184,7 +202,7 @@ struct HttpServer::Impl {
         });
         return;
       }
-      std::make_shared<Session>(std::move(s), handler, opt)->run();
+      std::make_shared<Session>(std::move(s), handler, opt, sessions)->run();
       accept();
     });
   }

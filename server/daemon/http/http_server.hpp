@@ -18,6 +18,9 @@ struct HttpServerOptions {
   int threads = 2;
   std::size_t body_limit = 1 << 20;  // bytes
   int read_timeout_seconds = 30;
+  // Connections served at once; one more is read, answered 429 with Retry-After and closed
+  // (in at most 2 s), so a crowd of clients costs the others nothing but a retry.
+  int max_connections = 512;
 };
 
 class HttpServer {

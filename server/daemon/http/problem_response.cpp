@@ -75,4 +75,12 @@ HttpResponse handler_failure() {
   return problem(500, "internal error", "the request could not be handled; see granlabd's log");
 }
 
+HttpResponse too_many_connections(int limit) {
+  HttpResponse r = problem(429, "too many connections",
+                           "granlabd serves " + std::to_string(limit) +
+                               " connections at once (max_connections); try again shortly");
+  r.headers.emplace_back("Retry-After", "1");
+  return r;
+}
+
 }  // namespace granlab::daemon

@@ -17,6 +17,8 @@ HttpResponse validation_problem(int status, const std::string& title,
 // The answers the HTTP server gives itself, before or instead of the API handler.
 HttpResponse body_too_large(std::size_t limit_bytes);
 HttpResponse malformed_request(const std::string& reason);  // what the HTTP parser said
-HttpResponse handler_failure();  // the handler threw past its own error handling
+HttpResponse handler_failure();
+HttpResponse too_many_connections(
+    int limit);  // 429 with Retry-After  // the handler threw past its own error handling
 
 }  // namespace granlab::daemon

@@ -162,12 +162,13 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
 
   // Every run the request implies must be feasible: refuse now, not hours later.
   if (r.kind == JobKind::run) {
-    plan_run(r, r.scene["drive"]["amplitude"], r.scene["drive"]["frequency"], RunPurpose::point);
+    plan_run(r, r.scene["drive"]["amplitude"], r.scene["drive"]["frequency"], RunPurpose::point,
+             limits);
   } else if (r.kind == JobKind::sweep) {
     for (std::size_t a = 0; a < r.amplitudes.size(); ++a)
       for (std::size_t f = 0; f < r.frequencies.size(); ++f) {
         try {
-          plan_run(r, r.amplitudes[a], r.frequencies[f], RunPurpose::point);
+          plan_run(r, r.amplitudes[a], r.frequencies[f], RunPurpose::point, limits);
         } catch (const InvalidInput& e) {
           for (auto& fe : prefixed(e, "",
                                    "at amplitudes[" + std::to_string(a) +
@@ -199,7 +200,7 @@ nlohmann::json to_json(const JobRequest& r) {
 }
 
 NewRun plan_run(const JobRequest& r, double amplitude, double frequency, RunPurpose purpose,
-                const std::string& prefix) {
+                const JobLimits& limits, const std::string& prefix) {
   nlohmann::json user = r.scene;
   user["drive"]["amplitude"] = amplitude;
   user["drive"]["frequency"] = frequency;
@@ -215,7 +216,12 @@ NewRun plan_run(const JobRequest& r, double amplitude, double frequency, RunPurp
   n.purpose = purpose;
   n.scene = canonical_text(scene);
   n.scene_hash = scene_hash(scene);
-  n.planned_steps = derive_run_parameters(scene).planned_steps;
+  const RunParameters p = derive_run_parameters(scene);
+  n.planned_steps = p.planned_steps;
+  const double samples =
+      p.sample_interval > 0 ? double(p.drive_steps / p.sample_interval + 1) : 0.0;
+  const auto over = check_run_limits(scene.grains.count, p.planned_steps, samples, limits, prefix);
+  if (!over.empty()) throw InvalidInput(over);
   return n;
 }
 

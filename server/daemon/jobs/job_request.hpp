@@ -7,14 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "jobs/job_limits.hpp"
 #include "jobs/job_types.hpp"
 #include "scene/scene.hpp"
 
 namespace granlab::daemon {
-
-struct JobLimits {
-  int max_runs_per_job = 2000;
-};
 
 struct JobRequest {
   JobKind kind = JobKind::run;
@@ -36,8 +33,9 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
 nlohmann::json to_json(const JobRequest& r);  // the stored, canonical form of the request
 
 // The scene of one run: the job's scene driven at (amplitude, frequency), checked for
-// feasibility. Throws InvalidInput with paths under `path_prefix`.
+// feasibility and against the per-run limits. Throws InvalidInput with paths under
+// `path_prefix`.
 NewRun plan_run(const JobRequest& r, double amplitude, double frequency, RunPurpose purpose,
-                const std::string& path_prefix = "scene.");
+                const JobLimits& limits = {}, const std::string& path_prefix = "scene.");
 
 }  // namespace granlab::daemon

@@ -62,13 +62,13 @@ JobRecord JobService::submit(const nlohmann::json& body) {
   switch (req.kind) {
     case JobKind::run:
       runs.push_back(plan_run(req, req.scene["drive"]["amplitude"], req.scene["drive"]["frequency"],
-                              RunPurpose::point));
+                              RunPurpose::point, limits_));
       break;
     case JobKind::sweep:
       for (double a : req.amplitudes) {
         std::string chain = "chain";
         for (double f : req.frequencies) {
-          NewRun n = plan_run(req, a, f, RunPurpose::point);
+          NewRun n = plan_run(req, a, f, RunPurpose::point, limits_);
           if (req.chain) {
             // Its identity is its scene after every scene of the chain before it: the same
             // chain again is served from the store run by run, and never an unchained run.
@@ -83,10 +83,15 @@ JobRecord JobService::submit(const nlohmann::json& body) {
     case JobKind::fc_search: {
       const double f0 = force_balance_frequency(scene, req.amplitude);
       for (double f : initial_frequencies(f0))
-        runs.push_back(plan_run(req, req.amplitude, f, RunPurpose::search));
+        runs.push_back(plan_run(req, req.amplitude, f, RunPurpose::search, limits_));
       break;
     }
   }
+  const auto by_state = jobs_.count_runs_by_state();
+  const auto q = by_state.find("queued");
+  const std::int64_t queued = q == by_state.end() ? 0 : q->second;
+  if (queued + std::int64_t(runs.size()) > limits_.max_queued_runs)
+    throw QueueFull(queued, std::int64_t(runs.size()), limits_.max_queued_runs);
   JobRecord job;
   {
     // Kept before anyone can cancel or decide on the job, so its entry never outlives it.
@@ -394,7 +399,7 @@ const JobService::ParsedJob& JobService::parsed(const JobRecord& job) {
   // The stored request was accepted once; reading it again cannot fail unless the scene
   // rules changed, and then the job fails with that reason.
   ++request_parses_;
-  JobRequest req = parse_job_request(nlohmann::json::parse(job.request));
+  JobRequest req = parse_job_request(nlohmann::json::parse(job.request), JobLimits::none());
   Scene scene = parse_scene_fields(req.scene);  // as submit() does
   return parsed_.emplace(job.id, ParsedJob{std::move(req), std::move(scene)}).first->second;
 }
@@ -420,7 +425,7 @@ void JobService::decide(std::int64_t job_id) {
       if (!step.finished) {
         std::vector<NewRun> more;
         for (double f : step.frequencies)
-          more.push_back(plan_run(req, req.amplitude, f, step.purpose));
+          more.push_back(plan_run(req, req.amplitude, f, step.purpose, limits_));
         spdlog::info("job={} {}", job_id, step.message);
         queue_runs(jobs_.add_runs(job_id, more, step.message));
         return;
