@@ -233,6 +233,15 @@ TEST(SceneParse, TooManyStepsRefused) {
   EXPECT_EQ(e.path, "run.max_steps");
 }
 
+TEST(SceneParse, AFrequencyWhosePeriodOverflowsAStepCountIsRefusedNotWrapped) {
+  // 1e-300 Hz: 1e300 s per cycle, past int64 steps; the count saturates instead of wrapping
+  // to a small or negative one that would pass the max_steps check.
+  for (double f : {1e-300, 5e-324}) {
+    const FieldError e = refusal({{"drive", {{"frequency", f}}}});
+    EXPECT_EQ(e.path, "run.max_steps") << f;
+  }
+}
+
 TEST(SceneParse, NoBottomWithGravityRefused) {
   EXPECT_EQ(refusal({{"bottom", {{"kind", "none"}}}}).path, "bottom.kind");
 }

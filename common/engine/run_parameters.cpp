@@ -1,6 +1,7 @@
 #include "engine/run_parameters.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -111,13 +112,20 @@ RunParameters derive_run_parameters(const Scene& s) {
   p.steps_per_contact = p.t_contact / p.dt;
 
   p.period = 1.0 / s.drive.frequency;
-  p.settle_max_steps = std::int64_t(std::ceil(s.settle.max_time / p.dt));
-  p.drive_steps = std::int64_t(
-      std::llround((s.run.transient_cycles + s.run.measured_cycles) * p.period / p.dt));
-  p.transient_steps = std::int64_t(std::llround(s.run.transient_cycles * p.period / p.dt));
+  // A step count past int64 (a frequency of 1e-300 Hz) must not wrap to a small or negative
+  // one: it saturates, and planned_steps keeps the real figure for the max_steps check.
+  const auto steps = [](double x) {
+    return x < 9e18 ? std::int64_t(std::llround(x)) : std::numeric_limits<std::int64_t>::max();
+  };
+  const double settle = std::ceil(s.settle.max_time / p.dt);
+  const double drive = (s.run.transient_cycles + s.run.measured_cycles) * p.period / p.dt;
+  p.settle_max_steps = steps(settle);
+  p.drive_steps = steps(drive);
+  p.transient_steps = steps(s.run.transient_cycles * p.period / p.dt);
   p.sample_interval =
-      std::max<std::int64_t>(1, std::int64_t(p.period / (p.dt * s.run.samples_per_cycle)));
-  p.planned_steps = double(p.settle_max_steps) + double(p.drive_steps);
+      std::max<std::int64_t>(1, steps(std::floor(p.period / (p.dt * s.run.samples_per_cycle))));
+  p.planned_steps = (settle < 9e18 ? double(p.settle_max_steps) : settle) +
+                    (drive < 9e18 ? double(p.drive_steps) : drive);
 
   // Stiffest collective mode (Gershgorin over the contacts of the smallest grain).
   const double z = std::max(1.0, max_contacts(s, 0.5 * d_min, 0.5 * d_max));

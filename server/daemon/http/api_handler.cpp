@@ -39,6 +39,16 @@ std::optional<std::int64_t> int_param(const RequestTarget& t, const char* name, 
   return v;
 }
 
+// "application/json" with any parameters ("; charset=utf-8"), in any case; not
+// "application/jsonp" or "text/json".
+bool is_json_media_type(const std::string& content_type) {
+  std::string type = content_type.substr(0, content_type.find(';'));
+  while (!type.empty() && (type.back() == ' ' || type.back() == '\t')) type.pop_back();
+  std::transform(type.begin(), type.end(), type.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return type == "application/json";
+}
+
 HttpResponse no_such(const char* what, std::int64_t id) {
   return problem(404, std::string("no such ") + what,
                  std::string("there is no ") + what + " " + std::to_string(id));
@@ -102,7 +112,7 @@ HttpResponse ApiHandler::presets() {
 }
 
 HttpResponse ApiHandler::submit(const HttpRequest& req) {
-  if (!req.content_type.empty() && req.content_type.find("application/json") == std::string::npos)
+  if (!req.content_type.empty() && !is_json_media_type(req.content_type))
     return problem(415, "unsupported media type",
                    "Content-Type is '" + req.content_type + "'; allowed: application/json");
   nlohmann::json body;

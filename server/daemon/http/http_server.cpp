@@ -69,6 +69,11 @@ class Session : public std::enable_shared_from_this<Session> {
     if (ec == beast::error::timeout || ec == asio::error::connection_reset ||
         ec == asio::error::eof || ec == asio::error::operation_aborted)
       return;  // the stream closes with the session
+    if (ec == http::error::header_limit) {
+      keep_alive_ = false;
+      return write(problem(431, "request header fields too large",
+                           "the request line and headers exceed 8 KB"));
+    }
     if (ec) {
       // A request Beast cannot parse (bad target, bad header): say so, then close.
       const HttpResponse r = malformed_request(ec.message());
@@ -76,6 +81,13 @@ class Session : public std::enable_shared_from_this<Session> {
       return write(r);
     }
     const auto& msg = parser_->get();
+    if (msg.count(http::field::transfer_encoding) && !msg.chunked()) {
+      // Its body has no length we could trust (RFC 9112 6.1): refuse and close.
+      keep_alive_ = false;
+      return write(malformed_request("Transfer-Encoding '" +
+                                     std::string(msg[http::field::transfer_encoding]) +
+                                     "' does not end in chunked"));
+    }
     request_.method = std::string(msg.method_string());
     request_.target = std::string(msg.target());
     request_.content_type = std::string(msg[http::field::content_type]);
