@@ -34,6 +34,7 @@ add_library(granlabd_core STATIC
   daemon/jobs/fc_search_plan.cpp
   daemon/jobs/run_pool.cpp
   daemon/jobs/settle_once.cpp
+  daemon/jobs/storage_watch.cpp
   daemon/jobs/job_service.cpp
   daemon/http/request_target.cpp
   daemon/http/problem_response.cpp

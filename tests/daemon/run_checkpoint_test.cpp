@@ -3,7 +3,9 @@
 // those of a run that was never interrupted. A crash is the database as it was at one moment
 // of the run (an online backup: every committed transaction up to then, nothing after). A
 // checkpoint of another engine version, or one whose samples are missing, is refused: the run
-// starts again from its first step, and still ends with the same series.
+// starts again from its first step, and still ends with the same series. A run whose store
+// fails (a read-only database, injected at every write) waits, the API refuses new work and
+// says why, and once writes succeed the run goes on from its checkpoint: no restart.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -13,6 +15,7 @@
 
 #include "daemon_test_support.hpp"
 #include "engine/engine_version.hpp"
+#include "http/api_handler.hpp"
 #include "jobs/job_service.hpp"
 #include "store/checkpoint_store.hpp"
 
@@ -181,6 +184,57 @@ TEST(RunCheckpoint, ACheckpointOfAnotherEngineOrWithoutItsSamplesIsRefusedAndThe
     expect_same(straight, restarted);
     EXPECT_FALSE(restarted.run.summary.contains("resumed_at_step")) << damage;
   }
+}
+
+TEST(RunCheckpoint, ARunWhoseStoreTurnsReadOnlyWaitsAndGoesOnWhenWritesSucceedAgain) {
+  const Finished straight = uninterrupted(long_scene());
+  test::TempDatabase tmp;
+  Daemon d(tmp.path());
+  ApiHandler api(d.service, d.jobs, d.series, d.db, {"test", tmp.path(), ""});
+  const auto call = [&](const std::string& method, const std::string& target,
+                        const json& body = nullptr) {
+    HttpRequest r;
+    r.method = method;
+    r.target = target;
+    if (!body.is_null()) r.body = body.dump();
+    return api.handle(r);
+  };
+  const auto job = d.service.submit({{"kind", "run"}, {"scene", long_scene()}}).id;
+  const auto run = d.jobs.runs(job).at(0).id;
+  ASSERT_TRUE(test::eventually([&] { return has_checkpoint(d, job); }, 60));
+  // What SQLite says when the file or its file system became read-only.
+  d.db.set_fault_hook([](const char* point) {
+    if (std::string(point) == "write:begin")
+      throw SQLite::Exception("attempt to write a readonly database", SQLITE_READONLY);
+  });
+  ASSERT_TRUE(test::eventually([&] { return d.service.parked_runs() == 1; }, 60));
+  const HttpResponse health = call("GET", "/v1/health");
+  EXPECT_EQ(health.status, 503);
+  const json h = json::parse(health.body);
+  EXPECT_EQ(h["storage"], "degraded");
+  EXPECT_EQ(h["storage_error"], "attempt to write a readonly database");
+  EXPECT_EQ(h["runs_waiting_for_storage"], 1);
+  const HttpResponse refused =
+      call("POST", "/v1/jobs", {{"kind", "run"}, {"scene", test::small_scene()}});
+  EXPECT_EQ(refused.status, 503);
+  EXPECT_EQ(refused.content_type, "application/problem+json");
+  EXPECT_NE(refused.body.find("readonly database"), std::string::npos) << refused.body;
+  ASSERT_FALSE(refused.headers.empty());
+  EXPECT_EQ(refused.headers.back().first, "Retry-After");
+  EXPECT_EQ(call("POST", "/v1/jobs/1/cancel").status, 503);
+  EXPECT_EQ(call("GET", "/v1/jobs/1").status, 200) << "what is stored stays readable";
+  EXPECT_EQ(d.jobs.jobs({}).size(), 1u);
+  EXPECT_EQ(d.jobs.run(run)->state, RunState::running) << "not failed: it waits";
+
+  d.db.set_fault_hook({});  // writable again
+  const Finished resumed = finished(d, job);
+  expect_same(straight, resumed);
+  EXPECT_TRUE(resumed.run.summary.contains("resumed_at_step"));
+  const json after = json::parse(call("GET", "/v1/health").body);
+  EXPECT_EQ(after["storage"], "ok");
+  EXPECT_EQ(after["ready"], true);
+  EXPECT_EQ(call("POST", "/v1/jobs", {{"kind", "run"}, {"scene", test::small_scene()}}).status,
+            202);
 }
 
 }  // namespace

@@ -49,6 +49,21 @@ bool is_json_media_type(const std::string& content_type) {
   return type == "application/json";
 }
 
+// 503 while writes fail (disk full, read-only file system): refused before anything is
+// tried, so nothing is half-written; stored work stays readable meanwhile.
+std::optional<HttpResponse> storage_refusal(Database& db, const char* what) {
+  if (db.probe_storage()) return std::nullopt;
+  const auto p = db.storage_problem();
+  if (!p) return std::nullopt;
+  HttpResponse r = problem(503, "storage unavailable",
+                           std::string(what) + " refused: the database cannot be written (" +
+                               p->error + ", since " + p->since +
+                               "); stored jobs stay readable, and granlabd takes work again "
+                               "by itself once writes succeed");
+  r.headers.emplace_back("Retry-After", "30");
+  return r;
+}
+
 HttpResponse no_such(const char* what, std::int64_t id) {
   return problem(404, std::string("no such ") + what,
                  std::string("there is no ") + what + " " + std::to_string(id));
@@ -88,7 +103,9 @@ HttpResponse ApiHandler::health() {
     db_ok = false;
     db_error = e.what();
   }
-  const bool ready = db_ok && service_.workers() > 0;
+  db_.probe_storage();  // a degraded database may be writable again
+  const auto storage = db_.storage_problem();
+  const bool ready = db_ok && !storage && service_.workers() > 0;
   nlohmann::json j = {{"live", true},
                       {"ready", ready},
                       {"version", info_.version},
@@ -97,6 +114,12 @@ HttpResponse ApiHandler::health() {
                       {"database", info_.database},
                       {"workers", service_.workers()}};
   if (!db_ok) j["database_error"] = db_error;
+  j["storage"] = storage ? "degraded" : "ok";
+  if (storage) {
+    j["storage_error"] = storage->error;
+    j["storage_error_since"] = storage->since;
+  }
+  j["runs_waiting_for_storage"] = service_.parked_runs();
   return json_response(ready ? 200 : 503, j);
 }
 
@@ -115,6 +138,7 @@ HttpResponse ApiHandler::submit(const HttpRequest& req) {
   if (!req.content_type.empty() && !is_json_media_type(req.content_type))
     return problem(415, "unsupported media type",
                    "Content-Type is '" + req.content_type + "'; allowed: application/json");
+  if (auto refused = storage_refusal(db_, "submission")) return *refused;
   nlohmann::json body;
   try {
     body = parse_json_bounded(req.body);
@@ -192,6 +216,7 @@ HttpResponse ApiHandler::get_job(std::int64_t id) {
 }
 
 HttpResponse ApiHandler::cancel_job(std::int64_t id) {
+  if (auto refused = storage_refusal(db_, "cancel")) return *refused;
   const auto [job, cancelled_now] = service_.cancel(id);
   if (!job) return no_such("job", id);
   if (!cancelled_now)

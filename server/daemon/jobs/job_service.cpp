@@ -30,6 +30,7 @@ JobService::JobService(JobStore& jobs, SeriesStore& series, int workers, JobLimi
       settled_layers_(jobs.database()),
       checkpoints_(jobs.database()),
       limits_(limits),
+      storage_watch_(jobs.database(), [this](const RunTask& t) { resume_parked(t); }),
       pool_(workers, [this](const RunTask& t, const std::atomic<bool>& c) { execute(t, c); }) {}
 
 JobService::~JobService() {
@@ -139,15 +140,30 @@ JobService::CancelOutcome JobService::cancel(std::int64_t job_id) {
 void JobService::shutdown() {
   if (pool_.stopping()) return;
   spdlog::info("stopping workers: running engines stop at their next check");
+  storage_watch_.stop();  // parked runs stay running in the store: the next start requeues them
   pool_.stop();
+}
+
+void JobService::resume_parked(const RunTask& task) {
+  if (jobs_.requeue_run(task.run_id, "the database can be written again"))
+    pool_.push(task);
+  else
+    after_run(task.job_id);  // it had ended before the store failed: decide again
 }
 
 void JobService::execute(const RunTask& task, const std::atomic<bool>& cancel) {
   try {
     run_task(task, cancel);
   } catch (const std::exception& e) {
-    // The store failed (disk full, I/O error). Record the run as failed if it still can, so
-    // the job ends with the reason instead of waiting; else the next start requeues it.
+    if (const auto problem = jobs_.database().storage_problem()) {
+      // Disk full, read-only file system: what it stored up to its last checkpoint stays,
+      // and it goes on from there once writes succeed again.
+      spdlog::error("job={} run={} waits for storage: {}", task.job_id, task.run_id, e.what());
+      storage_watch_.park(task);
+      return;
+    }
+    // Another store error. Record the run as failed if it still can, so the job ends with the
+    // reason instead of waiting; else the next start requeues it.
     spdlog::error("job={} run={}: storage error: {}", task.job_id, task.run_id, e.what());
     try {
       RunOutcome failed;
@@ -369,6 +385,8 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
         out.error = "stopped by the watchdog: " + res.watchdog->message;
         break;
     }
+  } catch (const SQLite::Exception&) {
+    throw;  // the store's, not the engine's: execute() decides (a full disk parks the run)
   } catch (const std::exception& e) {
     out.state = RunState::failed;
     out.error = std::string("engine error: ") + e.what();

@@ -17,6 +17,7 @@
 #include "jobs/job_request.hpp"
 #include "jobs/run_pool.hpp"
 #include "jobs/settle_once.hpp"
+#include "jobs/storage_watch.hpp"
 #include "store/checkpoint_store.hpp"
 #include "store/job_store.hpp"
 #include "store/series_store.hpp"
@@ -67,6 +68,7 @@ class JobService {
   void set_checkpoint_interval(double seconds) { checkpoint_seconds_ = seconds; }
   bool has_running_engine(std::int64_t job_id) const;  // e.g. still stopping after a cancel
   int workers() const { return pool_.workers(); }
+  std::size_t parked_runs() const { return storage_watch_.parked(); }  // waiting for storage
 
  private:
   void execute(const RunTask& task, const std::atomic<bool>& cancel);
@@ -127,6 +129,9 @@ class JobService {
   std::atomic<std::int64_t> steps_total_{0};
   std::atomic<double> measured_rate_{0};  // steps/s of one engine, last finished run
 
+  // Runs whose store failed for want of storage, back to the pool once it works again.
+  void resume_parked(const RunTask& task);
+  StorageWatch storage_watch_;
   RunPool pool_;  // last: its threads use everything above
 };
 

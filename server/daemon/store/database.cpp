@@ -1,8 +1,13 @@
 #include "store/database.hpp"
 
+#include <sys/statvfs.h>
+
+#include <spdlog/spdlog.h>
+
 #include <filesystem>
 #include <stdexcept>
 
+#include "jobs/job_types.hpp"
 #include "store/schema.hpp"
 
 namespace granlab::daemon {
@@ -98,6 +103,74 @@ Database::Database(std::string path) : path_(std::move(path)) {
     throw std::runtime_error("cannot open database " + path_ + ": " + e.what());
   }
   migrate(writer_->db(), path_);
+}
+
+namespace {
+
+// The failures that are the storage's, not the statement's: they pass when space returns or
+// the file becomes writable again.
+bool is_storage_failure(int code) {
+  switch (code & 0xff) {
+    case SQLITE_FULL:
+    case SQLITE_IOERR:
+    case SQLITE_READONLY:
+    case SQLITE_CANTOPEN:
+    case SQLITE_NOMEM:
+    case SQLITE_BUSY:  // another process holds the file's write lock
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+void Database::note_write_failure(const SQLite::Exception& e) {
+  if (!is_storage_failure(e.getErrorCode())) return;
+  std::lock_guard lock(problem_mutex_);
+  if (!problem_) {
+    problem_ = StorageProblem{e.what(), utc_now()};
+    spdlog::error("database {}: writes fail ({}); new work is refused until they succeed again",
+                  path_, e.what());
+  }
+  degraded_.store(true, std::memory_order_relaxed);
+}
+
+void Database::clear_storage_problem() {
+  std::lock_guard lock(problem_mutex_);
+  if (problem_)
+    spdlog::info("database {}: writes succeed again (failing since {})", path_, problem_->since);
+  problem_.reset();
+  degraded_.store(false, std::memory_order_relaxed);
+}
+
+std::optional<Database::StorageProblem> Database::storage_problem() const {
+  if (!degraded_.load(std::memory_order_relaxed)) return std::nullopt;
+  std::lock_guard lock(problem_mutex_);
+  return problem_;
+}
+
+bool Database::probe_storage() {
+  if (!degraded_.load(std::memory_order_relaxed)) return true;
+  {
+    std::lock_guard lock(problem_mutex_);
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_probe_ < std::chrono::milliseconds(500)) return false;
+    last_probe_ = now;
+  }
+  const auto dir = std::filesystem::absolute(path_).parent_path();
+  struct statvfs fs {};
+  if (::statvfs(dir.c_str(), &fs) == 0 &&
+      std::uint64_t(fs.f_bavail) * std::uint64_t(fs.f_frsize) < kRecoveryMargin)
+    return false;
+  try {
+    // A real page write (SQLite writes an unchanged row too): a read-only file still fails it.
+    write([](Connection& c) { c.prepared("UPDATE schema_version SET version = version").exec(); });
+  } catch (const std::exception&) {
+    return false;
+  }
+  clear_storage_problem();
+  return true;
 }
 
 }  // namespace granlab::daemon

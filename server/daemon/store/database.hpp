@@ -5,15 +5,18 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
 #include <SQLiteCpp/Database.h>
+#include <SQLiteCpp/Exception.h>
 #include <SQLiteCpp/Statement.h>
 #include <sqlite3.h>
 
@@ -54,19 +57,42 @@ class Database {
 
   // fn(Connection&) inside one IMMEDIATE transaction on the writer; commits when fn returns,
   // rolls back when it throws (and rethrows).
+  // A write that fails for want of storage (disk full, read-only file, I/O error) marks the
+  // database degraded (storage_problem) until a write succeeds again.
   template <typename Fn>
   auto write(Fn&& fn) {
     std::lock_guard lock(write_mutex_);
-    Transaction tx(*writer_);
-    if constexpr (std::is_void_v<decltype(fn(*writer_))>) {
-      fn(*writer_);
-      tx.commit();
-    } else {
-      auto r = fn(*writer_);
-      tx.commit();
-      return r;
+    try {
+      Transaction tx(*writer_);
+      fault_point("write:begin");
+      if constexpr (std::is_void_v<decltype(fn(*writer_))>) {
+        fn(*writer_);
+        tx.commit();
+        note_write_ok();
+      } else {
+        auto r = fn(*writer_);
+        tx.commit();
+        note_write_ok();
+        return r;
+      }
+    } catch (const SQLite::Exception& e) {
+      note_write_failure(e);
+      throw;
     }
   }
+
+  // Why writes fail, while they do: health reports it and submissions are refused with it.
+  struct StorageProblem {
+    std::string error;  // SQLite's words ("database or disk is full")
+    std::string since;  // UTC, ISO 8601
+  };
+  std::optional<StorageProblem> storage_problem() const;
+  // While degraded: true when storage works again, which clears the problem. Checked at most
+  // every 0.5 s: the file system has kRecoveryMargin free and a real write succeeds. A
+  // successful write alone does not clear it: a small one fits in the write-ahead log's
+  // space of the transaction that failed, while the next batch of samples would not.
+  bool probe_storage();
+  static constexpr std::uint64_t kRecoveryMargin = 8ull << 20;  // bytes
 
   // fn(Connection&) on a reader connection borrowed from the pool.
   template <typename Fn>
@@ -78,9 +104,18 @@ class Database {
   // read() calls since the database was opened: /metrics shows it, tests count with it.
   std::int64_t reads() const { return reads_.load(std::memory_order_relaxed); }
 
-  void set_fault_hook(FaultHook hook) { fault_hook_ = std::move(hook); }
+  // Safe to change while other threads write (a test turns a fault on and off mid-run).
+  void set_fault_hook(FaultHook hook) {
+    std::lock_guard lock(hook_mutex_);
+    fault_hook_ = hook ? std::make_shared<FaultHook>(std::move(hook)) : nullptr;
+  }
   void fault_point(const char* point) const {
-    if (fault_hook_) fault_hook_(point);
+    std::shared_ptr<FaultHook> hook;
+    {
+      std::lock_guard lock(hook_mutex_);
+      hook = fault_hook_;
+    }
+    if (hook) (*hook)(point);
   }
 
  private:
@@ -103,8 +138,17 @@ class Database {
   std::unique_ptr<Connection> writer_;
   std::mutex pool_mutex_;
   std::vector<std::unique_ptr<Connection>> idle_readers_;
-  FaultHook fault_hook_;
+  mutable std::mutex hook_mutex_;
+  std::shared_ptr<FaultHook> fault_hook_;
   std::atomic<std::int64_t> reads_{0};
+
+  void note_write_ok() {}  // see probe_storage: only the probe ends a storage problem
+  void note_write_failure(const SQLite::Exception& e);
+  void clear_storage_problem();
+  std::atomic<bool> degraded_{false};
+  mutable std::mutex problem_mutex_;
+  std::optional<StorageProblem> problem_;
+  std::chrono::steady_clock::time_point last_probe_{};
 };
 
 }  // namespace granlab::daemon

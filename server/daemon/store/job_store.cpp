@@ -238,7 +238,7 @@ bool JobStore::reuse_run(std::int64_t run_id, const RunRecord& src) {
   });
 }
 
-void JobStore::requeue_run(std::int64_t run_id, const std::string& why) {
+bool JobStore::requeue_run(std::int64_t run_id, const std::string& why) {
   std::int64_t job_id = 0;
   db_.write([&](Connection& c) {
     auto& q =
@@ -254,6 +254,7 @@ void JobStore::requeue_run(std::int64_t run_id, const std::string& why) {
     add_event(c, job_id, state, "run " + std::to_string(run_id) + " requeued: " + why, utc_now());
   });
   if (job_id) changes_.notify(job_id);
+  return job_id != 0;
 }
 
 void JobStore::set_job_state(std::int64_t job_id, JobState state, const std::string& message) {

@@ -47,7 +47,7 @@ class JobStore {
   // version); false when it was no longer queued (cancelled meanwhile).
   bool reuse_run(std::int64_t run_id, const RunRecord& source);
   // Running -> queued: the daemon stopped while the engine ran (its checkpoint stays).
-  void requeue_run(std::int64_t run_id, const std::string& why);
+  bool requeue_run(std::int64_t run_id, const std::string& why);  // false: it was not running
 
   void set_job_state(std::int64_t job_id, JobState state, const std::string& message);
   // Final state, error, result and event in one transaction. The event says `message`, or

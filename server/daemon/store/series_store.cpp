@@ -36,9 +36,10 @@ void SeriesStore::append(std::int64_t run_id, std::int64_t first, std::span<cons
       sqlite3_bind_int64(q, 12, s.contacts);
       const int rc = sqlite3_step(q);
       sqlite3_reset(q);
-      if (rc != SQLITE_DONE)
-        throw std::runtime_error("storing samples of run " + std::to_string(run_id) + ": " +
-                                 sqlite3_errmsg(c.db().getHandle()));
+      if (rc != SQLITE_DONE)  // as SQLite's own error, so the database sees a full disk
+        throw SQLite::Exception("storing samples of run " + std::to_string(run_id) + ": " +
+                                    sqlite3_errmsg(c.db().getHandle()),
+                                rc);
     }
     if (also) also(c);
   });
