@@ -15,9 +15,10 @@ build_pkgs=(
   libcli11-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   curl
+  wrk                     # tests/integration/load_mix_test.py (bench/http_load_mix.sh)
   gnuplot-nox             # granlab plot
 )
-bench_pkgs=(lammps valgrind wrk hyperfine linux-perf)
+bench_pkgs=(lammps valgrind hyperfine linux-perf)
 fuzz_pkgs=(clang libclang-rt-14-dev)
 
 want=("${build_pkgs[@]}")

@@ -85,6 +85,7 @@ granlab_python_checks(kill_loop integration/kill_loop_test.py TIMEOUT 900)
 granlab_python_checks(connection_limits integration/connection_limits_test.py TIMEOUT 300)
 granlab_python_checks(hostile_requests integration/hostile_requests_test.py TIMEOUT 300)
 granlab_python_checks(disk_full integration/disk_full_test.py TIMEOUT 300)
+granlab_python_checks(load_mix integration/load_mix_test.py TIMEOUT 300)
 
 # Long physics checks: `ctest -L slow`, not in CI; results in docs/VALIDATION.md.
 add_test(NAME fc_stiffness_check
