@@ -6,6 +6,7 @@
 
 #include "connection_options.hpp"
 #include "exit_codes.hpp"
+#include "guarded_command.hpp"
 #include "input_text.hpp"
 #include "job_follow.hpp"
 #include "quantity_text.hpp"
@@ -27,27 +28,6 @@ struct Common {
 void add_common(CLI::App* cmd, Common& c) {
   c.connection.add_to(cmd);
   cmd->add_flag("--json", c.json, "print the API's JSON");
-}
-
-// Runs a command body, turning the client's failures into one line and an exit code.
-template <typename Fn>
-void guarded(int& exit_code, Fn&& fn) {
-  try {
-    exit_code = fn();
-  } catch (const InvalidInput& e) {
-    std::cerr << "granlab: refused:\n";
-    for (const auto& fe : e.errors()) std::cerr << "  " << fe.message() << "\n";
-    exit_code = kExitError;
-  } catch (const ServerRefused& e) {
-    std::cerr << "granlab: " << e.what() << "\n";
-    exit_code = e.status() == 401 || e.status() == 403 ? kExitAuth : kExitError;
-  } catch (const DaemonUnreachable& e) {
-    std::cerr << "granlab: " << e.what() << "\n";
-    exit_code = kExitError;
-  } catch (const std::exception& e) {
-    std::cerr << "granlab: " << e.what() << "\n";
-    exit_code = kExitError;
-  }
 }
 
 // `--set a.b=value`: value as JSON when it parses (1e4, true, "x"), else as a string.
@@ -139,7 +119,7 @@ void add_job_commands(CLI::App& app, int& exit_code) {
                     "sweep frequencies: FROM:TO:COUNT (1.0:3.0:15) or a list");
     cmd->add_flag("--wait", *wait, "follow the job until it ends");
     cmd->callback([&exit_code, c, s, amplitudes, frequencies, wait] {
-      guarded(exit_code, [&] {
+      exit_code = guarded([&] {
         nlohmann::json body = {{"scene", s->build()}};
         if (amplitudes->empty() && frequencies->empty()) {
           body["kind"] = "run";
@@ -173,7 +153,7 @@ void add_job_commands(CLI::App& app, int& exit_code) {
     cmd->add_option("--max-runs", *max_runs, "at most this many search runs (default 40)");
     cmd->add_flag("--wait", *wait, "follow the job until it ends");
     cmd->callback([&exit_code, c, s, amplitude, tolerance, max_runs, wait] {
-      guarded(exit_code, [&] {
+      exit_code = guarded([&] {
         nlohmann::json body = {{"kind", "fc_search"},
                                {"scene", s->build()},
                                {"amplitude", parse_length(*amplitude, "--amplitude")},
@@ -194,7 +174,7 @@ void add_job_commands(CLI::App& app, int& exit_code) {
                     "only jobs in this state (queued, running, succeeded, failed, cancelled)");
     cmd->add_option("--limit", *limit, "at most this many (default 20)");
     cmd->callback([&exit_code, c, state, limit] {
-      guarded(exit_code, [&] {
+      exit_code = guarded([&] {
         DaemonClient client(c->connection.resolve());
         std::string target = "/v1/jobs?limit=" + std::to_string(*limit);
         if (!state->empty()) target += "&state=" + url_encode(*state);
@@ -234,7 +214,7 @@ void add_job_commands(CLI::App& app, int& exit_code) {
     if (n == "wait" || n == "watch")
       cmd->add_option("--timeout", *timeout, "give up after 90s, 30m, 2h (exit 3)");
     cmd->callback([&exit_code, c, id, timeout, n] {
-      guarded(exit_code, [&] {
+      exit_code = guarded([&] {
         DaemonClient client(c->connection.resolve());
         const std::string path = "/v1/jobs/" + std::to_string(*id);
         if (n == "show" || n == "cancel") {

@@ -7,6 +7,7 @@
 
 #include "connection_options.hpp"
 #include "exit_codes.hpp"
+#include "guarded_command.hpp"
 #include "job_commands.hpp"
 #include "quantity_text.hpp"
 #include "scene/accuracy_presets.hpp"
@@ -114,19 +115,7 @@ void add_reproduce_command(CLI::App& app, int& exit_code) {
     if (o->no_causes) command += " --no-causes";
     if (!o->report.empty()) command += " --report " + o->report;
     (void)cmd;
-    try {
-      exit_code = reproduce(*o, command);
-    } catch (const InvalidInput& e) {
-      std::cerr << "granlab: refused:\n";
-      for (const auto& fe : e.errors()) std::cerr << "  " << fe.message() << "\n";
-      exit_code = kExitError;
-    } catch (const ServerRefused& e) {
-      std::cerr << "granlab: " << e.what() << "\n";
-      exit_code = e.status() == 401 || e.status() == 403 ? kExitAuth : kExitError;
-    } catch (const std::exception& e) {
-      std::cerr << "granlab: " << e.what() << "\n";
-      exit_code = kExitError;
-    }
+    exit_code = guarded([&] { return reproduce(*o, command); });
   });
 }
 

@@ -33,7 +33,7 @@ san=$build-sanitize
 cmake -S "$top" -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
   -DGRANLAB_SANITIZE=ON -DGRANLAB_BUILD_BENCH=OFF
 cmake --build "$san" --parallel "$(nproc)" \
-  --target granlab_tests granlab_hard_case_tests granlabd_tests scene_fuzz_replay
+  --target granlab_tests granlab_hard_case_tests granlabd_tests scene_fuzz_replay http_fuzz_replay
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cd "$san"

@@ -1,10 +1,13 @@
 # granlab-sim: the engine as a standalone program (debugging, benchmarks, the Slurm worker).
-add_executable(granlab-sim
-  sim/granlab_sim_main.cpp
-  sim/csv_series_sink.cpp
-  sim/grain_state_csv.cpp)
-target_link_libraries(granlab-sim PRIVATE granlab_engine CLI11::CLI11 granlab_flags)
-target_include_directories(granlab-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# (A fuzzing build, GRANLAB_FUZZ, takes only the libraries below.)
+if(NOT GRANLAB_FUZZ)
+  add_executable(granlab-sim
+    sim/granlab_sim_main.cpp
+    sim/csv_series_sink.cpp
+    sim/grain_state_csv.cpp)
+  target_link_libraries(granlab-sim PRIVATE granlab_engine CLI11::CLI11 granlab_flags)
+  target_include_directories(granlab-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
 
 # granlabd's parts as a library, so tests link the store, the job logic and the API handler
 # without sockets. Beast is compiled in http_server.cpp only.
@@ -47,11 +50,13 @@ target_include_directories(granlabd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/daem
 target_link_libraries(granlabd_core PUBLIC granlab_analysis SQLiteCpp SQLite::SQLite3
   spdlog::spdlog Threads::Threads granlab_flags)
 
-# The Beast server on its own: the one TU that includes Beast, compiled once for granlabd and
-# the tests that talk HTTP to it.
-add_library(granlabd_http STATIC daemon/http/http_server.cpp)
+# The Beast server on its own: the two TUs that include Beast (the socket server, and the
+# raw-bytes entry of the HTTP fuzzer), compiled once for granlabd and the tests.
+add_library(granlabd_http STATIC daemon/http/http_server.cpp daemon/http/raw_request.cpp)
 target_link_libraries(granlabd_http PUBLIC granlabd_core PRIVATE Boost::headers granlab_flags)
 
-add_executable(granlabd daemon/granlabd_main.cpp)
-target_link_libraries(granlabd PRIVATE granlabd_http CLI11::CLI11 granlab_flags)
-target_compile_definitions(granlabd PRIVATE GRANLAB_VERSION="${PROJECT_VERSION}")
+if(NOT GRANLAB_FUZZ)
+  add_executable(granlabd daemon/granlabd_main.cpp)
+  target_link_libraries(granlabd PRIVATE granlabd_http CLI11::CLI11 granlab_flags)
+  target_compile_definitions(granlabd PRIVATE GRANLAB_VERSION="${PROJECT_VERSION}")
+endif()

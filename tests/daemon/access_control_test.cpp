@@ -219,10 +219,28 @@ TEST(JobLimits, AFullQueueAnswers429WithRetryAfterAndStoresNothing) {
   EXPECT_EQ(s.call("POST", "/v1/jobs", "", sweep({2.3})).status, 202);  // 2 + 1 fits
 }
 
+TEST(JobLimits, ARunPastTheWallTimeLimitIsStoppedAndFailedWithTheLimitNamed) {
+  JobLimits l;
+  l.max_run_wall_seconds = 1;
+  Server s({"test", "db", ""}, l);
+  json slow = test::small_scene();
+  slow["run"]["measured_cycles"] = 400;  // a minute or more
+  ASSERT_EQ(s.call("POST", "/v1/jobs", "", {{"kind", "run"}, {"scene", slow}}).status, 202);
+  ASSERT_TRUE(test::eventually([&] { return is_terminal(s.jobs.job(1)->state); }, 60));
+  const RunRecord run = s.jobs.runs(1).at(0);
+  EXPECT_EQ(run.state, RunState::failed);
+  EXPECT_EQ(run.error,
+            "stopped at the server's limit of 1 s of wall time per run (limits.run_wall_seconds)");
+  EXPECT_LT(run.wall_seconds, 30);
+}
+
 TEST(JobLimits, TheConfigsLimitsObjectIsReadStrictly) {
   DaemonConfig c;
-  apply_config_json(c, {{"limits", {{"grains", 5000}, {"queued_runs", 100}}}}, "g.json");
+  apply_config_json(
+      c, {{"limits", {{"grains", 5000}, {"queued_runs", 100}, {"run_wall_seconds", 3600}}}},
+      "g.json");
   EXPECT_EQ(c.limits.max_grains, 5000);
+  EXPECT_EQ(c.limits.max_run_wall_seconds, 3600);
   EXPECT_EQ(c.limits.max_queued_runs, 100);
   EXPECT_EQ(c.limits.max_runs_per_job, JobLimits{}.max_runs_per_job);
   try {

@@ -16,6 +16,7 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 
+#include "http/beast_request.hpp"
 #include "http/problem_response.hpp"
 
 namespace granlab::daemon {
@@ -61,39 +62,19 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void on_read(beast::error_code ec) {
     if (ec == http::error::end_of_stream) return close();
-    if (ec == http::error::body_limit) {
-      const HttpResponse r = body_too_large(opt_.body_limit);
-      keep_alive_ = false;
-      return write(r);
-    }
     if (ec == beast::error::timeout || ec == asio::error::connection_reset ||
         ec == asio::error::eof || ec == asio::error::operation_aborted)
       return;  // the stream closes with the session
-    if (ec == http::error::header_limit) {
-      keep_alive_ = false;
-      return write(problem(431, "request header fields too large",
-                           "the request line and headers exceed 8 KB"));
-    }
     if (ec) {
-      // A request Beast cannot parse (bad target, bad header): say so, then close.
-      const HttpResponse r = malformed_request(ec.message());
+      // A request Beast cannot read (too large, bad target, bad header): say so, then close.
       keep_alive_ = false;
-      return write(r);
+      return write(parse_failure(ec, opt_.body_limit));
     }
     const auto& msg = parser_->get();
-    if (msg.count(http::field::transfer_encoding) && !msg.chunked()) {
-      // Its body has no length we could trust (RFC 9112 6.1): refuse and close.
+    if (auto refused = to_http_request(msg, request_)) {
       keep_alive_ = false;
-      return write(malformed_request("Transfer-Encoding '" +
-                                     std::string(msg[http::field::transfer_encoding]) +
-                                     "' does not end in chunked"));
+      return write(*refused);
     }
-    request_.method = std::string(msg.method_string());
-    request_.target = std::string(msg.target());
-    request_.content_type = std::string(msg[http::field::content_type]);
-    request_.authorization = std::string(msg[http::field::authorization]);
-    request_.body = msg.body();
-    request_.wait_expired = false;
     keep_alive_ = msg.keep_alive();
     version_ = msg.version();
     deadline_.reset();

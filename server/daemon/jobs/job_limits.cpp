@@ -42,22 +42,21 @@ JobLimits JobLimits::none() {
   l.max_grains = std::numeric_limits<int>::max();
   l.max_steps_per_run = l.max_samples_per_run = std::numeric_limits<double>::infinity();
   l.max_queued_runs = std::numeric_limits<std::int64_t>::max();
+  l.max_run_wall_seconds = std::numeric_limits<double>::infinity();
   return l;
 }
 
 nlohmann::json to_json(const JobLimits& l) {
-  return {{"runs_per_job", l.max_runs_per_job},
-          {"grains", l.max_grains},
-          {"steps_per_run", l.max_steps_per_run},
-          {"samples_per_run", l.max_samples_per_run},
-          {"queued_runs", l.max_queued_runs}};
+  return {{"runs_per_job", l.max_runs_per_job},   {"grains", l.max_grains},
+          {"steps_per_run", l.max_steps_per_run}, {"samples_per_run", l.max_samples_per_run},
+          {"queued_runs", l.max_queued_runs},     {"run_wall_seconds", l.max_run_wall_seconds}};
 }
 
 void apply_limits_json(JobLimits& l, const nlohmann::json& j, std::vector<FieldError>& errors) {
   if (!j.is_object()) {
     errors.push_back({"limits", JsonObjectReader::describe(j),
                       "an object: runs_per_job, grains, steps_per_run, samples_per_run, "
-                      "queued_runs"});
+                      "queued_runs, run_wall_seconds"});
     return;
   }
   read_limit(j, "runs_per_job", 1e6, l.max_runs_per_job, errors);
@@ -65,11 +64,12 @@ void apply_limits_json(JobLimits& l, const nlohmann::json& j, std::vector<FieldE
   read_limit(j, "steps_per_run", 1e15, l.max_steps_per_run, errors);
   read_limit(j, "samples_per_run", 1e10, l.max_samples_per_run, errors);
   read_limit(j, "queued_runs", 1e9, l.max_queued_runs, errors);
+  read_limit(j, "run_wall_seconds", 1e9, l.max_run_wall_seconds, errors);
   for (const auto& [key, value] : j.items())
     if (!to_json(JobLimits{}).contains(key))
       errors.push_back({"limits." + key, value.dump(),
                         "no such limit (known: runs_per_job, grains, steps_per_run, "
-                        "samples_per_run, queued_runs)"});
+                        "samples_per_run, queued_runs, run_wall_seconds)"});
 }
 
 std::vector<FieldError> check_run_limits(int grains, double planned_steps, double samples,
@@ -91,6 +91,10 @@ std::vector<FieldError> check_run_limits(int grains, double planned_steps, doubl
          "stored samples per run", "samples_per_run");
   return errors;
 }
+
+RunWallLimit::RunWallLimit(double limit)
+    : std::runtime_error("stopped at the server's limit of " + number_text(limit) +
+                         " s of wall time per run (limits.run_wall_seconds)") {}
 
 QueueFull::QueueFull(std::int64_t q, std::int64_t a, std::int64_t lim)
     : std::runtime_error("the queue holds " + std::to_string(q) + " runs; this job's " +

@@ -19,6 +19,9 @@ struct JobLimits {
   double max_steps_per_run = 2e10;       // planned steps (settling + drive) of one run
   double max_samples_per_run = 2e6;      // stored samples of one run
   std::int64_t max_queued_runs = 20000;  // queued runs of all jobs together
+  // Wall time of one run in this process; a run that reaches it is stopped and failed with
+  // the limit named (no scene predicts its own speed well enough to refuse it up front).
+  double max_run_wall_seconds = 7 * 86400.0;
 
   // For a job already accepted (read again after a restart): limits changed since then do
   // not fail it.
@@ -34,6 +37,12 @@ void apply_limits_json(JobLimits& l, const nlohmann::json& j, std::vector<FieldE
 // the limit ("at most 2e+10 planned steps per run (the server's limits.steps_per_run)").
 std::vector<FieldError> check_run_limits(int grains, double planned_steps, double samples,
                                          const JobLimits& l, const std::string& prefix);
+
+// Thrown from a run's progress callback when it reaches limits.run_wall_seconds.
+class RunWallLimit : public std::runtime_error {
+ public:
+  explicit RunWallLimit(double limit_seconds);
+};
 
 // Thrown when a submission would queue more runs than limits.queued_runs: the API answers
 // 429 with Retry-After, as the queue drains by itself.

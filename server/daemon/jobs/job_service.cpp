@@ -303,11 +303,17 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
     StoreSampleSink sink(series_, run->id, 4096, resume ? resume->samples : 0);
     RunControl control;
     control.cancel = &cancel;
+    const auto started = std::chrono::steady_clock::now();
     control.on_progress = [&](const Progress& p) {
       steps_total_ += std::max<std::int64_t>(0, p.steps_done - counted);
       counted = std::max(counted, p.steps_done);
-      std::lock_guard lock(live_mutex_);
-      live_[run->id].steps_done = double(p.steps_done);
+      {
+        std::lock_guard lock(live_mutex_);
+        live_[run->id].steps_done = double(p.steps_done);
+      }
+      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >
+          limits_.max_run_wall_seconds)
+        throw RunWallLimit(limits_.max_run_wall_seconds);
     };
     const double every = checkpoint_seconds_.load();
     auto last_checkpoint = std::chrono::steady_clock::now();
@@ -387,6 +393,9 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
     }
   } catch (const SQLite::Exception&) {
     throw;  // the store's, not the engine's: execute() decides (a full disk parks the run)
+  } catch (const RunWallLimit& e) {
+    out.state = RunState::failed;
+    out.error = e.what();
   } catch (const std::exception& e) {
     out.state = RunState::failed;
     out.error = std::string("engine error: ") + e.what();
