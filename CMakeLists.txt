@@ -17,12 +17,14 @@ include(cmake/granlab_warnings.cmake)
 include(cmake/granlab_sanitizers.cmake)
 
 if(GRANLAB_FUZZ)
-  # The fuzzer needs only common/ (the scene, and the engine for feasibility): no server,
-  # client, tests or benchmarks.
-  find_package(Boost 1.74 REQUIRED)  # common/'s analysis uses Boost.Math
+  # The fuzzers need common/ (the scene, and the engine for feasibility) and granlabd's
+  # libraries (the HTTP fuzzer): no executables, client, tests or benchmarks.
+  find_package(Boost 1.74 REQUIRED)  # common/'s analysis uses Boost.Math; the server, Beast
   find_package(nlohmann_json 3.11 REQUIRED)
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  find_package(Threads REQUIRED)
   add_subdirectory(common)
+  add_subdirectory(server)
   add_subdirectory(tests/fuzz)
   return()
 endif()
