@@ -7,20 +7,8 @@ build=${1:-build}
 repeats=${2:-3}
 seconds=${3:-10}
 conns=${4:-32}
-command -v wrk >/dev/null || { echo "http_bench: wrk missing (deploy/install-deps.sh --bench)" >&2; exit 1; }
-dir=$(mktemp -d)
-"$build/server/granlabd" --port 0 --port-file "$dir/port" --database "$dir/db.sqlite" \
-  --workers 2 --http-threads 2 --log-level warn 2>"$dir/log" &
-pid=$!
-trap 'kill $pid 2>/dev/null; wait $pid 2>/dev/null; rm -rf "$dir"' EXIT
-for _ in $(seq 100); do [ -s "$dir/port" ] && break; sleep 0.05; done
-url=http://127.0.0.1:$(cat "$dir/port")
-scene() {  # a small layer; $1 = frequency, $2 = measured cycles
-  echo "{\"preset\":\"ristow1997\",\"grains\":{\"count\":60},\"channel\":{\"length\":0.02016},\"contact\":{\"kn\":1e4},\"integrator\":{\"kind\":\"verlet\"},\"drive\":{\"amplitude\":0.03,\"frequency\":$1},\"run\":{\"transient_cycles\":0,\"measured_cycles\":$2}}"
-}
-post() { curl -sf -X POST "$url/v1/jobs" -H 'Content-Type: application/json' -d "$1" >/dev/null; }
-post "{\"kind\":\"run\",\"scene\":$(scene 2.0 1)}"
-until curl -sf "$url/v1/jobs/1" | grep -q '"state":"succeeded"'; do sleep 0.2; done
+command -v wrk >/dev/null || { echo "http_bench: wrk missing (deploy/install-deps.sh)" >&2; exit 1; }
+source "$(dirname "$0")/bench_daemon.sh"
 
 run_wrk() {  # $1 = job id; prints: requests/s p50_ms p99_ms
   wrk -t1 -c"$conns" -d"${seconds}s" --latency "$url/v1/jobs/$1" | awk '
@@ -30,7 +18,6 @@ run_wrk() {  # $1 = job id; prints: requests/s p50_ms p99_ms
     END {printf "%.0f %.2f %.2f\n", rps, ms(p50), ms(p99)}'
 }
 median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
-busy() { curl -sf "$url/metrics" | awk '$1=="granlab_workers_busy" {print $2}'; }
 
 echo "wrk -t1 -c$conns -d${seconds}s, $repeats repeats; granlabd --workers 2 --http-threads 2"
 echo "  idle: GET /v1/jobs/1 (ended) with the workers idle"
@@ -39,10 +26,7 @@ echo "  live: GET /v1/jobs/2 (running: progress computed per request) while both
 declare -A rps p99
 for phase in idle busy live; do
   if [ $phase = busy ]; then
-    # Two long runs keep both workers computing for the whole measurement.
-    post "{\"kind\":\"run\",\"scene\":$(scene 2.01 4000)}"
-    post "{\"kind\":\"run\",\"scene\":$(scene 2.02 4000)}"
-    until [ "$(busy)" = 2 ]; do sleep 0.1; done
+    start_long_runs  # both workers computing for the whole measurement
   fi
   job=1
   [ $phase = live ] && job=2

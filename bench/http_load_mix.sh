@@ -11,27 +11,10 @@ build=${1:-$top/build}
 seconds=${2:-60}
 conns=${3:-64}
 command -v wrk >/dev/null || { echo "http_load_mix: wrk missing (deploy/install-deps.sh)" >&2; exit 1; }
-dir=$(mktemp -d)
-"$build/server/granlabd" --port 0 --port-file "$dir/port" --database "$dir/db.sqlite" \
-  --workers 2 --http-threads 2 --log-level warn 2>"$dir/log" &
-pid=$!
-pollers=()
-trap 'kill "${pollers[@]}" $pid 2>/dev/null; wait $pid 2>/dev/null; rm -rf "$dir"' EXIT
-for _ in $(seq 100); do [ -s "$dir/port" ] && break; sleep 0.05; done
-url=http://127.0.0.1:$(cat "$dir/port")
-scene() {  # a small layer; $1 = frequency, $2 = measured cycles
-  echo "{\"preset\":\"ristow1997\",\"grains\":{\"count\":60},\"channel\":{\"length\":0.02016},\"contact\":{\"kn\":1e4},\"integrator\":{\"kind\":\"verlet\"},\"drive\":{\"amplitude\":0.03,\"frequency\":$1},\"run\":{\"transient_cycles\":0,\"measured_cycles\":$2}}"
-}
-post() { curl -sf -X POST "$url/v1/jobs" -H 'Content-Type: application/json' -d "$1" >/dev/null; }
-busy() { curl -sf "$url/metrics" | awk '$1=="granlab_workers_busy" {print $2}'; }
+source "$top/bench/bench_daemon.sh"
 rss_kb() { awk '/^VmRSS/ {print $2}' "/proc/$pid/status"; }
 
-post "{\"kind\":\"run\",\"scene\":$(scene 2.0 1)}"  # job 1: ended, then read
-until curl -sf "$url/v1/jobs/1" | grep -q '"state":"succeeded"'; do sleep 0.2; done
-# Jobs 2 and 3 keep both workers computing the whole time (job 2's progress is read).
-post "{\"kind\":\"run\",\"scene\":$(scene 2.01 4000)}"
-post "{\"kind\":\"run\",\"scene\":$(scene 2.02 4000)}"
-until [ "$(busy)" = 2 ]; do sleep 0.1; done
+start_long_runs  # jobs 2 and 3: both workers compute the whole time (job 2's progress is read)
 # Submissions of job 1's scene: accepted (202), served from the stored run, never simulated.
 export GRANLAB_LOAD_SUBMIT="{\"kind\":\"run\",\"scene\":$(scene 2.0 1)}"
 
@@ -44,14 +27,14 @@ poll_loop() {  # long polls on job 2's events, 2 s each, until killed; counts no
     echo "$n $bad" >"$dir/poll.$1"
   done
 }
-for i in 1 2 3 4 5 6 7 8; do poll_loop $i & pollers+=($!); done
+for i in 1 2 3 4 5 6 7 8; do poll_loop $i & bench_pollers+=($!); done
 
 warm=$((seconds / 6 > 1 ? seconds / 6 : 1))
 (sleep "$warm"; rss_kb >"$dir/rss_warm") &
 wrk -t2 -c"$conns" -d"${seconds}s" --latency -s "$top/bench/http_load_mix.lua" "$url" >"$dir/wrk.out"
 rss_end=$(rss_kb)
-kill "${pollers[@]}" 2>/dev/null || true
-wait "${pollers[@]}" 2>/dev/null || true
+kill "${bench_pollers[@]}" 2>/dev/null || true
+wait "${bench_pollers[@]}" 2>/dev/null || true
 polls=$(cat "$dir"/poll.* | awk '{n+=$1; b+=$2} END {print n+0, b+0}')
 read -r poll_n poll_bad <<<"$polls"
 rss_warm=$(cat "$dir/rss_warm")

@@ -11,26 +11,9 @@ import time
 import pytest
 
 from daemon_process import Daemon, small_scene
+from raw_http import read_response
 
 LIMIT = 8
-
-
-def raw_response(s):
-    data = b""
-    while b"\r\n\r\n" not in data:
-        chunk = s.recv(4096)
-        if not chunk:
-            return None, {}, data
-        data += chunk
-    head, body = data.split(b"\r\n\r\n", 1)
-    lines = head.decode().split("\r\n")
-    headers = {k.strip().lower(): v.strip() for k, v in (h.split(":", 1) for h in lines[1:])}
-    while len(body) < int(headers.get("content-length", 0)):
-        chunk = s.recv(4096)
-        if not chunk:
-            break
-        body += chunk
-    return int(lines[0].split()[1]), headers, body
 
 
 def health_seconds(d):
@@ -56,7 +39,7 @@ class TestConnections:
             with socket.create_connection(("127.0.0.1", daemon.port), timeout=5) as s:
                 s.sendall(b"GET /v1/jobs HTTP/1.1\r\nHost: x\r\n\r\n")
                 t0 = time.time()
-                status, headers, body = raw_response(s)
+                status, headers, body = read_response(s)
                 assert time.time() - t0 < 2.5
             assert status == 429, (status, body)
             assert headers.get("retry-after") == "1"
@@ -83,7 +66,7 @@ class TestConnections:
                         return
                     s.send(bytes([b]))
                     time.sleep(0.05)
-                assert raw_response(s)[0] == 200
+                assert read_response(s)[0] == 200
 
         parked = socket.create_connection(("127.0.0.1", daemon.port), timeout=10)
         parked.sendall(f"GET /v1/jobs/{job['id']}/events?after=1000&wait=30 HTTP/1.1\r\nHost: x\r\n\r\n".encode())

@@ -19,6 +19,7 @@ import pytest
 
 from daemon_process import Daemon, small_scene
 from openapi_schema import OpenApi, check_response
+from raw_http import read_response
 
 
 def submit(d, body):
@@ -182,29 +183,12 @@ def test_invalid_sweep_422_names_the_field(daemon):
     assert p["errors"][0]["path"] == "frequencies[1]", p
 
 
-def read_raw_response(s):
-    """status, headers, body of one HTTP/1.1 response read off a socket."""
-    data = b""
-    while b"\r\n\r\n" not in data:
-        chunk = s.recv(4096)
-        assert chunk, f"connection closed before the headers: {data!r}"
-        data += chunk
-    head, body = data.split(b"\r\n\r\n", 1)
-    lines = head.decode().split("\r\n")
-    headers = {k.strip().lower(): v.strip() for k, v in (h.split(":", 1) for h in lines[1:])}
-    while len(body) < int(headers.get("content-length", 0)):
-        chunk = s.recv(4096)
-        assert chunk, "connection closed inside the body"
-        body += chunk
-    return int(lines[0].split()[1]), headers, body
-
-
 def test_oversized_body_refused_from_its_content_length(daemon):
     # A body over the limit is refused from its Content-Length, before it is read.
     with socket.create_connection(("127.0.0.1", daemon.port), timeout=10) as s:
         s.sendall(b"POST /v1/jobs HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
                   b"Content-Length: 2097152\r\n\r\n{")
-        status, headers, body = read_raw_response(s)
+        status, headers, body = read_response(s)
     assert status == 413
     ctype = headers.get("content-type", "")
     check_response("POST", "/v1/jobs", status, ctype, json.loads(body) if "json" in ctype else body.decode())
