@@ -39,6 +39,7 @@ add_library(granlabd_core STATIC
   daemon/jobs/settle_once.cpp
   daemon/jobs/storage_watch.cpp
   daemon/jobs/job_service.cpp
+  daemon/jobs/job_service_run.cpp
   daemon/http/request_target.cpp
   daemon/http/problem_response.cpp
   daemon/http/api_handler.cpp
