@@ -83,5 +83,34 @@ TEST(JobService, ASweepsFailedPointIsListedAsMissingWithItsError) {
   EXPECT_EQ(r["amplitudes"][0]["points"], 1);
 }
 
+// A job whose runs are all stored ends inside its submission, even with every worker busy:
+// it neither waits behind the engines nor keeps its parsed request in memory meanwhile.
+TEST(JobService, AJobOfStoredRunsEndsAtSubmissionWhileWorkersAreBusy) {
+  test::TempDatabase tmp;
+  Database db{tmp.path()};
+  JobStore jobs{db};
+  SeriesStore series{db};
+  JobService service{jobs, series, 1};
+  service.start();
+  const json run = {{"kind", "run"}, {"scene", test::small_scene()}};
+  const JobRecord first = service.submit(run);
+  ASSERT_TRUE(test::eventually([&] { return is_terminal(jobs.job(first.id)->state); }, 120));
+  ASSERT_EQ(jobs.job(first.id)->state, JobState::succeeded);
+
+  json long_scene = test::small_scene(2.5);
+  long_scene["run"]["measured_cycles"] = 1000;  // hours: cancelled below
+  const JobRecord busy = service.submit({{"kind", "run"}, {"scene", long_scene}});
+  ASSERT_TRUE(test::eventually([&] { return service.counters().busy_workers == 1; }));
+
+  const JobRecord again = service.submit(run);
+  EXPECT_EQ(again.state, JobState::succeeded);
+  const auto runs = jobs.runs(again.id);
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].cached_from, jobs.runs(first.id)[0].id);
+  EXPECT_EQ(jobs.job(busy.id)->state, JobState::running);
+  EXPECT_EQ(service.counters().queued_runs, 0u);
+  service.cancel(busy.id);
+}
+
 }  // namespace
 }  // namespace granlab::daemon

@@ -97,7 +97,13 @@ JobRecord JobService::submit(const nlohmann::json& body) {
     parsed_.emplace(job.id, ParsedJob{req, std::move(scene)});
   }
   spdlog::info("job={} accepted: {} with {} runs", job.id, to_string(job.kind), runs.size());
-  queue_runs(startable(jobs_.runs(job.id)));
+  // Runs already stored are served here, not queued behind busy workers: a job of stored
+  // runs ends before its submission is answered, and holds no memory while engines compute.
+  std::vector<RunRecord> to_simulate;
+  for (const RunRecord& r : startable(jobs_.runs(job.id)))
+    if (!reuse_stored(r)) to_simulate.push_back(r);
+  queue_runs(to_simulate);
+  if (const auto now = jobs_.job(job.id)) job = *now;
   return job;
 }
 
