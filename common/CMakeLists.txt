@@ -81,8 +81,15 @@ target_link_libraries(granlab_analysis PUBLIC granlab_engine Eigen3::Eigen PRIVA
 
 # The engine's loops are the product: full optimisation whatever the build type (the other
 # layers too, as before the split, so their floating-point results do not depend on it).
+# Under the sanitizers (deploy/test.sh's second pass) scene and analysis, which hold no hot
+# loop, build at -O1: 40 % less compile time under ASan (line_fit.cpp 36 s -> 22 s), and with
+# -ffp-contract=off the optimisation level changes no floating-point result.
 foreach(layer scene engine analysis)
-  target_compile_options(granlab_${layer} PRIVATE -O3 -fopenmp-simd)
+  if(GRANLAB_SANITIZE AND NOT layer STREQUAL "engine")
+    target_compile_options(granlab_${layer} PRIVATE -O1)
+  else()
+    target_compile_options(granlab_${layer} PRIVATE -O3 -fopenmp-simd)
+  endif()
 endforeach()
 # The engine never reads errno: without it a square root is one instruction, not a test of the
 # argument and a call kept for errno on every contact. The same correctly rounded results.

@@ -29,7 +29,7 @@ san=$build-sanitize
 # The C++ suites only (unit, hard cases, daemon without sockets, fuzz corpus): the process-level
 # Python tests ran above, and building the client and the daemon twice would push CI past 30 min.
 # -O1 with line tables: a 10.5 min build on 2 cores instead of ~12.5 min at -O2 -g, line numbers
-# still in reports; granlab_scene, _engine and _analysis stay at -O3 whatever the build type.
+# still in reports; the engine stays at -O3 whatever the build type, scene and analysis at -O1.
 cmake -S "$top" -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
   -DGRANLAB_SANITIZE=ON -DGRANLAB_BUILD_BENCH=OFF
 cmake --build "$san" --parallel "$(nproc)" \

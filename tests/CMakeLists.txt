@@ -97,11 +97,9 @@ add_test(NAME layering
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py
           ${CMAKE_CXX_COMPILER} ${CMAKE_BINARY_DIR}/common/layer_include)
 
-# Under the sanitizers (deploy/test.sh's second pass) the suites' own code compiles at -O0:
-# instrumented test TUs build in half the time (api_handler_test.cpp: 33 s at -O1, 17 s at
-# -O0), and the code under test keeps its flags (the engine at -O3).
-if(GRANLAB_SANITIZE)
-  foreach(suite granlab_tests granlab_hard_case_tests granlabd_tests)
-    target_compile_options(${suite} PRIVATE -O0)
-  endforeach()
-endif()
+# The suites' own code compiles at -O0: the code under test keeps its flags (the engine at
+# -O3), and a test TU builds in 2/3 of the time (api_handler_test.cpp: 15.8 s at -O2 -g1,
+# 10.0 s at -O0 -g1; 33 s at -O1 and 17 s at -O0 under the sanitizers).
+foreach(suite granlab_tests granlab_hard_case_tests granlabd_tests)
+  target_compile_options(${suite} PRIVATE -O0)
+endforeach()

@@ -1,6 +1,6 @@
 """bench/accuracy_study.py --only: one setting re-measured into a stored study, the other rows
 kept as they were, on the study's 60-grain smoke layer (a real daemon, 6 short runs).
-One check per test function (ctest: accuracy_study_only.<check>):
+One ctest entry per test function or class (ctest: accuracy_study_only.<check>):
     python3 -m pytest -c tests/pytest.ini tests/cli/accuracy_study_only_test.py --build-dir BUILD"""
 import copy
 import json
@@ -43,32 +43,33 @@ def remeasured(build_dir, tmp_path_factory):
         return json.load(f)
 
 
-def test_the_chosen_row_is_measured_again(remeasured):
-    rows = [r for r in remeasured["rows"] if (r["knob"], r["value"]) == ("k_n (N/m)", "1e3")]
-    assert len(rows) == 1, remeasured["rows"]
-    row = rows[0]
-    assert "mark" not in row, row  # the stored row is gone, not merged into
-    # Three grid points are plumbing, not physics: f_c, or the analysis's reason why not.
-    assert row["points"] == 3, row
-    assert (row["fc"] is not None and row["fc"] > 0) or row.get("why"), row
-    assert row["cost"]["runs"] == 6 and row["cost"]["cpu_seconds"] > 0, row["cost"]
-    assert row["measured"] and row["job"], row
+class TestRemeasured:
+    """One ctest entry: the chosen row is measured once for the three checks."""
 
+    def test_the_chosen_row_is_measured_again(self, remeasured):
+        rows = [r for r in remeasured["rows"] if (r["knob"], r["value"]) == ("k_n (N/m)", "1e3")]
+        assert len(rows) == 1, remeasured["rows"]
+        row = rows[0]
+        assert "mark" not in row, row  # the stored row is gone, not merged into
+        # Three grid points are plumbing, not physics: f_c, or the analysis's reason why not.
+        assert row["points"] == 3, row
+        assert (row["fc"] is not None and row["fc"] > 0) or row.get("why"), row
+        assert row["cost"]["runs"] == 6 and row["cost"]["cpu_seconds"] > 0, row["cost"]
+        assert row["measured"] and row["job"], row
 
-def test_the_other_rows_are_kept_in_their_order(remeasured):
-    assert [(r["knob"], r["value"]) for r in remeasured["rows"]] == \
-        [(r["knob"], r["value"]) for r in STORED["rows"]]
-    kept = [r for r in remeasured["rows"] if r.get("mark") == "kept"]
-    assert kept == [r for r in STORED["rows"] if r["mark"] == "kept"], kept
-    rest = copy.deepcopy(remeasured)
-    del rest["rows"], rest["remeasured"]
-    assert rest == {k: v for k, v in STORED.items() if k != "rows"}, rest
+    def test_the_other_rows_are_kept_in_their_order(self, remeasured):
+        assert [(r["knob"], r["value"]) for r in remeasured["rows"]] == \
+            [(r["knob"], r["value"]) for r in STORED["rows"]]
+        kept = [r for r in remeasured["rows"] if r.get("mark") == "kept"]
+        assert kept == [r for r in STORED["rows"] if r["mark"] == "kept"], kept
+        rest = copy.deepcopy(remeasured)
+        del rest["rows"], rest["remeasured"]
+        assert rest == {k: v for k, v in STORED.items() if k != "rows"}, rest
 
-
-def test_the_study_says_what_was_measured_again(remeasured):
-    (m,) = remeasured["remeasured"]
-    assert (m["knob"], m["value"]) == ("k_n (N/m)", "1e3"), m
-    assert m["cpu_seconds"] > 0 and m["date"], m
+    def test_the_study_says_what_was_measured_again(self, remeasured):
+        (m,) = remeasured["remeasured"]
+        assert (m["knob"], m["value"]) == ("k_n (N/m)", "1e3"), m
+        assert m["cpu_seconds"] > 0 and m["date"], m
 
 
 def test_an_unknown_setting_is_refused_before_anything_runs(build_dir, tmp_path):

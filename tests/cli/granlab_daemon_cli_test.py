@@ -1,6 +1,6 @@
 """granlab's daemon commands against a real granlabd: every command, --json output parsed and
 checked, exit codes, unit parsing (and a bad unit), non-terminal output, a stopped daemon.
-One check per test function (ctest: granlab_daemon_cli.<check>):
+One ctest entry per test function or class (ctest: granlab_daemon_cli.<check>):
     python3 -m pytest -c tests/pytest.ini tests/cli/granlab_daemon_cli_test.py --build-dir BUILD"""
 import json
 import os
@@ -66,12 +66,35 @@ def sweep(granlab, server):
     return {"out": out, "id": int(out.strip()), "wait_rc": wait_rc}
 
 
-def test_submit_wait_json_succeeds(waited_run):
-    assert waited_run["rc"] == 0 and waited_run["job"]["state"] == "succeeded", waited_run
+class TestWaitedRun:
+    """One ctest entry: the run is submitted and waited for once for these checks."""
 
+    def test_submit_wait_json_succeeds(self, waited_run):
+        assert waited_run["rc"] == 0 and waited_run["job"]["state"] == "succeeded", waited_run
 
-def test_progress_on_stderr_without_carriage_returns(waited_run):
-    assert "job " in waited_run["err"] and "\r" not in waited_run["err"], waited_run["err"]
+    def test_progress_on_stderr_without_carriage_returns(self, waited_run):
+        assert "job " in waited_run["err"] and "\r" not in waited_run["err"], waited_run["err"]
+
+    def test_series_csv(self, granlab, server, run_id):
+        rc, out, _ = granlab("series", str(run_id), "--quantity", "e_kin,t_gran", "--every", "10", *server)
+        lines = out.strip().splitlines()
+        assert rc == 0 and lines[0] == "step,e_kin,t_gran" and len(lines) > 5, (rc, lines[:3], len(lines))
+
+    def test_series_json(self, granlab, server, run_id):
+        rc, out, _ = granlab("series", str(run_id), "--format", "json", *server)
+        assert rc == 0 and json.loads(out)["count"] > 50, rc
+
+    def test_jobs_table(self, granlab, server, waited_run):
+        rc, out, _ = granlab("jobs", *server)
+        assert rc == 0 and out.splitlines()[0].split()[:3] == ["ID", "KIND", "STATE"], (rc, out)
+
+    def test_show_json(self, granlab, server, waited_run):
+        rc, out, _ = granlab("show", str(waited_run["job"]["id"]), "--json", *server)
+        assert rc == 0 and json.loads(out)["id"] == waited_run["job"]["id"], (rc, out)
+
+    def test_show_text_gives_steps_in_figures_with_share_and_eta(self, granlab, server, waited_run):
+        rc, out, _ = granlab("show", str(waited_run["job"]["id"]), *server)
+        assert rc == 0 and re.search(r"steps [0-9.e+]+ of [0-9.e+]+ \([0-9.]+ %\), ETA \S+", out), out
 
 
 class TestSweep:
@@ -115,32 +138,6 @@ class TestSweep:
         assert rc == 0 and waited_run["job"]["id"] in ids and sweep["id"] in ids, (rc, ids)
 
 
-def test_series_csv(granlab, server, run_id):
-    rc, out, _ = granlab("series", str(run_id), "--quantity", "e_kin,t_gran", "--every", "10", *server)
-    lines = out.strip().splitlines()
-    assert rc == 0 and lines[0] == "step,e_kin,t_gran" and len(lines) > 5, (rc, lines[:3], len(lines))
-
-
-def test_series_json(granlab, server, run_id):
-    rc, out, _ = granlab("series", str(run_id), "--format", "json", *server)
-    assert rc == 0 and json.loads(out)["count"] > 50, rc
-
-
-def test_jobs_table(granlab, server, waited_run):
-    rc, out, _ = granlab("jobs", *server)
-    assert rc == 0 and out.splitlines()[0].split()[:3] == ["ID", "KIND", "STATE"], (rc, out)
-
-
-def test_show_json(granlab, server, waited_run):
-    rc, out, _ = granlab("show", str(waited_run["job"]["id"]), "--json", *server)
-    assert rc == 0 and json.loads(out)["id"] == waited_run["job"]["id"], (rc, out)
-
-
-def test_show_text_gives_steps_in_figures_with_share_and_eta(granlab, server, waited_run):
-    rc, out, _ = granlab("show", str(waited_run["job"]["id"]), *server)
-    assert rc == 0 and re.search(r"steps [0-9.e+]+ of [0-9.e+]+ \([0-9.]+ %\), ETA \S+", out), out
-
-
 @pytest.fixture(scope="module")
 def long_job(granlab, server, workdir):
     """A long run: waited for 1 s, cancelled, watched, cancelled again."""
@@ -182,27 +179,29 @@ def fc_job(granlab, server):
                    "--max-runs", "12", "--wait", "--json", *server)
 
 
-def test_fc_wait_json_carries_units_and_tolerance(fc_job):
-    rc, out, err = fc_job
-    assert out, f"fc --wait --json printed nothing (exit {rc}): {err}"
-    job = json.loads(out)
-    assert job["kind"] == "fc_search", job["kind"]
-    assert job["request"]["amplitude"] == 0.03 and job["request"]["tolerance"] == 0.1, job["request"]
-    assert rc == (0 if job["state"] == "succeeded" else 5), f"{job['state']}, exit {rc}"
+class TestFcJob:
+    """One ctest entry: the f_c search runs once for both checks."""
 
+    def test_fc_wait_json_carries_units_and_tolerance(self, fc_job):
+        rc, out, err = fc_job
+        assert out, f"fc --wait --json printed nothing (exit {rc}): {err}"
+        job = json.loads(out)
+        assert job["kind"] == "fc_search", job["kind"]
+        assert job["request"]["amplitude"] == 0.03 and job["request"]["tolerance"] == 0.1, job["request"]
+        assert rc == (0 if job["state"] == "succeeded" else 5), f"{job['state']}, exit {rc}"
 
-def test_fc_result_names_the_points_of_its_line(granlab, server, fc_job):
-    job = json.loads(fc_job[1])
-    rc, out, _ = granlab("result", str(job["id"]), "--json", *server)
-    a = json.loads(out)["amplitudes"][0]
-    rc, text, _ = granlab("result", str(job["id"]), *server)
-    assert rc == 0, rc
-    if a["fc"] is None:  # the small layer's search may end undetermined: its reason is shown
-        assert "f_c: " + a["analysis"]["fc"]["reason"] in text, text
-    else:
-        w = a["analysis"]["fc"]["window"]
-        assert w["rule"] == "join" and w["points"] >= 3, w
-        assert f"f_c's line: {w['points']} T_gran points" in text, text
+    def test_fc_result_names_the_points_of_its_line(self, granlab, server, fc_job):
+        job = json.loads(fc_job[1])
+        rc, out, _ = granlab("result", str(job["id"]), "--json", *server)
+        a = json.loads(out)["amplitudes"][0]
+        rc, text, _ = granlab("result", str(job["id"]), *server)
+        assert rc == 0, rc
+        if a["fc"] is None:  # the small layer's search may end undetermined: its reason is shown
+            assert "f_c: " + a["analysis"]["fc"]["reason"] in text, text
+        else:
+            w = a["analysis"]["fc"]["window"]
+            assert w["rule"] == "join" and w["points"] >= 3, w
+            assert f"f_c's line: {w['points']} T_gran points" in text, text
 
 
 def test_bad_unit_names_the_option_value_and_units(granlab, server):

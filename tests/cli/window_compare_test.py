@@ -1,7 +1,7 @@
 """bench/window_compare.py on the 60-grain smoke layer: both damping models at six frequencies
 with granlab-sim, f_c of each over its own window and over the other's, and a rerun that
 simulates nothing (12 short runs).
-One check per test function (ctest: window_compare.<check>):
+One ctest entry (window_compare.TestWindowCompare):
     python3 -m pytest -c tests/pytest.ini tests/cli/window_compare_test.py --build-dir BUILD"""
 import os
 import re
@@ -27,20 +27,21 @@ def runs(build_dir, tmp_path_factory):
     return run_tool(build_dir, cache), run_tool(build_dir, cache)
 
 
-def test_table_gives_both_fc_over_their_own_windows(runs):
-    first = runs[0]
-    assert first.returncode == 0, first.stderr
-    row = next(l for l in first.stdout.splitlines() if l.startswith("| each its own"))
-    assert len(re.findall(FC, row)) == 2 and "Hz, " in row, row
+class TestWindowCompare:
+    """One ctest entry: the 12 runs are simulated once for all three checks."""
 
+    def test_table_gives_both_fc_over_their_own_windows(self, runs):
+        first = runs[0]
+        assert first.returncode == 0, first.stderr
+        row = next(l for l in first.stdout.splitlines() if l.startswith("| each its own"))
+        assert len(re.findall(FC, row)) == 2 and "Hz, " in row, row
 
-def test_each_models_window_is_applied_to_the_other(runs):
-    rows = [l for l in runs[0].stdout.splitlines() if "'s window |" in l]
-    assert len(rows) == 2 and all(len(re.findall(FC, r)) == 2 for r in rows), runs[0].stdout
+    def test_each_models_window_is_applied_to_the_other(self, runs):
+        rows = [l for l in runs[0].stdout.splitlines() if "'s window |" in l]
+        assert len(rows) == 2 and all(len(re.findall(FC, r)) == 2 for r in rows), runs[0].stdout
 
-
-def test_rerun_simulates_nothing_and_prints_the_same_table(runs):
-    first, second = runs
-    assert second.returncode == 0, second.stderr
-    assert "s CPU" not in second.stderr, second.stderr  # one line per simulated run
-    assert second.stdout == first.stdout
+    def test_rerun_simulates_nothing_and_prints_the_same_table(self, runs):
+        first, second = runs
+        assert second.returncode == 0, second.stderr
+        assert "s CPU" not in second.stderr, second.stderr  # one line per simulated run
+        assert second.stdout == first.stdout
