@@ -132,3 +132,41 @@ class TestDiskFull:
     def test_new_work_is_taken_again_and_the_database_is_intact(self, story):
         assert story["accepted_after"] == 202
         assert story["integrity"] == "ok"
+
+
+@pytest.fixture(scope="class")
+def read_only_start(build_dir, disk, tmp_path_factory):
+    """A database with one ended job on a file system remounted read-only, then read-write."""
+    d = Daemon(build_dir, workdir=str(disk), workers=1).start()
+    try:
+        status, job, _ = d.request("POST", "/v1/jobs", {"kind": "run", "scene": small_scene()})
+        assert d.wait_job(job["id"])["state"] == "succeeded"
+        d.stop()
+    finally:
+        d.kill()
+        d.log.close()  # no file open for writing, or the remount is refused as busy
+    subprocess.run(["mount", "-o", "remount,ro", str(disk)], check=True)
+    try:
+        elsewhere = tmp_path_factory.mktemp("ro-start")
+        p = subprocess.run([d.binary, "--port", "0", "--port-file", str(elsewhere / "port"),
+                            "--database", d.database, "--workers", "1"],
+                           capture_output=True, text=True, timeout=30)
+    finally:
+        subprocess.run(["mount", "-o", "remount,rw", str(disk)], check=True)
+    again = Daemon(build_dir, workdir=str(disk), workers=1).start()
+    try:
+        kept = again.get(f"/v1/jobs/{job['id']}")
+    finally:
+        again.kill()
+    return {"refused": p, "kept": kept}
+
+
+class TestReadOnlyAtStart:
+    def test_it_refuses_to_start_naming_the_database_and_the_file_systems_reason(self, read_only_start):
+        p = read_only_start["refused"]
+        assert p.returncode != 0, p
+        assert "cannot open database" in p.stderr and "Read-only file system" in p.stderr, p.stderr
+        assert "remount it read-write" in p.stderr, p.stderr
+
+    def test_nothing_stored_is_lost_and_it_starts_once_writable(self, read_only_start):
+        assert read_only_start["kept"]["state"] == "succeeded", read_only_start["kept"]

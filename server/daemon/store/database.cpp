@@ -1,6 +1,10 @@
 #include "store/database.hpp"
 
 #include <sys/statvfs.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <spdlog/spdlog.h>
 
@@ -100,9 +104,21 @@ Database::Database(std::string path) : path_(std::move(path)) {
     if (!dir.empty()) std::filesystem::create_directories(dir);
     writer_ = std::make_unique<Connection>(path_, true);
   } catch (const std::exception& e) {
-    throw std::runtime_error("cannot open database " + path_ + ": " + e.what());
+    throw std::runtime_error("cannot open database " + path_ + ": " + e.what() +
+                             unwritable_reason(path_));
   }
   migrate(writer_->db(), path_);
+}
+
+std::string unwritable_reason(const std::string& path) {
+  // SQLite says only "unable to open database file"; the file system says why.
+  std::filesystem::path p(path);
+  if (!std::filesystem::exists(p)) p = p.parent_path().empty() ? "." : p.parent_path();
+  if (::access(p.c_str(), W_OK) == 0) return "";
+  const int err = errno;
+  std::string out = " (" + p.string() + ": " + std::strerror(err);
+  if (err == EROFS) out += "; remount it read-write or give --database a writable path";
+  return out + ")";
 }
 
 namespace {

@@ -44,6 +44,10 @@ class Connection {
   std::unordered_map<std::string, std::unique_ptr<sqlite3_stmt, Finalize>> raw_statements_;
 };
 
+// Why the database file (or, before it exists, its directory) cannot be written, as
+// " (path: reason; what to do)"; "" when it can.
+std::string unwritable_reason(const std::string& path);
+
 // Test hook: called at named points inside write transactions; a test makes it throw to
 // check that a failed transaction leaves nothing half-written.
 using FaultHook = std::function<void(const char* point)>;
