@@ -8,6 +8,7 @@
 
 #include "analysis/critical_frequency.hpp"
 #include "jobs/fc_search_plan.hpp"
+#include "jobs/job_analysis.hpp"
 #include "scene/scene_json.hpp"
 
 namespace granlab::daemon {
@@ -120,6 +121,34 @@ TEST(FcSearchPlan, FirstBatchAloneDeterminesFc) {
       EXPECT_NEAR(cf.fc.value, layer.fc, 3 * cf.sigma_total);
       EXPECT_LT(cf.sigma_total / cf.fc.value, 0.02);  // the standard preset's tolerance
     }
+  }
+}
+
+// Where the bracket stands below onset changes no answer: it never joins the line, so f_c,
+// its σ and the exponent points planned from them are the same to the bit with the bracket
+// at 0.6 f0 (now) or 0.8 f0 (before).
+TEST(FcSearchPlan, TheBracketsFrequencyChangesNeitherFcNorTheNextStep) {
+  const double f0 = f0_at(0.03);
+  for (double r : {quick_ratio_low(), quick_ratio_high()}) {
+    const Layer layer{r * f0};
+    auto now = runs_of(layer, initial_frequencies(f0));
+    auto before = now;
+    ASSERT_DOUBLE_EQ(now.front().frequency, 0.6 * f0);
+    before.front().frequency = 0.8 * f0;
+    before.front().t_gran.value = layer.at(0.8 * f0);
+    before.front().e_kin.value = 10 * layer.at(0.8 * f0);
+    const AmplitudeAnalysis a = analyze_amplitude(now, 0.03), b = analyze_amplitude(before, 0.03);
+    ASSERT_TRUE(a.fc.determinable) << a.fc.reason;
+    EXPECT_EQ(a.fc.fc.value, b.fc.fc.value);
+    EXPECT_EQ(a.fc.sigma_total, b.fc.sigma_total);
+    for (const auto& [x, y] : {std::pair{&a.e_kin, &b.e_kin}, std::pair{&a.t_gran, &b.t_gran}}) {
+      ASSERT_EQ(x->has_value(), y->has_value());
+      if (*x && (*x)->determinable) EXPECT_EQ((*x)->exponent.value, (*y)->exponent.value);
+    }
+    const FcSearchStep sa = next_fc_search_step(search_request(0.02), now, 2);
+    const FcSearchStep sb = next_fc_search_step(search_request(0.02), before, 2);
+    EXPECT_EQ(sa.frequencies, sb.frequencies);
+    EXPECT_EQ(sa.message, sb.message);
   }
 }
 
