@@ -77,9 +77,14 @@ JobRequest search_request(double tolerance) {
 TEST(FcSearchPlan, FirstBatchHasOnePointBelowTheEstimateAt3cm) {
   const double f0 = f0_at(0.03);
   EXPECT_NEAR(f0, 1.300, 0.001);  // docs/model.md#motion-threshold
-  const auto f = initial_frequencies(f0);
-  EXPECT_EQ(f.size() % 2, 0u);  // whole batches for 2 (and 4, 8) workers
-  EXPECT_EQ(std::count_if(f.begin(), f.end(), [&](double x) { return x < f0; }), 1);
+  for (bool solid_runs_stop : {true, false}) {
+    const auto f = initial_frequencies(f0, solid_runs_stop);
+    EXPECT_EQ(f.size() % 2, 0u);  // whole batches for 2 (and 4, 8) workers
+    EXPECT_EQ(std::count_if(f.begin(), f.end(), [&](double x) { return x < f0; }), 1);
+    // Where the bracket costs least: cold soonest when solid runs stop, else the highest
+    // frequency still solid (every run goes to its end, its steps as 1/f).
+    EXPECT_DOUBLE_EQ(f.front(), (solid_runs_stop ? 0.6 : 0.8) * f0);
+  }
 }
 
 // At every amplitude of the paper, for every f_c the quick preset measured: exactly one point

@@ -44,17 +44,22 @@ double force_balance_frequency(const Scene& s, double amplitude) {
   return std::sqrt(s.gravity.g * tan_theta / amplitude) / (2 * kPi);
 }
 
-std::vector<double> initial_frequencies(double f0) {
+std::vector<double> initial_frequencies(double f0, bool solid_runs_stop) {
   // The line's estimator needs one point that does not join it; every point below onset costs
-  // the most (a run's steps go as 1/f, and a dense layer steps slowest), so there is one, at
-  // 0.6 f0, where the layer is solid and run.stop_when_solid ends it after 1.25 periods, the
-  // second window (the first holds the drive's start). Solid at 0.8 f0 too, but it cooled
-  // later: at 3 cm, standard preset, cold after the windows from 0.5 (k_n = 1e5), 1.5 and 2.0
-  // (k_n = 1e6, Verlet) and 3.25 periods (Gear), against 0.25 at 0.6 f0 in each, and at
-  // k_n = 1e4 from 1.0 against 0.25. At k_n = 1e6 that is 3.78e7 drive steps against 5.64e7
-  // (Verlet) and 6.04e7 against 1.53e8 (Gear). Where it stands changes no f_c: a point below
-  // the line's onset never joins it (docs/PERFORMANCE.md, "The bracket").
-  std::vector<double> f{0.6 * f0};
+  // the most (a run's steps go as 1/f, and a dense layer steps slowest), so there is one.
+  // Where it stands changes no f_c: a point below the line's onset never joins it
+  // (docs/PERFORMANCE.md, "The bracket at 0.6 f0"). Its cost decides:
+  // - Solid runs stopped (run.stop_when_solid): at 0.6 f0, where the layer goes cold in the
+  //   second window of one period (the first holds the drive's start), 1.25 periods. At
+  //   0.8 f0 it cooled later: at 3 cm, standard preset, after the windows from 0.5 (k_n = 1e5),
+  //   1.5 and 2.0 (k_n = 1e6, Verlet) and 3.25 periods (Gear), against 0.25 at 0.6 f0 in each,
+  //   and at k_n = 1e4 from 1.0. At k_n = 1e6: 3.78e7 drive steps against 5.64e7 (Verlet),
+  //   6.04e7 against 1.53e8 (Gear).
+  // - Every run to its end (the paper preset): as high as the layer is still solid, 0.8 f0,
+  //   since a run's steps go as 1/f. Just below f0 it would not be: the bottom layer is locked
+  //   (the largest grains, d = 0.60 mm, can leave their shallower pockets from 0.97 f0) but
+  //   the top layer creeps over it; at 3 cm, k_n = 1e4, 0.9 f0 crept (T_gran 1.8e-12 J).
+  std::vector<double> f{(solid_runs_stop ? 0.6 : 0.8) * f0};
   // Seven points spread evenly over the rising branch, where T_gran is a line: from 1.4 f0
   // (ε ≥ 0.24) to 2.0 f0 (ε ≤ 0.88). The quick preset's 23 runs at 3 cm (0.8-4.5 f0) put the
   // line's lowest point at 1.39 f0: below it the rounded onset lifts T_gran above the line

@@ -79,7 +79,7 @@ JobRecord JobService::submit(const nlohmann::json& body) {
       break;
     case JobKind::fc_search: {
       const double f0 = force_balance_frequency(scene, req.amplitude);
-      for (double f : initial_frequencies(f0))
+      for (double f : initial_frequencies(f0, scene.run.stop_when_solid))
         runs.push_back(plan_run(req, req.amplitude, f, RunPurpose::search, limits_));
       break;
     }
