@@ -55,10 +55,11 @@ std::vector<double> initial_frequencies(double f0, bool solid_runs_stop) {
   //   1.5 and 2.0 (k_n = 1e6, Verlet) and 3.25 periods (Gear), against 0.25 at 0.6 f0 in each,
   //   and at k_n = 1e4 from 1.0. At k_n = 1e6: 3.78e7 drive steps against 5.64e7 (Verlet),
   //   6.04e7 against 1.53e8 (Gear).
-  // - Every run to its end (the paper preset): as high as the layer is still solid, 0.8 f0,
-  //   since a run's steps go as 1/f. Just below f0 it would not be: the bottom layer is locked
-  //   (the largest grains, d = 0.60 mm, can leave their shallower pockets from 0.97 f0) but
-  //   the top layer creeps over it; at 3 cm, k_n = 1e4, 0.9 f0 crept (T_gran 1.8e-12 J).
+  // - Every run to its end (the paper preset, or runs too short to stop early): as high as
+  //   the layer is still solid, 0.8 f0, since a run's steps go as 1/f. Just below f0 it would not
+  //   be: the bottom layer is locked (the largest grains, d = 0.60 mm, can leave their shallower
+  //   pockets from 0.97 f0) but the top layer creeps over it; at 3 cm, k_n = 1e4, 0.9 f0 crept
+  //   (T_gran 1.8e-12 J).
   std::vector<double> f{(solid_runs_stop ? 0.6 : 0.8) * f0};
   // Seven points spread evenly over the rising branch, where T_gran is a line: from 1.4 f0
   // (ε ≥ 0.24) to 2.0 f0 (ε ≤ 0.88). The quick preset's 23 runs at 3 cm (0.8-4.5 f0) put the

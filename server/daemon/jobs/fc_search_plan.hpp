@@ -20,8 +20,8 @@ double force_balance_frequency(const Scene& scene, double amplitude);
 
 // The first frequencies: one point below the estimate, where the layer cannot flow, to
 // bracket f_c, and the rest spread over the rising branch above it, for the line.
-// `solid_runs_stop`: the scene's run.stop_when_solid, which decides where the bracket is
-// cheapest.
+// `solid_runs_stop`: whether the bracket's run can stop early as solid (run.stop_when_solid,
+// with cycles to spare), which decides where it is cheapest.
 std::vector<double> initial_frequencies(double f_estimate, bool solid_runs_stop = true);
 
 struct FcSearchStep {

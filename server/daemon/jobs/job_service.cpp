@@ -79,7 +79,12 @@ JobRecord JobService::submit(const nlohmann::json& body) {
       break;
     case JobKind::fc_search: {
       const double f0 = force_balance_frequency(scene, req.amplitude);
-      for (double f : initial_frequencies(f0, scene.run.stop_when_solid))
+      // At 0.6 f0 a solid run stops after 1.25 periods: only a run of 3 cycles or more
+      // stops early enough there to pay for its longer period.
+      const RunSpec& run = scene.run;
+      const bool stops_early =
+          run.stop_when_solid && run.transient_cycles + run.measured_cycles >= 3;
+      for (double f : initial_frequencies(f0, stops_early))
         runs.push_back(plan_run(req, req.amplitude, f, RunPurpose::search, limits_));
       break;
     }
@@ -99,11 +104,25 @@ JobRecord JobService::submit(const nlohmann::json& body) {
   spdlog::info("job={} accepted: {} with {} runs", job.id, to_string(job.kind), runs.size());
   // Runs already stored are served here, not queued behind busy workers: a job of stored
   // runs ends before its submission is answered, and holds no memory while engines compute.
+  // If the store fails meanwhile (disk full), the rest go to the workers, which wait for it.
+  const std::vector<RunRecord> first = startable(jobs_.runs(job.id));
   std::vector<RunRecord> to_simulate;
-  for (const RunRecord& r : startable(jobs_.runs(job.id)))
-    if (!reuse_stored(r)) to_simulate.push_back(r);
+  for (std::size_t k = 0; k < first.size(); ++k) {
+    try {
+      if (!reuse_stored(first[k])) to_simulate.push_back(first[k]);
+    } catch (const std::exception& e) {
+      spdlog::warn("job={}: stored results not served at submission ({}); queued", job.id,
+                   e.what());
+      to_simulate.insert(to_simulate.end(), first.begin() + std::ptrdiff_t(k), first.end());
+      break;
+    }
+  }
   queue_runs(to_simulate);
-  if (const auto now = jobs_.job(job.id)) job = *now;
+  try {
+    if (const auto now = jobs_.job(job.id)) job = *now;
+  } catch (const std::exception&) {
+    // The job as created: its runs are queued either way.
+  }
   return job;
 }
 
