@@ -6,6 +6,7 @@
 
 #include "daemon_test_support.hpp"
 #include "http/api_handler.hpp"
+#include "store_stack.hpp"
 
 namespace granlab::daemon {
 namespace {
@@ -35,12 +36,9 @@ TEST(JobEnumNames, EveryValueRoundTrips) {
 }
 
 TEST(JobEnumNames, BadNamesAreRefusedWithFieldValueAndList) {
-  test::TempDatabase tmp;
-  Database db{tmp.path()};
-  JobStore jobs{db};
-  SeriesStore series{db};
-  JobService service{jobs, series, 1};
-  ApiHandler api{service, jobs, series, db, {"test", tmp.path(), ""}};
+  test::StoreStack store;
+  JobService service{store.jobs, store.series, 1};
+  ApiHandler api{service, store.jobs, store.series, store.db, {"test", store.tmp.path(), ""}};
 
   HttpRequest post{"POST", "/v1/jobs", "application/json", "",
                    json{{"kind", "scan"}, {"scene", test::small_scene()}}.dump()};

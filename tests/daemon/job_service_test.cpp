@@ -4,6 +4,7 @@
 
 #include "daemon_test_support.hpp"
 #include "jobs/job_service.hpp"
+#include "store_stack.hpp"
 
 namespace granlab::daemon {
 namespace {
@@ -23,10 +24,9 @@ NewRun failing_run(double f) {
 }
 
 TEST(JobService, StoredRequestIsParsedOncePerJob) {
-  test::TempDatabase tmp;
-  Database db{tmp.path()};
-  JobStore jobs{db};
-  SeriesStore series{db};
+  test::StoreStack store;
+  JobStore& jobs = store.jobs;
+  SeriesStore& series = store.series;
   // An f_c search a previous granlabd accepted and stopped in: six runs that fail at once.
   // The first decision adds two (the ends of the range, 20/3 and 90 Hz: quick runs), the
   // second finds max_runs reached and ends the job.
@@ -58,10 +58,9 @@ TEST(JobService, StoredRequestIsParsedOncePerJob) {
 // A sweep with one failing point ends failed, with a result for the points it has and the
 // failed one listed under `missing` with its error.
 TEST(JobService, ASweepsFailedPointIsListedAsMissingWithItsError) {
-  test::TempDatabase tmp;
-  Database db{tmp.path()};
-  JobStore jobs{db};
-  SeriesStore series{db};
+  test::StoreStack store;
+  JobStore& jobs = store.jobs;
+  SeriesStore& series = store.series;
   const JobRequest req = parse_job_request({{"kind", "sweep"},
                                             {"scene", test::small_scene()},
                                             {"amplitudes", {0.03}},
@@ -86,10 +85,9 @@ TEST(JobService, ASweepsFailedPointIsListedAsMissingWithItsError) {
 // A job whose runs are all stored ends inside its submission, even with every worker busy:
 // it neither waits behind the engines nor keeps its parsed request in memory meanwhile.
 TEST(JobService, AJobOfStoredRunsEndsAtSubmissionWhileWorkersAreBusy) {
-  test::TempDatabase tmp;
-  Database db{tmp.path()};
-  JobStore jobs{db};
-  SeriesStore series{db};
+  test::StoreStack store;
+  JobStore& jobs = store.jobs;
+  SeriesStore& series = store.series;
   JobService service{jobs, series, 1};
   service.start();
   const json run = {{"kind", "run"}, {"scene", test::small_scene()}};
