@@ -89,7 +89,8 @@ TEST(ApiHandler, RunJobLifecycle) {
   const json job = json::parse(post.body);
   ASSERT_EQ(post.headers.at(0).first, "Location");
   EXPECT_EQ(post.headers.at(0).second, "/v1/jobs/" + std::to_string(job["id"].get<int>()));
-  EXPECT_EQ(job["state"], "queued");
+  // An idle worker may take the run before the answer is written: either state is honest.
+  EXPECT_TRUE(job["state"] == "queued" || job["state"] == "running") << job["state"];
   EXPECT_EQ(job["progress"]["runs_planned"], 1);
   const std::int64_t id = job["id"];
   ASSERT_TRUE(test::eventually([&] { return a.ended(id); }));
