@@ -78,6 +78,7 @@ add_library(granlab_analysis STATIC
 granlab_layer_root(analysis)
 # Boost.Math (header-only) for the quantiles of the t and normal distributions.
 target_link_libraries(granlab_analysis PUBLIC granlab_engine Eigen3::Eigen PRIVATE Boost::headers)
+granlab_unity_build(granlab_scene granlab_analysis)
 
 # The engine's loops are the product: full optimisation whatever the build type (the other
 # layers too, as before the split, so their floating-point results do not depend on it).

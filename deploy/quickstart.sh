@@ -8,7 +8,7 @@ set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$top/build}
 "$top/deploy/install-deps.sh"
-cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DGRANLAB_UNITY=ON >/dev/null
 cmake --build "$build" --parallel "$(nproc)" --target granlabd granlab
 
 granlab="$build/client/granlab"

@@ -17,9 +17,10 @@ for arg in "$@"; do
 done
 "$top/deploy/install-deps.sh"
 # Line tables only (-g1): backtraces keep file:line, the build takes ~25 % less time, and the
-# code is the same (debug info never changes what GCC generates).
+# code is the same (debug info never changes what GCC generates). Unity batches around the
+# engine (cmake/granlab_unity.cmake): shared headers compiled once per batch of 8 files.
 cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DGRANLAB_UNITY=ON
 cmake --build "$build" --parallel "$(nproc)"
 (cd "$build" && ctest --output-on-failure --label-exclude slow --parallel "$(nproc)" --timeout 900)
 [ "$sanitize" = 1 ] || exit 0
@@ -31,7 +32,7 @@ san=$build-sanitize
 # -O1 with line tables: a 10.5 min build on 2 cores instead of ~12.5 min at -O2 -g, line numbers
 # still in reports; the engine stays at -O3 whatever the build type, scene and analysis at -O1.
 cmake -S "$top" -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-  -DGRANLAB_SANITIZE=ON -DGRANLAB_BUILD_BENCH=OFF
+  -DGRANLAB_SANITIZE=ON -DGRANLAB_BUILD_BENCH=OFF -DGRANLAB_UNITY=ON
 cmake --build "$san" --parallel "$(nproc)" \
   --target granlab_tests granlab_hard_case_tests granlabd_tests scene_fuzz_replay http_fuzz_replay
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1

@@ -50,6 +50,7 @@ add_library(granlabd_core STATIC
 target_include_directories(granlabd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/daemon)
 target_link_libraries(granlabd_core PUBLIC granlab_analysis SQLiteCpp SQLite::SQLite3
   spdlog::spdlog Threads::Threads granlab_flags)
+granlab_unity_build(granlabd_core)
 
 # The Beast server on its own: the two TUs that include Beast (the socket server, and the
 # raw-bytes entry of the HTTP fuzzer), compiled once for granlabd and the tests.

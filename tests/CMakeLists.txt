@@ -32,6 +32,12 @@ add_executable(granlab_tests
 )
 target_link_libraries(granlab_tests PRIVATE granlab_analysis GTest::gtest_main granlab_flags)
 target_compile_definitions(granlab_tests PRIVATE GRANLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# These define file-local helpers under the same names as a neighbour's (Outcome, Daemon, ...):
+# compiled on their own in a unity build.
+set_source_files_properties(converged_stop_test.cpp hard_cases/dissipation_test.cpp
+  drive_checkpoint_test.cpp daemon/run_checkpoint_test.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+granlab_unity_build(granlab_tests)
 gtest_discover_tests(granlab_tests DISCOVERY_TIMEOUT 60)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -54,6 +60,7 @@ add_executable(granlab_hard_case_tests
   hard_cases/numbers_test.cpp)
 target_include_directories(granlab_hard_case_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granlab_hard_case_tests PRIVATE granlab_analysis GTest::gtest_main granlab_flags)
+granlab_unity_build(granlab_hard_case_tests)
 gtest_discover_tests(granlab_hard_case_tests DISCOVERY_TIMEOUT 60)
 
 # granlabd: store, worker pool, job logic and the API handler, without sockets.
@@ -71,6 +78,7 @@ add_executable(granlabd_tests
   daemon/chained_sweep_test.cpp
   daemon/access_control_test.cpp)
 target_link_libraries(granlabd_tests PRIVATE granlabd_http GTest::gtest_main granlab_flags)
+granlab_unity_build(granlabd_tests)
 gtest_discover_tests(granlabd_tests DISCOVERY_TIMEOUT 60)
 granlab_python_checks(granlab_daemon_cli cli/granlab_daemon_cli_test.py TIMEOUT 600)
 add_test(NAME cli_reference
