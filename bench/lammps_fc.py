@@ -7,6 +7,12 @@ cycles after the transient, and reads f_c with `granlab analyze fc` — by the j
 over the fixed windows bench/window_compare.py reports granlab's f_c over, so the two engines
 compare over the same points.
 
+Beside it, granlab-sim on the same model: LAMMPS's settled layer (converted), one γ_n from the
+mean pair, Verlet at the same dt, the same cycles. One difference stays: the deck's tangential
+damping is γ_t = 1000 γ_n, 20–40× the explicit stable bound, so a sticking contact's tangential
+force flips sign every step up to the Coulomb cap; granlab caps γ_s at that bound (SPEC.md §4),
+which it takes for any larger value.
+
     lammps_fc.py BUILD_DIR [--frequencies 1.0,1.3,1.45,1.6,2.0,2.5] [--jobs 2] [--cache FILE]
                  [--smoke]
 
@@ -72,6 +78,34 @@ def simulate(f, a):
             "cycles": len(means)}
 
 
+def granlab_scene(f, a, dt, gamma_s):
+    return {"drive": {"amplitude": 0.03, "frequency": f},
+            "contact": {"kn": a.kn, "damping": "mean_pair"},
+            "friction": {"gamma_s": gamma_s},
+            "integrator": {"kind": "verlet", "dt": dt},
+            "run": {"transient_cycles": a.transient, "measured_cycles": a.measured,
+                    "samples_per_cycle": a.samples_per_cycle}}
+
+
+def simulate_granlab(f, a, gamma_s):
+    """granlab-sim from the deck's settled layer, the deck's model and dt: its cycle means."""
+    var, dt = params(a.kn, 50)
+    work = tempfile.mkdtemp(prefix="granlab_fc_")
+    data = os.path.join(ANCHOR, "settled_k1e4.data" if a.kn == 1e4 else "settled_k1e6.data")
+    state = os.path.join(work, "settled.csv")
+    subprocess.run([sys.executable, os.path.join(HERE, "lammps_data_to_csv.py"), data, state],
+                   check=True, capture_output=True)
+    scene = os.path.join(work, "scene.json")
+    with open(scene, "w") as out:
+        json.dump(granlab_scene(f, a, dt, gamma_s), out)
+    run = subprocess.run([os.path.join(a.build, "server", "granlab-sim"), scene,
+                          "--initial-state", state, "--no-settle"],
+                         capture_output=True, text=True, check=True)
+    subprocess.run(["rm", "-rf", work], check=True)
+    r = json.loads(run.stdout)
+    return {k: r[k] for k in ("e_kin", "t_gran", "cpu_seconds", "steps")}
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("build")
@@ -83,6 +117,7 @@ def main():
     ap.add_argument("--jobs", type=int, default=2, help="LAMMPS processes at once")
     ap.add_argument("--cache", default=os.path.join(HERE, "..", "var", "lammps-fc.json"))
     ap.add_argument("--smoke", action="store_true", help="one frequency, 1 + 1 cycles (~1 min)")
+    ap.add_argument("--no-granlab", action="store_true", help="LAMMPS only")
     a = ap.parse_args()
     if a.smoke:
         a.frequencies, a.transient, a.measured = "2.5", 1, 1
@@ -92,35 +127,63 @@ def main():
         with open(a.cache) as f:
             cache = json.load(f)
     key = lambda f: f"kn {a.kn:g}, {a.transient}+{a.measured} cycles, {a.samples_per_cycle}/cycle, f {f!r}"
-    todo = [f for f in freqs if key(f) not in cache]
-    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-        for f, r in zip(todo, pool.map(lambda f: simulate(f, a), todo)):
-            cache[key(f)] = r
-            os.makedirs(os.path.dirname(os.path.abspath(a.cache)), exist_ok=True)
-            with open(a.cache, "w") as out:
-                json.dump(cache, out, indent=1)
-            print(f"  LAMMPS {f:g} Hz: T_gran {r['t_gran']['value']:.4g}", file=sys.stderr)
-    points = [(f, cache[key(f)]) for f in freqs]
+    var, dt = params(a.kn, 50)
+    engines = [("LAMMPS", "", lambda f: simulate(f, a))]
+    if not a.no_granlab:
+        version = subprocess.run([os.path.join(a.build, "client", "granlab"), "version"],
+                                 capture_output=True, text=True, check=True).stdout.split("\n")[0]
+        engines.append(("granlab", f"{version}, gamma_s max: ",
+                        lambda f: simulate_granlab(f, a, "max")))
+
+    def save():
+        os.makedirs(os.path.dirname(os.path.abspath(a.cache)), exist_ok=True)
+        with open(a.cache, "w") as out:
+            json.dump(cache, out, indent=1)
+
     work = tempfile.mkdtemp()
-    csv = os.path.join(work, "lammps.csv")
-    write_csv(csv, points)
-    print(f"LAMMPS (anchor deck, one γ_n, Verlet t_c/50), k_n = {a.kn:g} N/m, {a.transient} + "
-          f"{a.measured} cycles, A0 = 3 cm, f = {a.frequencies} Hz\n")
-    print("| points | T_gran (J per grain) |\n|---:|---|")
-    for f, r in points:
-        t = r["t_gran"]
-        print(f"| {f:g} Hz | {t['value']:.4g}" + (f" ± {t['sigma']:.2g}" if t["sigma"] else "") + " |")
-    print("\n| window | LAMMPS f_c (Hz) | its line |\n|---|---:|---|")
+    results = []
+    for label, prefix, run in engines:
+        todo = [f for f in freqs if prefix + key(f) not in cache]
+        with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+            for f, r in zip(todo, pool.map(run, todo)):
+                cache[prefix + key(f)] = r
+                save()
+                print(f"  {label} {f:g} Hz: T_gran {r['t_gran']['value']:.4g}", file=sys.stderr)
+        points = [(f, cache[prefix + key(f)]) for f in freqs]
+        csv = os.path.join(work, f"{len(results)}.csv")
+        write_csv(csv, points)
+        results.append((label, points, csv))
+    print(f"k_n = {a.kn:g} N/m, one γ_n from the mean pair, Verlet at dt = {dt:.4g} s (t_c/50), "
+          f"{a.transient} + {a.measured} cycles, A0 = 3 cm, from the deck's settled layer\n")
+    print("| f | " + " | ".join(f"{label}: T_gran (J)" for label, _, _ in results) + " |")
+    print("|---:|" + "---|" * len(results))
+    for k, f in enumerate(freqs):
+        cells = []
+        for _, points, _ in results:
+            t = points[k][1]["t_gran"]
+            cells.append(f"{t['value']:.4g}" + (f" ± {t['sigma']:.2g}" if t["sigma"] else ""))
+        print(f"| {f:g} Hz | " + " | ".join(cells) + " |")
+    print("\n| window | " + " | ".join(f"{label}: f_c (Hz)" for label, _, _ in results) +
+          " | granlab − LAMMPS |")
+    print("|---|" + "---:|" * len(results) + "---|")
     # The join rule, and the two windows bench/window_compare.py reports granlab's f_c over
-    # (docs/VALIDATION.md): the same points for both engines.
+    # (docs/VALIDATION.md): the same points for every engine.
     for name, window in (("join rule", None), ("fixed 1.6–2.5 Hz", (1.6, 2.5)),
                          ("fixed 1.45–2.5 Hz", (1.45, 2.5))):
-        f, line = analyze(a.build, csv, window)
-        text = line if isinstance(line, str) else (
-            f"{line['from']:.4g}–{line['to']:.4g} Hz, {line['points']} points")
-        print(f"| {name} | " + (f"{f['value']:.4f} ± {f['sigma']:.4f}" if f else "—") +
-              f" | {text} |")
-
+        fcs = [analyze(a.build, csv, window) for _, _, csv in results]
+        cells = []
+        for fc, line in fcs:
+            text = line if isinstance(line, str) else f"{line['from']:.4g}–{line['to']:.4g} Hz"
+            cells.append(f"{fc['value']:.4f} ± {fc['sigma']:.4f} ({text})" if fc else f"— ({text})")
+        diffs = []
+        for fc, _ in fcs[1:]:
+            base = fcs[0][0]
+            if fc and base:
+                d = fc["value"] - base["value"]
+                diffs.append(f"{d:+.4f} Hz ({d / math.hypot(fc['sigma'], base['sigma']):+.1f}σ)")
+            else:
+                diffs.append("—")
+        print(f"| {name} | " + " | ".join(cells) + " | " + "; ".join(diffs) + " |")
 
 if __name__ == "__main__":
     main()

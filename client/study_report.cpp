@@ -82,7 +82,24 @@ std::string study_report_markdown(const json& r, const std::string& command,
   for (double a0 : {0.07, 0.03}) {
     const Ours o = fc_at(a0);
     t.row("f_c at A0 = " + num(a0 * 100) + " cm (T_gran extrapolation)",
-          num(paper_fc(a0)->value) + " Hz", with_sigma(o, " Hz"), verdict(o, paper_fc(a0)->value));
+          num(paper_fc(a0)->value) + " Hz (the text, no σ)", with_sigma(o, " Hz"),
+          verdict(o, paper_fc(a0)->value));
+    // Like with like: the paper's own points and ours through one estimator, one window.
+    const json& w =
+        r.value("paper_window", json::object()).value("A0=" + num(a0 * 100) + "cm", json::object());
+    const Ours theirs = ours(w.value("paper", json())), mine = ours(w.value("ours", json()));
+    if (theirs.known() && w["paper"].contains("window_hz")) {
+      const json& win = w["paper"]["window_hz"];
+      t.row("f_c at A0 = " + num(a0 * 100) + " cm over the paper's window (" +
+                num(win[0].get<double>(), 4) + "–" + num(win[1].get<double>(), 4) +
+                " Hz), both read by granlab's estimator",
+            with_sigma(theirs, " Hz") + " (its fig. 4b, " +
+                std::to_string(w["paper"]["points"].get<int>()) + " points)",
+            with_sigma(mine, " Hz") +
+                (mine.known() ? " (" + std::to_string(w["ours"]["points"].get<int>()) + " points)"
+                              : std::string()),
+            verdict(mine, theirs.value, theirs.sigma));
+    }
   }
   const json& sc = r["scaling"];
   if (sc.is_object()) {

@@ -8,6 +8,8 @@
 #include "analysis/critical_frequency.hpp"
 #include "analysis/hysteresis.hpp"
 #include "analysis/line_fit.hpp"
+#include "engine/engine_json.hpp"
+#include "paper_window_comparison.hpp"
 #include "scene/accuracy_presets.hpp"
 #include "scene/field_error.hpp"
 
@@ -19,11 +21,6 @@ using nlohmann::json;
 
 constexpr double kBaseAmplitude = 0.03;
 const double kCollapseAmplitudes[] = {0.01, 0.03, 0.07};
-
-json vs(double value, double sigma) {
-  return {{"value", std::isfinite(value) ? json(value) : json(nullptr)},
-          {"sigma", std::isfinite(sigma) ? json(sigma) : json(nullptr)}};
-}
 
 bool has_value(const json& j) {
   return j.is_object() && j.contains("value") && j["value"].is_number();
@@ -63,7 +60,7 @@ json exponent_mean(const json& amplitudes, const char* name) {
   const double mean = swx / sw;
   double chi2 = 0;
   for (auto [x, s] : v) chi2 += (x - mean) * (x - mean) / (s * s);
-  json j = vs(mean, std::sqrt(1 / sw));
+  json j = value_sigma_json(mean, std::sqrt(1 / sw));
   j["chi2"] = chi2;
   j["dof"] = int(v.size()) - 1;
   j["amplitudes"] = int(v.size());
@@ -101,8 +98,8 @@ json collapse(const StudyPlan& plan, const StudyStatus& status, double tan_theta
     const LineFit line = fit_line(x, y, {});
     const Estimate zero = line.root();
     const double four_pi2 = 4 * std::numbers::pi * std::numbers::pi;
-    j["gamma_c_f2"] = vs(zero.value, zero.sigma);
-    j["gamma_c_omega2"] = vs(four_pi2 * zero.value, four_pi2 * zero.sigma);
+    j["gamma_c_f2"] = value_sigma_json(zero.value, zero.sigma);
+    j["gamma_c_omega2"] = value_sigma_json(four_pi2 * zero.value, four_pi2 * zero.sigma);
     j["points"] = int(x.size());
   }
   return j;
@@ -129,7 +126,7 @@ json high_epsilon(const StudyStatus& status) {
       continue;
     }
     const LineFit line = fit_line(x, y, {});
-    j["above_3"][name] = vs(line.slope, std::sqrt(line.cov(1, 1)));
+    j["above_3"][name] = value_sigma_json(line.slope, std::sqrt(line.cov(1, 1)));
     j["above_3"]["points"] = int(x.size());
   }
   return j;
@@ -160,7 +157,8 @@ json hysteresis_of(const StudyStatus& status) {
            {std::pair{"up", &up->second}, std::pair{"down", &down->second}}) {
         try {
           const CriticalFrequency c = critical_frequency(validated(series(*job)));
-          fc_branch[branch] = c.determinable ? vs(c.fc.value, c.sigma_total) : json(nullptr);
+          fc_branch[branch] =
+              c.determinable ? value_sigma_json(c.fc.value, c.sigma_total) : json(nullptr);
         } catch (const InvalidInput&) {
           fc_branch[branch] = nullptr;
         }
@@ -169,9 +167,9 @@ json hysteresis_of(const StudyStatus& status) {
         return e["sigma"].is_number() ? e["sigma"].get<double>() : NAN;
       };
       if (has_value(fc_branch["up"]) && has_value(fc_branch["down"]))
-        fc_branch["difference"] =
-            vs(fc_branch["up"]["value"].get<double>() - fc_branch["down"]["value"].get<double>(),
-               std::hypot(sigma(fc_branch["up"]), sigma(fc_branch["down"])));
+        fc_branch["difference"] = value_sigma_json(
+            fc_branch["up"]["value"].get<double>() - fc_branch["down"]["value"].get<double>(),
+            std::hypot(sigma(fc_branch["up"]), sigma(fc_branch["down"])));
       j["fc"] = fc_branch;
     }
     try {
@@ -237,7 +235,7 @@ json study_results(const StudyPlan& plan, const StudyStatus& status) {
     // Γ'_c as the text writes it (f²): the figure's axis (ω²) divided by 4π².
     const double four_pi2 = 4 * std::numbers::pi * std::numbers::pi;
     out["scaling"]["gamma_c_f2"] =
-        vs(s.gamma_c.mean.value / four_pi2, s.gamma_c.mean.sigma / four_pi2);
+        value_sigma_json(s.gamma_c.mean.value / four_pi2, s.gamma_c.mean.sigma / four_pi2);
   } else {
     out["scaling"] = nullptr;
   }
@@ -266,7 +264,7 @@ json study_results(const StudyPlan& plan, const StudyStatus& status) {
         const double s1 = a["fc"]["sigma"].is_number() ? a["fc"]["sigma"].get<double>() : NAN;
         const double s0 =
             base_fc["fc"]["sigma"].is_number() ? base_fc["fc"]["sigma"].get<double>() : NAN;
-        s["shift"] = vs(d, std::hypot(s1, s0));
+        s["shift"] = value_sigma_json(d, std::hypot(s1, s0));
       }
       s["exponents"] = a["exponents"];
       if (name.rfind("seed=", 0) == 0 && a["fc"]["sigma"].is_number())
@@ -284,7 +282,7 @@ json study_results(const StudyPlan& plan, const StudyStatus& status) {
     for (auto [f, s] : seeds) ss += (f - mean) * (f - mean);
     const double sd = std::sqrt(ss / double(seeds.size() - 1));
     json values = json::array();
-    for (auto [f, s] : seeds) values.push_back(vs(f, s));
+    for (auto [f, s] : seeds) values.push_back(value_sigma_json(f, s));
     causes["seeds"] = {{"fc", values},
                        {"mean", mean},
                        {"standard_deviation", sd},
@@ -293,6 +291,7 @@ json study_results(const StudyPlan& plan, const StudyStatus& status) {
   }
   out["causes"] = causes;
   out["hysteresis"] = hysteresis_of(status);
+  out["paper_window"] = paper_window_comparison(status);
   out["cost"] = {{"cpu_seconds", cpu}, {"runs", runs}, {"cached_runs", cached}};
   return out;
 }

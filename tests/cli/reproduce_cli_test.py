@@ -92,13 +92,24 @@ class TestReproduce:
         h = r["hysteresis"]
         assert h["computed"] and len(h["jobs"]) == 2, h
         assert not h["t_gran"]["determinable"] and "sigma" in h["t_gran"]["reason"], h
+        # Like with like: the paper's fig. 4b points read by the same estimator give back the
+        # text's f_c, and ours are fitted over the window that reading chose.
+        for key, text_fc, lo, hi in (("A0=3cm", 1.4, 1.5022, 4.7496),
+                                     ("A0=7cm", 0.91, 1.0015, 2.2018)):
+            w = r["paper_window"][key]
+            assert w["paper"]["window_hz"] == [lo, hi], w
+            assert abs(w["paper"]["value"] - text_fc) < 0.03 and 0 < w["paper"]["sigma"] < 0.03, w
+            if w["ours"]["value"] is not None:
+                assert lo <= w["ours"]["window_hz"][0] <= w["ours"]["window_hz"][1] <= hi, w
+                assert w["difference"]["value"] == pytest.approx(
+                    w["ours"]["value"] - w["paper"]["value"])
 
 
     def test_the_report_has_a_row_per_claim_with_a_verdict(self, study):
         text = study["report"]
         for claim in ("f_c at A0 = 7 cm", "f_c at A0 = 3 cm", "slope", "Γ'_c", "λ(E_kin)",
                       "λ(T_gran)", "ε > 3", "mu=0", "mu=1", "e_n=0.9", "L=7.56cm", "L=15.12cm",
-                      "hysteresis of T_gran", "hysteresis of E_kin"):
+                      "hysteresis of T_gran", "hysteresis of E_kin", "over the paper's window"):
             assert claim in text, claim
         assert "agrees" in text or "differs" in text
         for figure in ("tgran_ekin_vs_f.png", "fc_vs_amplitude.png", "collapse.png",
