@@ -106,6 +106,11 @@ def simulate_granlab(f, a, gamma_s):
     return {k: r[k] for k in ("e_kin", "t_gran", "cpu_seconds", "steps")}
 
 
+def sigma(fc):
+    """The estimate's σ as the study reports f_c: fit ⊕ point selection, when given."""
+    return fc.get("sigma_total") or fc["sigma"]
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("build")
@@ -118,6 +123,8 @@ def main():
     ap.add_argument("--cache", default=os.path.join(HERE, "..", "var", "lammps-fc.json"))
     ap.add_argument("--smoke", action="store_true", help="one frequency, 1 + 1 cycles (~1 min)")
     ap.add_argument("--no-granlab", action="store_true", help="LAMMPS only")
+    ap.add_argument("--json", help="also write the f_c of both engines here, for the study's "
+                    "report (docs/reproduction/independent_engine.json)")
     a = ap.parse_args()
     if a.smoke:
         a.frequencies, a.transient, a.measured = "2.5", 1, 1
@@ -168,22 +175,45 @@ def main():
     print("|---|" + "---:|" * len(results) + "---|")
     # The join rule, and the two windows bench/window_compare.py reports granlab's f_c over
     # (docs/VALIDATION.md): the same points for every engine.
+    windows = []
     for name, window in (("join rule", None), ("fixed 1.6–2.5 Hz", (1.6, 2.5)),
                          ("fixed 1.45–2.5 Hz", (1.45, 2.5))):
         fcs = [analyze(a.build, csv, window) for _, _, csv in results]
         cells = []
         for fc, line in fcs:
             text = line if isinstance(line, str) else f"{line['from']:.4g}–{line['to']:.4g} Hz"
-            cells.append(f"{fc['value']:.4f} ± {fc['sigma']:.4f} ({text})" if fc else f"— ({text})")
+            cells.append(f"{fc['value']:.4f} ± {sigma(fc):.4f} ({text})" if fc else f"— ({text})")
         diffs = []
         for fc, _ in fcs[1:]:
             base = fcs[0][0]
             if fc and base:
                 d = fc["value"] - base["value"]
-                diffs.append(f"{d:+.4f} Hz ({d / math.hypot(fc['sigma'], base['sigma']):+.1f}σ)")
+                diffs.append(f"{d:+.4f} Hz ({d / math.hypot(sigma(fc), sigma(base)):+.1f}σ)")
             else:
                 diffs.append("—")
         print(f"| {name} | " + " | ".join(cells) + " | " + "; ".join(diffs) + " |")
+        if len(fcs) == 2:
+            entry = {"name": name}
+            for label, (fc, line) in zip(("lammps", "granlab"), fcs):
+                entry[label] = ({"value": fc["value"], "sigma": sigma(fc),
+                                 "window_hz": [line["from"], line["to"]]} if fc else
+                                {"value": None, "sigma": None, "reason": line})
+            if fcs[0][0] and fcs[1][0]:
+                entry["difference"] = {"value": fcs[1][0]["value"] - fcs[0][0]["value"],
+                                       "sigma": math.hypot(sigma(fcs[0][0]), sigma(fcs[1][0]))}
+            windows.append(entry)
+    print("\nσ: the fit's and the point selection's in quadrature, as the study reports f_c.")
+    if a.json:
+        out = {"command": "python3 bench/lammps_fc.py " + " ".join(sys.argv[2:]),
+               "engine": "LAMMPS (Debian's lmp, ../shared/anchors/lammps/in.shake)",
+               "settings": f"k_n = {a.kn:g} N/m, one γ_n from the mean pair, velocity Verlet at "
+                           f"t_c/50, {a.transient} + {a.measured} cycles, A0 = 3 cm, f = "
+                           f"{a.frequencies} Hz, both from LAMMPS's settled layer; granlab's γ_s "
+                           "at its stable bound, the deck's γ_t = 1000 γ_n above it",
+               "windows": windows}
+        with open(a.json, "w") as f:
+            json.dump(out, f, indent=1)
+            f.write("\n")
 
 if __name__ == "__main__":
     main()

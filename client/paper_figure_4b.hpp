@@ -1,7 +1,9 @@
 // The paper's fig. 4b as digitized points (T_gran against f at A0 = 3 and 7 cm, the units of
 // its axis), so its f_c can be read by the same estimator and over the same window as ours:
 // the text's "1.4 Hz" and "0.91 Hz" carry no error, the figure's points do (their scatter).
-// Source: the lab's digitization of Ristow (1997), fig. 4b (fig4b_Tgran_vs_f_A0_*.csv).
+// Source: the lab's digitization of Ristow (1997), fig. 4b, the same points as
+// tests/data/ristow1997/fig4b_Tgran_vs_f_A0_*.csv (tests/cli/reproduce_cli_test.py checks that
+// both give the same f_c).
 #pragma once
 
 #include <span>

@@ -62,9 +62,19 @@ int reproduce(const ReproduceOptions& o, const std::string& command) {
               << "; run the same command again to follow it\n";
     return kExitTimeout;
   }
-  const nlohmann::json results = study_results(driver.plan(), status);
+  nlohmann::json results = study_results(driver.plan(), status);
   if (!o.report.empty()) {
     const std::filesystem::path dir(o.report);
+    // Another engine's f_c on the same scene (bench/lammps_fc.py --json), shown beside ours.
+    const std::filesystem::path other = dir / "reproduction" / "independent_engine.json";
+    if (std::filesystem::exists(other)) {
+      try {
+        results["independent_engine"] = nlohmann::json::parse(std::ifstream(other));
+      } catch (const nlohmann::json::exception& e) {
+        throw std::runtime_error(other.string() + " is not valid JSON (" + e.what() +
+                                 "): write it again with bench/lammps_fc.py --json, or remove it");
+      }
+    }
     write_file(dir / "reproduction" / "results.json", results.dump(2) + "\n");
     const auto figures = write_study_figures(status, results, dir / "reproduction");
     write_file(dir / "REPRODUCTION.md", study_report_markdown(results, command, figures));

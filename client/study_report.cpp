@@ -230,6 +230,22 @@ std::string study_report_markdown(const json& r, const std::string& command,
           << "): a ratio near 1 means each search's σ covers the packing's randomness.\n";
     }
   }
+  const json& other = r.value("independent_engine", json());
+  if (other.is_object() && other["windows"].is_array()) {
+    out << "\n## f_c at 3 cm from an independent engine\n\n"
+        << other.value("engine", std::string("another engine"))
+        << " and granlab on one scene: " << other.value("settings", std::string())
+        << ". Written by `" << other.value("command", std::string()) << "`.\n\n"
+        << "| window | LAMMPS f_c (Hz) | granlab f_c (Hz) | granlab − LAMMPS |\n"
+        << "|---|---|---|---|\n";
+    for (const json& w : other["windows"]) {
+      const Ours theirs = ours(w.value("lammps", json())), mine = ours(w.value("granlab", json()));
+      const Ours diff = ours(w.value("difference", json()));
+      out << "| " << w.value("name", std::string()) << " | " << with_sigma(theirs) << " | "
+          << with_sigma(mine) << " | "
+          << (diff.known() ? with_sigma(diff) + " (" + verdict(diff, 0.0) + ")" : "—") << " |\n";
+    }
+  }
   out << "\n## f_c and the exponents at each amplitude\n\n"
       << "| A0 (cm) | f_c (Hz) | λ(E_kin) | λ(T_gran) | job |\n|---:|---|---|---|---:|\n";
   for (const json& a : amps)

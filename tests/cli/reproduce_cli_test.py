@@ -99,6 +99,11 @@ class TestReproduce:
             w = r["paper_window"][key]
             assert w["paper"]["window_hz"] == [lo, hi], w
             assert abs(w["paper"]["value"] - text_fc) < 0.03 and 0 < w["paper"]["sigma"] < 0.03, w
+            csv = os.path.join(os.path.dirname(__file__), "..", "data", "ristow1997",
+                               f"fig4b_Tgran_vs_f_A0_{key[3:]}.csv")
+            read = subprocess.run([study["binary"], "analyze", "fc", csv, "--json"],
+                                  capture_output=True, text=True, check=True)
+            assert json.loads(read.stdout)["fc"]["value"] == pytest.approx(w["paper"]["value"])
             if w["ours"]["value"] is not None:
                 assert lo <= w["ours"]["window_hz"][0] <= w["ours"]["window_hz"][1] <= hi, w
                 assert w["difference"]["value"] == pytest.approx(
