@@ -204,7 +204,7 @@ def main():
             windows.append(entry)
     print("\nσ: the fit's and the point selection's in quadrature, as the study reports f_c.")
     if a.json:
-        out = {"command": "python3 bench/lammps_fc.py " + " ".join(sys.argv[2:]),
+        out = {"command": "python3 bench/lammps_fc.py " + " ".join(sys.argv[1:]),
                "engine": "LAMMPS (Debian's lmp, ../shared/anchors/lammps/in.shake)",
                "settings": f"k_n = {a.kn:g} N/m, one γ_n from the mean pair, velocity Verlet at "
                            f"t_c/50, {a.transient} + {a.measured} cycles, A0 = 3 cm, f = "
