@@ -209,7 +209,7 @@ class PhaseRunner {
       c.averages = averager.state();
       c.solid = solid.state();
       c.convergence_cycle_seen = converged.last_cycle_seen();
-      progress_fields(r_, c, [](const auto& from, auto& to) { to = from; });
+      progress_fields(r_, c, [](const auto& src, auto& dst) { dst = src; });
       PhaseCost& open = c.measured ? c.measured_phase : c.transient_phase;
       open.steps += sim_.step() - phase_step0_;
       open.cpu_seconds += cpu_now() - phase_cpu0_;
