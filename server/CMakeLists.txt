@@ -1,11 +1,18 @@
 # granlab-sim: the engine as a standalone program (debugging, benchmarks, the Slurm worker).
 # (A fuzzing build, GRANLAB_FUZZ, takes only the libraries below.)
+# The spool: what granlabd's Slurm executor and granlab-sim on a cluster node exchange.
+add_library(granlab_spool STATIC spool/run_spool.cpp)
+target_include_directories(granlab_spool PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(granlab_spool PUBLIC granlab_engine nlohmann_json::nlohmann_json
+  PRIVATE granlab_flags)
+
 if(NOT GRANLAB_FUZZ)
   add_executable(granlab-sim
     sim/granlab_sim_main.cpp
+    sim/spool_worker.cpp
     sim/csv_series_sink.cpp
     sim/grain_state_csv.cpp)
-  target_link_libraries(granlab-sim PRIVATE granlab_engine CLI11::CLI11 granlab_flags)
+  target_link_libraries(granlab-sim PRIVATE granlab_engine granlab_spool CLI11::CLI11 granlab_flags)
   target_include_directories(granlab-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 

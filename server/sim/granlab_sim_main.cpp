@@ -22,6 +22,7 @@
 #include "scene/scene_json.hpp"
 #include "sim/csv_series_sink.hpp"
 #include "sim/grain_state_csv.hpp"
+#include "sim/spool_worker.hpp"
 
 namespace {
 
@@ -40,10 +41,17 @@ std::string read_all(const std::string& path) {
 int main(int argc, char** argv) {
   using namespace granlab;
   CLI::App app{"granlab-sim: run one granlab scene (JSON, SI units) and print a JSON summary"};
-  std::string scene_path, series_path, state_path, settled_path, final_path;
+  std::string scene_path, series_path, state_path, settled_path, final_path, spool_dir;
   std::int64_t steps = -1;
+  double checkpoint_seconds = 60;
   bool no_settle = false, progress = false, canonical_only = false;
-  app.add_option("scene", scene_path, "scene file, or - for standard input")->required();
+  app.add_option("scene", scene_path, "scene file, or - for standard input");
+  app.add_option("--spool", spool_dir,
+                 "run the run spooled in DIR by granlabd's Slurm executor (scene.json in; "
+                 "samples, checkpoint and result.json out)");
+  app.add_option("--checkpoint-seconds", checkpoint_seconds,
+                 "with --spool: wall seconds between checkpoints")
+      ->check(CLI::PositiveNumber);
   app.add_option("--series", series_path, "write the samples to this CSV file");
   app.add_option("--steps", steps, "run exactly N steps of the driven phase")->check(CLI::PositiveNumber);
   app.add_option("--initial-state", state_path,
@@ -61,6 +69,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 1;
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  if (!spool_dir.empty()) return run_spool_worker(spool_dir, checkpoint_seconds, g_cancel);
+  if (scene_path.empty()) {
+    std::cerr << "granlab-sim: a scene file (or - for standard input) is required\n";
+    return 1;
   }
 
   Scene scene;
@@ -86,8 +101,6 @@ int main(int argc, char** argv) {
   RunControl control;
   control.cancel = &g_cancel;
   if (steps > 0) control.drive_steps = steps;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
   try {
     if (!state_path.empty()) {
       control.initial_state = read_grain_state_csv(state_path);
