@@ -6,12 +6,12 @@
 #   deploy/slurm-dev-cluster.sh down     stop what `up` started
 #   deploy/slurm-dev-cluster.sh status   what runs; exit 1 unless the node takes jobs
 #   deploy/slurm-dev-cluster.sh env      the line that points Slurm's commands at this cluster
-# Its configuration and state live in $GRANLAB_SLURM_DIR (default ./var/slurm); the system's
-# /etc/slurm is not touched: commands find the cluster through SLURM_CONF (`eval "$(… env)"`).
+# Its configuration and state live in $GRANLAB_SLURM_DIR (default /var/tmp/granlab-slurm-dev:
+# one cluster per machine, whichever checkout starts it); the system's /etc/slurm is not
+# touched: commands find the cluster through SLURM_CONF (`eval "$(… env)"`).
 # Runs as root (the dev cluster's SlurmUser), as the CI does.
 set -euo pipefail
-top=$(cd "$(dirname "$0")/.." && pwd)
-dir=${GRANLAB_SLURM_DIR:-$top/var/slurm}
+dir=${GRANLAB_SLURM_DIR:-/var/tmp/granlab-slurm-dev}
 action=${1:-status}
 conf=$dir/slurm.conf
 port_base=${GRANLAB_SLURM_PORT_BASE:-16817}  # ctld, slurmd, dbd: not Slurm's defaults

@@ -22,7 +22,19 @@ done
 cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DGRANLAB_UNITY=ON
 cmake --build "$build" --parallel "$(nproc)"
-(cd "$build" && ctest --output-on-failure --label-exclude slow --parallel "$(nproc)" --timeout 900)
+# The Slurm executor's tests (label slurm) run against a real single-node cluster on this
+# machine; brought down afterwards if this script brought it up. It needs root.
+exclude=slow
+if [ "$(id -u)" -eq 0 ]; then
+  if ! "$top/deploy/slurm-dev-cluster.sh" status >/dev/null 2>&1; then
+    "$top/deploy/slurm-dev-cluster.sh" up
+    trap '"$top/deploy/slurm-dev-cluster.sh" down >/dev/null 2>&1 || true' EXIT
+  fi
+else
+  echo "test.sh: not root: the Slurm dev cluster cannot start here, label 'slurm' is skipped" >&2
+  exclude='slow|slurm'
+fi
+(cd "$build" && ctest --output-on-failure --label-exclude "$exclude" --parallel "$(nproc)" --timeout 900)
 [ "$sanitize" = 1 ] || exit 0
 
 echo "test.sh: the suite again under AddressSanitizer + UndefinedBehaviorSanitizer"

@@ -37,6 +37,7 @@ add_library(granlabd_core STATIC
   daemon/store/series_store.cpp
   daemon/store/settled_layer_store.cpp
   daemon/store/checkpoint_store.cpp
+  daemon/store/slurm_run_store.cpp
   daemon/jobs/job_types.cpp
   daemon/jobs/job_limits.cpp
   daemon/jobs/job_request.cpp
@@ -47,6 +48,11 @@ add_library(granlabd_core STATIC
   daemon/jobs/storage_watch.cpp
   daemon/jobs/job_service.cpp
   daemon/jobs/job_service_run.cpp
+  daemon/jobs/job_service_slurm.cpp
+  daemon/slurm/command_runner.cpp
+  daemon/slurm/slurm_states.cpp
+  daemon/slurm/slurm_executor.cpp
+  daemon/slurm/slurm_options.cpp
   daemon/http/request_target.cpp
   daemon/http/problem_response.cpp
   daemon/http/api_handler.cpp
@@ -55,7 +61,7 @@ add_library(granlabd_core STATIC
   daemon/http/metrics_text.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp)
 target_include_directories(granlabd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/daemon)
-target_link_libraries(granlabd_core PUBLIC granlab_analysis SQLiteCpp SQLite::SQLite3
+target_link_libraries(granlabd_core PUBLIC granlab_analysis granlab_spool SQLiteCpp SQLite::SQLite3
   spdlog::spdlog Threads::Threads granlab_flags)
 granlab_unity_build(granlabd_core)
 

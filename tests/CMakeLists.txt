@@ -77,7 +77,8 @@ add_executable(granlabd_tests
   daemon/settle_once_test.cpp
   daemon/run_checkpoint_test.cpp
   daemon/chained_sweep_test.cpp
-  daemon/access_control_test.cpp)
+  daemon/access_control_test.cpp
+  daemon/slurm_states_test.cpp)
 target_link_libraries(granlabd_tests PRIVATE granlabd_http GTest::gtest_main granlab_flags)
 granlab_unity_build(granlabd_tests)
 gtest_discover_tests(granlabd_tests DISCOVERY_TIMEOUT 60)
@@ -95,6 +96,8 @@ granlab_python_checks(connection_limits integration/connection_limits_test.py TI
 granlab_python_checks(hostile_requests integration/hostile_requests_test.py TIMEOUT 300)
 granlab_python_checks(disk_full integration/disk_full_test.py TIMEOUT 300)
 granlab_python_checks(load_mix integration/load_mix_test.py TIMEOUT 300)
+# Against the real Slurm dev cluster (deploy/slurm-dev-cluster.sh, started by the tests).
+granlab_python_checks(slurm_executor integration/slurm_executor_test.py TIMEOUT 900 LABELS slurm)
 
 # Long physics checks: `ctest -L slow`, not in CI; results in docs/VALIDATION.md.
 add_test(NAME fc_stiffness_check

@@ -24,7 +24,7 @@ if(NOT GRANLAB_TEST_PYTHON)
 endif()
 
 function(granlab_python_checks prefix file)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "TIMEOUT" "")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "TIMEOUT" "LABELS")
   set(path ${CMAKE_CURRENT_SOURCE_DIR}/${file})
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
   file(STRINGS ${path} defs REGEX "^(def test_[A-Za-z0-9_]+\\(|class Test[A-Za-z0-9_]+)")
@@ -45,7 +45,7 @@ function(granlab_python_checks prefix file)
     # Label `process`: they run the built programs, which the sanitized build of deploy/test.sh
     # does not build; it skips them by label, not by a list of names.
     set_tests_properties(${prefix}.${check} PROPERTIES ENVIRONMENT PYTHONDONTWRITEBYTECODE=1
-                                                       LABELS process)
+                                                       LABELS "process;${arg_LABELS}")
     if(arg_TIMEOUT)
       set_tests_properties(${prefix}.${check} PROPERTIES TIMEOUT ${arg_TIMEOUT})
     endif()

@@ -30,21 +30,34 @@ void apply_config_json(DaemonConfig& c, const nlohmann::json& j, const std::stri
   if (r.has("checkpoint_interval")) r.number("checkpoint_interval", c.checkpoint_interval, "s");
   if (r.has("public_reads")) r.boolean("public_reads", c.public_reads);
   if (j.is_object() && j.contains("limits")) apply_limits_json(c.limits, j["limits"], errors);
+  if (r.has("executor")) r.string("executor", c.executor);
+  if (j.is_object() && j.contains("slurm")) apply_slurm_json(c.slurm, j["slurm"], errors);
   if (r.has("body_limit")) {
     int bytes = 0;
     r.integer("body_limit", bytes);
     c.body_limit = std::size_t(std::max(0, bytes));
   }
-  static const char* known[] = {"bind",         "port",      "database",           "workers",
-                                "http_threads", "log_level", "body_limit",         "token_file",
-                                "public_reads", "limits",    "checkpoint_interval"};
+  static const char* known[] = {"bind",
+                                "port",
+                                "database",
+                                "workers",
+                                "http_threads",
+                                "log_level",
+                                "body_limit",
+                                "token_file",
+                                "public_reads",
+                                "limits",
+                                "checkpoint_interval",
+                                "max_connections",
+                                "executor",
+                                "slurm"};
   if (j.is_object())
     for (const auto& [key, value] : j.items())
       if (std::find(std::begin(known), std::end(known), key) == std::end(known))
         errors.push_back({key, value.dump(),
                           "no such setting (known: bind, port, database, workers, http_threads, "
                           "log_level, body_limit, token_file, public_reads, limits, "
-                          "max_connections, checkpoint_interval)"});
+                          "max_connections, checkpoint_interval, executor, slurm)"});
   for (auto& e : errors) e.allowed += " (in " + source + ")";
   if (!errors.empty()) throw InvalidInput(errors);
 }
@@ -65,6 +78,7 @@ void apply_environment(DaemonConfig& c, const std::function<const char*(const ch
   if (const char* v = env("GRANLAB_BIND")) c.bind = v;
   if (const char* v = env("GRANLAB_DATABASE")) c.database = v;
   if (const char* v = env("GRANLAB_TOKEN_FILE")) c.token_file = v;
+  if (const char* v = env("GRANLAB_EXECUTOR")) c.executor = v;
   integer("GRANLAB_PORT", c.port);
   integer("GRANLAB_WORKERS", c.workers);
   integer("GRANLAB_HTTP_THREADS", c.http_threads);
@@ -119,6 +133,10 @@ void check_config(const DaemonConfig& c) {
         (c.checkpoint_interval >= 0.1 && c.checkpoint_interval <= 86400)))
     errors.push_back({"checkpoint_interval", nlohmann::json(c.checkpoint_interval).dump(),
                       "0 (no checkpoints) or 0.1 to 86400 seconds"});
+  if (c.executor != "local" && c.executor != "slurm")
+    errors.push_back({"executor", "\"" + c.executor + "\"",
+                      "local (this machine's worker threads) or slurm (sbatch to a cluster)"});
+  if (c.executor == "slurm") check_slurm_options(c.slurm, errors);
   if (c.body_limit < 1024)
     errors.push_back({"body_limit", std::to_string(c.body_limit), "at least 1024 bytes"});
   static const char* levels[] = {"trace", "debug", "info", "warn", "error"};

@@ -1,7 +1,7 @@
 // granlabd's settings. Precedence, lowest first: built-in defaults (work on a laptop), the
 // JSON file of --config, the environment (GRANLAB_BIND, GRANLAB_PORT, GRANLAB_DATABASE,
 // GRANLAB_WORKERS, GRANLAB_HTTP_THREADS, GRANLAB_TOKEN_FILE, GRANLAB_CHECKPOINT_INTERVAL,
-// GRANLAB_PUBLIC_READS), then
+// GRANLAB_PUBLIC_READS, GRANLAB_EXECUTOR), then
 // command-line flags.
 #pragma once
 
@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "jobs/job_limits.hpp"
+#include "slurm/slurm_options.hpp"
 
 namespace granlab::daemon {
 
@@ -33,6 +34,9 @@ struct DaemonConfig {
   // Seconds of wall time between two checkpoints of a running run (0: none): a crash loses at
   // most this much of each run's work.
   double checkpoint_interval = 60;
+  // Where runs execute: "local" (the worker threads) or "slurm" (the options below).
+  std::string executor = "local";
+  SlurmOptions slurm;
 
   int resolved_workers() const;
 };

@@ -4,6 +4,7 @@
 // Exit status: 0 clean stop, 1 could not start, 2 bad configuration.
 #include <csignal>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -55,6 +56,17 @@ int main(int argc, char** argv) {
                  "the file must be readable by its owner only");
   app.add_flag("--public-reads", flags.public_reads,
                "with --token-file: serve GET requests without the token");
+  app.add_option("--executor", flags.executor,
+                 "where runs execute: local (worker threads, default) or slurm (sbatch)");
+  app.add_option("--slurm-partition", flags.slurm.partition,
+                 "with --executor slurm: sbatch --partition");
+  app.add_option("--slurm-account", flags.slurm.account, "with --executor slurm: sbatch --account");
+  app.add_option("--slurm-time-limit", flags.slurm.time_limit,
+                 "with --executor slurm: sbatch --time per job (a job stopped by it continues "
+                 "from its checkpoint in a new job)");
+  app.add_option("--slurm-spool-dir", flags.slurm.spool_dir,
+                 "with --executor slurm: the runs' spool, on storage every node sees at the "
+                 "same path (default ./var/spool)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -93,6 +105,14 @@ int main(int argc, char** argv) {
     if (app.count("--token-file")) config.token_file = flags.token_file;
     if (app.count("--public-reads")) config.public_reads = flags.public_reads;
     if (app.count("--checkpoint-interval")) config.checkpoint_interval = flags.checkpoint_interval;
+    if (app.count("--executor")) config.executor = flags.executor;
+    if (app.count("--slurm-partition")) config.slurm.partition = flags.slurm.partition;
+    if (app.count("--slurm-account")) config.slurm.account = flags.slurm.account;
+    if (app.count("--slurm-time-limit")) config.slurm.time_limit = flags.slurm.time_limit;
+    if (app.count("--slurm-spool-dir")) config.slurm.spool_dir = flags.slurm.spool_dir;
+    if (config.slurm.worker_program.empty())  // granlab-sim is installed beside granlabd
+      config.slurm.worker_program =
+          (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "granlab-sim").string();
     check_config(config);
     if (!config.token_file.empty()) token = read_token_file(config.token_file);
   } catch (const InvalidInput& e) {
@@ -118,7 +138,9 @@ int main(int argc, char** argv) {
     Database db(config.database);
     JobStore jobs(db);
     SeriesStore series(db);
-    JobService service(jobs, series, config.resolved_workers(), config.limits);
+    std::optional<SlurmOptions> slurm;
+    if (config.executor == "slurm") slurm = config.slurm;
+    JobService service(jobs, series, config.resolved_workers(), config.limits, slurm);
     service.set_checkpoint_interval(config.checkpoint_interval);
     ApiHandler api(service, jobs, series, db,
                    {GRANLAB_VERSION, config.database, token, config.public_reads});
@@ -131,12 +153,17 @@ int main(int argc, char** argv) {
     HttpServer server(http, [&api](const HttpRequest& r) { return api.handle(r); });
     service.start();
     server.start();
-    spdlog::info("granlabd {} listening on {}:{}, database {}, {} workers", GRANLAB_VERSION,
-                 config.bind, server.port(), config.database, service.workers());
+    spdlog::info("granlabd {} listening on {}:{}, database {}, {}", GRANLAB_VERSION, config.bind,
+                 server.port(), config.database, service.executor_description());
     spdlog::info("access: {}", token.empty()         ? "no token (loopback only)"
                                : config.public_reads ? "token for submissions and cancellations"
                                                      : "token for every request");
-    if (config.checkpoint_interval > 0)
+    if (slurm)
+      spdlog::info(
+          "Slurm jobs checkpoint into their spool every {} s of wall time, and when "
+          "Slurm stops them",
+          config.slurm.checkpoint_seconds);
+    else if (config.checkpoint_interval > 0)
       spdlog::info("running runs are checkpointed every {} s of wall time",
                    config.checkpoint_interval);
     else

@@ -151,6 +151,7 @@ TEST(Schema, AVersionOneDatabaseGainsSettledLayersAndKeepsItsJobs) {
     raw.exec("DROP TABLE run_checkpoints");  // schema 3
     raw.exec("DROP TABLE run_final_states");  // schema 4
     raw.exec("ALTER TABLE runs DROP COLUMN chained");
+    raw.exec("DROP TABLE slurm_runs");  // schema 5
     raw.exec("UPDATE schema_version SET version = 1");
   }
   Database db(tmp.path());

@@ -20,22 +20,38 @@ std::string describe_run(const RunRecord& r) {
 
 }  // namespace
 
-JobService::JobService(JobStore& jobs, SeriesStore& series, int workers, JobLimits limits)
+JobService::JobService(JobStore& jobs, SeriesStore& series, int workers, JobLimits limits,
+                       std::optional<SlurmOptions> slurm)
     : jobs_(jobs),
       series_(series),
       settled_layers_(jobs.database()),
       checkpoints_(jobs.database()),
       limits_(limits),
       storage_watch_(jobs.database(), [this](const RunTask& t) { resume_parked(t); }),
-      pool_(workers, [this](const RunTask& t, const std::atomic<bool>& c) { execute(t, c); }) {}
+      slurm_runs_(jobs.database()) {
+  if (slurm) {
+    SlurmRunHost& host = *this;  // a private base: this class alone hands itself out
+    auto e = std::make_unique<SlurmExecutor>(std::move(*slurm), slurm_runs_, host);
+    slurm_ = e.get();
+    executor_ = std::move(e);
+  } else {
+    executor_ = std::make_unique<RunPool>(
+        workers, [this](const RunTask& t, const std::atomic<bool>& c) { execute(t, c); });
+  }
+}
+
+std::string JobService::executor_description() const {
+  return slurm_ ? slurm_->describe() : std::to_string(executor_->workers()) + " workers";
+}
 
 JobService::~JobService() {
   shutdown();
 }
 
 void JobService::start() {
-  const int requeued = jobs_.requeue_interrupted();
+  const int requeued = jobs_.requeue_interrupted(slurm_ != nullptr);
   if (requeued) spdlog::info("requeued {} runs a previous granlabd left running", requeued);
+  if (slurm_) slurm_->start();  // follows the runs a previous granlabd left on Slurm
   for (const JobRecord& job : jobs_.unfinished_jobs()) {
     const auto runs = jobs_.runs(job.id);
     std::vector<RunRecord> queued;
@@ -141,7 +157,7 @@ std::vector<RunRecord> JobService::startable(const std::vector<RunRecord>& runs)
 }
 
 void JobService::queue_runs(const std::vector<RunRecord>& runs) {
-  for (const auto& r : runs) pool_.push({r.id, r.job_id});
+  for (const auto& r : runs) executor_->push({r.id, r.job_id});
 }
 
 JobService::CancelOutcome JobService::cancel(std::int64_t job_id) {
@@ -151,7 +167,7 @@ JobService::CancelOutcome JobService::cancel(std::int64_t job_id) {
   out.cancelled_now = jobs_.cancel_job(job_id, "cancelled by request");
   if (out.cancelled_now) {
     parsed_.erase(job_id);
-    pool_.cancel_job(job_id);
+    executor_->cancel_job(job_id);
     spdlog::info("job={} cancelled", job_id);
   }
   out.job = jobs_.job(job_id);
@@ -159,10 +175,10 @@ JobService::CancelOutcome JobService::cancel(std::int64_t job_id) {
 }
 
 void JobService::shutdown() {
-  if (pool_.stopping()) return;
+  if (executor_->stopping()) return;
   spdlog::info("stopping workers: running engines stop at their next check");
   storage_watch_.stop();  // parked runs stay running in the store: the next start requeues them
-  pool_.stop();
+  executor_->stop();
 }
 
 void JobService::after_run(std::int64_t job_id) {
@@ -201,7 +217,7 @@ void JobService::decide(std::int64_t job_id) {
     const ParsedJob& p = parsed(*job);
     const JobRequest& req = p.request;
     if (job->kind == JobKind::fc_search) {
-      const FcSearchStep step = next_fc_search_step(req, runs, std::max(2, pool_.workers()));
+      const FcSearchStep step = next_fc_search_step(req, runs, std::max(2, executor_->workers()));
       if (!step.finished) {
         std::vector<NewRun> more;
         for (double f : step.frequencies)
@@ -278,7 +294,7 @@ JobProgress JobService::progress(const JobRecord& job) {
   if (rate <= 0 && live_engines > 0) rate = live_rate / live_engines;
   if (!is_terminal(job.state) && rate > 0) {
     const int open = t.runs - t.ended;
-    const double lanes = std::max(1, std::min(open, pool_.workers()));
+    const double lanes = std::max(1, std::min(open, executor_->workers()));
     p.eta_seconds = std::max(0.0, p.steps_planned - p.steps_done) / (rate * lanes);
   }
   p.more_runs_possible = job.kind == JobKind::fc_search && !is_terminal(job.state);
@@ -353,10 +369,10 @@ bool JobService::has_running_engine(std::int64_t job_id) const {
 
 ServiceCounters JobService::counters() const {
   ServiceCounters c;
-  c.workers = pool_.workers();
-  c.busy_workers = pool_.busy();
-  c.queued_runs = pool_.queued();
-  c.busy_seconds = pool_.busy_seconds();
+  c.workers = executor_->workers();
+  c.busy_workers = executor_->busy();
+  c.queued_runs = executor_->queued();
+  c.busy_seconds = executor_->busy_seconds();
   c.steps_total = steps_total_.load();
   c.job_decisions = decisions_.load();
   c.request_parses = request_parses_.load();

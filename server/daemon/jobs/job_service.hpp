@@ -18,10 +18,12 @@
 #include "jobs/run_pool.hpp"
 #include "jobs/settle_once.hpp"
 #include "jobs/storage_watch.hpp"
+#include "slurm/slurm_executor.hpp"
 #include "store/checkpoint_store.hpp"
 #include "store/job_store.hpp"
 #include "store/series_store.hpp"
 #include "store/settled_layer_store.hpp"
+#include "store/slurm_run_store.hpp"
 
 namespace granlab::daemon {
 
@@ -42,9 +44,11 @@ struct ServiceCounters {
   std::int64_t request_parses = 0;  // stored requests parsed (once per job and process)
 };
 
-class JobService {
+class JobService : private SlurmRunHost {
  public:
-  JobService(JobStore& jobs, SeriesStore& series, int workers, JobLimits limits = {});
+  // Runs execute on `workers` threads of this process, or with `slurm` on that cluster.
+  JobService(JobStore& jobs, SeriesStore& series, int workers, JobLimits limits = {},
+             std::optional<SlurmOptions> slurm = std::nullopt);
   ~JobService();
 
   // Requeues what a previous process left running and resumes every unfinished job.
@@ -67,10 +71,20 @@ class JobService {
   // Wall seconds between two checkpoints of a running run; 0: none. Before start().
   void set_checkpoint_interval(double seconds) { checkpoint_seconds_ = seconds; }
   bool has_running_engine(std::int64_t job_id) const;  // e.g. still stopping after a cancel
-  int workers() const { return pool_.workers(); }
+  int workers() const { return executor_->workers(); }
+  // "N worker threads", or the Slurm executor's spool, worker and whether sacct answers.
+  std::string executor_description() const;
   std::size_t parked_runs() const { return storage_watch_.parked(); }  // waiting for storage
 
  private:
+  // The Slurm executor's questions (job_service_slurm.cpp).
+  bool prepare_run(const RunTask& task, const spool::RunSpool& spool) override;
+  void run_ended(const RunTask& task, const spool::RunSpool& spool,
+                 const std::string& failure) override;
+  void run_progress(std::int64_t run_id, const spool::RunSpool& spool) override;
+  void store_spooled_layer(const spool::RunSpool& spool);
+  bool run_still_running(std::int64_t run_id) override;
+
   void execute(const RunTask& task, const std::atomic<bool>& cancel);
   void run_task(const RunTask& task, const std::atomic<bool>& cancel);
   bool reuse_stored(const RunRecord& run);  // true: the run took (or lost) a stored result
@@ -132,7 +146,10 @@ class JobService {
   // Runs whose store failed for want of storage, back to the pool once it works again.
   void resume_parked(const RunTask& task);
   StorageWatch storage_watch_;
-  RunPool pool_;  // last: its threads use everything above
+  SlurmRunStore slurm_runs_;
+  // Last: its threads use everything above. The pool, or Slurm (then slurm_ is it too).
+  std::unique_ptr<RunExecutor> executor_;
+  SlurmExecutor* slurm_ = nullptr;
 };
 
 }  // namespace granlab::daemon

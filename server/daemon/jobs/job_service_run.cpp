@@ -15,7 +15,7 @@ namespace granlab::daemon {
 
 void JobService::resume_parked(const RunTask& task) {
   if (jobs_.requeue_run(task.run_id, "the database can be written again"))
-    pool_.push(task);
+    executor_->push(task);
   else
     after_run(task.job_id);  // it had ended before the store failed: decide again
 }
@@ -121,7 +121,7 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
         waiting = std::move(s.in_flight_[hash]);
         s.in_flight_.erase(hash);
       }
-      for (const auto& t : waiting) s.pool_.push(t);
+      for (const auto& t : waiting) s.executor_->push(t);
     }
   } release{*this, run->scene_hash};
   // An identical run may have ended between the first look and the claim above.
@@ -189,7 +189,7 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
     if (every > 0) {
       // A daemon that stops takes one last checkpoint of each running run.
       control.checkpoint_due = [&](std::int64_t) {
-        return pool_.stopping() ||
+        return executor_->stopping() ||
                std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint)
                        .count() >= every;
       };
@@ -269,7 +269,7 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
     out.state = RunState::failed;
     out.error = std::string("engine error: ") + e.what();
   }
-  if (out.state == RunState::cancelled && pool_.stopping()) {
+  if (out.state == RunState::cancelled && executor_->stopping()) {
     jobs_.requeue_run(run->id, "granlabd stopped while it ran");
     spdlog::info("job={} run={} interrupted by shutdown; requeued", run->job_id, run->id);
     return;

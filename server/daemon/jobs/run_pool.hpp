@@ -15,33 +15,31 @@
 #include <unordered_map>
 #include <vector>
 
+#include "jobs/run_executor.hpp"
+
 namespace granlab::daemon {
 
-struct RunTask {
-  std::int64_t run_id = 0, job_id = 0;
-};
-
-class RunPool {
+class RunPool final : public RunExecutor {
  public:
   static constexpr int kWorkerNice = 10;
   // execute(task, cancel) runs on a worker thread; `cancel` turns true on cancel or stop().
   using Execute = std::function<void(const RunTask&, const std::atomic<bool>& cancel)>;
   RunPool(int workers, Execute execute);
-  ~RunPool();
+  ~RunPool() override;
   RunPool(const RunPool&) = delete;
   RunPool& operator=(const RunPool&) = delete;
 
-  void push(const RunTask& task);
+  void push(const RunTask& task) override;
   // Drops the job's queued runs and raises the cancel flag of its running ones.
-  void cancel_job(std::int64_t job_id);
+  void cancel_job(std::int64_t job_id) override;
   // Stops taking runs, cancels the running ones and waits for their workers to return.
-  void stop();
-  bool stopping() const { return stopping_.load(); }
+  void stop() override;
+  bool stopping() const override { return stopping_.load(); }
 
-  int workers() const { return int(threads_.size()); }
-  std::size_t queued() const;
-  int busy() const { return busy_.load(); }
-  double busy_seconds() const;  // summed over workers since start
+  int workers() const override { return int(threads_.size()); }
+  std::size_t queued() const override;
+  int busy() const override { return busy_.load(); }
+  double busy_seconds() const override;
 
  private:
   void work();

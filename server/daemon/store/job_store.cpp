@@ -311,15 +311,21 @@ bool JobStore::cancel_job(std::int64_t job_id, const std::string& message) {
   return cancelled;
 }
 
-int JobStore::requeue_interrupted() {
+int JobStore::requeue_interrupted(bool keep_slurm_runs) {
   std::vector<std::int64_t> ids;
   const int n = db_.write([&](Connection& c) {
     const std::string now = utc_now();
+    // Runs on Slurm go on without this process: the executor re-attaches to them. Without
+    // it (granlabd now runs its engines itself) they are simulated here again.
+    if (!keep_slurm_runs) c.prepared("DELETE FROM slurm_runs").exec();
     auto& runs = c.prepared("UPDATE runs SET state = " + sql(RunState::queued) +
-                            ", started = '' WHERE state = " + sql(RunState::running));
+                            ", started = '' WHERE state = " + sql(RunState::running) +
+                            " AND id NOT IN (SELECT run_id FROM slurm_runs)");
     const int requeued = runs.exec();
-    auto& find =
-        c.prepared("SELECT id FROM jobs WHERE state = " + sql(JobState::running) + " ORDER BY id");
+    auto& find = c.prepared(
+        "SELECT id FROM jobs WHERE state = " + sql(JobState::running) +
+        " AND id NOT IN (SELECT r.job_id FROM runs r JOIN slurm_runs s ON s.run_id = r.id)"
+        " ORDER BY id");
     while (find.executeStep()) ids.push_back(find.getColumn(0).getInt64());
     for (const auto id : ids) {
       update_job(c, id, JobState::queued, "", now);

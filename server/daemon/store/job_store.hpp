@@ -58,7 +58,8 @@ class JobStore {
   bool cancel_job(std::int64_t job_id, const std::string& message);
 
   // At start: runs and jobs a previous process left running go back to queued.
-  int requeue_interrupted();
+  // Runs on Slurm (slurm_runs) stay running when keep_slurm_runs, for the executor to follow.
+  int requeue_interrupted(bool keep_slurm_runs = false);
 
   std::optional<JobRecord> job(std::int64_t id);
   std::vector<JobRecord> jobs(const JobFilter& filter);

@@ -134,6 +134,18 @@ CREATE TABLE run_final_states (
   state BLOB NOT NULL
 );
 )sql",
+    // 5: runs sent to Slurm (slurm_run_store.hpp): the identity in the job's name, stored before
+    // sbatch is called, and the Slurm job that carries it once sbatch has answered.
+    R"sql(
+CREATE TABLE slurm_runs (
+  run_id INTEGER PRIMARY KEY REFERENCES runs (id),
+  uuid TEXT NOT NULL UNIQUE,
+  slurm_job_id INTEGER NOT NULL DEFAULT 0,
+  attempt INTEGER NOT NULL,
+  submitted TEXT NOT NULL,
+  spool TEXT NOT NULL
+);
+)sql",
 };
 
 constexpr int kLatest = int(sizeof kMigrations / sizeof kMigrations[0]);

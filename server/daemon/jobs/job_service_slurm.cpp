@@ -1,0 +1,130 @@
+// JobService's side of the Slurm executor (slurm/slurm_executor.hpp): what goes into a run's
+// spool before sbatch, and what is taken from it when the job has ended. The run's scene, its
+// settled layer or chain start and the result are the local pool's, so the stored run is the
+// same bit for bit whichever executor ran it (tests/integration/slurm_executor_test.py).
+#include <spdlog/spdlog.h>
+
+#include "engine/engine_version.hpp"
+#include "engine/feasible_scene.hpp"
+#include "engine/settle_key.hpp"
+#include "jobs/job_service.hpp"
+
+namespace granlab::daemon {
+
+bool JobService::prepare_run(const RunTask& task, const spool::RunSpool& sp) {
+  const auto run = jobs_.run(task.run_id);
+  if (!run || run->state != RunState::queued) return false;  // cancelled while it waited
+  if (reuse_stored(*run)) return false;
+  try {
+    spool::write_file_atomic(sp.scene(), run->scene);
+    if (run->chained) {
+      if (const auto start = chain_start_of(*run))
+        spool::write_file_atomic(sp.initial_state(), spool::grains_json(*start).dump());
+    } else {
+      const Scene scene = parse_scene_text(run->scene);
+      if (scene.gravity.g > 0.0) {
+        const SettledLayerLookup found = settled_layers_.find(settle_key(scene), kEngineVersion);
+        if (found.layer)
+          spool::write_file_atomic(sp.settled_layer(),
+                                   spool::settled_layer_json(*found.layer).dump());
+      }
+    }
+  } catch (const std::exception& e) {
+    RunOutcome failed;
+    failed.state = RunState::failed;
+    failed.error = e.what();
+    if (jobs_.start_run(run->id)) jobs_.finish_run(run->id, failed);
+    after_run(run->job_id);
+    return false;
+  }
+  if (!jobs_.start_run(run->id)) return false;  // cancelled meanwhile
+  std::lock_guard lock(live_mutex_);
+  LiveRun& l = live_[run->id];
+  l = LiveRun{};
+  l.job_id = run->job_id;
+  l.steps_planned = run->planned_steps;
+  l.started = std::chrono::steady_clock::now();
+  l.frequency = run->frequency;
+  return true;
+}
+
+void JobService::run_progress(std::int64_t run_id, const spool::RunSpool& sp) {
+  try {
+    store_spooled_layer(sp);
+    const auto text = spool::read_file_if_present(sp.progress());
+    if (!text) return;
+    const double done = nlohmann::json::parse(*text).at("steps_done").get<double>();
+    std::lock_guard lock(live_mutex_);
+    const auto it = live_.find(run_id);
+    if (it != live_.end()) it->second.steps_done = done;
+  } catch (const std::exception& e) {
+    // Progress is advisory; the layer is stored again from the result if it was not now.
+    spdlog::debug("run={}: spool not read yet: {}", run_id, e.what());
+  }
+}
+
+void JobService::store_spooled_layer(const spool::RunSpool& sp) {
+  const auto layer = spool::read_file_if_present(sp.layer_out());
+  if (!layer) return;
+  const SettledLayer l = spool::settled_layer_from_json(nlohmann::json::parse(*layer));
+  if (!settled_layers_.find(l.key, kEngineVersion).layer) settled_layers_.put(l, kEngineVersion);
+}
+
+bool JobService::run_still_running(std::int64_t run_id) {
+  const auto run = jobs_.run(run_id);
+  return run && run->state == RunState::running;
+}
+
+void JobService::run_ended(const RunTask& task, const spool::RunSpool& sp,
+                           const std::string& failure) {
+  RunOutcome out;
+  try {
+    const auto text = spool::read_file_if_present(sp.result());
+    if (!text) throw std::runtime_error(failure);
+    const spool::SpoolResult r = spool::spool_result_from_json(nlohmann::json::parse(*text));
+    const auto run = jobs_.run(task.run_id);
+    if (r.status == "completed") {
+      out.state = RunState::succeeded;
+    } else {
+      out.state = RunState::failed;
+      out.error =
+          r.status == "stopped_by_watchdog" ? "stopped by the watchdog: " + r.error : r.error;
+    }
+    if (r.status != "failed") {
+      // The samples in batches, one transaction each, as a local run stores them.
+      for (std::int64_t first = 0; first < r.samples; first += 4096) {
+        const auto batch = spool::read_samples(sp.samples(), first,
+                                               std::min<std::int64_t>(4096, r.samples - first));
+        series_.append(task.run_id, first, batch);
+      }
+      store_spooled_layer(sp);
+    }
+    out.steps = r.steps;
+    out.cpu_seconds = r.cpu_seconds;
+    out.wall_seconds = r.wall_seconds;
+    out.summary = r.summary;
+    out.cycles = r.cycles;
+    out.e_kin = r.e_kin;
+    out.t_gran = r.t_gran;
+    if (run && run->chained) out.final_state = r.final_state;
+    steps_total_ += r.steps;
+    if (r.wall_seconds > 0) measured_rate_ = double(r.steps) / r.wall_seconds;
+  } catch (const std::exception& e) {
+    out = RunOutcome{};
+    out.state = RunState::failed;
+    out.error = e.what();
+  }
+  {
+    std::lock_guard lock(live_mutex_);
+    live_.erase(task.run_id);
+  }
+  jobs_.finish_run(task.run_id, out);
+  spdlog::info("job={} run={} {} on Slurm{}{} ({} steps, {:.1f} s)", task.job_id, task.run_id,
+               to_string(out.state), out.error.empty() ? "" : ": ", out.error, out.steps,
+               out.wall_seconds);
+  std::error_code ec;
+  if (out.state == RunState::succeeded) spool::fs::remove_all(sp.dir, ec);  // failed: kept
+  after_run(task.job_id);
+}
+
+}  // namespace granlab::daemon
