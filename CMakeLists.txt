@@ -39,6 +39,7 @@ find_package(Threads REQUIRED)
 add_subdirectory(common)
 add_subdirectory(server)
 add_subdirectory(client)
+include(cmake/granlab_package.cmake)
 
 if(GRANLAB_BUILD_TESTS)
   enable_testing()

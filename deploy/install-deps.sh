@@ -17,6 +17,7 @@ build_pkgs=(
   curl
   wrk                     # tests/integration/load_mix_test.py (bench/http_load_mix.sh)
   gnuplot-nox             # granlab plot
+  help2man                # man pages from --help (cmake/granlab_package.cmake)
 )
 bench_pkgs=(lammps valgrind hyperfine linux-perf)
 fuzz_pkgs=(clang libclang-rt-14-dev)

@@ -98,6 +98,8 @@ granlab_python_checks(disk_full integration/disk_full_test.py TIMEOUT 300)
 granlab_python_checks(load_mix integration/load_mix_test.py TIMEOUT 300)
 # Against the real Slurm dev cluster (deploy/slurm-dev-cluster.sh, started by the tests).
 granlab_python_checks(slurm_executor integration/slurm_executor_test.py TIMEOUT 900 LABELS slurm)
+# The Debian package: built by CPack, installed with dpkg -i, served, removed (root).
+granlab_python_checks(debian_package deploy/package_test.py TIMEOUT 600 LABELS package)
 
 # Long physics checks: `ctest -L slow`, not in CI; results in docs/VALIDATION.md.
 add_test(NAME fc_stiffness_check

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <thread>
 
+#include "config_comment.hpp"
 #include "scene/field_error.hpp"
 #include "scene/json_object_reader.hpp"
 
@@ -53,7 +54,8 @@ void apply_config_json(DaemonConfig& c, const nlohmann::json& j, const std::stri
                                 "slurm"};
   if (j.is_object())
     for (const auto& [key, value] : j.items())
-      if (std::find(std::begin(known), std::end(known), key) == std::end(known))
+      if (std::find(std::begin(known), std::end(known), key) == std::end(known) &&
+          !is_config_comment(key))
         errors.push_back({key, value.dump(),
                           "no such setting (known: bind, port, database, workers, http_threads, "
                           "log_level, body_limit, token_file, public_reads, limits, "

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "config_comment.hpp"
 #include "scene/json_object_reader.hpp"
 
 namespace granlab::daemon {
@@ -66,7 +67,7 @@ void apply_limits_json(JobLimits& l, const nlohmann::json& j, std::vector<FieldE
   read_limit(j, "queued_runs", 1e9, l.max_queued_runs, errors);
   read_limit(j, "run_wall_seconds", 1e9, l.max_run_wall_seconds, errors);
   for (const auto& [key, value] : j.items())
-    if (!to_json(JobLimits{}).contains(key))
+    if (!to_json(JobLimits{}).contains(key) && !is_config_comment(key))
       errors.push_back({"limits." + key, value.dump(),
                         "no such limit (known: runs_per_job, grains, steps_per_run, "
                         "samples_per_run, queued_runs, run_wall_seconds)"});

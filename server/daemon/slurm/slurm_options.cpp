@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "config_comment.hpp"
 #include "scene/json_object_reader.hpp"
 
 namespace granlab::daemon {
@@ -36,7 +37,8 @@ void apply_slurm_json(SlurmOptions& o, const nlohmann::json& j, std::vector<Fiel
       "worker_program", "poll_seconds",  "grace_seconds", "checkpoint_seconds",
       "max_attempts",   "parallel_runs", "sbatch_args"};
   for (const auto& [key, value] : j.items())
-    if (std::find(std::begin(known), std::end(known), key) == std::end(known))
+    if (std::find(std::begin(known), std::end(known), key) == std::end(known) &&
+        !is_config_comment(key))
       errors.push_back({"slurm." + key, value.dump(),
                         "no such setting (known: partition, account, time_limit, spool_dir, "
                         "worker_program, poll_seconds, grace_seconds, checkpoint_seconds, "
