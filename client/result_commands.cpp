@@ -207,7 +207,9 @@ void add_result_commands(CLI::App& app, int& exit_code) {
                     << (h["ready"].get<bool>() ? "ready" : "NOT ready") << "\n  engine version "
                     << h["engine_version"] << ", database " << h["database"].get<std::string>()
                     << "\n  workers " << h["workers"] << " (" << value("granlab_workers_busy")
-                    << " busy), queue " << value("granlab_queue_runs") << " runs\n";
+                    << " busy), queue " << value("granlab_queue_runs") << " runs"
+                    << (h.value("executor", "local") == "slurm" ? ", runs go to Slurm" : "")
+                    << "\n";
         }
         exit_code = r.ok() ? kExitOk : kExitError;
       } catch (const std::exception& e) {

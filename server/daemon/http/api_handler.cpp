@@ -112,7 +112,8 @@ HttpResponse ApiHandler::health() {
                       {"engine_version", kEngineVersion},
                       {"schema_version", schema_version_latest()},
                       {"database", info_.database},
-                      {"workers", service_.workers()}};
+                      {"workers", service_.workers()},
+                      {"executor", service_.executor_kind()}};
   if (!db_ok) j["database_error"] = db_error;
   j["storage"] = storage ? "degraded" : "ok";
   if (storage) {

@@ -74,6 +74,7 @@ class JobService : private SlurmRunHost {
   int workers() const { return executor_->workers(); }
   // "N worker threads", or the Slurm executor's spool, worker and whether sacct answers.
   std::string executor_description() const;
+  const char* executor_kind() const { return slurm_ ? "slurm" : "local"; }
   std::size_t parked_runs() const { return storage_watch_.parked(); }  // waiting for storage
 
  private:
