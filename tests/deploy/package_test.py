@@ -46,7 +46,9 @@ class TestDebianPackage:
             assert sh("id", "granlab").returncode == 0, "the package's user"
             verify = sh("systemd-analyze", "verify", "/usr/lib/systemd/system/granlabd.service")
             assert verify.returncode == 0 and not verify.stderr.strip(), verify.stderr
-            assert sh("man", "-w", "granlabd").returncode == 0
+            page = subprocess.run("zcat /usr/share/man/man1/granlabd.1.gz", shell=True,
+                                  capture_output=True, text=True).stdout
+            assert ".SH NAME" in page and "\\-\\-executor" in page, page[:400]
             state = tempfile.mkdtemp(prefix="granlab_state_")
             os.chmod(state, 0o755)
             sh("chown", "granlab:granlab", state)

@@ -169,12 +169,16 @@ class TestRestartMidSweep:
         wait_for("all three runs submitted", lambda: len(submissions(d.log_text())) == 3)
         d.stop(signal.SIGKILL)  # no goodbye: the rows in slurm_runs are all it leaves
         first = d.log_text()
-        time.sleep(3)  # jobs end or run on while no daemon watches
+        # The jobs end while no daemon watches, and leave squeue (MinJobAge): only sacct
+        # and their spools know them when granlabd is back.
+        wait_for("the three jobs ended and gone from squeue",
+                 lambda: squeue_states(d, slurm_env).strip() == "", timeout=120)
         d.start()
         assert d.wait_job(job, timeout=300)["state"] == "succeeded", d.log_text()
         log = d.log_text()
         d.stop()
-        assert "following Slurm job" in log[len(first):], log
+        print("the restarted daemon's log:\n" + log[len(first):])
+        assert log[len(first):].count("following Slurm job") == 3, log
         assert len(submissions(log)) == 3, "a run submitted twice:\n" + log
         local = Daemon(build_dir, workers=2).start()
         local_job = submit(local, body)
