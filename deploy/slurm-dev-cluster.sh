@@ -18,7 +18,7 @@ port_base=${GRANLAB_SLURM_PORT_BASE:-16817}  # ctld, slurmd, dbd: not Slurm's de
 pkgs=(munge slurmctld slurmd slurm-client slurmdbd mariadb-server)
 
 die() { echo "slurm-dev-cluster: $*" >&2; exit 1; }
-alive() { [ -s "$1" ] && kill -0 "$(cat "$1")" 2>/dev/null; }
+alive() { [ -s "$1" ] && kill -0 "$(cat "$1" 2>/dev/null)" 2>/dev/null; }  # a daemon may remove its pid file meanwhile
 wait_for() {  # wait_for SECONDS WHAT COMMAND...: poll until the command succeeds
   local t=$1 what=$2; shift 2
   for _ in $(seq $((t * 5))); do "$@" >/dev/null 2>&1 && return 0; sleep 0.2; done

@@ -236,17 +236,18 @@ void SlurmExecutor::cancel_requested() {
 }
 
 std::vector<SlurmJobLine> SlurmExecutor::query(const std::vector<std::string>& names,
-                                               bool accounting) {
+                                               bool accounting, double since_seconds) {
   std::vector<SlurmJobLine> out;
   for (std::size_t k = 0; k < names.size(); k += 50) {  // a command line of bounded length
     std::string list;
     for (std::size_t i = k; i < std::min(names.size(), k + 50); ++i)
       list += (list.empty() ? "" : ",") + names[i];
-    const CommandResult r = accounting ? run_command({"sacct", "-X", "-n", "-P", "--name=" + list,
-                                                      "-S", "now-" + std::to_string(30 * 86400),
-                                                      "-o", "JobID,JobName,State,ExitCode,Reason"})
-                                       : run_command({"squeue", "--noheader", "--states=all",
-                                                      "--name=" + list, "-o", "%i|%j|%T|%r"});
+    const CommandResult r =
+        accounting ? run_command({"sacct", "-X", "-n", "-P", "--name=" + list, "-S",
+                                  "now-" + std::to_string(std::int64_t(since_seconds) + 3600), "-o",
+                                  "JobID,JobName,State,ExitCode,Reason"})
+                   : run_command({"squeue", "--noheader", "--states=all", "--name=" + list, "-o",
+                                  "%i|%j|%T|%r"});
     if (r.exit_code != 0)
       throw std::runtime_error(std::string(accounting ? "sacct" : "squeue") +
                                " failed: " + trimmed(r.err));
@@ -260,15 +261,19 @@ void SlurmExecutor::poll() {
   if (tracked_.empty()) return;
   std::vector<std::string> names;
   for (const auto& [id, t] : tracked_) names.push_back(store_.job_name(t.row));
-  const auto queue = query(names, false);
+  const auto queue = query(names, false, 0);
   std::vector<std::string> missing;
   const auto now = Clock::now();
   const auto grace = std::chrono::duration<double>(options_.grace_seconds);
+  double oldest = 0;  // sacct looks back to the oldest submission asked about, and an hour
   for (const auto& [id, t] : tracked_)
-    if (!find_job(queue, store_.job_name(t.row), t.row.slurm_job_id) && now - t.submitted >= grace)
+    if (!find_job(queue, store_.job_name(t.row), t.row.slurm_job_id) &&
+        now - t.submitted >= grace) {
       missing.push_back(store_.job_name(t.row));
+      oldest = std::max(oldest, std::chrono::duration<double>(now - t.submitted).count());
+    }
   const auto accounted =
-      has_sacct_ && !missing.empty() ? query(missing, true) : std::vector<SlurmJobLine>{};
+      has_sacct_ && !missing.empty() ? query(missing, true, oldest) : std::vector<SlurmJobLine>{};
   for (auto it = tracked_.begin(); it != tracked_.end();) {
     Tracked& t = it->second;
     const std::string name = store_.job_name(t.row);

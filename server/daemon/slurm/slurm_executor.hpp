@@ -78,7 +78,9 @@ class SlurmExecutor final : public RunExecutor {
   void poll();
   // Ends, resubmits or keeps a job whose last known Slurm line is `line` (none: unknown).
   void settle(Tracked& t, const std::optional<SlurmJobLine>& line, bool& forget);
-  std::vector<SlurmJobLine> query(const std::vector<std::string>& names, bool accounting);
+  // squeue, or sacct back to `since_seconds` ago and an hour, about the jobs of these names.
+  std::vector<SlurmJobLine> query(const std::vector<std::string>& names, bool accounting,
+                                  double since_seconds);
 
   SlurmOptions options_;
   SlurmRunStore& store_;
