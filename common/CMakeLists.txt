@@ -52,6 +52,7 @@ add_library(granlab_engine STATIC
   engine/integrator_dispatch.cpp
   engine/simulation.cpp
   engine/simulation_sweep.cpp
+  engine/snapshot.cpp
   engine/measurement.cpp
   engine/cycle_averages.cpp
   engine/watchdog.cpp

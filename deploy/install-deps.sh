@@ -9,6 +9,7 @@ set -euo pipefail
 build_pkgs=(
   build-essential cmake ninja-build pkg-config python3
   python3-pytest python3-jsonschema  # tests/cli, tests/integration (responses vs openapi.json)
+  python3-vtk9            # tests/cli/snapshot_cli_test.py: VTK's own reader loads our .vtp
   libboost-dev            # Boost 1.74: Asio + Beast (headers only)
   nlohmann-json3-dev libeigen3-dev
   libsqlite3-dev sqlite3 libsqlitecpp-dev

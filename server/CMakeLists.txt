@@ -2,6 +2,10 @@
 # (A fuzzing build, GRANLAB_FUZZ, takes only the libraries below.)
 # The spool: what granlabd's Slurm executor and granlab-sim on a cluster node exchange.
 add_library(granlab_spool STATIC spool/run_spool.cpp)
+# Particle frames as files: ParaView .vtp/.pvd, LAMMPS dump text (and its reader).
+add_library(granlab_snapshot STATIC snapshot/snapshot_files.cpp)
+target_include_directories(granlab_snapshot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(granlab_snapshot PUBLIC granlab_engine PRIVATE granlab_flags)
 target_include_directories(granlab_spool PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granlab_spool PUBLIC granlab_engine nlohmann_json::nlohmann_json
   PRIVATE granlab_flags)
@@ -12,7 +16,8 @@ if(NOT GRANLAB_FUZZ)
     sim/spool_worker.cpp
     sim/csv_series_sink.cpp
     sim/grain_state_csv.cpp)
-  target_link_libraries(granlab-sim PRIVATE granlab_engine granlab_spool CLI11::CLI11 granlab_flags)
+  target_link_libraries(granlab-sim PRIVATE granlab_engine granlab_spool granlab_snapshot
+    CLI11::CLI11 granlab_flags)
   target_include_directories(granlab-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 

@@ -29,8 +29,10 @@ add_executable(granlab_tests
   settle_reuse_test.cpp
   drive_checkpoint_test.cpp
   enum_names_test.cpp
+  snapshot_files_test.cpp
 )
-target_link_libraries(granlab_tests PRIVATE granlab_analysis GTest::gtest_main granlab_flags)
+target_link_libraries(granlab_tests PRIVATE granlab_analysis granlab_snapshot GTest::gtest_main
+  granlab_flags)
 target_compile_definitions(granlab_tests PRIVATE GRANLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # These define file-local helpers under the same names as a neighbour's (Outcome, Daemon, ...):
 # compiled on their own in a unity build.
@@ -44,6 +46,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(${CMAKE_CURRENT_SOURCE_DIR}/python_checks.cmake)
 granlab_python_checks(granlab_sim_cli cli/granlab_sim_cli_test.py)
 granlab_python_checks(spool_worker cli/spool_worker_test.py)
+granlab_python_checks(snapshot_cli cli/snapshot_cli_test.py)
 granlab_python_checks(granlab_analyze_cli cli/granlab_analyze_cli_test.py)
 granlab_python_checks(granlab_presets_cli cli/granlab_presets_cli_test.py)
 granlab_python_checks(search_breakdown cli/search_breakdown_test.py TIMEOUT 900)

@@ -184,6 +184,9 @@ class PhaseRunner {
       s.time = sim_.time();
       s.cycle = cycle;
       sink.on_sample(s);
+      if (ctl_.on_snapshot && sc.output.snapshots &&
+          snapshot_due(*sc.output.snapshots, s.step, k, p.dt, sc.drive.frequency))
+        ctl_.on_snapshot(take_snapshot(sim_, *sc.output.snapshots, p.dt));
       averager.on_sample(s);
       solid.on_sample(s, sim_.state());
       converged.on_sample(s, averager);

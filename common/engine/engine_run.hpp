@@ -20,6 +20,7 @@
 #include "engine/sample.hpp"
 #include "engine/settled_layer.hpp"
 #include "engine/simulation.hpp"
+#include "engine/snapshot.hpp"
 #include "engine/solid_watch.hpp"
 #include "engine/watchdog.hpp"
 #include "scene/scene.hpp"
@@ -66,6 +67,8 @@ struct RunControl {
   // sink gets the samples after the checkpoint's `samples`. Refused (CheckpointRefused) for
   // another settle key, grain count or drive length, or with initial_state or settled_layer.
   std::optional<DriveCheckpoint> resume_from;
+  // Particle frames, when the scene's output.snapshots asks for them (snapshot.hpp).
+  std::function<void(const SnapshotFrame&)> on_snapshot;
   std::optional<EffectSet> effects;  // instead of effects_for(scene)
   EngineTuning tuning;               // speed only
 };

@@ -61,6 +61,19 @@ void JsonObjectReader::number(const char* key, double& out, const char* unit) {
   out = x == 0.0 ? 0.0 : x;  // normalise -0 to 0
 }
 
+void JsonObjectReader::number_list(const char* key, std::vector<double>& out, const char* unit) {
+  const json* v = find(key);
+  const std::string allowed = std::string("a non-empty array of finite numbers (") + unit + ")";
+  if (!v) return fail(key, "missing", allowed);
+  if (!v->is_array() || v->empty()) return fail(key, describe(*v), allowed);
+  std::vector<double> xs;
+  for (const auto& e : *v) {
+    if (!e.is_number() || !std::isfinite(e.get<double>())) return fail(key, describe(*v), allowed);
+    xs.push_back(e.get<double>() == 0.0 ? 0.0 : e.get<double>());
+  }
+  out = std::move(xs);
+}
+
 void JsonObjectReader::optional_number(const char* key, std::optional<double>& out,
                                        const char* unit) {
   if (!has(key)) {

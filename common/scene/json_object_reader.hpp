@@ -28,6 +28,8 @@ class JsonObjectReader {
   void unsigned_integer(const char* key, std::uint64_t& out);
   void boolean(const char* key, bool& out);
   void string(const char* key, std::string& out);
+  // A non-empty array of finite numbers.
+  void number_list(const char* key, std::vector<double>& out, const char* unit);
 
   // A string naming one of E's values (its name table, enum_names.hpp).
   template <NamedEnum E>

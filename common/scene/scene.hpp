@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "scene/enum_names.hpp"
 
@@ -107,6 +108,19 @@ struct WatchdogSpec {
   double speed_factor{};  // max speed, in units of A0 w + sqrt(g d)
 };
 
+// Particle snapshots (docs/scene.md#output): frames at these phases of every N-th cycle of
+// the drive, each at the first sample at or after its phase, in the container's frame or the
+// lab's. Off unless given: a scene without it keeps its hash.
+enum class SnapshotFrameKind { container, lab };
+struct SnapshotSpec {
+  int every_cycles{1};
+  std::vector<double> phases{0.0};  // fractions of a period, in [0, 1)
+  SnapshotFrameKind frame{SnapshotFrameKind::container};
+};
+struct OutputSpec {
+  std::optional<SnapshotSpec> snapshots;
+};
+
 struct Scene {
   std::string preset{};
   std::string accuracy{};  // the accuracy preset named, "" for none (accuracy_presets.hpp)
@@ -123,6 +137,7 @@ struct Scene {
   RunSpec run;
   SettleSpec settle;
   WatchdogSpec watchdog;
+  OutputSpec output;
 };
 
 // The spellings of the scene's choices (enum_names.hpp): parsing, canonical text and errors.
@@ -131,6 +146,11 @@ struct EnumNames<DriveKind> {
   static constexpr std::array table{std::pair{DriveKind::horizontal, "horizontal"},
                                     std::pair{DriveKind::vertical, "vertical"},
                                     std::pair{DriveKind::none, "none"}};
+};
+template <>
+struct EnumNames<SnapshotFrameKind> {
+  static constexpr std::array table{std::pair{SnapshotFrameKind::container, "container"},
+                                    std::pair{SnapshotFrameKind::lab, "lab"}};
 };
 template <>
 struct EnumNames<BottomKind> {

@@ -159,6 +159,19 @@ Scene read_scene(const json& m, const std::string& preset, std::vector<FieldErro
     r.number("speed_factor", s.watchdog.speed_factor, "in units of A0 w + sqrt(g d)");
     r.finish();
   }
+  if (top.has("output")) {
+    auto r = top.object("output");
+    if (r.has("snapshots")) {
+      auto q = r.object("snapshots");
+      SnapshotSpec sp;
+      if (q.has("every_cycles")) q.integer("every_cycles", sp.every_cycles);
+      if (q.has("phases")) q.number_list("phases", sp.phases, "fractions of a period, 0 to < 1");
+      if (q.has("frame")) q.choice("frame", sp.frame);
+      q.finish();
+      s.output.snapshots = sp;
+    }
+    r.finish();
+  }
   top.finish();
   return s;
 }
@@ -262,6 +275,11 @@ json scene_to_json(const Scene& s) {
   j["watchdog"] = {{"max_overlap", s.watchdog.max_overlap},
                    {"energy_growth", s.watchdog.energy_growth},
                    {"speed_factor", s.watchdog.speed_factor}};
+  if (s.output.snapshots) {  // only when on: scenes without snapshots keep their hash
+    const SnapshotSpec& sp = *s.output.snapshots;
+    j["output"]["snapshots"] = {
+        {"every_cycles", sp.every_cycles}, {"phases", sp.phases}, {"frame", to_string(sp.frame)}};
+  }
   return j;
 }
 

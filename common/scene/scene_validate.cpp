@@ -94,6 +94,17 @@ void validate_scene(const Scene& s, std::vector<FieldError>& errors) {
   if (s.run.target_sigma)
     c.range("run.target_sigma", *s.run.target_sigma, 0.0, 1.0,
             "(a relative standard error: 0.02 ends a run's measurement at 2 %)", true);
+  if (s.output.snapshots) {
+    const SnapshotSpec& sp = *s.output.snapshots;
+    c.irange("output.snapshots.every_cycles", sp.every_cycles, 1, 1000000);
+    for (double p : sp.phases)
+      if (!(p >= 0.0 && p < 1.0))
+        errors.push_back({"output.snapshots.phases", nlohmann::json(sp.phases).dump(),
+                          "fractions of a period, each from 0 to below 1"});
+    if (sp.phases.size() > 1000)
+      errors.push_back({"output.snapshots.phases", std::to_string(sp.phases.size()) + " phases",
+                        "at most 1000 phases a cycle"});
+  }
   c.range("settle.max_time", s.settle.max_time, 0.0, 1e4, "s", true);
   c.range("settle.kinetic_tolerance", s.settle.kinetic_tolerance, 0.0, 1.0, "", true);
   c.range("watchdog.max_overlap", s.watchdog.max_overlap, 0.0, 1.0,

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -23,6 +24,7 @@
 #include "sim/csv_series_sink.hpp"
 #include "sim/grain_state_csv.hpp"
 #include "sim/spool_worker.hpp"
+#include "snapshot/snapshot_files.hpp"
 
 namespace {
 
@@ -41,7 +43,8 @@ std::string read_all(const std::string& path) {
 int main(int argc, char** argv) {
   using namespace granlab;
   CLI::App app{"granlab-sim: run one granlab scene (JSON, SI units) and print a JSON summary"};
-  std::string scene_path, series_path, state_path, settled_path, final_path, spool_dir;
+  std::string scene_path, series_path, state_path, settled_path, final_path, spool_dir,
+      snapshot_dir;
   std::int64_t steps = -1;
   double checkpoint_seconds = 60;
   bool no_settle = false, progress = false, canonical_only = false;
@@ -62,6 +65,9 @@ int main(int argc, char** argv) {
   app.add_option("--save-final", final_path,
                  "write the grains at the end of the drive, in the lab frame (CSV, as "
                  "--initial-state reads it; a drive ending on a whole cycle continues from it)");
+  app.add_option("--snapshots", snapshot_dir,
+                 "write the frames the scene's output.snapshots asks for into DIR: ParaView "
+                 "(frame_NNNNN.vtp, bottom.vtp, layer.pvd) and LAMMPS dump text (layer.dump)");
   app.add_flag("--progress", progress, "progress lines on stderr");
   app.add_flag("--canonical", canonical_only, "print the canonical scene and its hash, run nothing");
   try {
@@ -134,6 +140,37 @@ int main(int argc, char** argv) {
         write_grain_state_csv(final_path, st, length);
       };
     }
+    std::vector<std::pair<double, std::string>> frames;
+    std::ofstream dump;
+    if (!snapshot_dir.empty()) {
+      if (!scene.output.snapshots)
+        throw InvalidInput({{"output.snapshots", "missing",
+                             "an object, e.g. {\"every_cycles\": 1, \"phases\": [0, 0.5]}, "
+                             "for --snapshots to write anything"}});
+      std::filesystem::create_directories(snapshot_dir);
+      dump.open(std::filesystem::path(snapshot_dir) / "layer.dump");
+      if (!dump) throw std::runtime_error("cannot write " + snapshot_dir + "/layer.dump");
+      const double length = scene.channel.length;
+      control.on_snapshot = [&frames, &dump, snapshot_dir, length](const SnapshotFrame& f) {
+        const std::filesystem::path dir(snapshot_dir);
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%05zu.vtp", frames.size());
+        std::ofstream vtp(dir / name);
+        snapshot::write_vtp(vtp, f);
+        if (frames.empty()) {
+          std::ofstream bottom(dir / "bottom.vtp");
+          snapshot::write_bottom_vtp(bottom, f);
+        }
+        double top = 0;
+        for (std::size_t i = 0; i < f.y.size(); ++i) top = std::max(top, f.y[i] + f.radius[i]);
+        snapshot::write_dump(dump, f, length, top);
+        frames.emplace_back(f.time, name);
+        std::ofstream pvd(dir / "layer.pvd");  // rewritten: complete after every frame
+        snapshot::write_pvd(pvd, frames);
+        if (!vtp || !pvd || !dump)
+          throw std::runtime_error("cannot write the frames in " + snapshot_dir);
+      };
+    }
     std::unique_ptr<CsvSeriesSink> csv;
     NullSampleSink null_sink;
     if (!series_path.empty()) csv = std::make_unique<CsvSeriesSink>(series_path);
@@ -143,6 +180,7 @@ int main(int argc, char** argv) {
     if (csv) csv->close();
     nlohmann::json summary = to_json(result);
     summary["scene_hash"] = scene_hash(scene);
+    if (!snapshot_dir.empty()) summary["snapshots"] = frames.size();
     summary["scene"] = nlohmann::json::parse(canonical_text(scene));
     std::cout << summary.dump(2) << "\n";
     if (result.status == RunStatus::watchdog) {
