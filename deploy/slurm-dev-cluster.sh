@@ -99,7 +99,7 @@ start_munge() {
   install -d -o munge -g munge -m 0755 /run/munge
   [ -f /etc/munge/munge.key ] || runuser -u munge -- mungekey --create
   runuser -u munge -- /usr/sbin/munged
-  pgrep -x munged >"$dir/munged.pid"
+  pgrep -o -x munged >"$dir/munged.pid"
 }
 
 start_mariadb() {
@@ -132,7 +132,7 @@ up() {
 }
 
 node_takes_jobs() {
-  sinfo -h -N -o '%t' | grep -Eq '^(idle|mix|alloc)'
+  sinfo -h -N -o '%t' | grep -Eq '^(idle|mix|alloc)$'  # not idle*: a node that does not answer
 }
 
 down() {
@@ -140,9 +140,11 @@ down() {
   for d in slurmd slurmctld slurmdbd mariadb munged; do
     local f=$dir/$d.pid
     if alive "$f"; then
-      kill "$(cat "$f")"
+      local pid
+      pid=$(cat "$f" 2>/dev/null) || pid=""
+      [ -n "$pid" ] && { kill "$pid" 2>/dev/null || true; }
       for _ in $(seq 100); do alive "$f" || break; sleep 0.1; done
-      alive "$f" && kill -9 "$(cat "$f")"
+      if alive "$f"; then kill -9 "$pid" 2>/dev/null || true; fi
     fi
     rm -f "$f"
   done

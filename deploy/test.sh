@@ -27,8 +27,8 @@ cmake --build "$build" --parallel "$(nproc)"
 exclude=slow
 if [ "$(id -u)" -eq 0 ]; then
   if ! "$top/deploy/slurm-dev-cluster.sh" status >/dev/null 2>&1; then
+    trap '"$top/deploy/slurm-dev-cluster.sh" down >/dev/null 2>&1 || true' EXIT  # even half up
     "$top/deploy/slurm-dev-cluster.sh" up
-    trap '"$top/deploy/slurm-dev-cluster.sh" down >/dev/null 2>&1 || true' EXIT
   fi
 else
   echo "test.sh: not root: the Slurm dev cluster cannot start here, label 'slurm' is skipped" >&2

@@ -161,9 +161,9 @@ TEST_P(DriveCheckpointResume, TheJoinedSeriesAndTheResultAreTheUninterruptedRuns
 INSTANTIATE_TEST_SUITE_P(, DriveCheckpointResume,
                          ::testing::Values(Case{"verlet", 0.3}, Case{"verlet", 0.7},
                                            Case{"gear5", 0.3}, Case{"gear5", 0.7}),
-                         [](const auto& info) {
-                           return std::string(info.param.integrator) +
-                                  (info.param.at_fraction < 0.5 ? "_transient" : "_measured");
+                         [](const auto& p) {
+                           return std::string(p.param.integrator) +
+                                  (p.param.at_fraction < 0.5 ? "_transient" : "_measured");
                          });
 
 TEST(DriveCheckpoint, TwoInterruptionsInARowStillGiveTheUninterruptedRun) {

@@ -148,7 +148,9 @@ TEST(FcSearchPlan, TheBracketsFrequencyChangesNeitherFcNorTheNextStep) {
     EXPECT_EQ(a.fc.sigma_total, b.fc.sigma_total);
     for (const auto& [x, y] : {std::pair{&a.e_kin, &b.e_kin}, std::pair{&a.t_gran, &b.t_gran}}) {
       ASSERT_EQ(x->has_value(), y->has_value());
-      if (*x && (*x)->determinable) EXPECT_EQ((*x)->exponent.value, (*y)->exponent.value);
+      if (*x && (*x)->determinable) {
+        EXPECT_EQ((*x)->exponent.value, (*y)->exponent.value);
+      }
     }
     const FcSearchStep sa = next_fc_search_step(search_request(0.02), now, 2);
     const FcSearchStep sb = next_fc_search_step(search_request(0.02), before, 2);

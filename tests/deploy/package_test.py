@@ -26,6 +26,9 @@ class TestDebianPackage:
     def test_builds_installs_serves_and_keeps_the_database_on_removal(self, build_dir):
         if os.geteuid() != 0:
             pytest.skip("dpkg -i needs root")
+        if sh("dpkg-query", "-W", "-f=${Status}", "granlab").stdout.startswith("install ok"):
+            pytest.skip("granlab is installed on this machine: the test installs and removes "
+                        "its own package, it does not replace a real installation")
         out = tempfile.mkdtemp(prefix="granlab_deb_")
         r = sh("cpack", "-G", "DEB", "-B", out, cwd=build_dir)
         assert r.returncode == 0, r.stdout + r.stderr

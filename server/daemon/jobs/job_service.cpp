@@ -49,6 +49,12 @@ JobService::~JobService() {
 }
 
 void JobService::start() {
+  if (!slurm_)
+    for (const SlurmRunRow& r : slurm_runs_.all())
+      spdlog::warn(
+          "job={} run={} was on Slurm as {} (job {}); this granlabd runs it itself: scancel "
+          "--name={} if it is still there",
+          r.job_id, r.run_id, slurm_runs_.job_name(r), r.slurm_job_id, slurm_runs_.job_name(r));
   const int requeued = jobs_.requeue_interrupted(slurm_ != nullptr);
   if (requeued) spdlog::info("requeued {} runs a previous granlabd left running", requeued);
   if (slurm_) slurm_->start();  // follows the runs a previous granlabd left on Slurm

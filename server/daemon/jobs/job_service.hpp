@@ -85,6 +85,7 @@ class JobService : private SlurmRunHost {
   void run_progress(std::int64_t run_id, const spool::RunSpool& spool) override;
   void store_spooled_layer(const spool::RunSpool& spool);
   bool run_still_running(std::int64_t run_id) override;
+  void run_forgotten(std::int64_t run_id, const spool::RunSpool& spool) override;
 
   void execute(const RunTask& task, const std::atomic<bool>& cancel);
   void run_task(const RunTask& task, const std::atomic<bool>& cancel);

@@ -54,9 +54,25 @@ void JobService::run_progress(std::int64_t run_id, const spool::RunSpool& sp) {
     const auto text = spool::read_file_if_present(sp.progress());
     if (!text) return;
     const double done = nlohmann::json::parse(*text).at("steps_done").get<double>();
+    std::optional<RunRecord> run;
+    {
+      std::lock_guard lock(live_mutex_);
+      const auto it = live_.find(run_id);
+      if (it != live_.end()) {
+        it->second.steps_done = done;
+        return;
+      }
+    }
+    // Re-attached after a restart: live again, for the job's progress and ETA.
+    run = jobs_.run(run_id);
+    if (!run) return;
     std::lock_guard lock(live_mutex_);
-    const auto it = live_.find(run_id);
-    if (it != live_.end()) it->second.steps_done = done;
+    LiveRun& l = live_[run_id];
+    l.job_id = run->job_id;
+    l.steps_planned = run->planned_steps;
+    l.started = std::chrono::steady_clock::now();
+    l.steps_at_start = l.steps_done = done;
+    l.frequency = run->frequency;
   } catch (const std::exception& e) {
     // Progress is advisory; the layer is stored again from the result if it was not now.
     spdlog::debug("run={}: spool not read yet: {}", run_id, e.what());
@@ -75,11 +91,20 @@ bool JobService::run_still_running(std::int64_t run_id) {
   return run && run->state == RunState::running;
 }
 
+void JobService::run_forgotten(std::int64_t run_id, const spool::RunSpool& sp) {
+  {
+    std::lock_guard lock(live_mutex_);
+    live_.erase(run_id);
+  }
+  std::error_code ec;
+  if (!sp.dir.empty()) spool::fs::remove_all(sp.dir, ec);
+}
+
 void JobService::run_ended(const RunTask& task, const spool::RunSpool& sp,
                            const std::string& failure) {
   RunOutcome out;
   try {
-    const auto text = spool::read_file_if_present(sp.result());
+    const auto text = sp.dir.empty() ? std::nullopt : spool::read_file_if_present(sp.result());
     if (!text) throw std::runtime_error(failure);
     const spool::SpoolResult r = spool::spool_result_from_json(nlohmann::json::parse(*text));
     const auto run = jobs_.run(task.run_id);
@@ -91,6 +116,8 @@ void JobService::run_ended(const RunTask& task, const spool::RunSpool& sp,
           r.status == "stopped_by_watchdog" ? "stopped by the watchdog: " + r.error : r.error;
     }
     if (r.status != "failed") {
+      // Whatever an interrupted ingest of this run stored goes first: ingesting is repeatable.
+      series_.erase(task.run_id);
       // The samples in batches, one transaction each, as a local run stores them.
       for (std::int64_t first = 0; first < r.samples; first += 4096) {
         const auto batch = spool::read_samples(sp.samples(), first,
@@ -118,7 +145,11 @@ void JobService::run_ended(const RunTask& task, const spool::RunSpool& sp,
     std::lock_guard lock(live_mutex_);
     live_.erase(task.run_id);
   }
-  jobs_.finish_run(task.run_id, out);
+  if (!jobs_.finish_run(task.run_id, out, /*only_if_running=*/true)) {
+    spdlog::info("job={} run={}: its Slurm job ended after it was cancelled", task.job_id,
+                 task.run_id);
+    return;
+  }
   spdlog::info("job={} run={} {} on Slurm{}{} ({} steps, {:.1f} s)", task.job_id, task.run_id,
                to_string(out.state), out.error.empty() ? "" : ": ", out.error, out.steps,
                out.wall_seconds);

@@ -52,7 +52,11 @@ std::string log_tail(const spool::RunSpool& sp) {
   const auto text = spool::read_file_if_present(sp.log());
   if (!text || text->empty()) return "";
   std::string t = trimmed(*text);
-  if (t.size() > 300) t = "…" + t.substr(t.size() - 300);
+  if (t.size() > 300) {
+    std::size_t from = t.size() - 300;
+    while (from < t.size() && (static_cast<unsigned char>(t[from]) & 0xC0) == 0x80) ++from;
+    t = "…" + t.substr(from);  // whole UTF-8 characters: an error text must stay valid JSON
+  }
   return "; its log ends: " + t;
 }
 
@@ -112,7 +116,10 @@ void SlurmExecutor::cancel_job(std::int64_t job_id) {
 }
 
 void SlurmExecutor::stop() {
-  stopping_ = true;
+  {
+    std::lock_guard lock(mutex_);  // not between the loop's test and its wait
+    stopping_ = true;
+  }
   wake_.notify_all();
   if (thread_.joinable()) thread_.join();
 }
@@ -151,14 +158,28 @@ void SlurmExecutor::loop() {
 }
 
 void SlurmExecutor::submit_waiting() {
-  for (;;) {
+  // At most parallel_runs jobs at once: a sweep of thousands neither meets the cluster's
+  // submit limits nor holds this thread in one burst of sbatch calls.
+  while (int(tracked_.size()) < options_.parallel_runs) {
     RunTask task;
     {
       std::lock_guard lock(mutex_);
-      if (waiting_.empty() || stopping_) return;
+      if (waiting_.empty() || stopping_ || !cancel_jobs_.empty()) return;
       task = waiting_.front();
       waiting_.pop_front();
     }
+    try {
+      submit_new(task);
+    } catch (const std::exception& e) {
+      spdlog::error("job={} run={}: not submitted: {}", task.job_id, task.run_id, e.what());
+      store_.drop(task.run_id);
+      host_.run_ended(task, spool::RunSpool{}, std::string("not submitted to Slurm: ") + e.what());
+    }
+  }
+}
+
+void SlurmExecutor::submit_new(const RunTask& task) {
+  {
     Tracked t;
     t.task = task;
     t.row.run_id = task.run_id;
@@ -171,7 +192,7 @@ void SlurmExecutor::submit_waiting() {
     spool::fs::create_directories(sp.dir);
     if (!host_.prepare_run(task, sp)) {
       spool::fs::remove_all(sp.dir);
-      continue;
+      return;
     }
     submit(std::move(t));
   }
@@ -201,6 +222,17 @@ void SlurmExecutor::submit(Tracked t) {
                  std::to_string(options_.checkpoint_seconds));
   const CommandResult r = run_command(argv);
   const auto id = r.exit_code == 0 ? parse_sbatch_job_id(r.out) : std::nullopt;
+  const bool unknown = r.timed_out || r.exit_code < 0 || stopping_ ||
+                       r.err.find("timed out") != std::string::npos ||
+                       r.err.find("Unable to contact") != std::string::npos;
+  if (!id && unknown) {
+    // Slurm may have taken it: the row stays, and the poll finds the job by its name, or
+    // submits it again once neither squeue nor sacct has known it for grace_seconds.
+    spdlog::warn("job={} run={}: sbatch's answer is unknown ({}); looking for {} by its name",
+                 t.task.job_id, t.task.run_id, trimmed(r.err), store_.job_name(t.row));
+    tracked_[t.row.run_id] = std::move(t);
+    return;
+  }
   if (!id) {
     store_.drop(t.row.run_id);
     host_.run_ended(t.task, sp,
@@ -230,6 +262,11 @@ void SlurmExecutor::cancel_requested() {
     const CommandResult r = run_command({"scancel", "--name=" + store_.job_name(it->second.row)});
     spdlog::info("job={} run={}: scancel of Slurm job {}: {}", it->second.task.job_id, it->first,
                  it->second.row.slurm_job_id, r.exit_code == 0 ? "done" : trimmed(r.err));
+    if (r.exit_code != 0) {  // followed on: the poll scancels it again while it is active
+      ++it;
+      continue;
+    }
+    host_.run_forgotten(it->first, spool::RunSpool{it->second.row.spool});
     store_.drop(it->first);
     it = tracked_.erase(it);
   }
@@ -272,8 +309,16 @@ void SlurmExecutor::poll() {
       missing.push_back(store_.job_name(t.row));
       oldest = std::max(oldest, std::chrono::duration<double>(now - t.submitted).count());
     }
-  const auto accounted =
-      has_sacct_ && !missing.empty() ? query(missing, true, oldest) : std::vector<SlurmJobLine>{};
+  std::vector<SlurmJobLine> accounted;
+  bool accounting_answered = true;
+  if (has_sacct_ && !missing.empty()) {
+    try {
+      accounted = query(missing, true, oldest);
+    } catch (const std::exception& e) {  // slurmdbd away: those jobs stay unknown this time
+      spdlog::warn("Slurm executor: {}", e.what());
+      accounting_answered = false;
+    }
+  }
   for (auto it = tracked_.begin(); it != tracked_.end();) {
     Tracked& t = it->second;
     const std::string name = store_.job_name(t.row);
@@ -281,6 +326,10 @@ void SlurmExecutor::poll() {
     if (!line && now - t.submitted < grace) {
       ++it;
       continue;  // just submitted: accounting lags
+    }
+    if (!line && !accounting_answered) {
+      ++it;
+      continue;
     }
     if (!line) line = find_job(accounted, name, t.row.slurm_job_id);
     if (line && t.row.slurm_job_id == 0) {  // sbatch's answer was lost with a previous process
@@ -302,8 +351,10 @@ void SlurmExecutor::settle(Tracked& t, const std::optional<SlurmJobLine>& line, 
   const spool::RunSpool sp{t.row.spool};
   const std::string job = "Slurm job " + std::to_string(t.row.slurm_job_id);
   if (!host_.run_still_running(t.row.run_id)) {  // cancelled, or ended by a previous process
-    if (line && slurm_phase(line->state) == SlurmPhase::active)
-      run_command({"scancel", "--name=" + store_.job_name(t.row)});
+    if (line && slurm_phase(line->state) == SlurmPhase::active &&
+        run_command({"scancel", "--name=" + store_.job_name(t.row)}).exit_code != 0)
+      return;  // followed on until scancel works
+    host_.run_forgotten(t.row.run_id, sp);
     forget = true;
     return;
   }
@@ -315,6 +366,19 @@ void SlurmExecutor::settle(Tracked& t, const std::optional<SlurmJobLine>& line, 
   if (spool::fs::exists(sp.result())) {
     host_.run_ended(t.task, sp, "");  // completed, or the worker's own failure report
     return;
+  }
+  // Ended without a result (or a TIMEOUT without a new checkpoint) as far as this host sees:
+  // on shared storage its cache may be behind the node's writes for a while. Looked at again
+  // for grace_seconds before deciding.
+  if (line && !t.end_seen) t.end_seen = Clock::now();
+  if (t.end_seen &&
+      Clock::now() - *t.end_seen < std::chrono::duration<double>(options_.grace_seconds)) {
+    const bool stopped = slurm_phase(line ? line->state : "") == SlurmPhase::stopped;
+    const auto stamp = write_stamp(sp.checkpoint());
+    if (!(stopped && stamp && stamp != t.checkpoint_stamp)) {
+      forget = false;
+      return;
+    }
   }
   if (!line) {
     if (t.row.slurm_job_id == 0) {  // never reached Slurm: submit it now, under a new name
@@ -334,22 +398,26 @@ void SlurmExecutor::settle(Tracked& t, const std::optional<SlurmJobLine>& line, 
       (line->reason.empty() || line->reason == "None" ? "" : " (" + line->reason + ")");
   switch (slurm_phase(line->state)) {
     case SlurmPhase::stopped: {
+      // A time limit needs progress to be worth another job; a preemption or a failed node
+      // does not (it may have struck before the first checkpoint).
       const auto stamp = write_stamp(sp.checkpoint());
-      const bool progressed = stamp && stamp != t.checkpoint_stamp;
+      const bool progressed =
+          (stamp && stamp != t.checkpoint_stamp) || line->state.rfind("TIMEOUT", 0) != 0;
       if (progressed && t.row.attempt < options_.max_attempts) {
         spdlog::info("job={} run={}: {} ended {}; submitted again from its checkpoint",
                      t.task.job_id, t.task.run_id, job, said);
         forget = false;
         t.row.attempt += 1;
         t.row.uuid = new_uuid();
-        store_.drop(t.row.run_id);
-        submit(t);
+        t.end_seen.reset();
+        submit(t);  // replaces the row: the run is never without one
         return;
       }
       host_.run_ended(t.task, sp,
                       job + " ended " + said +
-                          (progressed ? " after " + std::to_string(t.row.attempt) + " attempts"
-                                      : ", with no new checkpoint to continue from") +
+                          (t.row.attempt >= options_.max_attempts
+                               ? " after " + std::to_string(t.row.attempt) + " attempts"
+                               : ", with no new checkpoint to continue from") +
                           log_tail(sp));
       return;
     }

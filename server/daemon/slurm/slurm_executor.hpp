@@ -42,6 +42,8 @@ class SlurmRunHost {
   // runs submitted after it start from it instead of settling again).
   virtual void run_progress(std::int64_t run_id, const spool::RunSpool& spool) = 0;
   virtual bool run_still_running(std::int64_t run_id) = 0;  // not cancelled meanwhile
+  // No longer followed (cancelled): its live entry and its spool go.
+  virtual void run_forgotten(std::int64_t run_id, const spool::RunSpool& spool) = 0;
 };
 
 class SlurmExecutor final : public RunExecutor {
@@ -70,9 +72,11 @@ class SlurmExecutor final : public RunExecutor {
     SlurmRunRow row;
     Clock::time_point submitted;  // of this attempt, or the re-attach for an old one
     std::optional<std::int64_t> checkpoint_stamp;  // of the checkpoint this attempt started from
+    std::optional<Clock::time_point> end_seen;     // Slurm said it ended, without a result
   };
   void loop();
   void submit_waiting();
+  void submit_new(const RunTask& task);  // a new run: its spool, its inputs, then submit()
   void submit(Tracked t);
   void cancel_requested();
   void poll();

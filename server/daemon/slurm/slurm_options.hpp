@@ -22,7 +22,7 @@ struct SlurmOptions {
   double grace_seconds = 60;
   double checkpoint_seconds = 60;  // the worker's
   int max_attempts = 5;            // submissions of one run
-  int parallel_runs = 16;          // runs an f_c search plans at once (the planner's lanes)
+  int parallel_runs = 16;          // Slurm jobs at once (also the planner's lanes)
 };
 
 // Applies the config's "slurm" object; unknown or bad fields go to `errors` as "slurm.<field>".

@@ -68,10 +68,10 @@ std::vector<SlurmJobLine> parse_lines(std::string_view text, bool with_exit_code
 
 SlurmPhase slurm_phase(std::string_view state) {
   const std::string_view s = first_word(state);  // "CANCELLED by 0"
-  static constexpr std::array active{"PENDING",      "RUNNING",     "REQUEUED",   "REQUEUE_FED",
-                                     "REQUEUE_HOLD", "CONFIGURING", "COMPLETING", "RESIZING",
-                                     "SUSPENDED",    "SIGNALING",   "STAGE_OUT",  "RESV_DEL_HOLD",
-                                     "SPECIAL_EXIT"};
+  static constexpr std::array active{"PENDING",       "RUNNING",     "REQUEUED",   "REQUEUE_FED",
+                                     "REQUEUE_HOLD",  "CONFIGURING", "COMPLETING", "RESIZING",
+                                     "SUSPENDED",     "STOPPED",     "SIGNALING",  "STAGE_OUT",
+                                     "RESV_DEL_HOLD", "SPECIAL_EXIT"};
   for (const char* a : active)
     if (s == a) return SlurmPhase::active;
   if (s == "COMPLETED") return SlurmPhase::completed;

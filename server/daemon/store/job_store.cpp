@@ -154,13 +154,14 @@ bool JobStore::start_run(std::int64_t run_id, std::int64_t keep_samples) {
   return started;
 }
 
-void JobStore::finish_run(std::int64_t run_id, const RunOutcome& o) {
+bool JobStore::finish_run(std::int64_t run_id, const RunOutcome& o, bool only_if_running) {
   std::int64_t job_id = 0;
-  db_.write([&](Connection& c) {
+  const bool finished = db_.write([&](Connection& c) {
     auto& q = c.prepared(
         "UPDATE runs SET state = ?, error = ?, e_kin = ?, e_kin_sigma = ?, e_kin_count = ?, "
         "t_gran = ?, t_gran_sigma = ?, t_gran_count = ?, steps = ?, cpu_seconds = ?, "
-        "wall_seconds = ?, summary = ?, finished = ? WHERE id = ? "
+        "wall_seconds = ?, summary = ?, finished = ? WHERE id = ? " +
+        std::string(only_if_running ? "AND state = " + sql(RunState::running) + " " : "") +
         "RETURNING job_id, frequency");
     q.bind(1, to_string(o.state));
     q.bind(2, o.error);
@@ -175,7 +176,10 @@ void JobStore::finish_run(std::int64_t run_id, const RunOutcome& o) {
       q.bind(12, o.summary.dump());
     q.bind(13, utc_now());
     q.bind(14, run_id);
-    if (!q.executeStep()) throw std::runtime_error("no run " + std::to_string(run_id));
+    if (!q.executeStep()) {
+      if (only_if_running) return false;  // cancelled meanwhile: the cancel stands
+      throw std::runtime_error("no run " + std::to_string(run_id));
+    }
     job_id = q.getColumn(0).getInt64();
     const double frequency = q.getColumn(1).getDouble();
     while (q.executeStep()) {
@@ -209,8 +213,10 @@ void JobStore::finish_run(std::int64_t run_id, const RunOutcome& o) {
       ins.bind(5, m.t_gran);
       ins.exec();
     }
+    return true;
   });
-  changes_.notify(job_id);
+  if (finished) changes_.notify(job_id);
+  return finished;
 }
 
 bool JobStore::reuse_run(std::int64_t run_id, const RunRecord& src) {

@@ -42,7 +42,8 @@ class JobStore {
   // a previous, interrupted attempt left from index `keep_samples` on; with 0 (a run from its
   // first step) its checkpoint too. false when the run is no longer queued (cancelled).
   bool start_run(std::int64_t run_id, std::int64_t keep_samples = 0);
-  void finish_run(std::int64_t run_id, const RunOutcome& outcome);
+  // only_if_running: not over a run that was cancelled meanwhile (returns false then).
+  bool finish_run(std::int64_t run_id, const RunOutcome& outcome, bool only_if_running = false);
   // The queued run takes the stored result of `source` (same scene hash and engine
   // version); false when it was no longer queued (cancelled meanwhile).
   bool reuse_run(std::int64_t run_id, const RunRecord& source);

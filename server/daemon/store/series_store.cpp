@@ -88,6 +88,15 @@ std::int64_t SeriesStore::count(std::int64_t run_id) {
   });
 }
 
+void SeriesStore::erase(std::int64_t run_id) {
+  db_.write([&](Connection& c) {
+    auto& q = c.prepared("DELETE FROM samples WHERE id BETWEEN ? AND ?");
+    q.bind(1, sample_id(run_id, 0));
+    q.bind(2, sample_id(run_id, kMaxSamplesPerRun - 1));
+    q.exec();
+  });
+}
+
 StoreSampleSink::StoreSampleSink(SeriesStore& store, std::int64_t run_id, std::size_t batch,
                                  std::int64_t first)
     : store_(store), run_id_(run_id), batch_(batch), written_(first) {

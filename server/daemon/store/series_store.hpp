@@ -42,6 +42,7 @@ class SeriesStore {
               const std::function<void(Connection&)>& also = {});
   SeriesTable read(const SeriesQuery& q);
   std::int64_t count(std::int64_t run_id);
+  void erase(std::int64_t run_id);  // every sample of the run
 
  private:
   Database& db_;
