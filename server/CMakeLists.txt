@@ -3,7 +3,7 @@
 # The spool: what granlabd's Slurm executor and granlab-sim on a cluster node exchange.
 add_library(granlab_spool STATIC spool/run_spool.cpp)
 # Particle frames as files: ParaView .vtp/.pvd, LAMMPS dump text (and its reader).
-add_library(granlab_snapshot STATIC snapshot/snapshot_files.cpp)
+add_library(granlab_snapshot STATIC snapshot/snapshot_files.cpp snapshot/snapshot_codec.cpp)
 target_include_directories(granlab_snapshot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granlab_snapshot PUBLIC granlab_engine PRIVATE granlab_flags)
 target_include_directories(granlab_spool PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -43,6 +43,7 @@ add_library(granlabd_core STATIC
   daemon/store/settled_layer_store.cpp
   daemon/store/checkpoint_store.cpp
   daemon/store/slurm_run_store.cpp
+  daemon/store/frame_store.cpp
   daemon/jobs/job_types.cpp
   daemon/jobs/job_limits.cpp
   daemon/jobs/job_request.cpp
@@ -63,10 +64,11 @@ add_library(granlabd_core STATIC
   daemon/http/api_handler.cpp
   daemon/http/api_routes.cpp
   daemon/http/run_series_response.cpp
+  daemon/http/run_frames_response.cpp
   daemon/http/metrics_text.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp)
 target_include_directories(granlabd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/daemon)
-target_link_libraries(granlabd_core PUBLIC granlab_analysis granlab_spool SQLiteCpp SQLite::SQLite3
+target_link_libraries(granlabd_core PUBLIC granlab_analysis granlab_spool granlab_snapshot SQLiteCpp SQLite::SQLite3
   spdlog::spdlog Threads::Threads granlab_flags)
 granlab_unity_build(granlabd_core)
 

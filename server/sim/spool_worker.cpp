@@ -12,6 +12,7 @@
 #include "engine/engine_json.hpp"
 #include "engine/engine_run.hpp"
 #include "engine/feasible_scene.hpp"
+#include "snapshot/snapshot_codec.hpp"
 #include "spool/run_spool.hpp"
 
 namespace granlab {
@@ -82,6 +83,12 @@ int run_spool_worker(const std::filesystem::path& dir, double checkpoint_seconds
       spool::write_file_atomic(
           sp.progress(),
           nlohmann::json{{"steps_done", p.steps_done}, {"steps_planned", p.steps_planned}}.dump());
+    };
+    // Frames by drive step: a job resumed from its checkpoint writes the later ones again.
+    control.on_snapshot = [&](const SnapshotFrame& f) {
+      std::filesystem::create_directories(sp.frames());
+      spool::write_file_atomic(sp.frames() / ("frame-" + std::to_string(f.step) + ".bin"),
+                               snapshot::encode_frame(f));
     };
     std::vector<GrainInit> final_state;
     control.on_finished = [&](const GrainState& g) { final_state = grains_of(g); };

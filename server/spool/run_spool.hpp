@@ -36,6 +36,7 @@ struct RunSpool {
   fs::path result() const { return dir / "result.json"; }
   fs::path layer_out() const { return dir / "settled_out.json"; }  // out: the layer it settled
   fs::path log() const { return dir / "worker.log"; }              // the job's stdout/stderr
+  fs::path frames() const { return dir / "frames"; }  // out: frame-STEP.bin (snapshot_codec)
 };
 
 // Writes `bytes` to path.tmp, fsyncs it and renames it over `path`.

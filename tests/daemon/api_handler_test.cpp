@@ -73,6 +73,7 @@ TEST(OpenApi, EveryRouteInTheTableIsDispatched) {
   for (const auto& route : ApiHandler::routes()) {
     std::string target = route.pattern;
     if (const auto at = target.find("{id}"); at != std::string::npos) target.replace(at, 4, "99");
+    if (const auto at = target.find("{k}"); at != std::string::npos) target.replace(at, 3, "0");
     const auto r = a.call(route.method, target);
     EXPECT_NE(r.status, 405) << route.method << " " << target << ": " << r.body;
     if (r.status == 404) {

@@ -152,6 +152,7 @@ TEST(Schema, AVersionOneDatabaseGainsSettledLayersAndKeepsItsJobs) {
     raw.exec("DROP TABLE run_final_states");  // schema 4
     raw.exec("ALTER TABLE runs DROP COLUMN chained");
     raw.exec("DROP TABLE slurm_runs");  // schema 5
+    raw.exec("DROP TABLE run_frames");  // schema 6
     raw.exec("UPDATE schema_version SET version = 1");
   }
   Database db(tmp.path());

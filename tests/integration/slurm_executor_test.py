@@ -84,7 +84,9 @@ def stored_runs(database, job_id):
                                            "cycle_averages WHERE run_id = ? ORDER BY cycle", run_id),
                   "samples": rows(database, "SELECT step, time, cycle, e_kin, t_gran, e_rot, "
                                             "vx_mean, vy_mean, y_mean, contacts FROM samples "
-                                            "WHERE run_id = ? ORDER BY id", run_id)}
+                                            "WHERE run_id = ? ORDER BY id", run_id),
+                  "frames": rows(database, "SELECT step, time, cycle, phase, grains, frame FROM "
+                                           "run_frames WHERE run_id = ? ORDER BY step", run_id)}
     return out
 
 
@@ -92,9 +94,11 @@ def submissions(log):
     return re.findall(r"run=(\d+): submitted as Slurm job (\d+)", log)
 
 
-def sweep(frequencies, measured_cycles=2):
-    return {"kind": "sweep", "scene": small_scene(measured_cycles=measured_cycles),
-            "amplitudes": [0.03], "frequencies": frequencies}
+def sweep(frequencies, measured_cycles=2, snapshots=False):
+    scene = small_scene(measured_cycles=measured_cycles)
+    if snapshots:
+        scene["output"] = {"snapshots": {"every_cycles": 1, "phases": [0, 0.5]}}
+    return {"kind": "sweep", "scene": scene, "amplitudes": [0.03], "frequencies": frequencies}
 
 
 def wait_for(what, predicate, timeout=60):
@@ -108,7 +112,7 @@ def wait_for(what, predicate, timeout=60):
 
 class TestSweepBitIdentical:
     def test_slurm_stores_what_the_local_pool_stores(self, build_dir, slurm_env):
-        body = sweep([1.5, 2.0, 2.5])
+        body = sweep([1.5, 2.0, 2.5], snapshots=True)
         local = Daemon(build_dir, workers=2).start()
         t0 = time.time()
         local_job = submit(local, body)
@@ -129,6 +133,7 @@ class TestSweepBitIdentical:
             assert a[f]["row"] == b[f]["row"], f
             assert a[f]["cycles"] == b[f]["cycles"], f
             assert len(a[f]["samples"]) > 100 and a[f]["samples"] == b[f]["samples"], f
+            assert len(a[f]["frames"]) == 4 and a[f]["frames"] == b[f]["frames"], f
         assert len(submissions(d.log_text())) == 3
         assert "sacct answers" in d.log_text()
         # The ended runs' spools are removed; nothing is left on Slurm's side in slurm_runs.

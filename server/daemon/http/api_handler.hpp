@@ -36,11 +36,12 @@ class ApiHandler {
     const HttpRequest& request;
     const RequestTarget& target;
     std::int64_t id = 0;
+    std::int64_t k = 0;  // a {k} segment: an index from 0
   };
   // The one route table: dispatch reads it, and a test checks it against openapi.json.
   struct Route {
     const char* method;
-    const char* pattern;  // "/v1/jobs/{id}": {id} takes a positive integer
+    const char* pattern;  // "/v1/jobs/{id}": {id} takes a positive integer, {k} one from 0
     HttpResponse (*handler)(ApiHandler&, const Call&);
     bool open = false;  // served without the bearer token (health checks, the API description)
   };
@@ -65,6 +66,8 @@ class ApiHandler {
   HttpResponse job_events(std::int64_t id, const RequestTarget& t, bool wait_expired);
   HttpResponse get_run(std::int64_t id);
   HttpResponse run_series(std::int64_t id, const RequestTarget& t);
+  HttpResponse run_frames(std::int64_t id);
+  HttpResponse run_frame(std::int64_t id, std::int64_t k, const RequestTarget& t);
 
   JobService& service_;
   JobStore& jobs_;

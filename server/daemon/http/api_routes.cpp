@@ -44,6 +44,9 @@ const std::vector<ApiHandler::Route>& ApiHandler::routes() {
       {"GET", "/v1/runs/{id}", [](A& a, const Call& c) { return a.get_run(c.id); }},
       {"GET", "/v1/runs/{id}/series",
        [](A& a, const Call& c) { return a.run_series(c.id, c.target); }},
+      {"GET", "/v1/runs/{id}/frames", [](A& a, const Call& c) { return a.run_frames(c.id); }},
+      {"GET", "/v1/runs/{id}/frames/{k}",
+       [](A& a, const Call& c) { return a.run_frame(c.id, c.k, c.target); }},
   };
   return r;
 }
@@ -69,10 +72,15 @@ HttpResponse ApiHandler::dispatch(const HttpRequest& req, const RequestTarget& t
   for (const Route& route : table) {
     const RequestTarget pattern = parse_target(route.pattern);
     if (pattern.segments.size() != t.segments.size()) continue;
-    std::int64_t id = 0;
+    std::int64_t id = 0, k = 0;
     bool match = true;
     for (std::size_t i = 0; i < t.segments.size() && match; ++i) {
-      if (pattern.segments[i] == "{id}") {
+      if (pattern.segments[i] == "{k}") {
+        if (!parse_integer(t.segments[i], k) || k < 0)
+          return problem(
+              404, "not found",
+              "'" + t.segments[i] + "' in " + t.path + " is not a frame index (an integer from 0)");
+      } else if (pattern.segments[i] == "{id}") {
         if (!parse_id(t.segments[i], id))
           return problem(
               404, "not found",
@@ -86,7 +94,7 @@ HttpResponse ApiHandler::dispatch(const HttpRequest& req, const RequestTarget& t
       allowed.push_back(route.method);
       continue;
     }
-    return route.handler(*this, Call{req, t, id});
+    return route.handler(*this, Call{req, t, id, k});
   }
   if (!allowed.empty()) {
     std::string list;

@@ -26,6 +26,7 @@ JobService::JobService(JobStore& jobs, SeriesStore& series, int workers, JobLimi
       series_(series),
       settled_layers_(jobs.database()),
       checkpoints_(jobs.database()),
+      frames_(jobs.database()),
       limits_(limits),
       storage_watch_(jobs.database(), [this](const RunTask& t) { resume_parked(t); }),
       slurm_runs_(jobs.database()) {

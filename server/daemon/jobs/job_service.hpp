@@ -20,6 +20,7 @@
 #include "jobs/storage_watch.hpp"
 #include "slurm/slurm_executor.hpp"
 #include "store/checkpoint_store.hpp"
+#include "store/frame_store.hpp"
 #include "store/job_store.hpp"
 #include "store/series_store.hpp"
 #include "store/settled_layer_store.hpp"
@@ -112,6 +113,7 @@ class JobService : private SlurmRunHost {
   SeriesStore& series_;
   SettledLayerStore settled_layers_;
   CheckpointStore checkpoints_;
+  FrameStore frames_;
   std::atomic<double> checkpoint_seconds_{60};
   SettleOnce settle_once_{settled_layers_};  // one settling per settle key at a time
   JobLimits limits_;

@@ -212,6 +212,7 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
     if (run->chained && !resume) chain_start = chain_start_of(*run);
     if (run->chained)
       control.on_finished = [&](const GrainState& g) { out.final_state = grains_of(g); };
+    control.on_snapshot = [&](const SnapshotFrame& f) { frames_.put(run->id, f); };
     // The layer settles once per settle key: from the store, or settled here and stored. A
     // resumed run settled before its checkpoint.
     SettleOnce::Turn turn = scene.gravity.g > 0.0 && !resume && !chain_start

@@ -8,6 +8,7 @@
 #include "engine/feasible_scene.hpp"
 #include "engine/settle_key.hpp"
 #include "jobs/job_service.hpp"
+#include "snapshot/snapshot_codec.hpp"
 
 namespace granlab::daemon {
 
@@ -125,6 +126,10 @@ void JobService::run_ended(const RunTask& task, const spool::RunSpool& sp,
         series_.append(task.run_id, first, batch);
       }
       store_spooled_layer(sp);
+      std::error_code ec;
+      for (const auto& e : spool::fs::directory_iterator(sp.frames(), ec))
+        if (e.path().extension() == ".bin")
+          frames_.put(task.run_id, snapshot::decode_frame(spool::read_file(e.path())));
     }
     out.steps = r.steps;
     out.cpu_seconds = r.cpu_seconds;

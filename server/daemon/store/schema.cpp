@@ -146,6 +146,20 @@ CREATE TABLE slurm_runs (
   spool TEXT NOT NULL
 );
 )sql",
+    // 6: particle frames of runs whose scene asks for them (frame_store.hpp), by drive step:
+    // a run resumed from a checkpoint stores the frames after it again over the same rows.
+    R"sql(
+CREATE TABLE run_frames (
+  run_id INTEGER NOT NULL REFERENCES runs (id),
+  step INTEGER NOT NULL,
+  time REAL NOT NULL,
+  cycle INTEGER NOT NULL,
+  phase REAL NOT NULL,
+  grains INTEGER NOT NULL,
+  frame BLOB NOT NULL,
+  PRIMARY KEY (run_id, step)
+) WITHOUT ROWID;
+)sql",
 };
 
 constexpr int kLatest = int(sizeof kMigrations / sizeof kMigrations[0]);

@@ -1,0 +1,77 @@
+// granlab frames RUN -o DIR: a run's particle frames (its scene's output.snapshots) from
+// granlabd into a directory that ParaView and OVITO open as it is: frame_NNNNN.vtp and a
+// layer.pvd collection, and layer.dump (LAMMPS dump custom text, every frame).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "connection_options.hpp"
+#include "daemon_client.hpp"
+#include "exit_codes.hpp"
+#include "job_commands.hpp"
+#include "server_reply_output.hpp"
+
+namespace granlab::client {
+
+void add_frames_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand(
+      "frames", "a run's particle frames as ParaView (.vtp, .pvd) and LAMMPS dump (OVITO) files");
+  auto server = std::make_shared<ConnectionOptions>();
+  auto id = std::make_shared<long long>(0);
+  auto out = std::make_shared<std::string>();
+  cmd->add_option("run", *id, "run id (see GET /v1/jobs/{id}/runs)")->required();
+  cmd->add_option("-o,--output", *out, "directory to write into (made if missing)")->required();
+  server->add_to(cmd);
+  cmd->callback([&exit_code, server, id, out] {
+    try {
+      DaemonClient client(server->resolve());
+      const std::string base = "/v1/runs/" + std::to_string(*id) + "/frames";
+      const auto list = client.get(base);
+      if (!list.ok()) {
+        exit_code = report_server_refusal(list, "no frames");
+        return;
+      }
+      const auto frames = list.json().at("frames");
+      if (frames.empty()) {
+        std::cerr << "granlab: run " << *id
+                  << " has no frames: its scene has no output.snapshots (docs/scene.md)\n";
+        exit_code = kExitError;
+        return;
+      }
+      const std::filesystem::path dir(*out);
+      std::filesystem::create_directories(dir);
+      std::ofstream pvd(dir / "layer.pvd"), dump(dir / "layer.dump");
+      pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
+             "  <Collection>\n";
+      for (const auto& f : frames) {
+        const long long k = f.at("k").get<long long>();
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%05lld.vtp", k);
+        const auto vtp = client.get(base + "/" + std::to_string(k) + "?format=vtp");
+        const auto text = client.get(base + "/" + std::to_string(k) + "?format=dump");
+        if (!vtp.ok() || !text.ok()) {
+          exit_code = report_server_refusal(vtp.ok() ? text : vtp, "frame not read");
+          return;
+        }
+        std::ofstream(dir / name) << vtp.body;
+        dump << text.body;
+        pvd << "    <DataSet timestep=\"" << f.at("time").dump() << "\" part=\"0\" file=\"" << name
+            << "\"/>\n";
+      }
+      pvd << "  </Collection>\n</VTKFile>\n";
+      if (!pvd || !dump) throw std::runtime_error("cannot write into " + dir.string());
+      std::cout << frames.size() << " frames of run " << *id << " in " << dir.string()
+                << " (layer.pvd for ParaView, layer.dump for OVITO)\n";
+      exit_code = kExitOk;
+    } catch (const std::exception& e) {
+      std::cerr << "granlab: " << e.what() << "\n";
+      exit_code = kExitError;
+    }
+  });
+}
+
+}  // namespace granlab::client
