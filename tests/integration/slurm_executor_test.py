@@ -262,3 +262,27 @@ class TestLateAndNoAccounting:
         d.stop()
         assert len(submissions(log)) == 1, log
         assert "no longer in squeue" not in log, log
+
+
+class TestParallelRunsCap:
+    def test_at_most_parallel_runs_jobs_and_no_busy_wait(self, build_dir, slurm_env):
+        d = slurm_daemon(build_dir, slurm_env, spool_extra={"parallel_runs": 1}).start()
+        job = submit(d, sweep([1.5, 2.0, 2.5], measured_cycles=6))
+        assert d.wait_job(job, timeout=120)["state"] == "succeeded", d.log_text()
+        with open(f"/proc/{d.proc.pid}/stat") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        cpu = (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")  # utime + stime
+        log = d.log_text()
+        d.stop()
+        outstanding, most = 0, 0
+        for line in log.splitlines():
+            if "submitted as Slurm job" in line:
+                outstanding += 1
+            elif "succeeded on Slurm" in line:
+                outstanding -= 1
+            most = max(most, outstanding)
+        assert most == 1 and len(submissions(log)) == 3, log
+        # The runs waiting at the cap wait for the poll: the daemon does not spin meanwhile.
+        # (A loop that spun at the cap used ~0.3 s of CPU per second of the sweep; it waits
+        # for the poll now, 0.04 s in 6 s measured.)
+        assert cpu < 1.0, f"granlabd used {cpu:.2f} s of CPU for a 3-run sweep"

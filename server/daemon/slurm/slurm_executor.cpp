@@ -138,8 +138,10 @@ void SlurmExecutor::loop() {
   while (!stopping_) {
     {
       std::unique_lock lock(mutex_);
+      // Woken for a run only when it can be submitted: at the cap it waits for the poll.
       wake_.wait_for(lock, std::chrono::duration<double>(options_.poll_seconds), [&] {
-        return stopping_.load() || !waiting_.empty() || !cancel_jobs_.empty();
+        return stopping_.load() || !cancel_jobs_.empty() ||
+               (!waiting_.empty() && int(tracked_.size()) < options_.parallel_runs);
       });
     }
     if (stopping_) break;
@@ -179,23 +181,21 @@ void SlurmExecutor::submit_waiting() {
 }
 
 void SlurmExecutor::submit_new(const RunTask& task) {
-  {
-    Tracked t;
-    t.task = task;
-    t.row.run_id = task.run_id;
-    t.row.job_id = task.job_id;
-    t.row.attempt = 1;
-    t.row.uuid = new_uuid();
-    t.row.spool =
-        options_.spool_dir + "/run-" + std::to_string(task.run_id) + "-" + t.row.uuid.substr(0, 8);
-    const spool::RunSpool sp{t.row.spool};
-    spool::fs::create_directories(sp.dir);
-    if (!host_.prepare_run(task, sp)) {
-      spool::fs::remove_all(sp.dir);
-      return;
-    }
-    submit(std::move(t));
+  Tracked t;
+  t.task = task;
+  t.row.run_id = task.run_id;
+  t.row.job_id = task.job_id;
+  t.row.attempt = 1;
+  t.row.uuid = new_uuid();
+  t.row.spool =
+      options_.spool_dir + "/run-" + std::to_string(task.run_id) + "-" + t.row.uuid.substr(0, 8);
+  const spool::RunSpool sp{t.row.spool};
+  spool::fs::create_directories(sp.dir);
+  if (!host_.prepare_run(task, sp)) {
+    spool::fs::remove_all(sp.dir);
+    return;
   }
+  submit(std::move(t));
 }
 
 void SlurmExecutor::submit(Tracked t) {
