@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sstream>
+#include <tuple>
 
 #include "snapshot/snapshot_files.hpp"
 
@@ -32,6 +33,22 @@ TEST(Snapshot, FramesAreTakenAtTheFirstSampleAtOrAfterEachPhaseOfEveryNthCycle) 
   for (std::int64_t step = 0; step <= 200; step += 10)
     if (snapshot_due(spec, step, 10, 0.01, 1.0)) taken.push_back(step);
   EXPECT_EQ(taken, (std::vector<std::int64_t>{40, 140}));
+}
+
+TEST(Snapshot, APhaseOnASampleIsTakenOnceInEveryCycle) {
+  // 0.1 and 0.7 are not exact in binary, and fall on samples here: each target exactly once.
+  SnapshotSpec spec;
+  spec.phases = {0.1, 0.7};
+  for (const auto& [dt, f, k] :
+       {std::tuple{0.01, 1.0, 10}, std::tuple{1e-5, 10.0, 100}, std::tuple{4e-6, 50.0, 50}}) {
+    const double per_cycle = 1.0 / (dt * f);
+    std::vector<int> per(10, 0);
+    for (std::int64_t step = 0; step <= std::int64_t(10 * per_cycle); step += k) {
+      int cycle = -1;
+      if (snapshot_due(spec, step, k, dt, f, &cycle) && cycle < 10) ++per[std::size_t(cycle)];
+    }
+    for (int c = 0; c < 10; ++c) EXPECT_EQ(per[std::size_t(c)], 2) << dt << " " << f << " " << c;
+  }
 }
 
 SnapshotFrame example_frame() {

@@ -184,9 +184,12 @@ class PhaseRunner {
       s.time = sim_.time();
       s.cycle = cycle;
       sink.on_sample(s);
+      // Frames of the run's own cycles only: not of the cycle its last sample may begin.
+      int frame_cycle = -1;
       if (ctl_.on_snapshot && sc.output.snapshots &&
-          snapshot_due(*sc.output.snapshots, s.step, k, p.dt, sc.drive.frequency))
-        ctl_.on_snapshot(take_snapshot(sim_, *sc.output.snapshots, p.dt));
+          snapshot_due(*sc.output.snapshots, s.step, k, p.dt, sc.drive.frequency, &frame_cycle) &&
+          (ctl_.drive_steps || frame_cycle < sc.run.transient_cycles + sc.run.measured_cycles))
+        ctl_.on_snapshot(take_snapshot(sim_, *sc.output.snapshots, p.dt, frame_cycle));
       averager.on_sample(s);
       solid.on_sample(s, sim_.state());
       converged.on_sample(s, averager);

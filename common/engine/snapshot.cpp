@@ -11,15 +11,18 @@ bool snapshot_due(const SnapshotSpec& spec, std::int64_t step, std::int64_t step
                   double dt, double frequency, int* cycle) {
   // Periods elapsed at this sample and at the one before it; a target c + p in (before, now]
   // is this sample's. The step before the first sample is -k: phase 0 of cycle 0 is step 0's.
+  // The same rounded quantity, floor(u - p), at both samples: monotone in the step, so each
+  // target is taken exactly once even when it falls on a sample (0.1 is not exact in binary).
   const double now = double(step) * dt * frequency;
   const double before = double(step - steps_per_sample) * dt * frequency;
   for (const double p : spec.phases) {
-    const double c = std::floor(before - p) + 1.0;
-    if (c < 0.0 || c + p > now) continue;
-    const auto whole = static_cast<long long>(c);
-    if (whole % spec.every_cycles != 0) continue;
-    if (cycle) *cycle = int(whole);
-    return true;
+    const double hi = std::floor(now - p), lo = std::floor(before - p);
+    for (double c = hi; c > lo && c >= 0.0; c -= 1.0) {
+      const auto whole = static_cast<long long>(c);
+      if (whole % spec.every_cycles != 0) continue;
+      if (cycle) *cycle = int(whole);
+      return true;
+    }
   }
   return false;
 }
@@ -55,15 +58,15 @@ std::vector<int> contact_counts(const Simulation& sim) {
 
 }  // namespace
 
-SnapshotFrame take_snapshot(const Simulation& sim, const SnapshotSpec& spec, double dt) {
+SnapshotFrame take_snapshot(const Simulation& sim, const SnapshotSpec& spec, double dt, int cycle) {
   const Scene& sc = sim.scene();
   const GrainState& s = sim.state();
   SnapshotFrame f;
   f.step = sim.step();
   f.time = sim.time();
   const double periods = double(f.step) * dt * sc.drive.frequency;
-  f.cycle = int(std::floor(periods));
-  f.phase = periods - std::floor(periods);
+  f.cycle = cycle;  // the target's, which a phase near 1 may take in the next cycle's samples
+  f.phase = periods - double(cycle);
   f.lab_frame = spec.frame == SnapshotFrameKind::lab;
   if (sc.drive.kind == DriveKind::horizontal) {
     const double omega = 2.0 * std::numbers::pi * sc.drive.frequency;

@@ -18,7 +18,7 @@ struct SnapshotFrame {
   std::int64_t step = 0;  // of the drive
   double time = 0;        // s
   int cycle = 0;
-  double phase = 0;  // of the period, at this step
+  double phase = 0;  // periods since the start of `cycle`, at this step
   bool lab_frame = false;
   double container_x = 0, container_vx = 0;           // X(t), V(t): the container's shift and speed
   std::vector<double> x, y, vx, vy, w, radius, mass;  // x in [0, L) in the container frame
@@ -35,6 +35,7 @@ struct SnapshotFrame {
 bool snapshot_due(const SnapshotSpec& spec, std::int64_t step, std::int64_t steps_per_sample,
                   double dt, double frequency, int* cycle = nullptr);
 
-SnapshotFrame take_snapshot(const Simulation& sim, const SnapshotSpec& spec, double dt);
+// `cycle`: the one snapshot_due named (the frame's phase is counted from its start).
+SnapshotFrame take_snapshot(const Simulation& sim, const SnapshotSpec& spec, double dt, int cycle);
 
 }  // namespace granlab

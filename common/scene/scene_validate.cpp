@@ -97,13 +97,22 @@ void validate_scene(const Scene& s, std::vector<FieldError>& errors) {
   if (s.output.snapshots) {
     const SnapshotSpec& sp = *s.output.snapshots;
     c.irange("output.snapshots.every_cycles", sp.every_cycles, 1, 1000000);
-    for (double p : sp.phases)
-      if (!(p >= 0.0 && p < 1.0))
-        errors.push_back({"output.snapshots.phases", nlohmann::json(sp.phases).dump(),
-                          "fractions of a period, each from 0 to below 1"});
-    if (sp.phases.size() > 1000)
+    if (sp.phases.size() > 1000) {
       errors.push_back({"output.snapshots.phases", std::to_string(sp.phases.size()) + " phases",
                         "at most 1000 phases a cycle"});
+    } else {
+      for (std::size_t i = 0; i < sp.phases.size(); ++i)
+        if (!(sp.phases[i] >= 0.0 && sp.phases[i] < 1.0)) {  // the first one only
+          errors.push_back({"output.snapshots.phases[" + std::to_string(i) + "]",
+                            nlohmann::json(sp.phases[i]).dump(),
+                            "a fraction of a period, from 0 to below 1"});
+          break;
+        }
+    }
+    if (sp.frame == SnapshotFrameKind::lab && s.drive.kind != DriveKind::horizontal)
+      errors.push_back({"output.snapshots.frame", "\"lab\"",
+                        "\"container\" with drive.kind = " + std::string(to_string(s.drive.kind)) +
+                            " (the lab frame adds the horizontal drive's motion)"});
   }
   c.range("settle.max_time", s.settle.max_time, 0.0, 1e4, "s", true);
   c.range("settle.kinetic_tolerance", s.settle.kinetic_tolerance, 0.0, 1.0, "", true);

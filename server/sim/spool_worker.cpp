@@ -57,15 +57,18 @@ int run_spool_worker(const std::filesystem::path& dir, double checkpoint_seconds
       control.resume_from = std::move(c);
       std::fprintf(stderr, "granlab-sim: resuming from the checkpoint at drive step %lld\n",
                    static_cast<long long>(control.resume_from->sim.step));
-    } else if (const auto start = spool::read_file_if_present(sp.initial_state())) {
-      control.initial_state = spool::grains_from_json(nlohmann::json::parse(*start));
-      control.settle_initial_state = false;  // a chain goes on from where the last run ended
-    } else if (const auto layer = spool::read_file_if_present(sp.settled_layer())) {
-      control.settled_layer = spool::settled_layer_from_json(nlohmann::json::parse(*layer));
     } else {
-      control.on_layer_settled = [&](const SettledLayer& l) {
-        spool::write_file_atomic(sp.layer_out(), spool::settled_layer_json(l).dump());
-      };
+      std::filesystem::remove_all(sp.frames());  // from step 0: an earlier attempt's frames go
+      if (const auto start = spool::read_file_if_present(sp.initial_state())) {
+        control.initial_state = spool::grains_from_json(nlohmann::json::parse(*start));
+        control.settle_initial_state = false;  // a chain goes on from where the last run ended
+      } else if (const auto layer = spool::read_file_if_present(sp.settled_layer())) {
+        control.settled_layer = spool::settled_layer_from_json(nlohmann::json::parse(*layer));
+      } else {
+        control.on_layer_settled = [&](const SettledLayer& l) {
+          spool::write_file_atomic(sp.layer_out(), spool::settled_layer_json(l).dump());
+        };
+      }
     }
     spool::SpoolSampleWriter samples(sp.samples(), keep);
     auto last_checkpoint = Clock::now(), last_progress = Clock::now();

@@ -126,10 +126,16 @@ void JobService::run_ended(const RunTask& task, const spool::RunSpool& sp,
         series_.append(task.run_id, first, batch);
       }
       store_spooled_layer(sp);
+      frames_.erase(task.run_id);
       std::error_code ec;
       for (const auto& e : spool::fs::directory_iterator(sp.frames(), ec))
-        if (e.path().extension() == ".bin")
-          frames_.put(task.run_id, snapshot::decode_frame(spool::read_file(e.path())));
+        if (e.path().extension() == ".bin") {
+          try {
+            frames_.put(task.run_id, snapshot::decode_frame(spool::read_file(e.path())));
+          } catch (const std::runtime_error& bad) {
+            throw std::runtime_error(e.path().string() + ": " + bad.what());
+          }
+        }
     }
     out.steps = r.steps;
     out.cpu_seconds = r.cpu_seconds;

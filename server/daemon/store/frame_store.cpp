@@ -21,6 +21,14 @@ void FrameStore::put(std::int64_t run_id, const SnapshotFrame& f) {
   });
 }
 
+void FrameStore::erase(std::int64_t run_id) {
+  db_.write([&](Connection& c) {
+    auto& q = c.prepared("DELETE FROM run_frames WHERE run_id = ?");
+    q.bind(1, run_id);
+    q.exec();
+  });
+}
+
 std::vector<FrameInfo> FrameStore::list(std::int64_t run_id) {
   return db_.read([&](Connection& c) {
     auto& q = c.prepared(

@@ -21,6 +21,7 @@ class FrameStore {
  public:
   explicit FrameStore(Database& db) : db_(db) {}
   void put(std::int64_t run_id, const SnapshotFrame& f);  // replaces the frame of its step
+  void erase(std::int64_t run_id);                        // every frame of the run
   std::vector<FrameInfo> list(std::int64_t run_id);
   std::optional<SnapshotFrame> get(std::int64_t run_id, std::int64_t k);
 

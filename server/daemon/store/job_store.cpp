@@ -139,7 +139,12 @@ bool JobStore::start_run(std::int64_t run_id, std::int64_t keep_samples) {
     del.bind(1, sample_id(run_id, keep_samples));
     del.bind(2, sample_id(run_id, kMaxSamplesPerRun - 1));
     del.exec();
-    if (keep_samples == 0) CheckpointStore::drop(c, run_id);
+    if (keep_samples == 0) {  // from its first step: no frame of an earlier attempt stays
+      CheckpointStore::drop(c, run_id);
+      auto& frames = c.prepared("DELETE FROM run_frames WHERE run_id = ?");
+      frames.bind(1, run_id);
+      frames.exec();
+    }
     auto& del2 = c.prepared("DELETE FROM cycle_averages WHERE run_id = ?");
     del2.bind(1, run_id);
     del2.exec();
