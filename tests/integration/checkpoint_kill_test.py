@@ -9,10 +9,9 @@ import os
 import random
 import signal
 import subprocess
-import sqlite3
 import time
 
-from daemon_process import Daemon, small_scene
+from daemon_process import Daemon, rows, small_scene
 
 KILLS = 6
 
@@ -21,14 +20,6 @@ def scene():
     s = small_scene(frequency=2.0, measured_cycles=5)
     s["run"]["transient_cycles"] = 1
     return s
-
-
-def rows(database, sql, *args):
-    db = sqlite3.connect(f"file:{database}?mode=ro", uri=True)
-    try:
-        return db.execute(sql, args).fetchall()
-    finally:
-        db.close()
 
 
 def samples(database, run_id):

@@ -4,6 +4,7 @@ import http.client
 import json
 import os
 import signal
+import sqlite3
 import subprocess
 import tempfile
 import threading
@@ -94,6 +95,15 @@ class Daemon:
             if body["job"]["state"] in ("succeeded", "failed", "cancelled"):
                 return body["job"]
         raise TimeoutError(f"job {job_id} still {body['job']['state']} after {timeout} s")
+
+
+def rows(database, sql, *args):
+    """A query on a test daemon's SQLite file, read-only (the daemon may be writing)."""
+    db = sqlite3.connect(f"file:{database}?mode=ro", uri=True)
+    try:
+        return db.execute(sql, args).fetchall()
+    finally:
+        db.close()
 
 
 def small_scene(frequency=2.0, measured_cycles=1):

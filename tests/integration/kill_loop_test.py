@@ -14,10 +14,10 @@ import os
 import random
 import re
 import signal
-import sqlite3
 import time
 
 from daemon_process import Daemon, small_scene
+from daemon_process import rows as query
 
 KILLS = 20
 INTERVAL = 0.2  # --checkpoint-interval, s
@@ -34,14 +34,6 @@ JOBS = [
     {"kind": "fc_search", "scene": scene(), "amplitude": 0.03, "tolerance": 0.1, "max_runs": 12,
      "exponent_points": 2},
 ]
-
-
-def query(database, sql, *args):
-    db = sqlite3.connect(f"file:{database}?mode=ro", uri=True)
-    try:
-        return db.execute(sql, args).fetchall()
-    finally:
-        db.close()
 
 
 def runs(database):

@@ -14,7 +14,6 @@ import json
 import os
 import re
 import signal
-import sqlite3
 import stat
 import subprocess
 import tempfile
@@ -22,7 +21,7 @@ import time
 
 import pytest
 
-from daemon_process import Daemon, small_scene
+from daemon_process import Daemon, rows, small_scene
 
 TOP = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 CLUSTER = os.path.join(TOP, "deploy", "slurm-dev-cluster.sh")
@@ -60,14 +59,6 @@ def submit(d, body):
     status, job, _ = d.request("POST", "/v1/jobs", body)
     assert status == 202, (status, job)
     return job["id"]
-
-
-def rows(database, sql, *args):
-    db = sqlite3.connect(f"file:{database}?mode=ro", uri=True)
-    try:
-        return db.execute(sql, args).fetchall()
-    finally:
-        db.close()
 
 
 def stored_runs(database, job_id):
