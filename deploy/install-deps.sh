@@ -17,7 +17,9 @@ build_pkgs=(
   libgtest-dev libgmock-dev libbenchmark-dev
   curl
   wrk                     # tests/integration/load_mix_test.py (bench/http_load_mix.sh)
-  gnuplot-nox             # granlab plot
+  gnuplot-nox             # granlab plot, granlab movie (its frames)
+  ffmpeg                  # granlab movie (the frames into an .mp4)
+  chromium chromium-driver  # tests/integration/dashboard_browser_test.py (headless)
   help2man                # man pages from --help (cmake/granlab_package.cmake)
 )
 bench_pkgs=(lammps valgrind hyperfine linux-perf)

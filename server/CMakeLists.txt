@@ -27,6 +27,17 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/daemon/http/openapi.json GRANLAB_OPENAPI_J
 configure_file(daemon/http/openapi_document.cpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS daemon/http/openapi.json)
+# The dashboard's files, embedded at build time (an edit rebuilds granlabd, no reconfigure).
+set(GRANLAB_WEB_FILES index.html dashboard.css dashboard.js api.js plot.js live_job.js
+  queue_view.js job_view.js job_figures.js run_view.js snapshot_viewer.js favicon.svg)
+list(TRANSFORM GRANLAB_WEB_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/daemon/web/
+  OUTPUT_VARIABLE GRANLAB_WEB_PATHS)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/web_assets_data.cpp
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/daemon/web
+    "-DFILES=${GRANLAB_WEB_FILES}" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/web_assets_data.cpp
+    -P ${PROJECT_SOURCE_DIR}/cmake/embed_web_assets.cmake
+  DEPENDS ${GRANLAB_WEB_PATHS} ${PROJECT_SOURCE_DIR}/cmake/embed_web_assets.cmake
+  COMMENT "Embedding the dashboard (server/daemon/web)" VERBATIM)
 find_package(SQLite3 REQUIRED)
 find_package(SQLiteCpp REQUIRED)
 find_package(spdlog REQUIRED)
@@ -66,7 +77,9 @@ add_library(granlabd_core STATIC
   daemon/http/run_series_response.cpp
   daemon/http/run_frames_response.cpp
   daemon/http/metrics_text.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp)
+  daemon/http/web_assets.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/web_assets_data.cpp)
 target_include_directories(granlabd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/daemon)
 target_link_libraries(granlabd_core PUBLIC granlab_analysis granlab_spool granlab_snapshot SQLiteCpp SQLite::SQLite3
   spdlog::spdlog Threads::Threads granlab_flags)

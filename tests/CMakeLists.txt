@@ -93,6 +93,7 @@ set_tests_properties(cli_reference PROPERTIES LABELS process)  # runs the built 
 granlab_python_checks(client_examples cli/client_examples_test.py TIMEOUT 600)
 granlab_python_checks(granlabd_integration integration/granlabd_integration_test.py TIMEOUT 600)
 granlab_python_checks(frames_api integration/frames_api_test.py TIMEOUT 300)
+granlab_python_checks(dashboard_browser integration/dashboard_browser_test.py TIMEOUT 600)
 granlab_python_checks(deep_json integration/deep_json_test.py TIMEOUT 300)
 granlab_python_checks(checkpoint_kill integration/checkpoint_kill_test.py TIMEOUT 600)
 granlab_python_checks(kill_loop integration/kill_loop_test.py TIMEOUT 900)

@@ -9,6 +9,7 @@
 #include "daemon_config.hpp"
 #include "daemon_test_support.hpp"
 #include "http/api_handler.hpp"
+#include "http/web_assets.hpp"
 #include "scene/field_error.hpp"
 #include "token_file.hpp"
 
@@ -253,6 +254,44 @@ TEST(JobLimits, TheConfigsLimitsObjectIsReadStrictly) {
     EXPECT_EQ(e.errors()[1].path, "limits.steps_per_run");
     EXPECT_EQ(e.errors()[2].path, "limits.cpus");
     EXPECT_NE(e.errors()[2].allowed.find("in g.json"), std::string::npos);
+  }
+}
+
+// The dashboard (docs/dashboard.md): its files hold no data, so they are served without the
+// token, while what the page then reads still needs it; only GET; the page may load nothing
+// from elsewhere; and every file a page file names is one the server has.
+TEST(AccessControl, TheDashboardsFilesNeedNoTokenButTheDataTheyReadDoes) {
+  Server s({"test", "db", "s3cret", false});
+  const HttpResponse page = s.call("GET", "/");
+  ASSERT_EQ(page.status, 200);
+  EXPECT_EQ(page.content_type, "text/html; charset=utf-8");
+  EXPECT_NE(page.body.find("<script type=\"module\" src=\"/ui/dashboard.js\">"), std::string::npos);
+  bool csp = false;
+  for (const auto& [name, value] : page.headers)
+    if (name == "Content-Security-Policy") csp = value.rfind("default-src 'self';", 0) == 0;
+  EXPECT_TRUE(csp);
+  EXPECT_EQ(s.call("GET", "/v1/jobs").status, 401);
+  EXPECT_EQ(s.call("POST", "/").status, 405);
+  // Only the files are open: any other path is the API's, token first.
+  EXPECT_EQ(s.call("GET", "/ui/no-such.js").status, 401);
+  EXPECT_EQ(s.call("GET", "/ui/no-such.js", "s3cret").status, 404);
+  EXPECT_EQ(s.call("GET", "/ui/../v1/jobs", "s3cret").status, 404);
+  for (const WebAsset& a : web_assets()) {
+    const std::string body(a.body);
+    for (const std::string ref : {"from \"./", "href=\"/ui/", "src=\"/ui/"}) {
+      for (std::size_t at = body.find(ref); at != std::string::npos; at = body.find(ref, at + 1)) {
+        const std::size_t start = at + ref.size();
+        const std::string name = body.substr(start, body.find('"', start) - start);
+        EXPECT_NE(find_web_asset("/ui/" + name), nullptr) << a.path << " names " << name;
+        EXPECT_EQ(s.call("GET", "/ui/" + name).status, 200) << name;
+      }
+    }
+    // Nothing from elsewhere: no address but SVG's namespace name (which is never fetched).
+    std::string text = body;
+    for (std::size_t at; (at = text.find("http://www.w3.org/2000/svg")) != std::string::npos;)
+      text.erase(at, 26);
+    EXPECT_EQ(text.find("http://"), std::string::npos) << a.path;
+    EXPECT_EQ(text.find("https://"), std::string::npos) << a.path;
   }
 }
 

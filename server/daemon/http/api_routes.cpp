@@ -5,6 +5,7 @@
 
 #include "http/api_handler.hpp"
 #include "http/problem_response.hpp"
+#include "http/web_assets.hpp"
 
 namespace granlab::daemon {
 
@@ -52,6 +53,9 @@ const std::vector<ApiHandler::Route>& ApiHandler::routes() {
 }
 
 HttpResponse ApiHandler::dispatch(const HttpRequest& req, const RequestTarget& t) {
+  // The dashboard's files hold no data (the page reads the API, with the token), so they are
+  // served without the token, outside the API's route table.
+  if (const WebAsset* asset = find_web_asset(t.path)) return serve_web_asset(req, *asset);
   const auto& table = routes();
   const bool open = std::any_of(table.begin(), table.end(),
                                 [&](const Route& r) { return r.open && t.path == r.pattern; });

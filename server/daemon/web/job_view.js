@@ -1,0 +1,94 @@
+// One job: its state and progress (live), its events, the figures once it has a result, what
+// it cost and which of the paper's settings it shortcut, and its runs.
+import { get, ApiError } from "./api.js";
+import { followJob, progressCell, formatDuration } from "./live_job.js";
+import { jobFigures } from "./job_figures.js";
+import { formatNumber } from "./plot.js";
+
+function table(headers, rows) {
+  const t = document.createElement("table");
+  t.innerHTML = `<thead><tr>${headers.map((h) => `<th>${h}</th>`).join("")}</tr></thead>`;
+  const body = t.createTBody();
+  for (const r of rows) {
+    const tr = body.insertRow();
+    for (const c of r) {
+      const td = tr.insertCell();
+      if (c instanceof Node) td.appendChild(c); else td.textContent = c ?? "–";
+    }
+  }
+  return t;
+}
+
+function value(q) {
+  if (!q) return "–";
+  return q.sigma ? `${formatNumber(q.value)} ± ${formatNumber(q.sigma)}` : formatNumber(q.value);
+}
+
+function runLink(r) {
+  return Object.assign(document.createElement("a"), { href: `#/runs/${r.id}`, textContent: r.id });
+}
+
+function costSection(root, cost) {
+  if (!cost) return;
+  const rows = [["CPU time", formatDuration(cost.cpu_seconds)],
+                ["wall time", formatDuration(cost.wall_seconds)],
+                ["runs (cached)", `${cost.runs} (${cost.cached_runs})`],
+                ["steps", formatNumber(cost.steps)]];
+  if (cost.solid_stops !== undefined) rows.push(["solid / converged stops", `${cost.solid_stops} / ${cost.converged_stops}`]);
+  root.querySelector("#cost").replaceChildren(table(["cost", ""], rows));
+  const sc = cost.shortcuts || [];
+  root.querySelector("#shortcuts").replaceChildren(sc.length
+    ? table(["shortcut: knob", "this job", "the paper"], sc.map((s) => [s.knob, String(s.value), String(s.paper)]))
+    : Object.assign(document.createElement("p"), { textContent: "No shortcuts: the paper's settings." }));
+}
+
+export function jobView(root, id) {
+  root.innerHTML = `<h1>Job ${id}</h1><div id="job-head"></div>
+    <section id="summary"></section><div id="figures" class="figures"></div>
+    <div class="columns"><div id="cost"></div><div id="shortcuts"></div></div>
+    <h2>Runs</h2><div id="runs"></div><h2>Events</h2><ol id="events"></ol>`;
+  let shownResult = false;
+  const head = root.querySelector("#job-head");
+  const showRuns = async () => {
+    const { runs } = await get(`/v1/jobs/${id}/runs`);
+    root.querySelector("#runs").replaceChildren(table(
+      ["run", "purpose", "A0 (m)", "f (Hz)", "state", "T_gran (J)", "E_kin (J)", "CPU", "cached from"],
+      runs.map((r) => [runLink(r), r.purpose, r.amplitude, formatNumber(r.frequency), r.state,
+                       value(r.t_gran), value(r.e_kin), formatDuration(r.cost?.cpu_seconds),
+                       r.cached_from ?? ""])));
+    return runs;
+  };
+  const showResult = async () => {
+    shownResult = true;
+    let result;
+    try {
+      result = await get(`/v1/jobs/${id}/result`);
+    } catch (e) {
+      if (e instanceof ApiError && e.status === 409) return;  // failed or cancelled: no result
+      throw e;
+    }
+    const runs = await showRuns();
+    const s = root.querySelector("#summary");
+    if (result.amplitudes) {
+      s.replaceChildren(table(["A0", "f_c (Hz)", "λ (E_kin)", "λ (T_gran)", "points"],
+        result.amplitudes.map((a) => [`${(a.amplitude * 100).toPrecision(3)} cm`, value(a.fc),
+          value(a.exponents?.e_kin), value(a.exponents?.t_gran), a.points])));
+      jobFigures(root.querySelector("#figures"), result, runs);
+    }
+    costSection(root, result.cost);
+  };
+  const follower = followJob(id, (job, events) => {
+    const line = document.createElement("p");
+    line.className = "job-line";
+    line.innerHTML = `<span class="state ${job.state}" id="job-state">${job.state}</span> ${job.kind}`;
+    head.replaceChildren(line, progressCell(job));
+    if (job.error) head.append(Object.assign(document.createElement("p"), { className: "error", textContent: job.error }));
+    const list = root.querySelector("#events");
+    for (const e of events) list.prepend(Object.assign(document.createElement("li"),
+      { textContent: `${e.time.replace("T", " ").slice(0, 19)}  ${e.state}: ${e.message}` }));
+    if (events.length) showRuns().catch(() => {});
+    if (!shownResult && ["succeeded", "failed", "cancelled"].includes(job.state))
+      showResult().catch((e) => { root.querySelector("#summary").textContent = e.message; });
+  });
+  return () => follower.stop();
+}
