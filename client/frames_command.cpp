@@ -13,6 +13,7 @@
 #include "daemon_client.hpp"
 #include "exit_codes.hpp"
 #include "job_commands.hpp"
+#include "run_frames_fetch.hpp"
 #include "server_reply_output.hpp"
 
 namespace granlab::client {
@@ -29,19 +30,8 @@ void add_frames_command(CLI::App& app, int& exit_code) {
   cmd->callback([&exit_code, server, id, out] {
     try {
       DaemonClient client(server->resolve());
-      const std::string base = "/v1/runs/" + std::to_string(*id) + "/frames";
-      const auto list = client.get(base);
-      if (!list.ok()) {
-        exit_code = report_server_refusal(list, "no frames");
-        return;
-      }
-      const auto frames = list.json().at("frames");
-      if (frames.empty()) {
-        std::cerr << "granlab: run " << *id
-                  << " has no frames: its scene has no output.snapshots (docs/scene.md)\n";
-        exit_code = kExitError;
-        return;
-      }
+      const auto frames = fetch_frame_list(client, *id, exit_code);
+      if (frames.is_null()) return;
       const std::filesystem::path dir(*out);
       std::filesystem::create_directories(dir);
       std::ofstream pvd(dir / "layer.pvd"), dump(dir / "layer.dump");
@@ -51,14 +41,10 @@ void add_frames_command(CLI::App& app, int& exit_code) {
         const long long k = f.at("k").get<long long>();
         char name[32];
         std::snprintf(name, sizeof name, "frame_%05lld.vtp", k);
-        const auto vtp = client.get(base + "/" + std::to_string(k) + "?format=vtp");
-        const auto text = client.get(base + "/" + std::to_string(k) + "?format=dump");
-        if (!vtp.ok() || !text.ok()) {
-          exit_code = report_server_refusal(vtp.ok() ? text : vtp, "frame not read");
-          return;
-        }
-        std::ofstream(dir / name) << vtp.body;
-        dump << text.body;
+        std::ofstream vtp(dir / name);
+        vtp << fetch_frame(client, *id, k, "vtp");
+        dump << fetch_frame(client, *id, k, "dump");
+        if (!vtp) throw std::runtime_error("cannot write " + (dir / name).string());
         pvd << "    <DataSet timestep=\"" << f.at("time").dump() << "\" part=\"0\" file=\"" << name
             << "\"/>\n";
       }

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   granlab::client::add_plot_command(app, exit_code);
   granlab::client::add_reproduce_command(app, exit_code);
   granlab::client::add_frames_command(app, exit_code);
+  granlab::client::add_movie_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -12,5 +12,6 @@ void add_result_commands(CLI::App& app, int& exit_code);
 void add_plot_command(CLI::App& app, int& exit_code);
 void add_reproduce_command(CLI::App& app, int& exit_code);
 void add_frames_command(CLI::App& app, int& exit_code);  // frames_command.cpp
+void add_movie_command(CLI::App& app, int& exit_code);   // movie_command.cpp
 
 }  // namespace granlab::client

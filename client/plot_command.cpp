@@ -2,21 +2,20 @@
 // E_kin and T_gran against f with the fitted T_gran line and f_c marked, the log–log fits of
 // the exponents, and f_c against A0 when there are several amplitudes. Drawn by gnuplot
 // (Debian's gnuplot-nox, installed by deploy/install-deps.sh) from data files it is given.
-#include <sys/wait.h>
 #include <unistd.h>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <iterator>
 #include <memory>
 
 #include "connection_options.hpp"
 #include "daemon_client.hpp"
 #include "exit_codes.hpp"
+#include "external_tool.hpp"
 #include "job_commands.hpp"
+#include "plot_run.hpp"
 #include "server_reply_output.hpp"
 
 namespace granlab::client {
@@ -119,20 +118,45 @@ std::string plot_script(const nlohmann::json& result, const nlohmann::json& runs
   return s;
 }
 
+// The script for one run (granlab plot --run R, or a job of kind run); "" after a refusal.
+std::string one_run_script(DaemonClient& client, long long run_id, const fs::path& dir,
+                           const std::string& out, int& exit_code) {
+  const std::string base = "/v1/runs/" + std::to_string(run_id);
+  const auto run = client.get(base);
+  if (!run.ok()) {
+    exit_code = report_server_refusal(run, "no run to plot");
+    return "";
+  }
+  const auto series = client.get(base + "/series?quantity=time,cycle,e_kin").json();
+  if (series.at("count").get<long long>() == 0) {
+    std::cerr << "granlab: run " << run_id << " has no samples (yet) to plot\n";
+    exit_code = kExitError;
+    return "";
+  }
+  return run_plot_script(run.json(), series, dir, out);
+}
+
 }  // namespace
 
 void add_plot_command(CLI::App& app, int& exit_code) {
-  auto* cmd =
-      app.add_subcommand("plot", "plot a job: points, f_c, exponent fits, scaling (needs gnuplot)");
+  auto* cmd = app.add_subcommand(
+      "plot",
+      "plot a job (points, f_c, exponent fits, scaling) or a run (E_kin over one drive cycle); "
+      "needs gnuplot");
   auto server = std::make_shared<ConnectionOptions>();
   auto id = std::make_shared<long long>(0);
+  auto run_id = std::make_shared<long long>(0);
   auto out = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  cmd->add_flag("--json", *json, "print {\"job_id\", \"file\"} on stdout when written");
-  cmd->add_option("id", *id, "job id (a sweep or an f_c search)")->required();
+  cmd->add_flag("--json", *json,
+                "print {\"job_id\" or \"run_id\", \"file\"} on stdout when written");
+  auto* job_opt = cmd->add_option("id", *id, "job id: a sweep or f_c search, or a single run");
+  cmd->add_option("--run", *run_id,
+                  "a run instead of a job: E_kin over the run and over one drive cycle")
+      ->excludes(job_opt);
   cmd->add_option("-o,--output", *out, "FILE.png or FILE.svg")->required();
   server->add_to(cmd);
-  cmd->callback([&exit_code, server, id, out, json] {
+  cmd->callback([&exit_code, server, id, run_id, out, json] {
     try {
       if (!(out->size() > 4 &&
             (out->substr(out->size() - 4) == ".png" || out->substr(out->size() - 4) == ".svg"))) {
@@ -141,46 +165,54 @@ void add_plot_command(CLI::App& app, int& exit_code) {
         exit_code = kExitError;
         return;
       }
-      DaemonClient client(server->resolve());
-      const auto r = client.get("/v1/jobs/" + std::to_string(*id) + "/result");
-      if (!r.ok()) {
-        exit_code = report_server_refusal(r, "no result to plot");
-        return;
-      }
-      const auto result = r.json();
-      if (!result.contains("amplitudes")) {
-        std::cerr << "granlab: job " << *id << " is a single run: plot a sweep or an f_c search\n";
+      if (*id <= 0 && *run_id <= 0) {
+        std::cerr << "granlab: plot: give a job id, or --run RUN\n";
         exit_code = kExitError;
         return;
       }
-      const auto runs = client.get("/v1/jobs/" + std::to_string(*id) + "/runs").json()["runs"];
+      DaemonClient client(server->resolve());
       const fs::path dir =
           fs::temp_directory_path() / ("granlab_plot_" + std::to_string(::getpid()));
       fs::create_directories(dir);
-      const fs::path script = dir / "plot.gp";
-      std::ofstream(script) << plot_script(result, runs, dir, fs::absolute(*out).string());
-      const int rc = std::system(
-          ("gnuplot '" + script.string() + "' 2>'" + (dir / "gnuplot.err").string() + "'").c_str());
-      std::string err;
-      if (rc != 0) {
-        std::ifstream e(dir / "gnuplot.err");
-        err.assign(std::istreambuf_iterator<char>(e), {});
+      const std::string absolute_out = fs::absolute(*out).string();
+      std::string text;
+      long long plotted_run = *run_id;
+      if (plotted_run <= 0) {
+        const auto r = client.get("/v1/jobs/" + std::to_string(*id) + "/result");
+        if (!r.ok()) {
+          fs::remove_all(dir);
+          exit_code = report_server_refusal(r, "no result to plot");
+          return;
+        }
+        const auto result = r.json();
+        if (result.contains("amplitudes")) {
+          const auto runs = client.get("/v1/jobs/" + std::to_string(*id) + "/runs").json()["runs"];
+          text = plot_script(result, runs, dir, absolute_out);
+        } else {
+          plotted_run = result.at("run").at("id").get<long long>();  // a job of one run
+        }
       }
+      if (plotted_run > 0) text = one_run_script(client, plotted_run, dir, absolute_out, exit_code);
+      if (text.empty()) {
+        fs::remove_all(dir);
+        return;
+      }
+      const fs::path script = dir / "plot.gp";
+      std::ofstream(script) << text;
+      const ToolOutcome drawn =
+          run_tool("gnuplot", "gnuplot " + shell_quoted(script.string()), dir, "gnuplot-nox");
       fs::remove_all(dir);
-      if (rc != 0) {
-        std::cerr
-            << "granlab: gnuplot failed (exit " << WEXITSTATUS(rc) << ")"
-            << (WEXITSTATUS(rc) == 127
-                    ? ": gnuplot is not installed (deploy/install-deps.sh installs gnuplot-nox)"
-                    : "")
-            << "\n"
-            << err;
+      if (!drawn.ok) {
+        std::cerr << "granlab: " << drawn.message;
         exit_code = kExitError;
         return;
       }
       std::cerr << "wrote " << *out << "\n";
       if (*json)
-        std::cout << nlohmann::json{{"job_id", *id}, {"file", fs::absolute(*out).string()}}.dump()
+        std::cout << nlohmann::json{{plotted_run > 0 ? "run_id" : "job_id",
+                                     plotted_run > 0 ? plotted_run : *id},
+                                    {"file", absolute_out}}
+                         .dump()
                   << "\n";
       exit_code = kExitOk;
     } catch (const std::exception& e) {
