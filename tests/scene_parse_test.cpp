@@ -411,6 +411,30 @@ TEST(SceneParse, ShortcutsNameTheSequentialStop) {
     EXPECT_NE(k["knob"], "run.target_sigma");
 }
 
+TEST(SceneParse, SnapshotPhasesInOrderAndFramesBounded) {
+  const FieldError order = refusal({{"output", {{"snapshots", {{"phases", {0.5, 0.25}}}}}}});
+  EXPECT_EQ(order.path, "output.snapshots.phases[1]");
+  EXPECT_EQ(order.value, "0.25");
+  EXPECT_NE(order.allowed.find("above the phase before it (0.5)"), std::string::npos);
+  EXPECT_EQ(refusal({{"output", {{"snapshots", {{"phases", {0.0, 0.0}}}}}}}).path,
+            "output.snapshots.phases[1]");
+  // 1001 cycles (1 + 1000) every 1 with 10 phases: 10010 frames, over the bound.
+  std::vector<double> ten;
+  for (int k = 0; k < 10; ++k) ten.push_back(k / 10.0);
+  const json many = {
+      {"run", {{"transient_cycles", 1}, {"measured_cycles", 1000}, {"max_steps", 1e14}}},
+      {"output", {{"snapshots", {{"phases", ten}}}}}};
+  const FieldError bound = refusal(many);
+  EXPECT_EQ(bound.path, "output.snapshots");
+  EXPECT_EQ(bound.value, "10010 frames (1001 cycles, every 1, 10 phases)");
+  EXPECT_NE(bound.allowed.find("at most 10000 frames a run"), std::string::npos);
+  json fewer = many;
+  fewer["output"]["snapshots"]["every_cycles"] = 2;  // 501 cycles of 1001 filmed: 5010 frames
+  json j = test::ristow_at(0.03, 2.0);
+  j.merge_patch(fewer);
+  EXPECT_NO_THROW(parse_scene(j));
+}
+
 TEST(SceneParse, UnknownAccuracyPresetRefused) {
   for (const nlohmann::json& bad : {nlohmann::json("fast"), nlohmann::json(3)}) {
     try {

@@ -117,6 +117,8 @@ struct SnapshotSpec {
   std::vector<double> phases{0.0};  // fractions of a period, in [0, 1)
   SnapshotFrameKind frame{SnapshotFrameKind::container};
 };
+// What one run may store (scene validation refuses more, naming output.snapshots).
+inline constexpr long long kMaxSnapshotFrames = 10000;
 struct OutputSpec {
   std::optional<SnapshotSpec> snapshots;
 };

@@ -101,13 +101,32 @@ void validate_scene(const Scene& s, std::vector<FieldError>& errors) {
       errors.push_back({"output.snapshots.phases", std::to_string(sp.phases.size()) + " phases",
                         "at most 1000 phases a cycle"});
     } else {
-      for (std::size_t i = 0; i < sp.phases.size(); ++i)
-        if (!(sp.phases[i] >= 0.0 && sp.phases[i] < 1.0)) {  // the first one only
+      for (std::size_t i = 0; i < sp.phases.size(); ++i) {  // the first bad one only
+        const bool in_period = sp.phases[i] >= 0.0 && sp.phases[i] < 1.0;
+        // In increasing order: one scene, one hash (no [0.5, 0] beside [0, 0.5]).
+        if (!in_period || (i > 0 && !(sp.phases[i] > sp.phases[i - 1]))) {
           errors.push_back({"output.snapshots.phases[" + std::to_string(i) + "]",
                             nlohmann::json(sp.phases[i]).dump(),
-                            "a fraction of a period, from 0 to below 1"});
+                            in_period ? "above the phase before it (" +
+                                            nlohmann::json(sp.phases[i - 1]).dump() +
+                                            "): phases in increasing order, each once"
+                                      : "a fraction of a period, from 0 to below 1"});
           break;
         }
+      }
+      // Frames are kept in the database: a bound on what one run may store (a frame of the
+      // paper's 342 grains is ~30 kB, so 10000 frames are ~300 MB).
+      const long long cycles = (long long)s.run.transient_cycles + s.run.measured_cycles;
+      const long long frames = (cycles + sp.every_cycles - 1) / std::max(1, sp.every_cycles) *
+                               (long long)sp.phases.size();
+      if (frames > kMaxSnapshotFrames)
+        errors.push_back(
+            {"output.snapshots",
+             std::to_string(frames) + " frames (" + std::to_string(cycles) + " cycles, every " +
+                 std::to_string(sp.every_cycles) + ", " + std::to_string(sp.phases.size()) +
+                 " phases)",
+             "at most " + std::to_string(kMaxSnapshotFrames) +
+                 " frames a run: fewer phases, a larger every_cycles or fewer cycles"});
     }
     if (sp.frame == SnapshotFrameKind::lab && s.drive.kind != DriveKind::horizontal)
       errors.push_back({"output.snapshots.frame", "\"lab\"",
