@@ -32,6 +32,10 @@ void add_frames_command(CLI::App& app, int& exit_code) {
       DaemonClient client(server->resolve());
       const auto frames = fetch_frame_list(client, *id, exit_code);
       if (frames.is_null()) return;
+      // The bottom: once in the container frame, where it stays; a file a frame in the lab's.
+      const bool lab = client.get("/v1/runs/" + std::to_string(*id))
+                           .json()["scene"]["output"]["snapshots"]
+                           .value("frame", "container") == "lab";
       const std::filesystem::path dir(*out);
       std::filesystem::create_directories(dir);
       std::ofstream pvd(dir / "layer.pvd"), dump(dir / "layer.dump");
@@ -47,6 +51,16 @@ void add_frames_command(CLI::App& app, int& exit_code) {
         if (!vtp) throw std::runtime_error("cannot write " + (dir / name).string());
         pvd << "    <DataSet timestep=\"" << f.at("time").dump() << "\" part=\"0\" file=\"" << name
             << "\"/>\n";
+        if (lab || k == frames.front().at("k").get<long long>()) {
+          char bottom_name[32];
+          std::snprintf(bottom_name, sizeof bottom_name, lab ? "bottom_%05lld.vtp" : "bottom.vtp",
+                        k);
+          std::ofstream bottom(dir / bottom_name);
+          bottom << fetch_frame(client, *id, k, "bottom_vtp");
+          if (!bottom) throw std::runtime_error("cannot write " + (dir / bottom_name).string());
+          pvd << "    <DataSet timestep=\"" << f.at("time").dump() << "\" part=\"1\" file=\""
+              << bottom_name << "\"/>\n";
+        }
       }
       pvd << "  </Collection>\n</VTKFile>\n";
       if (!pvd || !dump) throw std::runtime_error("cannot write into " + dir.string());

@@ -14,6 +14,7 @@ if(NOT GRANLAB_FUZZ)
   add_executable(granlab-sim
     sim/granlab_sim_main.cpp
     sim/spool_worker.cpp
+    sim/snapshot_dir_writer.cpp
     sim/csv_series_sink.cpp
     sim/grain_state_csv.cpp)
   target_link_libraries(granlab-sim PRIVATE granlab_engine granlab_spool granlab_snapshot

@@ -23,8 +23,8 @@
 #include "scene/scene_json.hpp"
 #include "sim/csv_series_sink.hpp"
 #include "sim/grain_state_csv.hpp"
+#include "sim/snapshot_dir_writer.hpp"
 #include "sim/spool_worker.hpp"
-#include "snapshot/snapshot_files.hpp"
 
 namespace {
 
@@ -140,36 +140,14 @@ int main(int argc, char** argv) {
         write_grain_state_csv(final_path, st, length);
       };
     }
-    std::vector<std::pair<double, std::string>> frames;
-    std::ofstream dump;
+    std::unique_ptr<snapshot::SnapshotDirWriter> frames;
     if (!snapshot_dir.empty()) {
       if (!scene.output.snapshots)
         throw InvalidInput({{"output.snapshots", "missing",
                              "an object, e.g. {\"every_cycles\": 1, \"phases\": [0, 0.5]}, "
                              "for --snapshots to write anything"}});
-      std::filesystem::create_directories(snapshot_dir);
-      dump.open(std::filesystem::path(snapshot_dir) / "layer.dump");
-      if (!dump) throw std::runtime_error("cannot write " + snapshot_dir + "/layer.dump");
-      const double length = scene.channel.length;
-      control.on_snapshot = [&frames, &dump, snapshot_dir, length](const SnapshotFrame& f) {
-        const std::filesystem::path dir(snapshot_dir);
-        char name[32];
-        std::snprintf(name, sizeof name, "frame_%05zu.vtp", frames.size());
-        std::ofstream vtp(dir / name);
-        snapshot::write_vtp(vtp, f);
-        if (frames.empty()) {
-          std::ofstream bottom(dir / "bottom.vtp");
-          snapshot::write_bottom_vtp(bottom, f);
-        }
-        double top = 0;
-        for (std::size_t i = 0; i < f.y.size(); ++i) top = std::max(top, f.y[i] + f.radius[i]);
-        snapshot::write_dump(dump, f, length, top);
-        frames.emplace_back(f.time, name);
-        std::ofstream pvd(dir / "layer.pvd");  // rewritten: complete after every frame
-        snapshot::write_pvd(pvd, frames);
-        if (!vtp || !pvd || !dump)
-          throw std::runtime_error("cannot write the frames in " + snapshot_dir);
-      };
+      frames = std::make_unique<snapshot::SnapshotDirWriter>(snapshot_dir, scene.channel.length);
+      control.on_snapshot = [&frames](const SnapshotFrame& f) { frames->add(f); };
     }
     std::unique_ptr<CsvSeriesSink> csv;
     NullSampleSink null_sink;
@@ -180,7 +158,10 @@ int main(int argc, char** argv) {
     if (csv) csv->close();
     nlohmann::json summary = to_json(result);
     summary["scene_hash"] = scene_hash(scene);
-    if (!snapshot_dir.empty()) summary["snapshots"] = frames.size();
+    if (frames) {
+      frames->finish();
+      summary["snapshots"] = frames->frames();
+    }
     summary["scene"] = nlohmann::json::parse(canonical_text(scene));
     std::cout << summary.dump(2) << "\n";
     if (result.status == RunStatus::watchdog) {

@@ -78,12 +78,13 @@ void write_bottom_vtp(std::ostream& out, const SnapshotFrame& f) {
   poly_data(out, x.size(), x, y, nullptr, f.bottom_radius);
 }
 
-void write_pvd(std::ostream& out, const std::vector<std::pair<double, std::string>>& frames) {
+void write_pvd(std::ostream& out, const std::vector<PvdEntry>& entries) {
   out << "<?xml version=\"1.0\"?>\n"
          "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
          "  <Collection>\n";
-  for (const auto& [t, file] : frames)
-    out << "    <DataSet timestep=\"" << exact(t) << "\" part=\"0\" file=\"" << file << "\"/>\n";
+  for (const PvdEntry& e : entries)
+    out << "    <DataSet timestep=\"" << exact(e.time) << "\" part=\"" << e.part << "\" file=\""
+        << e.file << "\"/>\n";
   out << "  </Collection>\n</VTKFile>\n";
 }
 

@@ -16,8 +16,14 @@ namespace granlab::snapshot {
 void write_vtp(std::ostream& out, const SnapshotFrame& f);
 // The bottom's glued spheres, once, as their own PolyData (none: an empty one).
 void write_bottom_vtp(std::ostream& out, const SnapshotFrame& f);
-// (time, file name relative to the .pvd) for each frame.
-void write_pvd(std::ostream& out, const std::vector<std::pair<double, std::string>>& frames);
+// A .pvd data set: part 0 the grains, part 1 the bottom (a reader shows, for each part, the
+// data set with the latest time at or before the one shown).
+struct PvdEntry {
+  double time = 0;
+  int part = 0;
+  std::string file;  // relative to the .pvd
+};
+void write_pvd(std::ostream& out, const std::vector<PvdEntry>& entries);
 
 // One frame in `dump custom` layout: ITEM: TIMESTEP / NUMBER OF ATOMS / BOX BOUNDS pp ff pp /
 // ATOMS id type x y z vx vy vz omegaz radius mass contacts (doubles to 17 digits, exact).

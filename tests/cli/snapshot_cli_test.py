@@ -46,10 +46,14 @@ def dump_frames(path):
 def test_two_cycles_at_four_phases_are_eight_frames(frames):
     assert frames["summary"]["snapshots"] == 8
     pvd = ET.parse(frames["dir"] / "layer.pvd").getroot()
-    files = [ds.get("file") for ds in pvd.iter("DataSet")]
+    grains = [ds for ds in pvd.iter("DataSet") if ds.get("part") == "0"]
+    files = [ds.get("file") for ds in grains]
     assert len(files) == 8 and all((frames["dir"] / f).exists() for f in files)
-    times = [float(ds.get("timestep")) for ds in pvd.iter("DataSet")]
+    times = [float(ds.get("timestep")) for ds in grains]
     assert times == sorted(times) and times[0] == 0.0
+    # The bottom, part 1, once: in the container frame it stays where it is.
+    assert [(ds.get("file"), ds.get("timestep")) for ds in pvd.iter("DataSet")
+            if ds.get("part") == "1"] == [("bottom.vtp", "0")]
 
 
 def test_every_vtp_has_a_point_and_a_vertex_per_grain_and_the_arrays(frames):
@@ -115,3 +119,30 @@ def test_a_phase_outside_a_period_is_refused_naming_the_field(build_dir, tmp_pat
                         str(tmp_path / "scene.json"), "--canonical"],
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and "output.snapshots.phases" in r.stderr and "1.5" in r.stderr, r.stderr
+
+
+def points(path):
+    return [float(v) for v in ET.parse(path).getroot().find("PolyData/Piece/Points/DataArray")
+            .text.split()]
+
+
+def test_in_the_lab_frame_the_bottom_moves_with_the_container(build_dir, tmp_path):
+    scene = json.loads(json.dumps(SCENE))
+    scene["output"]["snapshots"]["frame"] = "lab"
+    scene["run"]["measured_cycles"] = 1
+    (tmp_path / "scene.json").write_text(json.dumps(scene))
+    r = subprocess.run([os.path.join(build_dir, "server", "granlab-sim"), str(tmp_path / "scene.json"),
+                        "--snapshots", str(tmp_path / "out")], capture_output=True, text=True,
+                       timeout=300)
+    assert r.returncode == 0, r.stderr
+    out = tmp_path / "out"
+    pvd = ET.parse(out / "layer.pvd").getroot()
+    bottoms = [ds.get("file") for ds in pvd.iter("DataSet") if ds.get("part") == "1"]
+    assert bottoms == [f"bottom_{k:05d}.vtp" for k in range(4)]
+    # Each frame's bottom sits where the container is: its first sphere's x minus the dump's
+    # box origin (X(t)) is the same in every frame, while X(t) itself changes.
+    boxes = [float(l.split()[0]) for i, l in enumerate(open(out / "layer.dump").read().split("\n"))
+             if i % (9 + GRAINS) == 5]
+    offsets = [points(out / b)[0] - x0 for b, x0 in zip(bottoms, boxes)]
+    assert len(boxes) == 4 and max(boxes) - min(boxes) > 0.01, boxes
+    assert max(offsets) - min(offsets) < 1e-12, offsets

@@ -58,6 +58,24 @@ def test_a_frame_as_vtp_and_as_dump_with_the_samples_e_kin(daemon, run_id):
     assert e_kin == series["e_kin"][series["step"].index(step)]
 
 
+def test_the_bottom_row_of_a_frame_in_the_lab_frame_moves_with_the_container(daemon):
+    s = scene()
+    s["output"]["snapshots"]["frame"] = "lab"
+    status, job, _ = daemon.request("POST", "/v1/jobs", {"kind": "run", "scene": s})
+    assert status == 202 and daemon.wait_job(job["id"])["state"] == "succeeded"
+    run = daemon.get(f"/v1/jobs/{job['id']}/runs")["runs"][0]["id"]
+    first_x, shift = [], []
+    for k in (0, 1):
+        status, vtp, r = daemon.request("GET", f"/v1/runs/{run}/frames/{k}?format=bottom_vtp")
+        assert status == 200 and r.getheader("Content-Type") == "application/xml"
+        first_x.append(float(ET.fromstring(vtp).find("PolyData/Piece/Points/DataArray")
+                             .text.split()[0]))
+        dump = daemon.request("GET", f"/v1/runs/{run}/frames/{k}?format=dump")[1]
+        shift.append(float(dump.split("\n")[5].split()[0]))  # the box's x origin: X(t)
+    assert abs(shift[1] - shift[0]) > 1e-3, shift  # the container moved between the frames
+    assert first_x[1] - first_x[0] == pytest.approx(shift[1] - shift[0], abs=1e-12)
+
+
 def test_bad_frame_requests_are_refused_naming_what(daemon, run_id):
     status, body, _ = daemon.request("GET", f"/v1/runs/{run_id}/frames/0?format=png")
     assert status == 400 and body["errors"][0]["path"] == "format", body
@@ -82,6 +100,12 @@ def test_granlab_frames_writes_a_pvd_collection_and_a_dump(build_dir, daemon, ru
                         "-o", str(out), "--server", f"http://127.0.0.1:{daemon.port}"],
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
-    files = [ds.get("file") for ds in ET.parse(out / "layer.pvd").getroot().iter("DataSet")]
+    sets = [(ds.get("part"), ds.get("file"))
+            for ds in ET.parse(out / "layer.pvd").getroot().iter("DataSet")]
+    files = [f for part, f in sets if part == "0"]
     assert len(files) == 4 and all((out / f).exists() for f in files)
+    # The bottom row once (container frame), from ?format=bottom_vtp.
+    assert [f for part, f in sets if part == "1"] == ["bottom.vtp"]
+    bottom = ET.parse(out / "bottom.vtp").getroot().find("PolyData/Piece")
+    assert int(bottom.get("NumberOfPoints")) > 0
     assert open(out / "layer.dump").read().count("ITEM: TIMESTEP") == 4

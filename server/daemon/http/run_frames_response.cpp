@@ -36,12 +36,13 @@ HttpResponse ApiHandler::run_frames(std::int64_t id) {
 HttpResponse ApiHandler::run_frame(std::int64_t id, std::int64_t k, const RequestTarget& t) {
   std::string format = "vtp";
   for (const auto& [key, v] : t.query) {
-    if (key == "format" && (v == "vtp" || v == "dump"))
+    if (key == "format" && (v == "vtp" || v == "dump" || v == "bottom_vtp"))
       format = v;
     else if (key == "format")
       return validation_problem(
           400, "bad query parameter",
-          {{"format", "\"" + v + "\"", "vtp (ParaView) or dump (LAMMPS, OVITO)"}});
+          {{"format", "\"" + v + "\"",
+            "vtp (ParaView), dump (LAMMPS, OVITO) or bottom_vtp (the bottom row at this frame)"}});
     else
       return validation_problem(400, "bad query parameter",
                                 {{key, "\"" + v + "\"", "not a parameter here (format)"}});
@@ -56,8 +57,11 @@ HttpResponse ApiHandler::run_frame(std::int64_t id, std::int64_t k, const Reques
                        " (GET /v1/runs/" + std::to_string(id) + "/frames lists them)");
   std::ostringstream out;
   HttpResponse r;
-  if (format == "vtp") {
-    snapshot::write_vtp(out, *frame);
+  if (format == "vtp" || format == "bottom_vtp") {
+    if (format == "vtp")
+      snapshot::write_vtp(out, *frame);
+    else
+      snapshot::write_bottom_vtp(out, *frame);  // moves with the drive in the lab frame
     r.content_type = "application/xml";
   } else {
     double top = 0;
