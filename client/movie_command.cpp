@@ -34,6 +34,7 @@ struct MovieOptions {
   int fps = 20;
   int width = 1280;
   double speed_max = 0;  // m/s; 0: the fastest grain of the film
+  std::vector<double> window;  // {from, to} in mm along the channel; empty: all of it
 };
 
 double fastest(const std::vector<SnapshotFrame>& frames) {
@@ -49,16 +50,21 @@ std::string movie_script(const std::vector<SnapshotFrame>& frames, const nlohman
                          const nlohmann::json& run, const MovieOptions& o, const fs::path& dir) {
   const double length = run.at("scene").at("channel").at("length").get<double>() * 1e3;
   const bool lab = run["scene"]["output"]["snapshots"].value("frame", "container") == "lab";
-  double xlo = 0, xhi = length, ytop = 0;
+  double xlo = 0, xhi = length, ytop = 0, rmax = 0;
   for (const auto& f : frames)
     for (std::size_t i = 0; i < f.x.size(); ++i) {
       ytop = std::max(ytop, (f.y[i] + f.radius[i]) * 1e3);
+      rmax = std::max(rmax, f.radius[i] * 1e3);
       if (lab) {
         xlo = std::min(xlo, (f.x[i] - f.radius[i]) * 1e3);
         xhi = std::max(xhi, (f.x[i] + f.radius[i]) * 1e3);
       }
     }
-  ytop = std::max(ytop * 1.1, 0.1 * (xhi - xlo));
+  if (!o.window.empty()) {
+    xlo = o.window[0];
+    xhi = o.window[1];
+  }
+  ytop = std::max(ytop * 1.15, 8 * rmax);  // room above the highest grain of the film
   // The plot area keeps the layer's aspect; the picture adds room for the title and colour key.
   const int height =
       std::clamp(int(std::lround(o.width * ytop / (xhi - xlo))) + 140, 240, 2 * o.width / 3) / 2 *
@@ -149,12 +155,21 @@ void add_movie_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--speed-max", o->speed_max,
                   "speed (m/s) coloured red; default: the fastest grain of the film")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--window", o->window,
+                  "FROM TO: the part of the channel shown, in mm (default: all of it)")
+      ->expected(2);
   server->add_to(cmd);
   cmd->callback([&exit_code, server, o] {
     try {
       if (!(o->out.size() > 4 && o->out.substr(o->out.size() - 4) == ".mp4")) {
         std::cerr << "granlab: --output: got \"" << o->out
                   << "\"; allowed: a file name ending in .mp4\n";
+        exit_code = kExitError;
+        return;
+      }
+      if (!o->window.empty() && !(o->window[1] > o->window[0])) {
+        std::cerr << "granlab: --window: got " << o->window[0] << " " << o->window[1]
+                  << "; allowed: FROM TO in mm with TO above FROM\n";
         exit_code = kExitError;
         return;
       }

@@ -26,6 +26,7 @@ else
   echo "quickstart: started granlabd (pid $(cat "$var/granlabd.pid"), log $var/granlabd.log)"
 fi
 "$granlab" server status
+echo "quickstart: the dashboard (queue, live progress, plots): http://127.0.0.1:8765/"
 
 echo
 echo "Searching f_c at A0 = 3 cm with the quick accuracy preset (springs 100x softer than the"
@@ -42,7 +43,8 @@ cat <<TXT
 
 The paper (Ristow 1997) finds f_c = 1.4 Hz at A0 = 3 cm from T_gran, and the exponents
 1.25 ± 0.15 (E_kin) and 1.0 ± 0.15 (T_gran). What the quick preset costs in accuracy, measured:
-docs/ACCURACY.md (and granlab presets). The plot: $var/quickstart_fc.png.
+docs/ACCURACY.md (and granlab presets). The plot: $var/quickstart_fc.png; the job's page on
+the dashboard: http://127.0.0.1:8765/#/jobs/$job.
 More: granlab jobs, granlab result $job --json, docs/api.md, docs/cli.md.
 granlabd keeps running (database $var/granlab.db); stop it with:
   kill \$(cat $var/granlabd.pid)

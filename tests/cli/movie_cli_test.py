@@ -72,6 +72,8 @@ def test_a_run_without_frames_or_a_wrong_name_is_refused(build_dir, served, tmp_
     r = granlab(build_dir, d, "movie", str(filmed), "-o", str(tmp_path / "x.avi"))
     assert r.returncode == 1
     assert 'got "' + str(tmp_path / "x.avi") + '"; allowed: a file name ending in .mp4' in r.stderr
+    r = granlab(build_dir, d, "movie", str(filmed), "-o", str(tmp_path / "x.mp4"), "--window", "5", "1")
+    assert r.returncode == 1 and "--window: got 5 1; allowed: FROM TO in mm" in r.stderr, r.stderr
     r = granlab(build_dir, d, "movie", "9999", "-o", str(tmp_path / "x.mp4"))
     assert r.returncode != 0 and "9999" in r.stderr, r.stderr
     assert not os.path.exists(tmp_path / "x.mp4")
