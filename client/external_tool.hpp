@@ -19,5 +19,22 @@ ToolOutcome run_tool(const std::string& program, const std::string& command,
 
 // `s` in single quotes for the shell (a quote inside closes, escapes and reopens).
 std::string shell_quoted(const std::string& s);
+// `s` in single quotes for a gnuplot script (a quote inside doubled): file names and titles
+// the user chose must not end the string and become gnuplot commands.
+std::string gnuplot_quoted(const std::string& s);
+
+// A private scratch directory ($TMPDIR/granlab_<what>_XXXXXX by mkdtemp: new, mode 0700, so
+// no other user can put files in it), removed with everything in it when this goes away.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& what);
+  ~ScratchDir();
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
 
 }  // namespace granlab::client

@@ -33,9 +33,13 @@ void add_frames_command(CLI::App& app, int& exit_code) {
       const auto frames = fetch_frame_list(client, *id, exit_code);
       if (frames.is_null()) return;
       // The bottom: once in the container frame, where it stays; a file a frame in the lab's.
-      const bool lab = client.get("/v1/runs/" + std::to_string(*id))
-                           .json()["scene"]["output"]["snapshots"]
-                           .value("frame", "container") == "lab";
+      const auto run = client.get("/v1/runs/" + std::to_string(*id));
+      if (!run.ok()) {
+        exit_code = report_server_refusal(run, "no run");
+        return;
+      }
+      const bool lab =
+          run.json()["scene"]["output"]["snapshots"].value("frame", "container") == "lab";
       const std::filesystem::path dir(*out);
       std::filesystem::create_directories(dir);
       std::ofstream pvd(dir / "layer.pvd"), dump(dir / "layer.dump");
@@ -67,6 +71,9 @@ void add_frames_command(CLI::App& app, int& exit_code) {
       std::cout << frames.size() << " frames of run " << *id << " in " << dir.string()
                 << " (layer.pvd for ParaView, layer.dump for OVITO)\n";
       exit_code = kExitOk;
+    } catch (const ServerRefused& e) {  // a frame refused partway, e.g. the token revoked
+      std::cerr << "granlab: " << e.what() << "\n";
+      exit_code = e.status() == 401 || e.status() == 403 ? kExitAuth : kExitError;
     } catch (const std::exception& e) {
       std::cerr << "granlab: " << e.what() << "\n";
       exit_code = kExitError;

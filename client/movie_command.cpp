@@ -1,8 +1,6 @@
 // granlab movie RUN -o layer.mp4: a run's particle frames as a film. Each frame is drawn by
 // gnuplot (pngcairo) as discs of the grains' radii coloured by speed, in one gnuplot process
 // for all frames, and ffmpeg joins the pictures (H.264, yuv420p: plays everywhere).
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,8 +16,10 @@
 #include "daemon_client.hpp"
 #include "exit_codes.hpp"
 #include "external_tool.hpp"
+#include "guarded_command.hpp"
 #include "job_commands.hpp"
 #include "run_frames_fetch.hpp"
+#include "server_reply_output.hpp"
 #include "snapshot/snapshot_files.hpp"
 
 namespace granlab::client {
@@ -66,9 +66,11 @@ std::string movie_script(const std::vector<SnapshotFrame>& frames, const nlohman
   }
   ytop = std::max(ytop * 1.15, 8 * rmax);  // room above the highest grain of the film
   // The plot area keeps the layer's aspect; the picture adds room for the title and colour key.
-  const int height =
-      std::clamp(int(std::lround(o.width * ytop / (xhi - xlo))) + 140, 240, 2 * o.width / 3) / 2 *
-      2;
+  // Even sizes: H.264 in yuv420p takes no odd width or height.
+  const int width = o.width / 2 * 2;
+  const int height = std::clamp(int(std::lround(width * ytop / (xhi - xlo))) + 140, 240,
+                                std::max(240, 2 * width / 3)) /
+                     2 * 2;
   const double vmax = o.speed_max > 0 ? o.speed_max : std::max(fastest(frames), 1e-12);
   char head[1024];
   std::snprintf(
@@ -79,7 +81,7 @@ std::string movie_script(const std::vector<SnapshotFrame>& frames, const nlohman
       "set palette defined (0 '#2040c0', 0.5 '#20b060', 1 '#e03020')\n"
       "set cbrange [0:%.9g]\nset cblabel 'speed (m/s)'\n"
       "set object 1 rectangle from %.9g,-0.2 to %.9g,0 fc rgb '#555555' fs solid noborder\n",
-      o.width, height, xlo, xhi, ytop, lab ? "lab" : "container", vmax, xlo, xhi);
+      width, height, xlo, xhi, ytop, lab ? "lab" : "container", vmax, xlo, xhi);
   std::string s = head;
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const auto& f = frames[k];
@@ -97,9 +99,9 @@ std::string movie_script(const std::vector<SnapshotFrame>& frames, const nlohman
                   run["amplitude"].get<double>() * 100, run["frequency"].get<double>(),
                   meta.at("time").get<double>(), meta.at("cycle").get<int>(),
                   meta.at("phase").get<double>());
-    s += "set output " + shell_quoted((dir / (std::string(name) + ".png")).string()) + "\n";
-    s += "set title '" + std::string(title) + "'\n";
-    s += "plot " + shell_quoted((dir / (std::string(name) + ".dat")).string()) +
+    s += "set output " + gnuplot_quoted((dir / (std::string(name) + ".png")).string()) + "\n";
+    s += "set title " + gnuplot_quoted(title) + "\n";
+    s += "plot " + gnuplot_quoted((dir / (std::string(name) + ".dat")).string()) +
          " using 1:2:3:4 with circles fill solid noborder lc palette\n";
   }
   return s;
@@ -110,14 +112,16 @@ int make_movie(const MovieOptions& o, const ServerAddress& address) {
   int exit_code = kExitOk;
   const auto list = fetch_frame_list(client, o.run, exit_code);
   if (list.is_null()) return exit_code;
-  const auto run = client.get("/v1/runs/" + std::to_string(o.run)).json();
+  const auto run_reply = client.get("/v1/runs/" + std::to_string(o.run));
+  if (!run_reply.ok()) return report_server_refusal(run_reply, "no run to film");
+  const auto run = run_reply.json();
   std::vector<SnapshotFrame> frames;
   for (const auto& f : list) {
     std::istringstream text(fetch_frame(client, o.run, f.at("k").get<long long>(), "dump"));
     frames.push_back(snapshot::read_dump(text).at(0));
   }
-  const fs::path dir = fs::temp_directory_path() / ("granlab_movie_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const ScratchDir scratch("movie");
+  const fs::path& dir = scratch.path();
   std::ofstream(dir / "movie.gp") << movie_script(frames, list, run, o, dir);
   ToolOutcome step = run_tool("gnuplot", "gnuplot " + shell_quoted((dir / "movie.gp").string()),
                               dir, "gnuplot-nox");
@@ -128,7 +132,6 @@ int make_movie(const MovieOptions& o, const ServerAddress& address) {
                         " -c:v libx264 -pix_fmt yuv420p -movflags +faststart " +
                         shell_quoted(fs::absolute(o.out).string()),
                     dir, "ffmpeg");
-  fs::remove_all(dir);
   if (!step.ok) {
     std::cerr << "granlab: " << step.message;
     return kExitError;
@@ -160,24 +163,19 @@ void add_movie_command(CLI::App& app, int& exit_code) {
       ->expected(2);
   server->add_to(cmd);
   cmd->callback([&exit_code, server, o] {
-    try {
+    exit_code = guarded([&] {
       if (!(o->out.size() > 4 && o->out.substr(o->out.size() - 4) == ".mp4")) {
         std::cerr << "granlab: --output: got \"" << o->out
                   << "\"; allowed: a file name ending in .mp4\n";
-        exit_code = kExitError;
-        return;
+        return kExitError;
       }
       if (!o->window.empty() && !(o->window[1] > o->window[0])) {
         std::cerr << "granlab: --window: got " << o->window[0] << " " << o->window[1]
                   << "; allowed: FROM TO in mm with TO above FROM\n";
-        exit_code = kExitError;
-        return;
+        return kExitError;
       }
-      exit_code = make_movie(*o, server->resolve());
-    } catch (const std::exception& e) {
-      std::cerr << "granlab: " << e.what() << "\n";
-      exit_code = kExitError;
-    }
+      return make_movie(*o, server->resolve());
+    });
   });
 }
 

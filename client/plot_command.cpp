@@ -2,7 +2,6 @@
 // E_kin and T_gran against f with the fitted T_gran line and f_c marked, the log–log fits of
 // the exponents, and f_c against A0 when there are several amplitudes. Drawn by gnuplot
 // (Debian's gnuplot-nox, installed by deploy/install-deps.sh) from data files it is given.
-#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -45,7 +44,7 @@ std::string plot_script(const nlohmann::json& result, const nlohmann::json& runs
   std::string s;
   s += svg ? "set terminal svg size 1400,500 dynamic font 'sans,11'\n"
            : "set terminal pngcairo size 1400,500 font 'sans,10'\n";
-  s += "set output '" + out + "'\n";
+  s += "set output " + gnuplot_quoted(out) + "\n";
   s += "set multiplot layout 1," + std::to_string(scaling ? 3 : 2) + " title 'granlab job " +
        std::to_string(result["job_id"].get<long long>()) + "'\n";
   s += "set termoption noenhanced\nset key top left\nset grid\n";
@@ -62,9 +61,9 @@ std::string plot_script(const nlohmann::json& result, const nlohmann::json& runs
         pts << r["frequency"].get<double>() << " " << r["e_kin"]["value"].get<double>() << " "
             << sigma_or_zero(r["e_kin"]) << " " << r["t_gran"]["value"].get<double>() << " "
             << sigma_or_zero(r["t_gran"]) << "\n";
-    p1 += std::string(p1.empty() ? "plot " : ", ") + "'" +
-          (dir / ("points" + tag + ".dat")).string() +
-          "' using 1:4:5 with yerrorbars pt 7 title 'T_gran, A0 = " + label + "'";
+    p1 += std::string(p1.empty() ? "plot " : ", ") +
+          gnuplot_quoted((dir / ("points" + tag + ".dat")).string()) +
+          " using 1:4:5 with yerrorbars pt 7 title 'T_gran, A0 = " + label + "'";
     p1 += ", '' using 1:2:3 axes x1y2 with yerrorbars pt 6 title 'E_kin (right axis)'";
     const auto& fc = a["analysis"]["fc"];
     if (fc.value("determinable", false)) {
@@ -91,9 +90,9 @@ std::string plot_script(const nlohmann::json& result, const nlohmann::json& runs
       const double lam = e["exponent"]["value"], amp = e["amplitude"]["value"];
       char title[96];
       std::snprintf(title, sizeof title, "%s, A0 = %s: λ = %.3f", name, label.c_str(), lam);
-      p2 += std::string(p2.empty() ? "plot " : ", ") + "'" + file +
-            "' using 1:2 with points pt 7 title '" + title + "', " + num(amp) + " * x**" +
-            num(lam) + " with lines notitle";
+      p2 += std::string(p2.empty() ? "plot " : ", ") + gnuplot_quoted(file) +
+            " using 1:2 with points pt 7 title '" + title + "', " + num(amp) + " * x**" + num(lam) +
+            " with lines notitle";
     }
   }
   s += "set xlabel 'f (Hz)'\nset ylabel 'T_gran (J)'\nset y2label 'E_kin (J)'\nset y2tics\nset "
@@ -110,8 +109,8 @@ std::string plot_script(const nlohmann::json& result, const nlohmann::json& runs
         sc << a["amplitude"].get<double>() << " " << a["fc"]["value"].get<double>() << " "
            << sigma_or_zero(a["fc"]) << "\n";
     s += "set xlabel 'A0 (m)'\nset ylabel 'f_c (Hz)'\n";
-    s += "plot '" + (dir / "scaling.dat").string() +
-         "' using 1:2:3 with yerrorbars pt 7 title 'f_c', 0.24 * x**-0.5 dt 2 title 'slope −1/2 "
+    s += "plot " + gnuplot_quoted((dir / "scaling.dat").string()) +
+         " using 1:2:3 with yerrorbars pt 7 title 'f_c', 0.24 * x**-0.5 dt 2 title 'slope −1/2 "
          "(guide)'\n";
   }
   s += "unset multiplot\n";
@@ -127,7 +126,12 @@ std::string one_run_script(DaemonClient& client, long long run_id, const fs::pat
     exit_code = report_server_refusal(run, "no run to plot");
     return "";
   }
-  const auto series = client.get(base + "/series?quantity=time,cycle,e_kin").json();
+  const auto reply = client.get(base + "/series?quantity=time,cycle,e_kin");
+  if (!reply.ok()) {
+    exit_code = report_server_refusal(reply, "no series to plot");
+    return "";
+  }
+  const auto series = reply.json();
   if (series.at("count").get<long long>() == 0) {
     std::cerr << "granlab: run " << run_id << " has no samples (yet) to plot\n";
     exit_code = kExitError;
@@ -171,16 +175,14 @@ void add_plot_command(CLI::App& app, int& exit_code) {
         return;
       }
       DaemonClient client(server->resolve());
-      const fs::path dir =
-          fs::temp_directory_path() / ("granlab_plot_" + std::to_string(::getpid()));
-      fs::create_directories(dir);
+      const ScratchDir scratch("plot");
+      const fs::path& dir = scratch.path();
       const std::string absolute_out = fs::absolute(*out).string();
       std::string text;
       long long plotted_run = *run_id;
       if (plotted_run <= 0) {
         const auto r = client.get("/v1/jobs/" + std::to_string(*id) + "/result");
         if (!r.ok()) {
-          fs::remove_all(dir);
           exit_code = report_server_refusal(r, "no result to plot");
           return;
         }
@@ -193,15 +195,11 @@ void add_plot_command(CLI::App& app, int& exit_code) {
         }
       }
       if (plotted_run > 0) text = one_run_script(client, plotted_run, dir, absolute_out, exit_code);
-      if (text.empty()) {
-        fs::remove_all(dir);
-        return;
-      }
+      if (text.empty()) return;
       const fs::path script = dir / "plot.gp";
       std::ofstream(script) << text;
       const ToolOutcome drawn =
           run_tool("gnuplot", "gnuplot " + shell_quoted(script.string()), dir, "gnuplot-nox");
-      fs::remove_all(dir);
       if (!drawn.ok) {
         std::cerr << "granlab: " << drawn.message;
         exit_code = kExitError;

@@ -433,6 +433,12 @@ TEST(SceneParse, SnapshotPhasesInOrderAndFramesBounded) {
   json j = test::ristow_at(0.03, 2.0);
   j.merge_patch(fewer);
   EXPECT_NO_THROW(parse_scene(j));
+  // 5010 frames of 1000 grains: 5.01e6 grain-frames, over the bound on bytes.
+  fewer["grains"] = {{"count", 1000}};
+  const FieldError bytes = refusal(fewer);
+  EXPECT_EQ(bytes.path, "output.snapshots");
+  EXPECT_EQ(bytes.value, "5010 frames of 1000 grains");
+  EXPECT_NE(bytes.allowed.find("at most 4000000 grains × frames a run"), std::string::npos);
 }
 
 TEST(SceneParse, UnknownAccuracyPresetRefused) {

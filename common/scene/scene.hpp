@@ -117,8 +117,10 @@ struct SnapshotSpec {
   std::vector<double> phases{0.0};  // fractions of a period, in [0, 1)
   SnapshotFrameKind frame{SnapshotFrameKind::container};
 };
-// What one run may store (scene validation refuses more, naming output.snapshots).
+// What one run may store (scene validation refuses more, naming output.snapshots): frames,
+// and grains times frames (~82 bytes a grain in a frame: 4·10⁶ are ~330 MB).
 inline constexpr long long kMaxSnapshotFrames = 10000;
+inline constexpr long long kMaxSnapshotGrainFrames = 4000000;
 struct OutputSpec {
   std::optional<SnapshotSpec> snapshots;
 };

@@ -115,7 +115,7 @@ void validate_scene(const Scene& s, std::vector<FieldError>& errors) {
         }
       }
       // Frames are kept in the database: a bound on what one run may store (a frame of the
-      // paper's 342 grains is ~30 kB, so 10000 frames are ~300 MB).
+      // paper's 342 grains is ~28 kB).
       const long long cycles = (long long)s.run.transient_cycles + s.run.measured_cycles;
       const long long frames = (cycles + sp.every_cycles - 1) / std::max(1, sp.every_cycles) *
                                (long long)sp.phases.size();
@@ -127,6 +127,12 @@ void validate_scene(const Scene& s, std::vector<FieldError>& errors) {
                  " phases)",
              "at most " + std::to_string(kMaxSnapshotFrames) +
                  " frames a run: fewer phases, a larger every_cycles or fewer cycles"});
+      else if (frames * s.grains.count > kMaxSnapshotGrainFrames)
+        errors.push_back(
+            {"output.snapshots",
+             std::to_string(frames) + " frames of " + std::to_string(s.grains.count) + " grains",
+             "at most " + std::to_string(kMaxSnapshotGrainFrames) +
+                 " grains × frames a run (~330 MB): fewer frames for this many grains"});
     }
     if (sp.frame == SnapshotFrameKind::lab && s.drive.kind != DriveKind::horizontal)
       errors.push_back({"output.snapshots.frame", "\"lab\"",

@@ -87,7 +87,7 @@ def test_plot_of_a_run_shows_e_kin_over_one_cycle(build_dir, served, tmp_path):
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout) == {"run_id": run, "file": str(out)}
     svg = out.read_text()
-    assert "phase tau = t f - cycle (periods)" in svg and "mean of 2 cycles" in svg
+    assert "phase tau = t f - cycle (periods)" in svg and "mean of 2 measured cycles" in svg
     # A job of one run plots that run.
     png = tmp_path / "job.png"
     r = granlab(build_dir, d, "plot", str(job), "-o", str(png), "--json")

@@ -53,12 +53,14 @@ def test_the_queue_follows_a_job_and_its_page_shows_the_plots(build_dir, browser
         assert status == 202, job
         browser.open(base(d))
         row = f'document.querySelector(\'#jobs tr[data-job="{job["id"]}"]\')'
+        # The progress is "P % · runs D/N · ETA …": the percentage itself must move (the ETA
+        # text alone changing would not show the steps advancing).
+        percent = f"parseFloat({row}.querySelector('.progress-text').textContent)"
         first = browser.wait_for(f"const r = {row}; return r && r.dataset.state === 'running' "
-                                 "&& r.querySelector('.progress-text').textContent",
-                                 what="the running job in the list")
-        later = browser.wait_for(f"const t = {row}.querySelector('.progress-text').textContent; "
-                                 f"return t !== {first!r} && t", what="its progress changing")
-        assert first != later
+                                 f"&& String({percent})", what="the running job in the list")
+        later = browser.wait_for(f"const p = {percent}; return p > {first} && String(p)",
+                                 what="its progress changing")
+        assert float(later) > float(first)
         browser.screenshot(os.path.join(artifacts, "queue.png"))
         browser.wait_for(f"return {row}.dataset.state === 'succeeded'", timeout=240,
                          what="the job succeeding")
@@ -90,7 +92,8 @@ def test_a_run_page_draws_its_frames_and_its_cycle(build_dir, browser, artifacts
         run = d.get(f"/v1/jobs/{job['id']}/runs")["runs"][0]["id"]
         browser.open(base(d) + f"#/runs/{run}")
         caption = browser.wait_for("const c = document.querySelector('#frame-caption'); "
-                                   "return c && c.textContent", what="the snapshot viewer")
+                                   "return c && c.textContent.startsWith('frame') && c.textContent",
+                                   what="the snapshot viewer")
         assert caption.startswith("frame 1/8 "), caption
         # Discs drawn: coloured (not grey or white) pixels on the canvas.
         coloured = browser.run("""
@@ -126,13 +129,52 @@ def test_with_a_token_the_page_asks_for_it_and_sends_it(build_dir, browser, tmp_
         assert browser.wait_for("const f = document.querySelector('#token-form'); return !f.hidden "
                                 "&& document.querySelector('#token-error').textContent",
                                 what="the refusal") == "that token is not this server's"
+        status, job, _ = d.request("POST", "/v1/jobs", {"kind": "run", "scene": small_scene()},
+                                   headers={"Authorization": "Bearer s3cret-lab-token"})
+        assert status == 202, job
         browser.run(ask, "s3cret-lab-token")
         browser.wait_for("return document.querySelector('#token-form').hidden && "
-                         "!document.querySelector('#jobs-empty').hidden", what="the empty queue")
+                         f"document.querySelector('#jobs tr[data-job=\"{job['id']}\"]')",
+                         what="the job listed with the token")
         assert browser.run("return sessionStorage.getItem('granlab-token')") == "s3cret-lab-token"
         # The 401s the page met before it had the token are the only console errors.
         severe = [e for e in browser.console() if e["level"] == "SEVERE"]
         assert all("401" in e["message"] for e in severe), severe
         assert browser.run("return window.granlabErrors") == []
+    finally:
+        d.stop()
+
+
+def test_leaving_a_page_stops_what_it_was_doing(build_dir, browser):
+    """Job page, then a run page, then the queue, each left while it loads: no page shows
+    another's content, no error, and the long polls and frame reads of a page left end."""
+    d = Daemon(build_dir, workers=1).start()
+    try:
+        scene = small_scene(frequency=2.0, measured_cycles=2)
+        scene["output"] = {"snapshots": {"every_cycles": 1, "phases": [k / 20 for k in range(20)]}}
+        status, job, _ = d.request("POST", "/v1/jobs", {"kind": "run", "scene": scene})
+        assert d.wait_job(job["id"])["state"] == "succeeded"
+        run = d.get(f"/v1/jobs/{job['id']}/runs")["runs"][0]["id"]
+        for _ in range(3):  # hop quickly between the three views
+            browser.open(base(d) + f"#/runs/{run}")
+            browser.run(f"location.hash = '#/jobs/{job['id']}'")
+            browser.run("location.hash = '#/'")
+        browser.wait_for(f"return document.querySelector('#jobs tr[data-job=\"{job['id']}\"]')",
+                         what="the queue")
+        import time
+        time.sleep(3)  # what the pages left would still have written by now
+        assert browser.run("return document.querySelectorAll('#view > div').length") == 1
+        assert browser.run("return document.querySelector('#layer, #runs, #events')") is None
+        assert browser.run("return document.querySelector('h1').textContent") == "Jobs"
+        assert browser.run("return window.granlabErrors") == []
+        # A job that does not exist: said on its page, and not asked for again and again.
+        browser.run("location.hash = '#/jobs/999'")
+        assert "999" in browser.wait_for("const e = document.querySelector('#job-head .error'); "
+                                         "return e && e.textContent", what="the refusal")
+        polls = browser.run("return performance.getEntriesByType('resource')"
+                            ".filter(e => e.name.includes('/v1/jobs/999/')).length")
+        time.sleep(4)
+        assert browser.run("return performance.getEntriesByType('resource')"
+                           ".filter(e => e.name.includes('/v1/jobs/999/')).length") == polls
     finally:
         d.stop()

@@ -33,6 +33,16 @@ class Browser:
         self.timer = threading.Timer(lifetime, self.proc.kill)
         self.timer.daemon = True
         self.timer.start()
+        try:
+            self._start_session(width, height)
+        except BaseException:  # no chromedriver or profile left behind by a failed start
+            self.proc.kill()
+            self.proc.wait()
+            self.timer.cancel()
+            shutil.rmtree(self.profile, ignore_errors=True)
+            raise
+
+    def _start_session(self, width, height):
         deadline = time.time() + 20
         while True:
             try:

@@ -26,6 +26,23 @@ function askForToken(message) {
   });
 }
 
+// The largest of many values: Math.max(...a) fails beyond ~10^5 arguments.
+export function maxOf(values, start = -Infinity) {
+  let m = start;
+  for (const v of values) if (v > m) m = v;
+  return m;
+}
+
+export function minOf(values, start = Infinity) {
+  let m = start;
+  for (const v of values) if (v < m) m = v;
+  return m;
+}
+
+export function isAbort(e) {
+  return e && e.name === "AbortError";
+}
+
 export class ApiError extends Error {
   constructor(status, problem) {
     super(problem && problem.detail ? problem.detail : "HTTP " + status);
@@ -33,14 +50,18 @@ export class ApiError extends Error {
   }
 }
 
-// GET path; `as`: "json" or "text". A 401 asks for the token and tries again.
-export async function get(path, as = "json") {
+// GET path; `as`: "json" or "text"; `signal` aborts it (the view that asked was left). A 401
+// asks for the token and tries again.
+export async function get(path, as = "json", signal = undefined) {
   for (;;) {
-    const r = await fetch(path, { headers: headers(), cache: "no-store" });
+    const sent = sessionStorage.getItem(TOKEN_KEY);
+    const r = await fetch(path, { headers: headers(), cache: "no-store", signal });
     if (r.status === 401) {
-      const had = sessionStorage.getItem(TOKEN_KEY);
-      sessionStorage.removeItem(TOKEN_KEY);
-      await askForToken(had ? "that token is not this server's" : "");
+      // A late 401 for a token already replaced says nothing about the new one.
+      if (sessionStorage.getItem(TOKEN_KEY) === sent) {
+        sessionStorage.removeItem(TOKEN_KEY);
+        await askForToken(sent ? "that token is not this server's" : "");
+      }
       continue;
     }
     if (!r.ok) {

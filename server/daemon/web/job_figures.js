@@ -1,5 +1,6 @@
 // A sweep's or f_c search's figures from its result and runs: T_gran and E_kin against f with
 // f_c and the T_gran line, the log–log exponent fits, f_c against A0 when there are several.
+import { maxOf } from "./api.js";
 import { plot, formatNumber } from "./plot.js";
 
 const COLORS = ["#1f6fb4", "#d2691e", "#2e8b57", "#8b3a9e", "#b8860b", "#c0392b"];
@@ -26,7 +27,7 @@ export function jobFigures(parent, result, runs) {
     const fc = a.analysis && a.analysis.fc;
     if (fc && fc.determinable) {
       const b = fc.line.slope.value, c = fc.line.intercept.value, f0 = fc.fc.value;
-      const fmax = Math.max(...tgran[tgran.length - 1].points.map((p) => p.x));
+      const fmax = maxOf(tgran[tgran.length - 1].points.map((p) => p.x), f0);
       tgran.push({ color, fn: (x) => c + b * x, from: f0, to: fmax });
       vlines.push({ x: f0, color: "#c0392b",
                     label: `f_c = ${f0.toFixed(3)} ± ${formatNumber(fc.fc.sigma_total ?? fc.fc.sigma)} Hz` });

@@ -1,6 +1,6 @@
 // One job: its state and progress (live), its events, the figures once it has a result, what
 // it cost and which of the paper's settings it shortcut, and its runs.
-import { get, ApiError } from "./api.js";
+import { get, ApiError, isAbort } from "./api.js";
 import { followJob, progressCell, formatDuration } from "./live_job.js";
 import { jobFigures } from "./job_figures.js";
 import { formatNumber } from "./plot.js";
@@ -42,15 +42,18 @@ function costSection(root, cost) {
     : Object.assign(document.createElement("p"), { textContent: "No shortcuts: the paper's settings." }));
 }
 
-export function jobView(root, id) {
+export function jobView(root, id, signal) {
   root.innerHTML = `<h1>Job ${id}</h1><div id="job-head"></div>
     <section id="summary"></section><div id="figures" class="figures"></div>
     <div class="columns"><div id="cost"></div><div id="shortcuts"></div></div>
     <h2>Runs</h2><div id="runs"></div><h2>Events</h2><ol id="events"></ol>`;
   let shownResult = false;
   const head = root.querySelector("#job-head");
-  const showRuns = async () => {
-    const { runs } = await get(`/v1/jobs/${id}/runs`);
+  // One read of the runs at a time, and one more if asked meanwhile: events come a run at a
+  // time, and overlapping answers could land out of order.
+  let reading = null, again = false;
+  const readRuns = async () => {
+    const { runs } = await get(`/v1/jobs/${id}/runs`, "json", signal);
     root.querySelector("#runs").replaceChildren(table(
       ["run", "purpose", "A0 (m)", "f (Hz)", "state", "T_gran (J)", "E_kin (J)", "CPU", "cached from"],
       runs.map((r) => [runLink(r), r.purpose, r.amplitude, formatNumber(r.frequency), r.state,
@@ -58,16 +61,24 @@ export function jobView(root, id) {
                        r.cached_from ?? ""])));
     return runs;
   };
+  const showRuns = () => {
+    if (reading) { again = true; return reading; }
+    reading = readRuns().finally(() => {
+      reading = null;
+      if (again && !signal.aborted) { again = false; showRuns().catch(() => {}); }
+    });
+    return reading;
+  };
   const showResult = async () => {
     shownResult = true;
     let result;
     try {
-      result = await get(`/v1/jobs/${id}/result`);
+      result = await get(`/v1/jobs/${id}/result`, "json", signal);
     } catch (e) {
       if (e instanceof ApiError && e.status === 409) return;  // failed or cancelled: no result
       throw e;
     }
-    const runs = await showRuns();
+    const runs = await readRuns();
     const s = root.querySelector("#summary");
     if (result.amplitudes) {
       s.replaceChildren(table(["A0", "f_c (Hz)", "λ (E_kin)", "λ (T_gran)", "points"],
@@ -77,18 +88,27 @@ export function jobView(root, id) {
     }
     costSection(root, result.cost);
   };
-  const follower = followJob(id, (job, events) => {
+  const problem = (e) => {
+    if (isAbort(e) || signal.aborted) return;
+    head.replaceChildren(Object.assign(document.createElement("p"),
+      { className: "error", textContent: e.message }));
+  };
+  return followJob(id, (job, events) => {
     const line = document.createElement("p");
     line.className = "job-line";
-    line.innerHTML = `<span class="state ${job.state}" id="job-state">${job.state}</span> ${job.kind}`;
+    const state = Object.assign(document.createElement("span"),
+      { className: `state ${job.state}`, id: "job-state", textContent: job.state });
+    line.append(state, ` ${job.kind}`);
     head.replaceChildren(line, progressCell(job));
     if (job.error) head.append(Object.assign(document.createElement("p"), { className: "error", textContent: job.error }));
     const list = root.querySelector("#events");
-    for (const e of events) list.prepend(Object.assign(document.createElement("li"),
-      { textContent: `${e.time.replace("T", " ").slice(0, 19)}  ${e.state}: ${e.message}` }));
-    if (events.length) showRuns().catch(() => {});
+    for (const e of events) {
+      const what = e.message.startsWith(e.state) ? e.message : `${e.state}: ${e.message}`;
+      list.prepend(Object.assign(document.createElement("li"),
+        { textContent: `${e.time.replace("T", " ").slice(0, 19)}  ${what}` }));
+    }
+    if (events.length) showRuns().catch(problem);
     if (!shownResult && ["succeeded", "failed", "cancelled"].includes(job.state))
-      showResult().catch((e) => { root.querySelector("#summary").textContent = e.message; });
-  });
-  return () => follower.stop();
+      showResult().catch(problem);
+  }, signal, problem);
 }

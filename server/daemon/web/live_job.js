@@ -1,30 +1,32 @@
 // Follows a job the way scripts are told to (docs/api.md): a long poll on its events, asking
 // for those after the last one seen. Every answer carries the job, so its progress is fresh
 // at least every WAIT seconds and its state changes show at once.
-import { get } from "./api.js";
+import { get, ApiError, isAbort } from "./api.js";
 
 const WAIT = 2;
 
-// Calls onUpdate(job, newEvents) until the job ends or stop() is called.
-export function followJob(id, onUpdate) {
-  let stopped = false, after = 0;
-  (async () => {
-    while (!stopped) {
-      let r;
-      try {
-        r = await get(`/v1/jobs/${id}/events?after=${after}&wait=${WAIT}`);
-      } catch (e) {
-        if (stopped) return;
-        await new Promise((ok) => setTimeout(ok, 3000));  // the server restarting: try again
-        continue;
-      }
-      if (stopped) return;
-      after = r.last_event_id;
-      onUpdate(r.job, r.events);
-      if (["succeeded", "failed", "cancelled"].includes(r.job.state)) return;
+function retryable(e) {  // the server restarting or busy, not a request it refuses
+  return !(e instanceof ApiError) || e.status === 429 || e.status >= 500;
+}
+
+// Calls onUpdate(job, newEvents) until the job ends, `signal` aborts (the view was left) or
+// the server refuses (onError(e): no such job, say).
+export async function followJob(id, onUpdate, signal, onError = () => {}) {
+  let after = 0;
+  while (!signal.aborted) {
+    let r;
+    try {
+      r = await get(`/v1/jobs/${id}/events?after=${after}&wait=${WAIT}`, "json", signal);
+    } catch (e) {
+      if (isAbort(e) || signal.aborted) return;
+      if (!retryable(e)) return onError(e);
+      await new Promise((ok) => setTimeout(ok, 3000));
+      continue;
     }
-  })();
-  return { stop() { stopped = true; } };
+    after = r.last_event_id;
+    onUpdate(r.job, r.events);
+    if (["succeeded", "failed", "cancelled"].includes(r.job.state)) return;
+  }
 }
 
 export function progressText(job) {

@@ -1,5 +1,7 @@
 // Small SVG charts drawn here rather than by a library: the page must work on an offline lab
 // server, and points with error bars, a fitted line and a marked f_c are all it needs.
+import { maxOf, minOf } from "./api.js";
+
 const NS = "http://www.w3.org/2000/svg";
 const MARGIN = { left: 70, right: 16, top: 28, bottom: 44 };
 
@@ -40,7 +42,7 @@ function logTicks(lo, hi) {
 function scale(values, log, from, to) {
   let v = values.filter((x) => Number.isFinite(x) && (!log || x > 0));
   if (v.length === 0) v = log ? [1, 10] : [0, 1];
-  let lo = Math.min(...v), hi = Math.max(...v);
+  let lo = minOf(v), hi = maxOf(v);
   if (log) { lo = Math.log10(lo); hi = Math.log10(hi); }
   if (hi === lo) { lo -= 0.5; hi += 0.5; }
   const pad = 0.06 * (hi - lo);

@@ -1,9 +1,9 @@
 // A run's particle frames drawn on a canvas: each grain a disc of its radius, coloured by its
 // speed, with a slider and play. Frames are read as the API's LAMMPS dump text.
-import { get } from "./api.js";
+import { get, maxOf } from "./api.js";
 import { formatNumber } from "./plot.js";
 
-const MAX_FRAMES = 400;  // what one page loads; granlab frames gets them all
+const MAX_FRAMES = 400;  // what one page loads; granlab frames and granlab movie take them all
 
 export function parseDump(text) {
   const lines = text.split("\n");
@@ -30,27 +30,31 @@ function colour(s) {
   return `hsl(${h}, 85%, 48%)`;
 }
 
-export async function snapshotViewer(parent, runId) {
-  const { frames } = await get(`/v1/runs/${runId}/frames`);
+export async function snapshotViewer(parent, runId, signal) {
+  const { frames } = await get(`/v1/runs/${runId}/frames`, "json", signal);
   if (!frames.length) {
     parent.innerHTML = `<p>This run stored no frames: give its scene
       <code>output.snapshots</code> (docs/scene.md) to see the layer.</p>`;
     return;
   }
+  const shown = frames.slice(0, MAX_FRAMES);
   parent.innerHTML = `<canvas id="layer" width="960" height="300"></canvas>
     <div class="viewer-controls"><button id="play">play</button>
-    <input id="frame" type="range" min="0" max="${Math.min(frames.length, MAX_FRAMES) - 1}" value="0">
-    <span id="frame-caption"></span></div>`;
+    <input id="frame" type="range" min="0" max="${shown.length - 1}" value="0">
+    <span id="frame-caption">loading frames…</span></div>`;
   const canvas = parent.querySelector("#layer"), ctx = canvas.getContext("2d");
   const slider = parent.querySelector("#frame"), caption = parent.querySelector("#frame-caption");
   const loaded = [];
-  for (const f of frames.slice(0, MAX_FRAMES))
-    loaded.push(parseDump(await get(`/v1/runs/${runId}/frames/${f.k}?format=dump`, "text")));
-  const vmax = Math.max(1e-12, ...loaded.flatMap((d) => d.grains.map((g) => g.speed)));
-  const ymax = Math.max(...loaded.flatMap((d) => d.grains.map((g) => g.y + g.r)));
+  for (const f of shown) {
+    loaded.push(parseDump(await get(`/v1/runs/${runId}/frames/${f.k}?format=dump`, "text", signal)));
+    caption.textContent = `loading frames: ${loaded.length} of ${shown.length}`;
+  }
+  const vmax = maxOf(loaded.map((d) => maxOf(d.grains.map((g) => g.speed))), 1e-12);
+  const ymax = maxOf(loaded.map((d) => maxOf(d.grains.map((g) => g.y + g.r))), 1e-6);
   // As wide as the page allows, as high as the highest grain of any frame needs.
   const width = loaded[0].xhi - loaded[0].xlo;
   canvas.height = Math.min(420, Math.max(120, 20 + 1.05 * ymax * canvas.width / width));
+  const of = frames.length > shown.length ? ` (the first ${shown.length} of ${frames.length})` : "";
   const draw = (k) => {
     const d = loaded[k], f = frames[k];
     const scale = Math.min(canvas.width / (d.xhi - d.xlo), (canvas.height - 20) / (1.05 * ymax));
@@ -64,13 +68,15 @@ export async function snapshotViewer(parent, runId) {
       ctx.fillStyle = colour(g.speed / vmax);
       ctx.fill();
     }
-    caption.textContent = `frame ${k + 1}/${loaded.length} · t = ${f.time.toFixed(4)} s · cycle ` +
+    caption.textContent = `frame ${k + 1}/${loaded.length}${of} · t = ${f.time.toFixed(4)} s · cycle ` +
       `${f.cycle}, phase ${f.phase.toFixed(2)} · colour: speed, blue 0 to red ${formatNumber(vmax)} m/s`;
   };
   slider.oninput = () => draw(Number(slider.value));
   let timer = null;
+  const stop = () => { clearInterval(timer); timer = null; };
+  signal.addEventListener("abort", stop);
   parent.querySelector("#play").onclick = (e) => {
-    if (timer) { clearInterval(timer); timer = null; e.target.textContent = "play"; return; }
+    if (timer) { stop(); e.target.textContent = "play"; return; }
     e.target.textContent = "pause";
     timer = setInterval(() => {
       slider.value = (Number(slider.value) + 1) % loaded.length;
