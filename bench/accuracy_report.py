@@ -278,6 +278,28 @@ def main():
                      "settings; too costly for the study", "cpu_seconds_per_amplitude": paper_cpu,
                      "cost_estimated": True,
                      "runs_per_amplitude": len(st["grid"]) + len(st.get("exponent_points", []))}
+    # The paper preset run for real at 3 cm (bench/paper_preset_3cm.sh seed writes its result):
+    # measured figures replace the estimate, against the same reference as the other presets.
+    paper_run = os.path.join(here, "data", "paper_preset_3cm.result.json")
+    if os.path.exists(paper_run) and stiff:
+        saved = json.load(open(paper_run))
+        amp = saved["result"]["amplitudes"][0]
+        ex = amp.get("exponents") or {}
+        row = {"fc": amp["fc"]["value"], "fc_sigma": amp["fc"]["sigma"],
+               "lambda_e": ex.get("e_kin"), "lambda_t": ex.get("t_gran"), "e_kin_fixed": None}
+        e = errors(row, stiff)
+        cost = saved["result"]["cost"]
+        figs["paper"] = {
+            "measured": saved["created"][:10], "fc_error": abs(e["fc_err"]),
+            "fc_error_sigma": e.get("fc_err_sigma"), "fc_sigma": row["fc_sigma"] / row["fc"],
+            "lambda_e_error": None if e["lambda_e_err"] is None else abs(e["lambda_e_err"]),
+            "lambda_t_error": None if e["lambda_t_err"] is None else abs(e["lambda_t_err"]),
+            "cpu_seconds_per_amplitude": cost["cpu_seconds"], "runs_per_amplitude": cost["runs"],
+            "reference": f"k_n = {stiff['value']} N/m, {b['integrator']['kind']}, "
+                         f"1 + {st['measured_cycles']} cycles",
+            "fc": row["fc"], "fc_sigma_hz": row["fc_sigma"],
+            "lambda_e": (row["lambda_e"] or {}).get("value"),
+            "lambda_t": (row["lambda_t"] or {}).get("value")}
     with open(a.figures, "w") as f:
         json.dump(figs, f, indent=1)
         f.write("\n")
@@ -316,6 +338,18 @@ def main():
           f"{fmt(f.get('lambda_e_error'), '.3f')} | {fmt(f.get('lambda_t_error'), '.3f')} | "
           f"{'~' if f.get('cost_estimated') else ''}{fmt((f.get('cpu_seconds_per_amplitude') or math.nan) / 60, '.0f')} CPU-min"
           f"{' (estimated: ' + paper_how + ')' if f.get('cost_estimated') else ''} |")
+    p = figs["paper"]
+    if not p.get("cost_estimated"):
+        w(f"\nThe paper row is its preset run for real at A0 = 3 cm (`bench/paper_preset_3cm.sh`, "
+          f"{p['measured']}; its runs are in `bench/data/paper_preset_3cm.sqlite`): f_c = "
+          f"{p['fc']:.4f} ± {p['fc_sigma_hz']:.4f} Hz, λ(E_kin) = {fmt(p.get('lambda_e'), '.3f')}, "
+          f"λ(T_gran) = {fmt(p.get('lambda_t'), '.3f')}, {p['runs_per_amplitude']} runs, "
+          f"{p['cpu_seconds_per_amplitude'] / 3600:.1f} CPU-hours on 2 workers (its wall time "
+          "spans the sessions and machines it was resumed on, and its pauses during other "
+          "measurements: not a figure of its speed). Its error is "
+          "against the same reference as the other presets; the paper preset is the one of the "
+          "three closest to the paper's own model, so this row says how far the reference is "
+          "from it as much as the reverse.")
     if figs["paper"].get("cost_estimated"):
         w("\nThe paper preset run for real at 3 cm, through a private granlabd, is "
           "`bench/paper_preset_3cm.sh` (several hours on 2 cores; resumable on another machine "

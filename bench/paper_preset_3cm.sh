@@ -64,6 +64,19 @@ case $action in
     sqlite3 "file:$seed?mode=ro" \
       "SELECT state, count(*), round(sum(cpu_seconds)) FROM runs GROUP BY state" |
       sed 's/^/runs (state, count, CPU s): /'
+    # The search's result, once it has one: bench/accuracy_report.py turns it into the paper
+    # preset's measured figures (granlab presets, docs/ACCURACY.md).
+    python3 - "$seed" "$top/bench/data/paper_preset_3cm.result.json" <<'PY'
+import json, sqlite3, sys
+db = sqlite3.connect(f"file:{sys.argv[1]}?mode=ro", uri=True)
+row = db.execute("SELECT r.result, r.created FROM results r JOIN jobs j ON j.id = r.job_id "
+                 "WHERE j.kind = 'fc_search' ORDER BY j.id LIMIT 1").fetchone()
+if row:
+    with open(sys.argv[2], "w") as f:
+        json.dump({"created": row[1], "result": json.loads(row[0])}, f, indent=1)
+        f.write("\n")
+    print("result:", sys.argv[2])
+PY
     ;;
   report)
     id=$(job_id)
