@@ -297,7 +297,7 @@ def main():
             "cpu_seconds_per_amplitude": cost["cpu_seconds"], "runs_per_amplitude": cost["runs"],
             "reference": f"k_n = {stiff['value']} N/m, {b['integrator']['kind']}, "
                          f"1 + {st['measured_cycles']} cycles",
-            "fc": row["fc"], "fc_sigma_hz": row["fc_sigma"],
+            "fc": row["fc"], "fc_sigma_hz": row["fc_sigma"], "fc_shift": e["fc_err"],
             "lambda_e": (row["lambda_e"] or {}).get("value"),
             "lambda_t": (row["lambda_t"] or {}).get("value")}
     with open(a.figures, "w") as f:
@@ -342,7 +342,8 @@ def main():
     if not p.get("cost_estimated"):
         w(f"\nThe paper row is its preset run for real at A0 = 3 cm (`bench/paper_preset_3cm.sh`, "
           f"{p['measured']}; its runs are in `bench/data/paper_preset_3cm.sqlite`): f_c = "
-          f"{p['fc']:.4f} ± {p['fc_sigma_hz']:.4f} Hz, λ(E_kin) = {fmt(p.get('lambda_e'), '.3f')}, "
+          f"{p['fc']:.4f} ± {p['fc_sigma_hz']:.4f} Hz ({pct(p['fc_shift'])} from the reference's "
+          f"{stiff['fc']:.4f} Hz; the paper: 1.40 Hz), λ(E_kin) = {fmt(p.get('lambda_e'), '.3f')}, "
           f"λ(T_gran) = {fmt(p.get('lambda_t'), '.3f')}, {p['runs_per_amplitude']} runs, "
           f"{p['cpu_seconds_per_amplitude'] / 3600:.1f} CPU-hours on 2 workers (its wall time "
           "spans the sessions and machines it was resumed on, and its pauses during other "
