@@ -6,16 +6,11 @@ namespace granlab::daemon {
 
 void CheckpointStore::write(Connection& c, std::int64_t run_id, const DriveCheckpoint& checkpoint) {
   const std::string bytes = encode_checkpoint(checkpoint);
-  auto& q = c.prepared(
+  c.execute(
       "INSERT OR REPLACE INTO run_checkpoints (run_id, engine_version, step, samples, state, "
-      "created) VALUES (?, ?, ?, ?, ?, ?)");
-  q.bind(1, run_id);
-  q.bind(2, checkpoint.engine_version);
-  q.bind(3, checkpoint.sim.step);
-  q.bind(4, checkpoint.samples);
-  q.bind(5, bytes.data(), int(bytes.size()));
-  q.bind(6, utc_now());
-  q.exec();
+      "created) VALUES (?, ?, ?, ?, ?, ?)",
+      run_id, checkpoint.engine_version, checkpoint.sim.step, checkpoint.samples, Blob{bytes},
+      utc_now());
 }
 
 std::optional<StoredCheckpoint> CheckpointStore::find(std::int64_t run_id) {
@@ -39,9 +34,7 @@ std::optional<StoredCheckpoint> CheckpointStore::find(std::int64_t run_id) {
 }
 
 void CheckpointStore::drop(Connection& c, std::int64_t run_id) {
-  auto& q = c.prepared("DELETE FROM run_checkpoints WHERE run_id = ?");
-  q.bind(1, run_id);
-  q.exec();
+  c.execute("DELETE FROM run_checkpoints WHERE run_id = ?", run_id);
 }
 
 void CheckpointStore::drop(std::int64_t run_id) {

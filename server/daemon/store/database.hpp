@@ -22,11 +22,25 @@
 
 namespace granlab::daemon {
 
+// Bytes bound as a BLOB (a std::string is bound as TEXT).
+struct Blob {
+  const std::string& bytes;
+};
+
 class Connection {
  public:
   Connection(const std::string& path, bool writer);
   // The statement for this SQL text, reset and with its bindings cleared.
   SQLite::Statement& prepared(const std::string& sql);
+  // A statement that returns no rows, its ? bound to `args` in order, run once; the rows it
+  // changed. The one way the stores write a row, so no store repeats the bind-and-run lines.
+  template <typename... Args>
+  int execute(const std::string& sql, const Args&... args) {
+    SQLite::Statement& q = prepared(sql);
+    int index = 0;
+    (bind_one(q, ++index, args), ...);
+    return q.exec();
+  }
   SQLite::Database& db() { return db_; }
   // The bare sqlite3 statement for hot loops (the samples insert): SQLiteCpp's per-call
   // checks cost a fifth of a row. Reset by the caller; finalized with the connection.
@@ -36,6 +50,13 @@ class Connection {
   void release();
 
  private:
+  template <typename T>
+  static void bind_one(SQLite::Statement& q, int index, const T& v) {
+    q.bind(index, v);
+  }
+  static void bind_one(SQLite::Statement& q, int index, const Blob& b) {
+    q.bind(index, b.bytes.data(), int(b.bytes.size()));
+  }
   SQLite::Database db_;
   std::unordered_map<std::string, std::unique_ptr<SQLite::Statement>> statements_;
   struct Finalize {

@@ -7,26 +7,15 @@ namespace granlab::daemon {
 void FrameStore::put(std::int64_t run_id, const SnapshotFrame& f) {
   const std::string bytes = snapshot::encode_frame(f);
   db_.write([&](Connection& c) {
-    auto& q = c.prepared(
+    c.execute(
         "INSERT OR REPLACE INTO run_frames (run_id, step, time, cycle, phase, grains, frame) "
-        "VALUES (?, ?, ?, ?, ?, ?, ?)");
-    q.bind(1, run_id);
-    q.bind(2, f.step);
-    q.bind(3, f.time);
-    q.bind(4, f.cycle);
-    q.bind(5, f.phase);
-    q.bind(6, std::int64_t(f.x.size()));
-    q.bind(7, bytes.data(), int(bytes.size()));
-    q.exec();
+        "VALUES (?, ?, ?, ?, ?, ?, ?)",
+        run_id, f.step, f.time, f.cycle, f.phase, std::int64_t(f.x.size()), Blob{bytes});
   });
 }
 
 void FrameStore::erase(std::int64_t run_id) {
-  db_.write([&](Connection& c) {
-    auto& q = c.prepared("DELETE FROM run_frames WHERE run_id = ?");
-    q.bind(1, run_id);
-    q.exec();
-  });
+  db_.write([&](Connection& c) { c.execute("DELETE FROM run_frames WHERE run_id = ?", run_id); });
 }
 
 std::vector<FrameInfo> FrameStore::list(std::int64_t run_id) {

@@ -19,12 +19,8 @@ namespace {
 
 void add_event(Connection& c, std::int64_t job_id, JobState state, const std::string& message,
                const std::string& time) {
-  auto& q = c.prepared("INSERT INTO job_events (job_id, time, state, message) VALUES (?, ?, ?, ?)");
-  q.bind(1, job_id);
-  q.bind(2, time);
-  q.bind(3, to_string(state));
-  q.bind(4, message);
-  q.exec();
+  c.execute("INSERT INTO job_events (job_id, time, state, message) VALUES (?, ?, ?, ?)", job_id,
+            time, std::string(to_string(state)), message);
 }
 
 void update_job(Connection& c, std::int64_t job_id, JobState state, const std::string& error,
@@ -208,15 +204,9 @@ bool JobStore::finish_run(std::int64_t run_id, const RunOutcome& o, bool only_if
     if (!o.error.empty()) what += ": " + o.error;
     add_event(c, job_id, job_state_of(c, job_id).value_or(JobState::running), what, utc_now());
     for (const CycleMean& m : o.cycles) {
-      auto& ins = c.prepared(
-          "INSERT INTO cycle_averages (run_id, cycle, samples, e_kin, t_gran) VALUES (?, ?, ?, ?, "
-          "?)");
-      ins.bind(1, run_id);
-      ins.bind(2, m.cycle);
-      ins.bind(3, m.samples);
-      ins.bind(4, m.e_kin);
-      ins.bind(5, m.t_gran);
-      ins.exec();
+      c.execute(
+          "INSERT INTO cycle_averages (run_id, cycle, samples, e_kin, t_gran) VALUES (?, ?, ?, ?, ?)",
+          run_id, m.cycle, m.samples, m.e_kin, m.t_gran);
     }
     return true;
   });
@@ -282,12 +272,8 @@ void JobStore::finish_job(std::int64_t job_id, JobState state, const std::string
   db_.write([&](Connection& c) {
     const std::string now = utc_now();
     if (result) {
-      auto& q =
-          c.prepared("INSERT OR REPLACE INTO results (job_id, result, created) VALUES (?, ?, ?)");
-      q.bind(1, job_id);
-      q.bind(2, result->dump());
-      q.bind(3, now);
-      q.exec();
+      c.execute("INSERT OR REPLACE INTO results (job_id, result, created) VALUES (?, ?, ?)", job_id,
+                result->dump(), now);
     }
     db_.fault_point("finish_job:result_written");
     update_job(c, job_id, state, error, now);
@@ -305,11 +291,9 @@ bool JobStore::cancel_job(std::int64_t job_id, const std::string& message) {
     const auto state = job_state_of(c, job_id);
     if (!state || is_terminal(*state)) return false;
     const std::string now = utc_now();
-    auto& q = c.prepared("UPDATE runs SET state = " + sql(RunState::cancelled) +
-                         ", finished = ? WHERE job_id = ? AND state IN " + sql_open());
-    q.bind(1, now);
-    q.bind(2, job_id);
-    q.exec();
+    c.execute("UPDATE runs SET state = " + sql(RunState::cancelled) +
+                  ", finished = ? WHERE job_id = ? AND state IN " + sql_open(),
+              now, job_id);
     auto& drop = c.prepared(
         "DELETE FROM run_checkpoints WHERE run_id IN (SELECT id FROM runs WHERE job_id = ?)");
     drop.bind(1, job_id);

@@ -90,10 +90,8 @@ std::int64_t SeriesStore::count(std::int64_t run_id) {
 
 void SeriesStore::erase(std::int64_t run_id) {
   db_.write([&](Connection& c) {
-    auto& q = c.prepared("DELETE FROM samples WHERE id BETWEEN ? AND ?");
-    q.bind(1, sample_id(run_id, 0));
-    q.bind(2, sample_id(run_id, kMaxSamplesPerRun - 1));
-    q.exec();
+    c.execute("DELETE FROM samples WHERE id BETWEEN ? AND ?", sample_id(run_id, 0),
+              sample_id(run_id, kMaxSamplesPerRun - 1));
   });
 }
 

@@ -4,34 +4,21 @@ namespace granlab::daemon {
 
 void SlurmRunStore::put(const SlurmRunRow& r) {
   db_.write([&](Connection& c) {
-    auto& q = c.prepared(
+    c.execute(
         "INSERT OR REPLACE INTO slurm_runs (run_id, uuid, slurm_job_id, attempt, submitted, "
-        "spool) VALUES (?, ?, ?, ?, ?, ?)");
-    q.bind(1, r.run_id);
-    q.bind(2, r.uuid);
-    q.bind(3, r.slurm_job_id);
-    q.bind(4, r.attempt);
-    q.bind(5, r.submitted);
-    q.bind(6, r.spool);
-    q.exec();
+        "spool) VALUES (?, ?, ?, ?, ?, ?)",
+        r.run_id, r.uuid, r.slurm_job_id, r.attempt, r.submitted, r.spool);
   });
 }
 
 void SlurmRunStore::set_job_id(std::int64_t run_id, std::int64_t slurm_job_id) {
   db_.write([&](Connection& c) {
-    auto& q = c.prepared("UPDATE slurm_runs SET slurm_job_id = ? WHERE run_id = ?");
-    q.bind(1, slurm_job_id);
-    q.bind(2, run_id);
-    q.exec();
+    c.execute("UPDATE slurm_runs SET slurm_job_id = ? WHERE run_id = ?", slurm_job_id, run_id);
   });
 }
 
 void SlurmRunStore::drop(std::int64_t run_id) {
-  db_.write([&](Connection& c) {
-    auto& q = c.prepared("DELETE FROM slurm_runs WHERE run_id = ?");
-    q.bind(1, run_id);
-    q.exec();
-  });
+  db_.write([&](Connection& c) { c.execute("DELETE FROM slurm_runs WHERE run_id = ?", run_id); });
 }
 
 std::vector<SlurmRunRow> SlurmRunStore::all() {
