@@ -109,6 +109,44 @@ TEST(Determinism, FusedStepsEqualSingleSteps) {
   }
 }
 
+// Testing only the near candidates and moving grains without contacts in free flight are
+// speed knobs: with both off every candidate is tested and every grain's force read, for each
+// integrator, law and bottom, the same bits.
+TEST(Determinism, NearCandidatesAndFreeFlightsChangeNothing) {
+  EngineTuning off;
+  off.near_candidates = false;
+  off.free_flights = false;
+  for (const char* patch : {R"({"integrator": {"kind": "verlet"}})", R"({"integrator": {"kind": "gear5"}})",
+                            R"({"contact": {"law": "hertz"}})", R"({"bottom": {"kind": "flat"}})"}) {
+    nlohmann::json p = nlohmann::json::parse(patch);
+    p["run"] = {{"samples_per_cycle", 1000}};
+    const Scene s = test::small_layer(p);
+    const auto a = series(s), b = series(s, off);
+    ASSERT_GT(a.size(), 3u) << patch;
+    EXPECT_TRUE(std::any_of(a.begin(), a.end(), [](const Sample& x) { return x.contacts > 0; }))
+        << patch;
+    EXPECT_TRUE(bitwise_equal(a, b)) << patch;
+  }
+}
+
+// In a shaken layer the near candidates are taken again many times per list build, and every
+// take leaves the contacts as testing all candidates finds them.
+TEST(Determinism, NearCandidatesAreTakenWithinEachListBuild) {
+  const Scene s = test::small_layer();
+  EngineTuning off;
+  off.near_candidates = false;
+  Simulation near(s, effects_for(s), initial_packing(s)), all(s, effects_for(s), initial_packing(s), off);
+  for (auto* sim : {&near, &all}) test::heat_and_shake(*sim, 7);
+  for (int k = 0; k < 200; ++k) {
+    near.advance(50);
+    all.advance(50);
+    ASSERT_EQ(near.contacts(), all.contacts()) << "after " << 50 * (k + 1) << " steps";
+  }
+  test::expect_same_bits(near.state(), all.state());
+  EXPECT_GT(near.near_takes(), 2 * near.list_builds());
+  EXPECT_EQ(all.near_takes(), 0);
+}
+
 TEST(Determinism, SeedChangesTheLayer) {
   const auto a = series(test::small_layer({{"seed", 1}}));
   const auto b = series(test::small_layer({{"seed", 2}}));
@@ -150,7 +188,7 @@ TEST(Determinism, CleanStoresEqualPlainStores) {
   e.integrator = IntegratorKind::verlet;  // Gear keeps plain stores at every size
   GrainState a = s, b = s;
   auto clean = make_integrator(e, 1e-6, n, true);
-  auto plain = make_integrator(e, 1e-6, n, false);
+  auto plain = make_integrator(e, 1e-6, n, false, false);
   TravelParts ma{}, mb{};
   clean->correct_and_predict_grains(a, {0.1, -9.81}, 0, n, ma);
   for (std::size_t i = 0; i < n; ++i)
@@ -163,7 +201,8 @@ TEST(Determinism, CleanStoresEqualPlainStores) {
 }
 
 // The whole engine on a long layer: dropped onto the glued row and shaken, with the
-// long-layer passes (kernel flags, sparse kicks) and without, the same bits.
+// long-layer passes (kernel flags, two-step sweeps) and the near candidates and free flights,
+// and with every pass plain, the same bits.
 TEST(Determinism, LongLayerPassesEqualPlainPasses) {
   const Scene s = test::small_layer({{"grains", {{"count", 4200}}},
                                      {"channel", {{"length", 0.02016 * 70}}},
@@ -171,6 +210,7 @@ TEST(Determinism, LongLayerPassesEqualPlainPasses) {
   auto run = [&](std::size_t long_from) {
     EngineTuning t;
     t.long_layer_grains = long_from;
+    t.near_candidates = t.free_flights = long_from < s.grains.count;  // the plain run: every pass plain
     Simulation sim(s, effects_for(s), initial_packing(s), t);
     test::heat_and_shake(sim, 5);  // collisions within the run's 0.6 ms
     sim.advance(1500);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/effect_set.hpp"
+#include "engine/contact_candidates.hpp"
 #include "engine/grain_state.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/run_parameters.hpp"
@@ -43,6 +44,11 @@ class ForceKernel {
     tally.contacts = 0;
     compute_grains(s, nl, 0, s.size(), tally);
   }
+  // Before a step's compute calls, at that step's positions: narrows the candidates to test to
+  // those that can touch while every grain moves up to `ahead` more (the two-step sweep's
+  // second step). Without it the calls test every candidate: the same sums, only slower.
+  virtual void prepare(const GrainState& s, const NeighborList& nl, double ahead) const = 0;
+  virtual std::int64_t near_takes() const = 0;  // for tests and benchmarks
   // The contacts of the pairs whose first grain is in [begin, end) and of those grains with
   // the bottom; adds to tally.contacts. Since pairs have i < j, once the ranges below `end`
   // are done, the forces on grains [0, end) are final: Simulation integrates them at once,
@@ -71,6 +77,7 @@ template <class Law, bool FrictionGrain, bool FrictionBottom, bool Rotation, Bot
 class ContactForceKernel final : public ForceKernel {
  public:
   using Pair = typename Law::Pair;
+  using BottomRecord = typename ContactCandidates<Law, Bottom>::BottomRecord;
 
   ContactForceKernel(const ForceParams& p, const typename Law::Params& law) : p_(p), law_(law) {}
 
@@ -92,6 +99,11 @@ class ContactForceKernel final : public ForceKernel {
   double normal_force_bound(double overlap, double v) const override {
     return Law::normal_bound(law_, strongest_, overlap, v);
   }
+
+  void prepare(const GrainState& s, const NeighborList& nl, double ahead) const override {
+    candidates_.prepare(s, nl, law_, p_.bottom_radius, ahead);
+  }
+  std::int64_t near_takes() const override { return candidates_.takes(); }
 
   void compute_grains(GrainState& s, const NeighborList& nl, std::size_t begin, std::size_t end,
                       ContactTally& tally) const override {
@@ -118,8 +130,9 @@ class ContactForceKernel final : public ForceKernel {
 
     const double* x = s.x.data();
     const double* y = s.y.data();
-    const std::size_t first = nl.pair_start[begin], last = nl.pair_start[end];
-    const Candidate* c = candidates(s, nl);
+    const auto view = candidates_.view(s, nl, law_);
+    const auto* c = view.pairs;
+    const std::size_t first = view.pair_start[begin], last = view.pair_start[end];
     const Operands o = operands(s);
     // One flat loop: a branch-free contacts-first split measured slower (docs/PERFORMANCE.md).
     for (std::size_t k = first; k < last; ++k) {
@@ -137,33 +150,10 @@ class ContactForceKernel final : public ForceKernel {
       }
     }
     if constexpr (Bottom != BottomKind::none && Part != Split::lower)
-      contacts += bottom_contacts(s, nl, nl.bottom_start[begin], nl.bottom_start[end], excess);
+      contacts += bottom_contacts(s, view.bottom, view.bottom_start[begin],
+                                  view.bottom_start[end], excess);
     tally.contacts += contacts;
     tally.overlap_excess = excess;
-  }
-
-  // What the loop reads of a candidate pair, in one record: its grains, its image shift
-  // (pair_image · L), its squared contact distance (r_i + r_j)^2 and its law's coefficients,
-  // which depend only on the two grains' masses and radii. Built once per list build: the
-  // same values the loop computed every step, so the same bits, in fewer loads and registers.
-  struct Candidate {
-    std::uint32_t i, j;
-    double shift, reach2;
-    Pair coef;
-  };
-  const Candidate* candidates(const GrainState& s, const NeighborList& nl) const {
-    if (&nl != cached_list_ || nl.builds() != cached_build_) {
-      cached_list_ = &nl;
-      cached_build_ = nl.builds();
-      candidates_.resize(nl.pair_count());
-      for (std::size_t k = 0; k < nl.pair_count(); ++k) {
-        const std::uint32_t i = nl.pair_i[k], j = nl.pair_j[k];
-        const double rs = s.radius[i] + s.radius[j];
-        candidates_[k] = {i, j, double(nl.pair_image[k]) * nl.length(), rs * rs,
-                          Law::pair(law_, s.inv_mass[i] + s.inv_mass[j], s.radius[i], s.radius[j])};
-      }
-    }
-    return candidates_.data();
   }
 
   // What a contact reads and writes, as plain pointers and constants taken once per call:
@@ -217,20 +207,18 @@ class ContactForceKernel final : public ForceKernel {
   }
 
   // The bottom is at rest in the container frame: candidates come from the list.
-  std::int64_t bottom_contacts(GrainState& s, const NeighborList& nl, std::size_t first,
+  std::int64_t bottom_contacts(GrainState& s, const BottomRecord* b, std::size_t first,
                                std::size_t last, double& excess) const {
     std::int64_t contacts = 0;
     const Operands o = operands(s);
-    const std::uint32_t* bi = nl.bottom_i.data();
     const double* x = s.x.data();
     const double* y = s.y.data();
     const double* r = s.radius.data();
     if constexpr (Bottom == BottomKind::glued_row) {
-      const double* bx = nl.bottom_x.data();
       const double rb = p_.bottom_radius;
       for (std::size_t k = first; k < last; ++k) {
-        const std::uint32_t i = bi[k];
-        const double dx = x[i] - bx[k], dy = y[i];
+        const std::uint32_t i = b[k].i;
+        const double dx = x[i] - b[k].bx, dy = y[i];
         const double reach = r[i] + rb;
         const double d2 = dx * dx + dy * dy;
         if (d2 < reach * reach) {
@@ -243,7 +231,7 @@ class ContactForceKernel final : public ForceKernel {
       }
     } else {  // flat wall at y = 0
       for (std::size_t k = first; k < last; ++k) {
-        const std::uint32_t i = bi[k];
+        const std::uint32_t i = b[k].i;
         if (y[i] < r[i]) {
           ++contacts;
           wall_contact(o, i, 0.0, 1.0, r[i] - y[i], r[i], excess);
@@ -277,9 +265,7 @@ class ContactForceKernel final : public ForceKernel {
   typename Law::Params law_;
   Pair strongest_{};
   std::vector<Pair> wall_;  // each grain's against the bottom
-  mutable std::vector<Candidate> candidates_;
-  mutable const NeighborList* cached_list_ = nullptr;
-  mutable std::int64_t cached_build_ = -1;
+  mutable ContactCandidates<Law, Bottom> candidates_;
 };
 
 }  // namespace granlab

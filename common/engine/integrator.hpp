@@ -66,8 +66,10 @@ class Integrator {
   }
 };
 
-// `long_layer`: the state does not fit in L2 (n >= kCleanStoreGrains); the same bits either way.
+// `long_layer`: the state does not fit in L2 (n >= kCleanStoreGrains); `free_flights`: Verlet
+// moves runs of grains the kernel did not push without reading their forces. The same bits
+// either way.
 std::unique_ptr<Integrator> make_integrator(const EffectSet& effects, double dt, std::size_t n,
-                                            bool long_layer);
+                                            bool long_layer, bool free_flights = true);
 
 }  // namespace granlab

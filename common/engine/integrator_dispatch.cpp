@@ -5,12 +5,12 @@
 namespace granlab {
 
 std::unique_ptr<Integrator> make_integrator(const EffectSet& e, double dt, std::size_t n,
-                                            bool long_layer) {
+                                            bool long_layer, bool free_flights) {
   return with_flag(e.rotation, [&](auto rot) {
     return with_flag(e.body_force(), [&](auto body) -> std::unique_ptr<Integrator> {
       constexpr bool kRot = decltype(rot)::value, kBody = decltype(body)::value;
       if (e.integrator == IntegratorKind::gear5) return std::make_unique<Gear5<kRot, kBody>>(dt, n);
-      return std::make_unique<VelocityVerlet<kRot, kBody>>(dt, long_layer);
+      return std::make_unique<VelocityVerlet<kRot, kBody>>(dt, long_layer, free_flights);
     });
   });
 }

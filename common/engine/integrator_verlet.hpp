@@ -15,7 +15,8 @@ namespace granlab {
 template <bool Rotation, bool BodyForce>
 class VelocityVerlet final : public Integrator {
  public:
-  VelocityVerlet(double dt, bool long_layer) : dt_(dt), half_(0.5 * dt), clean_(long_layer) {}
+  VelocityVerlet(double dt, bool long_layer, bool free_flights)
+      : dt_(dt), half_(0.5 * dt), clean_(long_layer), free_(free_flights) {}
 
   void prime(GrainState&, BodyAcceleration) override {}
 
@@ -32,7 +33,7 @@ class VelocityVerlet final : public Integrator {
 
   void correct_and_predict_grains(GrainState& s, BodyAcceleration a, std::size_t begin,
                                   std::size_t end, TravelParts& moved) override {
-    if (clean_)
+    if (free_)
       kick_drift_sparse(s, a, begin, end, moved);
     else
       kick_drift<true, false>(s, a, begin, end, moved);
@@ -122,7 +123,7 @@ class VelocityVerlet final : public Integrator {
     if constexpr (Rotation) spin_kick<FinishPrevious, true, Clean>(s, begin, end);
   }
 
-  // Long layers: in a gas most grains touch nothing. Runs of 8 grains none of which the kernel
+  // In a gas most grains touch nothing. Runs of 8 grains none of which the kernel
   // pushed fly freely (body force only) without their forces, spins and masses being read. The
   // others take the plain path and lose their flags: the kernel has dirtied their force lines
   // anyway, and the clean path's masked stores are slow (docs/PERFORMANCE.md). The same bits as
@@ -201,7 +202,8 @@ class VelocityVerlet final : public Integrator {
   }
 
   double dt_, half_;
-  bool clean_;  // a long layer: clean stores, sparse kicks
+  bool clean_;  // a long layer: clean stores
+  bool free_;   // sparse kicks (at every size: in a gas they save more than they cost)
 };
 
 }  // namespace granlab

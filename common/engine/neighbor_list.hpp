@@ -35,6 +35,8 @@ class NeighborList {
   bool needs_rebuild() const { return 2.0 * travelled_ >= skin_; }
   // Whether the lists would still hold after every grain moved up to `move` more.
   bool holds_after(double move) const { return 2.0 * (travelled_ + move) < skin_; }
+  // The bound on any grain's move since the build.
+  double travelled() const { return travelled_; }
 
   std::size_t pair_count() const { return pair_i.size(); }
   std::size_t bottom_pair_count() const { return bottom_i.size(); }

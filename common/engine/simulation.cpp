@@ -38,7 +38,9 @@ Simulation::Simulation(const Scene& scene, const EffectSet& effects,
   neighbors_.configure(scene.channel.length, r_max, tuning.skin_fraction * r_max, bottom);
   forces_ = make_force_kernel(effects_, scene, params_);
   forces_->set_grains(state_);
-  integrator_ = make_integrator(effects_, params_.dt, n, n >= tuning.long_layer_grains);
+  integrator_ = make_integrator(effects_, params_.dt, n, n >= tuning.long_layer_grains,
+                                tuning.free_flights);
+  near_on_ = tuning.near_candidates;
   sweeps_on_ = tuning.two_step_sweeps && effects_.integrator == IntegratorKind::verlet &&
                n >= tuning.long_layer_grains && n >= 4 * grain_range_;
   radius_max_ = r_max;
@@ -62,6 +64,7 @@ void Simulation::restart() {
   neighbors_.build(state_);
   for (auto* f : {&state_.fx, &state_.fy, &state_.torque}) std::fill(f->begin(), f->end(), 0.0);
   std::fill(state_.pushed.begin(), state_.pushed.end(), 0);
+  if (near_on_) forces_->prepare(state_, neighbors_, 0.0);
   forces_->compute(state_, neighbors_, tally_);
   integrator_->prime(state_, body_at(step_));
 }
@@ -88,7 +91,10 @@ void Simulation::advance(std::int64_t steps) {
     }
     // Two steps in one sweep when neither is the call's last (that one ends with full-step
     // velocities) and the second is no wrap step: sweep_holds() settles the list for both.
-    if (sweeps_on_ && k + 2 < steps && (step_ + 1) % kWrapInterval != 0 && sweep_holds()) {
+    const bool sweep =
+        sweeps_on_ && k + 2 < steps && (step_ + 1) % kWrapInterval != 0 && sweep_holds();
+    if (near_on_) forces_->prepare(state_, neighbors_, sweep ? sweep_move_ : 0.0);
+    if (sweep) {
       sweep_two_steps();
       ++step_;
       k += 2;

@@ -37,6 +37,10 @@ struct EngineTuning {
   // allows it (simulation_sweep.cpp): the state is read from L3 once per two steps. Also only
   // speed, the same bits.
   bool two_step_sweeps = true;
+  // The force loop tests only the candidates that can touch soon (near_candidates.hpp), and
+  // Verlet moves runs of grains without contacts without reading their forces. Only speed.
+  bool near_candidates = true;
+  bool free_flights = true;
 };
 
 // Everything a run needs to continue bit for bit: the grains (with the forces of the last
@@ -86,6 +90,9 @@ class Simulation {
   std::int64_t contacts() const { return tally_.contacts; }
   // How many pairs of steps were advanced by one two-step sweep (for tests and benchmarks).
   std::int64_t two_step_sweeps() const { return sweeps_; }
+  // How often the force kernel took its near candidates again, and the list was rebuilt.
+  std::int64_t near_takes() const { return forces_->near_takes(); }
+  std::int64_t list_builds() const { return neighbors_.builds(); }
   // Largest overlap beyond the watchdog's limit since the last call (negative: none).
   double take_overlap_excess();
 
@@ -116,14 +123,14 @@ class Simulation {
   std::int64_t step_ = 0;
   // The two-step sweep: on at all (Verlet, long layer, tuning, four ranges or more); whether
   // the current list allows it, and its most candidates of one grain; constants of the bound
-  // on one step's travel; the last step's travel bound.
-  bool sweeps_on_ = false;
+  // on one step's travel; the last step's travel bound, and sweep_holds()'s bound on the next.
+  bool sweeps_on_ = false, near_on_ = true;
   std::int64_t checked_build_ = -1;
   bool list_sweepable_ = false;
   std::uint32_t max_candidates_ = 0;
   std::vector<std::uint32_t> candidate_count_;
   double mass_min_ = 0, radius_max_ = 0;
-  double last_move_ = 0;
+  double last_move_ = 0, sweep_move_ = 0;
   std::int64_t sweeps_ = 0;
 };
 

@@ -63,7 +63,8 @@ bool Simulation::sweep_holds() {
   const double body = std::hypot(std::fabs(body_.gx) + std::fabs(body_.drive_x),
                                  std::fabs(body_.gy) + std::fabs(body_.drive_y));
   const double accel = double(max_candidates_) * (1.0 + mu) * normal / mass_min_ + body;
-  return neighbors_.holds_after(last_move_ + dt * dt * accel);
+  sweep_move_ = last_move_ + dt * dt * accel;
+  return neighbors_.holds_after(sweep_move_);
 }
 
 void Simulation::sweep_two_steps() {
