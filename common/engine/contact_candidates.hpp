@@ -102,8 +102,9 @@ class ContactCandidates {
     ++takes_;
   }
 
-  // Near: within 1/8 of the skin, so taken again about every 1/8 of a list's life; in a gas a
-  // few per cent of the candidates (docs/PERFORMANCE.md).
+  // Near: within 1/16 of the skin, so taken again about every 1/16 of a list's life. The
+  // anchor's shaken cycle under callgrind: 18.4, 16.4, 15.5 and 15.5·10⁹ instructions at 1/4,
+  // 1/8, 1/16 and 1/32 (docs/PERFORMANCE.md).
   static constexpr double kNearReach = 0.0625;
 
   std::vector<PairRecord> pairs_;
