@@ -143,8 +143,36 @@ TEST(Determinism, NearCandidatesAreTakenWithinEachListBuild) {
     ASSERT_EQ(near.contacts(), all.contacts()) << "after " << 50 * (k + 1) << " steps";
   }
   test::expect_same_bits(near.state(), all.state());
-  EXPECT_GT(near.near_takes(), 2 * near.list_builds());
-  EXPECT_EQ(all.near_takes(), 0);
+  EXPECT_GT(near.near_counts().takes, 2 * near.list_builds());
+  EXPECT_EQ(near.near_counts().steps, 200 * 50 + 2);  // every step, and the two restarts
+  EXPECT_EQ(all.near_counts().takes, 0);
+}
+
+// Two grains closing head-on from just inside the list's skin: the near candidates are taken
+// again as the gap closes, and the contact starts at the same step, with the same bits, as when
+// every candidate is tested and every grain kicked. A spin of -0 flies as the kick leaves it.
+TEST(Determinism, AHeadOnApproachTouchesAtTheSameStepWithNearCandidates) {
+  const Scene s = test::free_scene(2);
+  std::vector<GrainInit> g = initial_packing(s);
+  const double skin = 0.1 * std::max(g[0].radius, g[1].radius);  // EngineTuning's default
+  g[0] = {0.01, 0.005, g[0].radius, 0.05, 0.0, -0.0};
+  g[1] = {0.01 + g[0].radius + g[1].radius + 0.9 * skin, 0.005, g[1].radius, -0.05, 0.0, 0.0};
+  EngineTuning off;
+  off.near_candidates = false;
+  off.free_flights = false;
+  Simulation near(s, effects_for(s), g), all(s, effects_for(s), g, off);
+  std::int64_t first_contact = -1, apart_again = -1;
+  for (std::int64_t k = 1; k <= 100000 && apart_again < 0; ++k) {
+    near.advance(1);
+    all.advance(1);
+    ASSERT_EQ(near.contacts(), all.contacts()) << "step " << k;
+    if (near.contacts() > 0 && first_contact < 0) first_contact = k;
+    if (near.contacts() == 0 && first_contact > 0) apart_again = k;
+  }
+  ASSERT_GT(first_contact, 100);  // the approach took many steps and several takes
+  ASSERT_GT(apart_again, first_contact);
+  test::expect_same_bits(near.state(), all.state());
+  EXPECT_GT(near.near_counts().takes, 3 * near.list_builds());
 }
 
 TEST(Determinism, SeedChangesTheLayer) {
@@ -207,6 +235,8 @@ TEST(Determinism, LongLayerPassesEqualPlainPasses) {
   const Scene s = test::small_layer({{"grains", {{"count", 4200}}},
                                      {"channel", {{"length", 0.02016 * 70}}},
                                      {"integrator", {{"kind", "verlet"}}}});
+  NearCounts near;
+  std::int64_t sweeps = 0;
   auto run = [&](std::size_t long_from) {
     EngineTuning t;
     t.long_layer_grains = long_from;
@@ -215,11 +245,18 @@ TEST(Determinism, LongLayerPassesEqualPlainPasses) {
     test::heat_and_shake(sim, 5);  // collisions within the run's 0.6 ms
     sim.advance(1500);
     sim.advance(1500);  // two calls: the flags survive the step that ends a call
+    if (t.near_candidates) {
+      near = sim.near_counts();
+      sweeps = sim.two_step_sweeps();
+    }
     return sim.state();
   };
   const GrainState sparse = run(4096), plain = run(1u << 30);
   std::int64_t moving = 0;
   test::expect_same_bits(sparse, plain);
+  EXPECT_GT(sweeps, 500);           // most of the 3,000 steps were swept two at a time
+  EXPECT_GT(near.sweeps, sweeps / 2);  // and most sweeps tested the near candidates only
+  EXPECT_GT(near.takes, 10);
   for (double w : sparse.w) moving += w != 0.0;
   EXPECT_GT(moving, 1000);  // contacts with friction happened: the flagged path ran
 }

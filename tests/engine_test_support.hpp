@@ -2,7 +2,9 @@
 // the observables the physics tests compare against theory.
 #pragma once
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -83,16 +85,17 @@ inline void heat_and_shake(Simulation& sim, unsigned seed) {
   sim.restart();
 }
 
-// Positions and velocities (and spins, if asked) bit for bit.
+// Positions and velocities (and spins, if asked) bit for bit: -0 is not +0 here.
 inline void expect_same_bits(const GrainState& a, const GrainState& b, bool spins = true) {
   ASSERT_EQ(a.size(), b.size());
+  auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
   for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a.x[i], b.x[i]) << "grain " << i;
-    ASSERT_EQ(a.y[i], b.y[i]) << "grain " << i;
-    ASSERT_EQ(a.vx[i], b.vx[i]) << "grain " << i;
-    ASSERT_EQ(a.vy[i], b.vy[i]) << "grain " << i;
+    ASSERT_EQ(bits(a.x[i]), bits(b.x[i])) << "grain " << i << ": " << a.x[i] << ", " << b.x[i];
+    ASSERT_EQ(bits(a.y[i]), bits(b.y[i])) << "grain " << i << ": " << a.y[i] << ", " << b.y[i];
+    ASSERT_EQ(bits(a.vx[i]), bits(b.vx[i])) << "grain " << i << ": " << a.vx[i] << ", " << b.vx[i];
+    ASSERT_EQ(bits(a.vy[i]), bits(b.vy[i])) << "grain " << i << ": " << a.vy[i] << ", " << b.vy[i];
     if (spins) {
-      ASSERT_EQ(a.w[i], b.w[i]) << "grain " << i;
+      ASSERT_EQ(bits(a.w[i]), bits(b.w[i])) << "grain " << i << ": " << a.w[i] << ", " << b.w[i];
     }
   }
 }

@@ -3,6 +3,8 @@
 // whenever the grains may have closed the reach (near_candidates.hpp).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -37,14 +39,19 @@ class ContactCandidates {
   };
 
   // Before a step's force calls, at its positions: takes the near subsets again unless they
-  // hold while every grain moves up to `ahead` more; if `ahead` alone exceeds the reach, the
-  // step uses every record.
+  // hold while every grain moves up to `ahead` more (a two-step sweep's bound on its first
+  // step). The reach then spans 4 ahead; past a quarter of the skin the step uses every record.
   void prepare(const GrainState& s, const NeighborList& nl, const typename Law::Params& law,
                double bottom_radius, double ahead) {
     refresh(s, nl, law);
-    if (!reach_.holds(nl.builds(), nl.travelled(), ahead)) take_near(s, nl, bottom_radius);
+    near_ready_ = false;
+    const double reach = std::max(kNearReach, 4.0 * ahead / nl.skin()) * nl.skin();
+    if (reach > kNearReachMax * nl.skin()) return;
+    if (!reach_.holds(nl.builds(), nl.travelled(), ahead)) take_near(s, nl, bottom_radius, reach);
     near_ready_ = reach_.holds(nl.builds(), nl.travelled(), ahead);
     prepared_at_ = nl.travelled();
+    counts_.steps += near_ready_;
+    counts_.sweeps += near_ready_ && ahead > 0.0;
   }
 
   // The near subsets when prepare() took them for this list at this step's travel, else all.
@@ -57,7 +64,7 @@ class ContactCandidates {
     return {pairs_.data(), nl.pair_start.data(), bottom_.data(), nl.bottom_start.data()};
   }
 
-  std::int64_t takes() const { return takes_; }  // how often the near subsets were taken
+  const NearCounts& counts() const { return counts_; }
 
  private:
   // The records of the list's candidates, made again when the list was rebuilt.
@@ -79,33 +86,35 @@ class ContactCandidates {
       bottom_[k] = {nl.bottom_i[k], Bottom == BottomKind::glued_row ? nl.bottom_x[k] : 0.0};
   }
 
-  void take_near(const GrainState& s, const NeighborList& nl, double bottom_radius) {
+  void take_near(const GrainState& s, const NeighborList& nl, double bottom_radius,
+                 double reach) {
     const double* x = s.x.data();
     const double* y = s.y.data();
     const double* r = s.radius.data();
-    const double reach = kNearReach * nl.skin();
+    const double c_max = nl.coordinate_max() + nl.travelled();  // no grain is farther out now
+    const double keep = reach + near_rounding_slack(c_max, nl.skin());
     near_pairs_.take(pairs_.data(), pairs_.size(), s.size(), [&](const PairRecord& c) {
       const double dx = x[c.i] - x[c.j] + c.shift, dy = y[c.i] - y[c.j];
-      const double far = r[c.i] + r[c.j] + reach;
+      const double far = r[c.i] + r[c.j] + keep;
       return dx * dx + dy * dy < far * far;
     });
     near_bottom_.take(bottom_.data(), bottom_.size(), s.size(), [&](const BottomRecord& b) {
       if constexpr (Bottom == BottomKind::glued_row) {
         const double dx = x[b.i] - b.bx, dy = y[b.i];
-        const double far = r[b.i] + bottom_radius + reach;
+        const double far = r[b.i] + bottom_radius + keep;
         return dx * dx + dy * dy < far * far;
       } else {
-        return y[b.i] < r[b.i] + reach;
+        return y[b.i] < r[b.i] + keep;
       }
     });
     reach_.taken(nl.builds(), nl.travelled(), reach);
-    ++takes_;
+    ++counts_.takes;
   }
 
   // Near: within 1/16 of the skin, so taken again about every 1/16 of a list's life. The
   // anchor's shaken cycle under callgrind: 18.4, 16.4, 15.5 and 15.5·10⁹ instructions at 1/4,
   // 1/8, 1/16 and 1/32 (docs/PERFORMANCE.md).
-  static constexpr double kNearReach = 0.0625;
+  static constexpr double kNearReach = 0.0625, kNearReachMax = 0.25;
 
   std::vector<PairRecord> pairs_;
   std::vector<BottomRecord> bottom_;
@@ -116,7 +125,7 @@ class ContactCandidates {
   NearReach reach_;
   bool near_ready_ = false;
   double prepared_at_ = -1.0;
-  std::int64_t takes_ = 0;
+  NearCounts counts_;
 };
 
 }  // namespace granlab

@@ -48,7 +48,7 @@ class ForceKernel {
   // those that can touch while every grain moves up to `ahead` more (the two-step sweep's
   // second step). Without it the calls test every candidate: the same sums, only slower.
   virtual void prepare(const GrainState& s, const NeighborList& nl, double ahead) const = 0;
-  virtual std::int64_t near_takes() const = 0;  // for tests and benchmarks
+  virtual NearCounts near_counts() const = 0;  // for tests and benchmarks
   // The contacts of the pairs whose first grain is in [begin, end) and of those grains with
   // the bottom; adds to tally.contacts. Since pairs have i < j, once the ranges below `end`
   // are done, the forces on grains [0, end) are final: Simulation integrates them at once,
@@ -103,7 +103,7 @@ class ContactForceKernel final : public ForceKernel {
   void prepare(const GrainState& s, const NeighborList& nl, double ahead) const override {
     candidates_.prepare(s, nl, law_, p_.bottom_radius, ahead);
   }
-  std::int64_t near_takes() const override { return candidates_.takes(); }
+  NearCounts near_counts() const override { return candidates_.counts(); }
 
   void compute_grains(GrainState& s, const NeighborList& nl, std::size_t begin, std::size_t end,
                       ContactTally& tally) const override {

@@ -16,8 +16,8 @@ struct GrainState {
   std::vector<double> fx, fy;   // contact force of the current step, N
   std::vector<double> torque;   // contact torque of the current step, N m
   std::vector<double> radius, mass, inv_mass, inv_inertia;
-  // 1 where the force kernel added a contact this step (the force may still be zero): a long
-  // layer's integrator reads the forces, spins and masses of flagged grains only.
+  // 1 where the force kernel added a contact this step (the force may still be zero): Verlet
+  // reads the forces, spins and masses of flagged 8-grain chunks only.
   std::vector<std::uint8_t> pushed;
 
   std::size_t size() const { return x.size(); }

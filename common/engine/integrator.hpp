@@ -23,10 +23,11 @@ struct BodyAcceleration {
 // turned into one bound by Integrator::travel(): the same bound as one pass over all grains.
 using TravelParts = std::array<double, 4>;
 
-// From this many grains the state no longer fits in L2. Verlet then reads forces, spins and
-// masses only of the 8-grain chunks the kernel pushed (GrainState::pushed), so idle grains'
-// force lines are neither read nor written back (Gear has one pass for every size). Below it
-// the plain pass is cheaper (no branches over chunks). The same bits either way.
+// From this many grains the state no longer fits in L2. Verlet then also stores zero forces
+// only where they are non-zero, so idle grains' force lines are not written back (below it the
+// plain store is cheaper). At every size it reads forces, spins and masses only of the 8-grain
+// chunks the kernel pushed (GrainState::pushed); Gear has one pass for every size. The same
+// bits either way.
 constexpr std::size_t kCleanStoreGrains = 4096;
 
 class Integrator {

@@ -13,11 +13,28 @@
 
 namespace granlab {
 
+// A subset lives at most this many steps: the list is rebuilt at least as often (Simulation's
+// wrap interval), and the take's slack covers the positions' rounding over that many steps.
+inline constexpr std::int64_t kNearLifetimeSteps = 8192;
+
+// What travel bounds leave out: each step rounds a coordinate c by up to 2^-53 |c|, and the
+// distances are computed to a few ulps. Two grains, two coordinates, up to c_max + skin.
+inline double near_rounding_slack(double coordinate_max, double skin) {
+  return double(kNearLifetimeSteps + 8) * 4.0 * 0x1p-53 * (coordinate_max + skin);
+}
+
+// How the near subsets were used: takes, steps that used them (a two-step sweep counts once),
+// and of those the sweeps. For tests and benchmarks.
+struct NearCounts {
+  std::int64_t takes = 0, steps = 0, sweeps = 0;
+};
+
 // When the subsets were taken, and whether they still hold.
 class NearReach {
  public:
   // Whether subsets taken for this build still hold once every grain has moved up to `ahead`
-  // beyond the list's travel bound `travelled`. The margin keeps rounding on the safe side.
+  // beyond the list's travel bound `travelled`. The relative margin covers the rounding of the
+  // travel sums; near_rounding_slack() that of the positions.
   bool holds(std::int64_t build, double travelled, double ahead) const {
     return build == build_ && 2.0 * (travelled + ahead - taken_at_) < reach_ * (1.0 - 1e-9);
   }

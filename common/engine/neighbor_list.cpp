@@ -20,6 +20,9 @@ void NeighborList::build(const GrainState& s) {
   collect_pairs(s);
   collect_bottom(s);
   index_starts(bottom_i, s.size(), bottom_start);  // pair_start comes with the pairs' sort
+  coordinate_max_ = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    coordinate_max_ = std::max({coordinate_max_, std::fabs(s.x[i]), std::fabs(s.y[i])});
   travelled_ = 0.0;
   ++builds_;
 }

@@ -1,5 +1,5 @@
 // Candidate contacts, rebuilt only when some grain may have moved half a skin: grain pairs
-// within 2 r_max + skin, and grains within reach of the bottom with the glued spheres they may
+// within r_i + r_j + skin (binned by 2 r_max + skin), and grains within reach of the bottom with the glued spheres they may
 // touch. Periodic in x, unbounded in y: grains are binned into columns of the channel and
 // each column is sorted by height, so a layer thrown arbitrarily high costs nothing more.
 //
@@ -35,8 +35,9 @@ class NeighborList {
   bool needs_rebuild() const { return 2.0 * travelled_ >= skin_; }
   // Whether the lists would still hold after every grain moved up to `move` more.
   bool holds_after(double move) const { return 2.0 * (travelled_ + move) < skin_; }
-  // The bound on any grain's move since the build.
+  // The bound on any grain's move since the build, and the largest |x| or |y| at the build.
   double travelled() const { return travelled_; }
+  double coordinate_max() const { return coordinate_max_; }
 
   std::size_t pair_count() const { return pair_i.size(); }
   std::size_t bottom_pair_count() const { return bottom_i.size(); }
@@ -46,7 +47,7 @@ class NeighborList {
 
   // Grain pairs, i < j: dx = x_i - x_j + pair_image · L. The image is −1, 0 or +1 (positions
   // are wrapped every few thousand steps). The force kernel turns each pair into its own
-  // record with the shift as a double (ContactForceKernel::Candidate), once per build.
+  // record with the shift as a double (ContactCandidates::PairRecord), once per build.
   std::vector<std::uint32_t> pair_i, pair_j;
   std::vector<std::int8_t> pair_image;
   // Grain-bottom candidates: grain bottom_i with the glued sphere centred at (bottom_x, 0);
@@ -66,7 +67,7 @@ class NeighborList {
   double length_ = 0, cutoff_ = 0, skin_ = 0;
   int columns_ = 0;  // 0: channel too short for three columns, all pairs are tested
   BottomGeometry bottom_;
-  double travelled_ = 0;
+  double travelled_ = 0, coordinate_max_ = 0;
   std::int64_t builds_ = 0;
   struct Candidate {
     std::uint64_t key;  // i << 32 | j

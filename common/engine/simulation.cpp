@@ -27,7 +27,7 @@ Simulation::Simulation(const Scene& scene, const EffectSet& effects,
     state_.y[i] = g.y;
     state_.vx[i] = g.vx;
     state_.vy[i] = g.vy;
-    state_.w[i] = g.w;
+    state_.w[i] = g.w + 0.0;  // no -0: a free flight keeps w as it is, a spin kick makes it +0
     state_.radius[i] = g.radius;
     state_.mass[i] = m;
     state_.inv_mass[i] = 1.0 / m;
@@ -58,6 +58,9 @@ BodyAcceleration Simulation::body_at(std::int64_t step) const {
   }
   return a;
 }
+
+// A near-candidate subset lives until the next list build, at the latest the next wrap.
+static_assert(Simulation::kWrapInterval <= kNearLifetimeSteps);
 
 void Simulation::restart() {
   wrap_positions();

@@ -90,8 +90,8 @@ class Simulation {
   std::int64_t contacts() const { return tally_.contacts; }
   // How many pairs of steps were advanced by one two-step sweep (for tests and benchmarks).
   std::int64_t two_step_sweeps() const { return sweeps_; }
-  // How often the force kernel took its near candidates again, and the list was rebuilt.
-  std::int64_t near_takes() const { return forces_->near_takes(); }
+  // How the force kernel's near candidates were used, and how often the list was rebuilt.
+  NearCounts near_counts() const { return forces_->near_counts(); }
   std::int64_t list_builds() const { return neighbors_.builds(); }
   // Largest overlap beyond the watchdog's limit since the last call (negative: none).
   double take_overlap_excess();
