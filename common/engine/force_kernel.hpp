@@ -9,8 +9,8 @@
 #include <memory>
 #include <vector>
 
-#include "engine/effect_set.hpp"
 #include "engine/contact_candidates.hpp"
+#include "engine/effect_set.hpp"
 #include "engine/grain_state.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/run_parameters.hpp"
