@@ -134,7 +134,11 @@ class ContactForceKernel final : public ForceKernel {
     const auto* c = view.pairs;
     const std::size_t first = view.pair_start[begin], last = view.pair_start[end];
     const Operands o = operands(s);
-    // One flat loop: a branch-free contacts-first split measured slower (docs/PERFORMANCE.md).
+    // The touching pairs first, in order; then their distances and normals (Touching::normals);
+    // then the contacts in the same order, so the same sums.
+    Touching& t = touching_;
+    if (t.k.size() < last - first) t.resize(last - first);
+    std::size_t m = 0;
     for (std::size_t k = first; k < last; ++k) {
       const std::uint32_t i = c[k].i, j = c[k].j;
       if constexpr (Part == Split::lower)
@@ -145,10 +149,19 @@ class ContactForceKernel final : public ForceKernel {
       const double dy = y[i] - y[j];
       const double d2 = dx * dx + dy * dy;
       if (d2 < c[k].reach2) {
-        ++contacts;
-        grain_contact(o, i, j, dx, dy, d2, c[k].coef, excess);
+        t.k[m] = std::uint32_t(k);
+        t.dx[m] = dx;
+        t.dy[m] = dy;
+        t.dist[m] = d2;
+        ++m;
       }
     }
+    t.normals(m);
+    for (std::size_t q = 0; q < m; ++q) {
+      const auto& ck = c[t.k[q]];
+      grain_contact(o, ck.i, ck.j, t.dx[q], t.dy[q], t.dist[q], ck.coef, excess);
+    }
+    contacts += std::int64_t(m);
     if constexpr (Bottom != BottomKind::none && Part != Split::lower)
       contacts += bottom_contacts(s, view.bottom, view.bottom_start[begin],
                                   view.bottom_start[end], excess);
@@ -173,11 +186,9 @@ class ContactForceKernel final : public ForceKernel {
             p_.overlap_limit, p_.mu,           p_.mu_wall,      p_.gamma_s};
   }
 
-  void grain_contact(const Operands& s, std::uint32_t i, std::uint32_t j, double dx, double dy,
-                     double d2, const Pair& coef, double& excess) const {
-    const double dist = std::sqrt(d2);
-    const double inv_dist = 1.0 / dist;
-    const double nx = dx * inv_dist, ny = dy * inv_dist;
+  // (nx, ny): the unit normal from j to i, at distance `dist`.
+  void grain_contact(const Operands& s, std::uint32_t i, std::uint32_t j, double nx, double ny,
+                     double dist, const Pair& coef, double& excess) const {
     const double ri = s.radius[i], rj = s.radius[j];
     const double overlap = (ri + rj) - dist;
     excess = std::max(excess, overlap - s.limit * std::min(ri, rj));
@@ -216,19 +227,29 @@ class ContactForceKernel final : public ForceKernel {
     const double* r = s.radius.data();
     if constexpr (Bottom == BottomKind::glued_row) {
       const double rb = p_.bottom_radius;
+      Touching& t = touching_;  // as for the grain pairs
+      if (t.k.size() < last - first) t.resize(last - first);
+      std::size_t m = 0;
       for (std::size_t k = first; k < last; ++k) {
         const std::uint32_t i = b[k].i;
         const double dx = x[i] - b[k].bx, dy = y[i];
         const double reach = r[i] + rb;
         const double d2 = dx * dx + dy * dy;
         if (d2 < reach * reach) {
-          ++contacts;
-          const double dist = std::sqrt(d2);
-          const double inv_dist = 1.0 / dist;
-          wall_contact(o, i, dx * inv_dist, dy * inv_dist, reach - dist, std::min(r[i], rb),
-                       excess);
+          t.k[m] = i;
+          t.dx[m] = dx;
+          t.dy[m] = dy;
+          t.dist[m] = d2;
+          ++m;
         }
       }
+      t.normals(m);
+      for (std::size_t q = 0; q < m; ++q) {
+        const std::uint32_t i = t.k[q];
+        wall_contact(o, i, t.dx[q], t.dy[q], (r[i] + rb) - t.dist[q], std::min(r[i], rb),
+                     excess);
+      }
+      contacts += std::int64_t(m);
     } else {  // flat wall at y = 0
       for (std::size_t k = first; k < last; ++k) {
         const std::uint32_t i = b[k].i;
@@ -266,6 +287,31 @@ class ContactForceKernel final : public ForceKernel {
   Pair strongest_{};
   std::vector<Pair> wall_;  // each grain's against the bottom
   mutable ContactCandidates<Law, Bottom> candidates_;
+  // One call's touching pairs (or grain-bottom pairs): record index, separation, distance.
+  struct Touching {
+    std::vector<std::uint32_t> k;
+    std::vector<double> dx, dy, dist;
+    void resize(std::size_t n) {
+      k.resize(n);
+      for (auto* v : {&dx, &dy, &dist}) v->resize(n);
+    }
+    // The first m: dist from its square, (dx, dy) divided into the unit normal, as the
+    // contact did it (d = sqrt(d2), n = (dx, dy) * (1 / d)), vectorised: square root and
+    // division are long and share one unit, and so leave the contacts' dependency chains.
+    void normals(std::size_t m) {
+      double* __restrict x = dx.data();
+      double* __restrict y = dy.data();
+      double* __restrict d = dist.data();
+#pragma omp simd
+      for (std::size_t q = 0; q < m; ++q) {
+        d[q] = std::sqrt(d[q]);
+        const double inv = 1.0 / d[q];
+        x[q] *= inv;
+        y[q] *= inv;
+      }
+    }
+  };
+  mutable Touching touching_;
 };
 
 }  // namespace granlab
