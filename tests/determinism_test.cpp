@@ -240,7 +240,7 @@ TEST(Determinism, LongLayerPassesEqualPlainPasses) {
   auto run = [&](std::size_t long_from) {
     EngineTuning t;
     t.long_layer_grains = long_from;
-    t.near_candidates = t.free_flights = long_from < s.grains.count;  // the plain run: every pass plain
+    t.near_candidates = t.free_flights = long_from < std::size_t(s.grains.count);  // the plain run: every pass plain
     Simulation sim(s, effects_for(s), initial_packing(s), t);
     test::heat_and_shake(sim, 5);  // collisions within the run's 0.6 ms
     sim.advance(1500);

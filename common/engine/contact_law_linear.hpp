@@ -3,7 +3,7 @@
 // tangential history.
 //
 // A contact law is one header (HOOMD-blue's evaluator / param_type pattern). The generic loop
-// in force_kernel.hpp does the geometry and the bookkeeping; the law type gives:
+// in contact_force_kernel.hpp does the geometry and the bookkeeping; the law type gives:
 //   Params, Params::from_scene(scene, run)  its constants, derived from the scene;
 //   Pair, pair(p, 1/m_i + 1/m_j, r_i, r_j)   a pair's coefficients, once per list build;
 //   wall(p, m_i, r_i, r_bottom)              a grain's against the bottom (r_bottom 0: flat);

@@ -5,7 +5,7 @@
 #include "engine/compile_time_switch.hpp"
 #include "engine/contact_law_hertz.hpp"
 #include "engine/contact_law_linear.hpp"
-#include "engine/force_kernel.hpp"
+#include "engine/contact_force_kernel.hpp"
 
 namespace granlab {
 

@@ -1,0 +1,260 @@
+// The contact force loop, written once and compiled for each effect set (HOOMD-style: the
+// contact law is a type parameter, each effect a compile-time switch, so an effect that is
+// off leaves no instruction in the loop). Instances are made in force_kernel_bottom_*.cpp
+// through force_kernel_instances.hpp, which alone includes this header: only the engine's own
+// files, compiled with -fopenmp-simd, see its vectorised loops.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "engine/contact_candidates.hpp"
+#include "engine/force_kernel.hpp"
+
+namespace granlab {
+
+template <class Law, bool FrictionGrain, bool FrictionBottom, bool Rotation, BottomKind Bottom,
+          bool Clip>
+class ContactForceKernel final : public ForceKernel {
+ public:
+  using Pair = typename Law::Pair;
+  using BottomRecord = typename ContactCandidates<Law, Bottom>::BottomRecord;
+
+  ContactForceKernel(const ForceParams& p, const typename Law::Params& law) : p_(p), law_(law) {}
+
+  void set_grains(const GrainState& s) override {
+    double mass_max = 0.0, radius_max = 0.0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      mass_max = std::max(mass_max, s.mass[i]);
+      radius_max = std::max(radius_max, s.radius[i]);
+    }
+    strongest_ = Law::strongest(law_, mass_max, radius_max);
+    wall_.clear();
+    if constexpr (Bottom != BottomKind::none) {
+      wall_.resize(s.size());
+      for (std::size_t i = 0; i < s.size(); ++i)
+        wall_[i] = Law::wall(law_, s.mass[i], s.radius[i], p_.bottom_radius);
+    }
+  }
+
+  double normal_force_bound(double overlap, double v) const override {
+    return Law::normal_bound(law_, strongest_, overlap, v);
+  }
+
+  void prepare(const GrainState& s, const NeighborList& nl, double ahead) const override {
+    candidates_.prepare(s, nl, law_, p_.bottom_radius, ahead);
+  }
+  NearCounts near_counts() const override { return candidates_.counts(); }
+
+  void compute_grains(GrainState& s, const NeighborList& nl, std::size_t begin, std::size_t end,
+                      ContactTally& tally) const override {
+    pairs_and_bottom<Split::none>(s, nl, begin, end, 0, tally);
+  }
+
+  void compute_grains_split(GrainState& s, const NeighborList& nl, std::size_t begin,
+                            std::size_t end, std::uint32_t split, bool upper,
+                            ContactTally& tally) const override {
+    if (upper)
+      pairs_and_bottom<Split::upper>(s, nl, begin, end, split, tally);
+    else
+      pairs_and_bottom<Split::lower>(s, nl, begin, end, split, tally);
+  }
+
+ private:
+  enum class Split { none, lower, upper };  // all pairs and the bottom; j < split; the rest
+
+  template <Split Part>
+  void pairs_and_bottom(GrainState& s, const NeighborList& nl, std::size_t begin, std::size_t end,
+                        std::uint32_t split, ContactTally& tally) const {
+    std::int64_t contacts = 0;
+    double excess = tally.overlap_excess;
+
+    const double* x = s.x.data();
+    const double* y = s.y.data();
+    const auto view = candidates_.view(s, nl, law_);
+    const auto* c = view.pairs;
+    const std::size_t first = view.pair_start[begin], last = view.pair_start[end];
+    const Operands o = operands(s);
+    // The touching pairs first, in order; then their distances and normals (Touching::normals);
+    // then the contacts in the same order, so the same sums.
+    Touching& t = touching_;
+    if (t.k.size() < last - first) t.resize(last - first);
+    std::size_t m = 0;
+    for (std::size_t k = first; k < last; ++k) {
+      const std::uint32_t i = c[k].i, j = c[k].j;
+      if constexpr (Part == Split::lower)
+        if (j >= split) continue;
+      if constexpr (Part == Split::upper)
+        if (j < split) continue;
+      const double dx = x[i] - x[j] + c[k].shift;
+      const double dy = y[i] - y[j];
+      const double d2 = dx * dx + dy * dy;
+      if (d2 < c[k].reach2) {
+        t.k[m] = std::uint32_t(k);
+        t.dx[m] = dx;
+        t.dy[m] = dy;
+        t.dist[m] = d2;
+        ++m;
+      }
+    }
+    t.normals(m);
+    for (std::size_t q = 0; q < m; ++q) {
+      const auto& ck = c[t.k[q]];
+      grain_contact(o, ck.i, ck.j, t.dx[q], t.dy[q], t.dist[q], ck.coef, excess);
+    }
+    contacts += std::int64_t(m);
+    if constexpr (Bottom != BottomKind::none && Part != Split::lower)
+      contacts += bottom_contacts(s, view.bottom, view.bottom_start[begin],
+                                  view.bottom_start[end], excess);
+    tally.contacts += contacts;
+    tally.overlap_excess = excess;
+  }
+
+  // What a contact reads and writes, as plain pointers and constants taken once per call:
+  // through the GrainState and `this` the compiler must reload every array's address and
+  // every constant after each store to `pushed` (a byte store may alias anything).
+  struct Operands {
+    const double *radius, *vx, *vy, *w;
+    double *fx, *fy, *torque;
+    std::uint8_t* pushed;
+    const Pair* wall;  // each grain's coefficients against the bottom
+    typename Law::Params law;
+    double limit, mu, mu_wall, gamma_s;
+  };
+  Operands operands(GrainState& s) const {
+    return {s.radius.data(),  s.vx.data(),     s.vy.data(),     s.w.data(),   s.fx.data(),
+            s.fy.data(),      s.torque.data(), s.pushed.data(), wall_.data(), law_,
+            p_.overlap_limit, p_.mu,           p_.mu_wall,      p_.gamma_s};
+  }
+
+  // (nx, ny): the unit normal from j to i, at distance `dist`.
+  void grain_contact(const Operands& s, std::uint32_t i, std::uint32_t j, double nx, double ny,
+                     double dist, const Pair& coef, double& excess) const {
+    const double ri = s.radius[i], rj = s.radius[j];
+    const double overlap = (ri + rj) - dist;
+    excess = std::max(excess, overlap - s.limit * std::min(ri, rj));
+    const double dvx = s.vx[i] - s.vx[j], dvy = s.vy[i] - s.vy[j];
+    const double vn = dvx * nx + dvy * ny;
+    double fn = Law::normal(s.law, overlap, vn, coef);
+    if constexpr (Clip) fn = std::max(fn, 0.0);
+    double cx = fn * nx, cy = fn * ny;
+    if constexpr (FrictionGrain) {
+      // s = z x n; the contact-point velocity includes the spins: docs/model.md#tangential-force.
+      double vs = -dvx * ny + dvy * nx;
+      if constexpr (Rotation) vs -= ri * s.w[i] + rj * s.w[j];
+      const double ft = Law::tangential(vs, fn, s.mu, s.gamma_s);
+      cx -= ft * ny;
+      cy += ft * nx;
+      if constexpr (Rotation) {
+        s.torque[i] -= ri * ft;
+        s.torque[j] -= rj * ft;
+      }
+    }
+    s.fx[i] += cx;
+    s.fy[i] += cy;
+    s.fx[j] -= cx;
+    s.fy[j] -= cy;
+    s.pushed[i] = 1;
+    s.pushed[j] = 1;
+  }
+
+  // The bottom is at rest in the container frame: candidates come from the list.
+  std::int64_t bottom_contacts(GrainState& s, const BottomRecord* b, std::size_t first,
+                               std::size_t last, double& excess) const {
+    std::int64_t contacts = 0;
+    const Operands o = operands(s);
+    const double* x = s.x.data();
+    const double* y = s.y.data();
+    const double* r = s.radius.data();
+    if constexpr (Bottom == BottomKind::glued_row) {
+      const double rb = p_.bottom_radius;
+      Touching& t = touching_;  // as for the grain pairs
+      if (t.k.size() < last - first) t.resize(last - first);
+      std::size_t m = 0;
+      for (std::size_t k = first; k < last; ++k) {
+        const std::uint32_t i = b[k].i;
+        const double dx = x[i] - b[k].bx, dy = y[i];
+        const double reach = r[i] + rb;
+        const double d2 = dx * dx + dy * dy;
+        if (d2 < reach * reach) {
+          t.k[m] = i;
+          t.dx[m] = dx;
+          t.dy[m] = dy;
+          t.dist[m] = d2;
+          ++m;
+        }
+      }
+      t.normals(m);
+      for (std::size_t q = 0; q < m; ++q) {
+        const std::uint32_t i = t.k[q];
+        wall_contact(o, i, t.dx[q], t.dy[q], (r[i] + rb) - t.dist[q], std::min(r[i], rb),
+                     excess);
+      }
+      contacts += std::int64_t(m);
+    } else {  // flat wall at y = 0
+      for (std::size_t k = first; k < last; ++k) {
+        const std::uint32_t i = b[k].i;
+        if (y[i] < r[i]) {
+          ++contacts;
+          wall_contact(o, i, 0.0, 1.0, r[i] - y[i], r[i], excess);
+        }
+      }
+    }
+    return contacts;
+  }
+
+  void wall_contact(const Operands& s, std::size_t i, double nx, double ny, double overlap,
+                    double r_small, double& excess) const {
+    excess = std::max(excess, overlap - s.limit * r_small);
+    const double vn = s.vx[i] * nx + s.vy[i] * ny;
+    double fn = Law::normal(s.law, overlap, vn, s.wall[i]);
+    if constexpr (Clip) fn = std::max(fn, 0.0);
+    double cx = fn * nx, cy = fn * ny;
+    if constexpr (FrictionBottom) {
+      double vs = -s.vx[i] * ny + s.vy[i] * nx;
+      if constexpr (Rotation) vs -= s.radius[i] * s.w[i];
+      const double ft = Law::tangential(vs, fn, s.mu_wall, s.gamma_s);
+      cx -= ft * ny;
+      cy += ft * nx;
+      if constexpr (Rotation) s.torque[i] -= s.radius[i] * ft;
+    }
+    s.fx[i] += cx;
+    s.fy[i] += cy;
+    s.pushed[i] = 1;
+  }
+
+  ForceParams p_;
+  typename Law::Params law_;
+  Pair strongest_{};
+  std::vector<Pair> wall_;  // each grain's against the bottom
+  mutable ContactCandidates<Law, Bottom> candidates_;
+  // One call's touching pairs (or grain-bottom pairs): record index, separation, distance.
+  struct Touching {
+    std::vector<std::uint32_t> k;
+    std::vector<double> dx, dy, dist;
+    void resize(std::size_t n) {
+      k.resize(n);
+      for (auto* v : {&dx, &dy, &dist}) v->resize(n);
+    }
+    // The first m: dist from its square, (dx, dy) divided into the unit normal, as the
+    // contact did it (d = sqrt(d2), n = (dx, dy) * (1 / d)), vectorised: square root and
+    // division are long and share one unit, and so leave the contacts' dependency chains.
+    void normals(std::size_t m) {
+      double* __restrict x = dx.data();
+      double* __restrict y = dy.data();
+      double* __restrict d = dist.data();
+#pragma omp simd
+      for (std::size_t q = 0; q < m; ++q) {
+        d[q] = std::sqrt(d[q]);
+        const double inv = 1.0 / d[q];
+        x[q] *= inv;
+        y[q] *= inv;
+      }
+    }
+  };
+  mutable Touching touching_;
+};
+
+}  // namespace granlab
