@@ -17,3 +17,7 @@ target_link_libraries(paired_scaling PRIVATE granlab_engine Threads::Threads gra
 
 add_executable(cycle_phases cycle_phases.cpp)
 target_link_libraries(cycle_phases PRIVATE granlab_engine granlab_flags)
+
+add_executable(contact_loop_layout contact_loop_layout.cpp)
+target_compile_options(contact_loop_layout PRIVATE -O3)
+target_link_libraries(contact_loop_layout PRIVATE granlab_flags)
