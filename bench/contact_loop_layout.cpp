@@ -1,10 +1,13 @@
-// What the grain state's layout costs the at-rest contact loop: the loop of
-// contact_force_kernel.hpp (linear law, friction, rotation; grain pairs only) on a settled
-// layer, once on the engine's structure of arrays and once on one record per grain with
-// (x, y), (vx, vy), (w, r) and the sums (fx, fy) as 2-wide vectors (GCC vector extensions).
-// The two must give the same bits (checked); the time per contact is the figure. "packed"
-// adds what a per-step copy into the records and back would cost: the layout only pays if
-// the state itself is kept that way (docs/PERFORMANCE.md, "The dense layer at rest").
+// What the grain state's layout costs the at-rest contact loop: the contact arithmetic of
+// contact_force_kernel.hpp (linear law, friction, rotation; grain pairs only, without its
+// `pushed` flags and per-pair coefficient) on a settled layer's touching pairs, once on the
+// engine's structure of arrays and once on a 64-byte record per grain holding (x, y), (vx, vy)
+// and (w, r) as 2-wide vectors (GCC vector extensions), the sums (fx, fy) and the torque in a
+// 32-byte record per grain. The two must give the same bits (checked: granlab_flags builds
+// with -ffp-contract=off, so neither loop fuses a multiply into an add); the time per contact
+// is the figure. "packed" adds a per-evaluation copy into the records and back: the layout
+// only pays if the state itself is kept that way (docs/PERFORMANCE.md, "The dense layer at
+// rest").
 //   build/bench/contact_loop_layout SETTLED.csv [REPEATS, default 5]
 // SETTLED.csv: x,y,radius,vx,vy,w (bench/lammps_data_to_csv.py on the anchor's settled_k1e6.data).
 #include <algorithm>
@@ -15,9 +18,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -40,8 +45,9 @@ struct alignas(32) Sum {
   double torque;
 };
 
-// The anchor's model at k_n = 10^6 N/m: one gamma_n, mu, the capped gamma_s, the overlap limit.
-constexpr double kKn = 1e6, kGammaN = 1e-3, kMu = 0.1, kGammaS = 0.4, kLimit = 0.2;
+// The anchor's model at k_n = 10^6 N/m: the mean pair's gamma_n (N s/m), mu, the capped
+// gamma_s, the overlap limit.
+constexpr double kKn = 1e6, kGammaN = 6.183e-2, kMu = 0.1, kGammaS = 0.4097, kLimit = 0.2;
 
 Layer read_layer(const char* path) {
   std::ifstream in(path);
@@ -50,10 +56,12 @@ Layer read_layer(const char* path) {
   std::string line;
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
+    if (line.empty()) continue;
     std::replace(line.begin(), line.end(), ',', ' ');
     std::istringstream s(line);
     double v[6];
-    for (double& e : v) s >> e;
+    for (double& e : v)
+      if (!(s >> e)) throw std::runtime_error(std::string(path) + ": not x,y,radius,vx,vy,w: " + line);
     for (auto [a, e] : {std::pair{&l.x, v[0]}, {&l.y, v[1]}, {&l.r, v[2]}, {&l.vx, v[3]},
                         {&l.vy, v[4]}, {&l.w, v[5]}})
       a->push_back(e);
@@ -164,18 +172,19 @@ int main(int argc, char** argv) {
       tq[i] = f[i].torque;
     }
   };
-  auto zero = [&] {
+  auto zero_arrays = [&] {
     std::fill(fx.begin(), fx.end(), 0.0);
     std::fill(fy.begin(), fy.end(), 0.0);
     std::fill(tq.begin(), tq.end(), 0.0);
-    std::fill(f.begin(), f.end(), Sum{});
   };
+  auto zero_records = [&] { std::fill(f.begin(), f.end(), Sum{}); };
 
   // The bits first: one evaluation each from zero sums.
-  zero();
+  zero_arrays();
   const double e_soa = soa(l, t, fx.data(), fy.data(), tq.data());
   const std::vector<double> want[3] = {fx, fy, tq};
-  zero();
+  zero_arrays();
+  zero_records();
   pack();
   const double e_aos = aos(g.data(), t, f.data());
   unpack();
@@ -184,16 +193,17 @@ int main(int argc, char** argv) {
                     std::memcmp(want[2].data(), tq.data(), n * 8) == 0;
 
   double sink = 0.0;
+  // Each variant clears only its own sums (the engine's integrator clears the arrays in passing).
   const double t_soa = ns_per_contact(repeats, t.size(), [&] {
-    zero();
+    zero_arrays();
     sink += soa(l, t, fx.data(), fy.data(), tq.data());
   });
   const double t_aos = ns_per_contact(repeats, t.size(), [&] {
-    zero();
+    zero_records();
     sink += aos(g.data(), t, f.data());
   });
   const double t_packed = ns_per_contact(repeats, t.size(), [&] {
-    zero();
+    zero_records();
     pack();
     sink += aos(g.data(), t, f.data());
     unpack();
