@@ -80,7 +80,7 @@ class ContactForceKernel final : public ForceKernel {
     // The touching pairs first, in order; then their distances and normals (Touching::normals);
     // then the contacts in the same order, so the same sums.
     Touching& t = touching_;
-    if (t.k.size() < last - first) t.resize(last - first);
+    t.reserve(last - first);
     std::size_t m = 0;
     for (std::size_t k = first; k < last; ++k) {
       const std::uint32_t i = c[k].i, j = c[k].j;
@@ -91,13 +91,7 @@ class ContactForceKernel final : public ForceKernel {
       const double dx = x[i] - x[j] + c[k].shift;
       const double dy = y[i] - y[j];
       const double d2 = dx * dx + dy * dy;
-      if (d2 < c[k].reach2) {
-        t.k[m] = std::uint32_t(k);
-        t.dx[m] = dx;
-        t.dy[m] = dy;
-        t.dist[m] = d2;
-        ++m;
-      }
+      if (d2 < c[k].reach2) t.keep(m, std::uint32_t(k), dx, dy, d2);
     }
     t.normals(m);
     for (std::size_t q = 0; q < m; ++q) {
@@ -171,20 +165,14 @@ class ContactForceKernel final : public ForceKernel {
     if constexpr (Bottom == BottomKind::glued_row) {
       const double rb = p_.bottom_radius;
       Touching& t = touching_;  // as for the grain pairs
-      if (t.k.size() < last - first) t.resize(last - first);
+      t.reserve(last - first);
       std::size_t m = 0;
       for (std::size_t k = first; k < last; ++k) {
         const std::uint32_t i = b[k].i;
         const double dx = x[i] - b[k].bx, dy = y[i];
         const double reach = r[i] + rb;
         const double d2 = dx * dx + dy * dy;
-        if (d2 < reach * reach) {
-          t.k[m] = i;
-          t.dx[m] = dx;
-          t.dy[m] = dy;
-          t.dist[m] = d2;
-          ++m;
-        }
+        if (d2 < reach * reach) t.keep(m, i, dx, dy, d2);
       }
       t.normals(m);
       for (std::size_t q = 0; q < m; ++q) {
@@ -234,9 +222,18 @@ class ContactForceKernel final : public ForceKernel {
   struct Touching {
     std::vector<std::uint32_t> k;
     std::vector<double> dx, dy, dist;
-    void resize(std::size_t n) {
+    void reserve(std::size_t n) {
+      if (k.size() >= n) return;
       k.resize(n);
       for (auto* v : {&dx, &dy, &dist}) v->resize(n);
+    }
+    // Keeps the m-th touching pair: its index (record or grain), separation and d^2.
+    void keep(std::size_t& m, std::uint32_t index, double sx, double sy, double d2) {
+      k[m] = index;
+      dx[m] = sx;
+      dy[m] = sy;
+      dist[m] = d2;
+      ++m;
     }
     // The first m: dist from its square, (dx, dy) divided into the unit normal, as the
     // contact did it (d = sqrt(d2), n = (dx, dy) * (1 / d)), vectorised: square root and
