@@ -98,7 +98,7 @@ def wait_for(what, predicate, timeout=60):
         if predicate():
             return
         time.sleep(0.2)
-    pytest.fail(f"{what}: not within {timeout} s")
+    pytest.fail(f"{what() if callable(what) else what}: not within {timeout} s")
 
 
 class TestSweepBitIdentical:
@@ -142,11 +142,18 @@ class TestCancel:
         wait_for("the Slurm job is gone from the running jobs",
                  lambda: "RUNNING" not in squeue_states(d, slurm_env), timeout=30)
         (slurm_id,) = [s for _, s in submissions(d.log_text())]
-        state = subprocess.run(["sacct", "-X", "-n", "-P", "-j", slurm_id, "-o", "State"],
-                               env=slurm_env, capture_output=True, text=True).stdout
-        assert state.startswith("CANCELLED"), state
+        # slurmctld hands the ended job to slurmdbd in its own time: sacct may still say
+        # RUNNING for a moment after squeue has let the job go.
+        wait_for(lambda: f"sacct reporting job {slurm_id} CANCELLED (it says "
+                         f"{sacct_state(slurm_id, slurm_env)!r})",
+                 lambda: sacct_state(slurm_id, slurm_env).startswith("CANCELLED"), timeout=30)
         assert d.get(f"/v1/jobs/{job}/runs")["runs"][0]["state"] == "cancelled"
         d.stop()
+
+
+def sacct_state(slurm_id, env):
+    return subprocess.run(["sacct", "-X", "-n", "-P", "-j", slurm_id, "-o", "State"],
+                          env=env, capture_output=True, text=True).stdout
 
 
 def squeue_states(d, env):
@@ -199,9 +206,9 @@ class TestTimeLimit:
         log = d.log_text()
         assert re.search(r"ended TIMEOUT.*; submitted again from its checkpoint", log), log
         ids = [s for _, s in submissions(log)]
-        states = subprocess.run(["sacct", "-X", "-n", "-P", "-j", ids[0], "-o", "State"],
-                                env=slurm_env, capture_output=True, text=True).stdout
-        assert states.startswith("TIMEOUT"), states
+        wait_for(lambda: f"sacct reporting job {ids[0]} TIMEOUT (it says "
+                         f"{sacct_state(ids[0], slurm_env)!r})",
+                 lambda: sacct_state(ids[0], slurm_env).startswith("TIMEOUT"), timeout=30)
         (spool,) = glob.glob(os.path.join(d.dir, "spool", "run-*"))
         worker_log = os.path.join(spool, "worker.log")
         wait_for("the second job resuming",
