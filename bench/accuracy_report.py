@@ -21,6 +21,87 @@ def diff(a, b):
     return None if a is None or b is None else a["value"] - b["value"]
 
 
+def relative_sigma(est):
+    return "—" if not est.get("fc") else f"{100 * est['fc_sigma'] / est['fc']:.2f} %"
+
+
+def window_text(est):
+    if not est.get("fc"):
+        return "—"
+    lo, hi = est["window"]
+    return f"{lo:.3f}–{hi:.3f} ({est['points']})"
+
+
+def adaptive_side_by_side(w, st, ad):
+    """The grid and today's fc_search run side by side (accuracy_study.py --adaptive)."""
+    g, a = ad["grid_rerun"], ad["search_fit"]
+    n_ex = len(st.get("exponent_points", []))
+    w("## Adaptive search against a uniform grid\n")
+    w(f"Measured side by side through one granlabd on {ad['measured']} "
+      "(`python3 bench/accuracy_study.py BUILD --adaptive`): the base setting's uniform grid "
+      "(8 points from 0.8 to 2.0 f0, and the 3 exponent points) and an `fc_search` given the "
+      f"grid's own σ(f_c)/f_c as its tolerance ({100 * ad['tolerance']:.2f} %). Runs are counted "
+      "with the exponent points; f_c is fitted to the grid's 8 points and to the search's "
+      "search points, by the join rule.\n")
+    w("| way | runs | f_c (Hz) | σ(f_c)/f_c | line over (Hz, points) | CPU (s) |")
+    w("|---|---:|---:|---:|---|---:|")
+    w(f"| uniform grid, 8 points (the base setting) | 8 + {n_ex} | {fmt(g.get('fc'), '.4f')} | "
+      f"{relative_sigma(g)} | {window_text(g)} | {g['cpu_seconds']:.0f} |")
+    w(f"| adaptive `fc_search` | {ad['search_runs']} + {ad['runs'] - ad['search_runs']} | "
+      f"{fmt(a.get('fc'), '.4f')} | {relative_sigma(a)} | {window_text(a)} | {ad['cpu_seconds']:.0f} |\n")
+    if not (g.get("fc") and a.get("fc")):
+        return
+    dz = (a["fc"] - g["fc"]) / math.hypot(a["fc_sigma"], g["fc_sigma"])
+    w(f"The search took {ad['runs']} runs against the grid's {8 + n_ex} and "
+      f"{ad['cpu_seconds'] / g['cpu_seconds']:.2f}× its CPU, for σ(f_c)/f_c {relative_sigma(a)} against "
+      f"{relative_sigma(g)}. Its f_c differs from the grid's by {100 * (a['fc'] / g['fc'] - 1):+.2f} % "
+      f"({dz:+.1f}σ of the difference).\n")
+    gs, sg = ad.get("grid_over_search_window", {}), ad.get("search_over_grid_window", {})
+    if gs.get("fc") and sg.get("fc"):
+        w("Over each other's window (`granlab analyze fc --window`), which separates the points "
+          "from the choice of the line's range:\n")
+        w("| points | over the grid's window | over the search's window |")
+        w("|---|---:|---:|")
+        w(f"| the grid's | {fmt(g['fc'], '.4f')} ± {fmt(g['fc_sigma'], '.4f')} ({g['points']}) | "
+          f"{fmt(gs['fc'], '.4f')} ± {fmt(gs['fc_sigma'], '.4f')} ({gs['points']}) |")
+        w(f"| the search's | {fmt(sg['fc'], '.4f')} ± {fmt(sg['fc_sigma'], '.4f')} "
+          f"({sg['points']}) | {fmt(a['fc'], '.4f')} ± {fmt(a['fc_sigma'], '.4f')} "
+          f"({a['points']}) |\n")
+        w(f"Over the same window the two differ by {100 * (sg['fc'] / g['fc'] - 1):+.2f} % (the "
+          f"grid's window) and {100 * (a['fc'] / gs['fc'] - 1):+.2f} % (the search's); the same "
+          f"points over the two windows move f_c by {100 * (gs['fc'] / g['fc'] - 1):+.2f} % (the "
+          f"grid's) and {100 * (a['fc'] / sg['fc'] - 1):+.2f} % (the search's). Each σ includes "
+          "the selection term (the f_c of the line without its lowest or highest point).\n")
+    w(f"The grid run again here gives f_c = {fmt(g['fc'], '.6f')} Hz; the study's base runs "
+      f"(measured {st['date']}, their first 5 cycles) gave {fmt(g['study_fc'], '.6f')} Hz.\n")
+    for old in st.get("adaptive_history", []):
+        if old.get("fc") and g.get("study_fc"):
+            w(f"Before: the search of {old.get('measured', st['date'])} (given "
+              f"{100 * old['tolerance']:.2f} %) took {old['runs']} runs and "
+              f"{old['cpu_seconds']:.0f} s CPU and found f_c = {old['fc']:.4f} ± "
+              f"{old['fc_sigma']:.4f} Hz, {100 * (old['fc'] / g['study_fc'] - 1):+.2f} % from "
+              "the grid's, its line over other frequencies than the grid's.\n")
+
+
+def adaptive_against_study(w, st, ad, base5):
+    """The adaptive row of a whole study run (the grid taken from the study's base runs)."""
+    w("## Adaptive search against a uniform grid\n")
+    w("Runs are counted with the exponent points (the grid's three, the search's own).\n")
+    w("| way | runs | f_c (Hz) | σ(f_c)/f_c | CPU (s) |")
+    w("|---|---:|---:|---:|---:|")
+    n_ex = len(st.get("exponent_points", []))
+    w(f"| uniform grid, 8 points (the base setting) | 8 + {n_ex} | {fmt(base5['fc'], '.4f')} | "
+      f"{relative_sigma(base5)} | {base5['cost']['cpu_seconds']:.0f} |")
+    w(f"| adaptive `fc_search`, tolerance {100 * ad['tolerance']:.2f} % (the grid's own σ) | "
+      f"{ad['runs']} | {fmt(ad.get('fc'), '.4f')} | {relative_sigma(ad)} | {ad['cpu_seconds']:.0f} |\n")
+    if ad.get("fc") and base5["fc"]:
+        dz = (ad["fc"] - base5["fc"]) / math.hypot(ad["fc_sigma"], base5["fc_sigma"])
+        w(f"The two f_c differ by {100 * (ad['fc'] / base5['fc'] - 1):+.2f} % ({dz:+.1f} σ of "
+          "the difference): the linear extrapolation of T_gran depends on which frequencies "
+          "above onset it is fitted to; compare f_c only between searches over the same "
+          "frequencies or windows.\n")
+
+
 def fmt(x, spec=".2f", none="—"):
     return none if x is None else format(x, spec)
 
@@ -138,10 +219,14 @@ def main():
       "rerun the study (its runs are cached in `var/accuracy-study`, so a rerun that changes "
       "nothing takes a minute).\n")
     for m in st.get("remeasured", []):
+        ref = next((r for r in rows if r["knob"] == m["knob"] and r["best"]), None)
+        same_day = ref is not None and ref.get("measured") == m["date"]
         w(f"- Re-measured on {m['date']} with `bench/accuracy_study.py --only "
           f"'{m['knob']}={m['value']}'` ({m['cpu_seconds']:.0f} s CPU), the other rows as they "
-          "were; Δ and × ref CPU are against a reference measured on another day, on the same "
-          "machine model only if PERFORMANCE.md says so.")
+          "were; " + ("its knob's reference was measured the same day, by the same build."
+                      if same_day else
+                      "Δ and × ref CPU are against a reference measured on another day, on the "
+                      "same machine model only if PERFORMANCE.md says so."))
     if st.get("remeasured"):
         w("")
     w("## How it was measured\n")
@@ -222,31 +307,24 @@ def main():
           "(cycles averaged, samples per cycle, frequency points) and the early stop move f_c by "
           "less than their σ and cost only precision.\n")
 
+    warm = [r for r in rows if r["knob"] == "start" and r.get("_ref") is not r
+            and r.get("fc_err") is not None]
+    if warm:
+        w("Warm starts (knob 'start'): each run of one chained sweep starts from the end state of "
+          "the run before it (`\"chain\": true`, docs/api.md), so it needs no transient cycle; "
+          "the reference starts every run from the settled layer. " +
+          "; ".join(f"{r['value']}: {r['cost_ratio']:.2f}× the CPU, Δf_c "
+                    f"{100 * r['fc_err']:+.2f} % ({abs(r['fc_err']) / r['fc_err_sigma']:.1f}σ)"
+                    for r in warm) +
+          ". A chain runs one run at a time: its wall time is its CPU time whatever the number "
+          "of workers, where independent runs share them.\n")
+
     ad = st["adaptive"]
     base5 = next(r for r in rows if r["knob"] == "cycles averaged" and r["value"] == "5")
-    w("## Adaptive search against a uniform grid\n")
-    w("Runs are counted with the exponent points (the grid's three, the search's own).\n")
-    w("| way | runs | f_c (Hz) | σ(f_c)/f_c | CPU (s) |")
-    w("|---|---:|---:|---:|---:|")
-    sig = "—" if base5["fc"] is None else f"{100 * base5['fc_sigma'] / base5['fc']:.2f} %"
-    n_ex = len(st.get("exponent_points", []))
-    w(f"| uniform grid, 8 points (the base setting) | 8 + {n_ex} | {fmt(base5['fc'], '.4f')} | {sig} | "
-      f"{base5['cost']['cpu_seconds']:.0f} |")
-    asig = "—" if not ad.get("fc") else f"{100 * ad['fc_sigma'] / ad['fc']:.2f} %"
-    w(f"| adaptive `fc_search`, tolerance {100 * ad['tolerance']:.2f} % (the grid's own σ) | "
-      f"{ad['runs']} | {fmt(ad.get('fc'), '.4f')} | {asig} | {ad['cpu_seconds']:.0f} |\n")
-    if ad.get("fc") and base5["fc"]:
-        dz = (ad["fc"] - base5["fc"]) / math.hypot(ad["fc_sigma"], base5["fc_sigma"])
-        w(f"The two f_c differ by {100 * (ad['fc'] / base5['fc'] - 1):+.2f} % ({dz:+.1f} σ of "
-          "the difference): each is precise to its quoted σ for its own set of frequencies, but "
-          "the linear extrapolation of T_gran depends on which frequencies above onset it is "
-          "fitted to (the onset is rounded, and T_gran is not exactly linear in f). This "
-          "systematic part is not in either σ; compare f_c only between searches over the same "
-          "frequencies, or quote the spread of the two.\n")
-    w("Both with the base setting (1 + 5 cycles per run). The search starts from 8 frequencies "
-      "around the force-balance estimate and adds runs where they shrink σ(f_c) most, until its "
-      "σ(f_c)/f_c is below the tolerance; it was given the uniform grid's own σ. The rows "
-      "'frequency points' above show what thinning the uniform grid costs in accuracy.\n")
+    if "grid_rerun" in ad:
+        adaptive_side_by_side(w, st, ad)
+    else:
+        adaptive_against_study(w, st, ad, base5)
 
     # Presets' figures, compiled into the client and the daemon.
     figs = {}

@@ -4,6 +4,7 @@ setting analysed the same way (`granlab analyze fc` and `exponent` on its points
 error taken against the most accurate value of that knob, beside the CPU time it took.
 
     accuracy_study.py BUILD_DIR [--db DIR] [--out DOCS_DIR] [--workers N] [--only KNOB=VALUE]
+                               [--adaptive]
 
 The runs live in a granlabd database (default ./var/accuracy-study): an interrupted study
 resumes from the daemon's cache, and a finished one regenerates the page in a minute.
@@ -44,7 +45,8 @@ def patched(patch):
         return {"preset": BASE["preset"], "accuracy": patch["accuracy"]}
     s = json.loads(json.dumps(BASE))
     for k, v in patch.items():
-        s.setdefault(k, {}).update(v)
+        if k != "chain":  # how the runs start, not a scene field: Study.sweeps
+            s.setdefault(k, {}).update(v)
     return s
 
 
@@ -62,6 +64,15 @@ SUBMITTED = [
     ("dt", "t_c/100", {"integrator": {"steps_per_contact": 100}}, True),
     ("integrator", "verlet", {}, False),
     ("integrator", "gear5", {"integrator": {"kind": "gear5"}}, True),
+    # Warm starts: one chained sweep, each run from the end state of the one before it (the
+    # grid and the exponent points in one chain, f falling or rising), with no transient cycle.
+    # The reference is the base setting submitted as a sweep of its own (the patch changes
+    # nothing), not the base runs' prefix: measured by the same engine as the warm rows.
+    ("start", "settled layer, 1 + 5 cycles", {"run": {"transient_cycles": 1}}, True),
+    ("start", "warm, f falling, 0 + 5 cycles",
+     {"chain": "falling", "run": {"transient_cycles": 0}}, False),
+    ("start", "warm, f rising, 0 + 5 cycles",
+     {"chain": "rising", "run": {"transient_cycles": 0}}, False),
     ("solid runs", "run to the end", {}, True),
     ("solid runs", "stop when solid", {"run": {"stop_when_solid": True}}, False),
     ("preset", "quick", {"accuracy": "quick"}, False),
@@ -105,8 +116,17 @@ class Study:
         assert status == 202, job
         return job["id"]
 
-    def sweeps(self, scene):  # the grid and the exponent points: two jobs, one setting
-        return (self.sweep(scene), self.sweep(scene, EXPONENT_POINTS))
+    def sweeps(self, scene, chain=None):
+        """The grid and the exponent points: two jobs, one setting; or, for a chain ("falling"
+        or "rising"), one chained sweep over both in that order of f."""
+        if not chain:
+            return (self.sweep(scene), self.sweep(scene, EXPONENT_POINTS))
+        order = sorted(GRID + EXPONENT_POINTS, reverse=chain == "falling")
+        status, job, _ = self.d.request("POST", "/v1/jobs", {
+            "kind": "sweep", "scene": scene, "amplitudes": [A0], "frequencies": order,
+            "chain": True})
+        assert status == 202, job
+        return (job["id"],)
 
     def runs(self, job_ids):
         out = []
@@ -282,6 +302,16 @@ def chosen_settings(only):
     return [names[o] for o in only]
 
 
+def base_row(st):
+    """The stored study's base setting at 1 + 5 cycles, or SystemExit saying it is missing."""
+    row = next((r for r in st["rows"] if r["knob"] == "cycles averaged" and r["value"] == "5"),
+               None)
+    if row is None or not row.get("fc"):
+        raise SystemExit("the stored study has no base row with an f_c ('cycles averaged' = 5): "
+                         "run the whole study first")
+    return row
+
+
 def remeasure(study, out_dir, only):
     """Runs only the chosen settings and puts their rows into the existing study in place of
     the old ones (a new value in its place in SUBMITTED); the rest stays as measured."""
@@ -289,13 +319,18 @@ def remeasure(study, out_dir, only):
     with open(path) as f:
         st = json.load(f)
     chosen = chosen_settings(only)
-    jobs = [(knob, value, best, study.sweeps(patched(p))) for knob, value, p, best in chosen]
+    jobs = [(knob, value, best, study.sweeps(patched(p), p.get("chain")) if p else None)
+            for knob, value, p, best in chosen]
+    base5 = base_row(st) if any(job is None for *_, job in jobs) else None
     for knob, value, best, job in jobs:
-        row = submitted_row(study, knob, value, best, job)
+        # A base-setting row is the base runs' 1 + 5 cycles, as in a whole study.
+        row = (base5 | {"knob": knob, "value": value, "best": best} if job is None
+               else submitted_row(study, knob, value, best, job))
         st["rows"] = [r for r in st["rows"] if (r["knob"], r["value"]) != (knob, value)] + [row]
-        st.setdefault("remeasured", []).append(
-            {"knob": knob, "value": value, "date": row["measured"],
-             "cpu_seconds": row["cost"]["cpu_seconds"]})
+        if job is not None:
+            st.setdefault("remeasured", []).append(
+                {"knob": knob, "value": value, "date": row["measured"],
+                 "cpu_seconds": row["cost"]["cpu_seconds"]})
     # The order a whole study writes: the derived rows, then the submitted ones as listed.
     order = [(k, str(v)) for k, v, _ in DERIVED] + [(k, v) for k, v, _, _ in SUBMITTED]
     st["rows"].sort(key=lambda r: order.index((r["knob"], r["value"]))
@@ -305,19 +340,72 @@ def remeasure(study, out_dir, only):
     print("wrote", path)
 
 
-def adaptive_row(study, tolerance):
+def submit_search(study, tolerance):
     status, job, _ = study.d.request("POST", "/v1/jobs", {
         "kind": "fc_search", "amplitude": A0, "tolerance": tolerance,
         "exponent_points": len(EXPONENT_POINTS),  # as many as the grid gets
         "scene": patched({})})  # as the base setting's uniform grid
     assert status == 202, job
-    final = study.d.wait_job(job["id"], timeout=24 * 3600)
-    runs = study.runs_of(job["id"])
-    res = study.d.get(f"/v1/jobs/{job['id']}/result") if final["state"] == "succeeded" else {}
+    return job["id"]
+
+
+def adaptive_row(study, tolerance, job_id=None):
+    job_id = job_id or submit_search(study, tolerance)
+    final = study.d.wait_job(job_id, timeout=24 * 3600)
+    runs = study.runs_of(job_id)
+    res = study.d.get(f"/v1/jobs/{job_id}/result") if final["state"] == "succeeded" else {}
     fc = (res.get("amplitudes") or [{}])[0].get("fc")
+    search = [r for r in runs if r["purpose"] == "search"]
     return {"state": final["state"], "tolerance": tolerance, "runs": len(runs),
+            "search_runs": len(search), "frequencies": sorted(r["frequency"] for r in runs),
             "fc": fc and fc["value"], "fc_sigma": fc and fc["sigma"],
-            "cpu_seconds": sum(r["cost"]["cpu_seconds"] for r in runs)}
+            "cpu_seconds": sum(r["cost"]["cpu_seconds"] for r in runs),
+            "search_points": stored_points(search), "measured": time.strftime("%Y-%m-%d")}
+
+
+def fit_fc(study, points, window=None):
+    """`granlab analyze fc` on these points: f_c, its total sigma and the line's window."""
+    args = [study.granlab, "analyze", "fc", study.csv("fit.csv", points), "--json"]
+    if window:  # its ends widened by 1e-4: the grid's frequencies are rounded to 4 digits
+        args += ["--window", f"{window[0] * (1 - 1e-4)!r}:{window[1] * (1 + 1e-4)!r}"]
+    fc = json.loads(subprocess.run(args, capture_output=True, text=True).stdout)
+    if not fc.get("determinable"):
+        return {"fc": None, "why": fc.get("reason")}
+    w = fc["window"]
+    return {"fc": fc["fc"]["value"], "fc_sigma": fc["fc"]["sigma_total"],
+            "window": [w["from"], w["to"]], "points": w["points"]}
+
+
+def compare_adaptive(study, out_dir):
+    """The grid of the base setting and today's fc_search, side by side through one daemon, at
+    the grid's own sigma; then each one's points over the other's window, since which points
+    the line is fitted to moves f_c. The grid is run again (1 + 5 cycles: the base runs'
+    prefix, so its f_c must be the stored one to the last digit: a check of the engine's bits
+    since the study). Replaces the study's "adaptive" entry; the other rows stay."""
+    path = os.path.join(out_dir, "accuracy_study.json")
+    with open(path) as f:
+        st = json.load(f)
+    base5 = base_row(st)
+    tolerance = max(round(base5["fc_sigma"] / base5["fc"], 4), 0.002)
+    grid_job = study.sweeps(patched({}))
+    search_job = submit_search(study, tolerance)
+    grid_runs = study.runs(grid_job)
+    grid_pts = [p for p in stored_points(grid_runs) if p["f"] not in EXPONENT_POINTS]
+    grid = fit_fc(study, grid_pts) | {"runs": len(grid_runs), **cost(grid_runs)}
+    ad = adaptive_row(study, tolerance, search_job)
+    search = fit_fc(study, ad["search_points"])
+    ad["grid_rerun"] = grid | {"study_fc": base5["fc"], "study_fc_sigma": base5["fc_sigma"]}
+    ad["search_fit"] = search
+    if grid["fc"] and search["fc"]:
+        ad["grid_over_search_window"] = fit_fc(study, grid_pts, search["window"])
+        ad["search_over_grid_window"] = fit_fc(study, ad["search_points"], grid["window"])
+    if "grid_rerun" not in st.get("adaptive", {"grid_rerun": 0}):  # a whole study's row
+        st.setdefault("adaptive_history", []).append(st["adaptive"])
+    st["adaptive"] = ad
+    with open(path, "w") as f:
+        json.dump(st, f, indent=1)
+    print(json.dumps({k: v for k, v in ad.items() if k != "search_points"}, indent=1))
+    print("wrote", path)
 
 
 def main():
@@ -334,18 +422,25 @@ def main():
                     help="simulate only this submitted setting (repeatable; e.g. "
                          "'preset=standard') and put its row into OUT/accuracy_study.json in "
                          "place of the old one; the other rows stay as they were measured")
+    ap.add_argument("--adaptive", action="store_true",
+                    help="run only the grid of the base setting and the adaptive fc_search "
+                         "side by side, and put the comparison into OUT/accuracy_study.json in "
+                         "place of the old one (~1,000 CPU-s)")
     ap.add_argument("--smoke", action="store_true",
-                    help="the plumbing only: 60 grains, 3 frequencies, 3 settings (~2 min)")
+                    help="the plumbing only: 60 grains, 3 frequencies, 6 settings (~3 min)")
     a = ap.parse_args()
     if a.smoke:
         global GRID, SUBMITTED
         GRID = GRID[1::3]
-        SUBMITTED = [SUBMITTED[i] for i in (0, 1, 10)]
+        SUBMITTED = [x for x in SUBMITTED if x[0] == "start" or
+                     (x[0], x[1]) in {("k_n (N/m)", "1e3"), ("k_n (N/m)", "1e4"),
+                                      ("integrator", "gear5")}]
         BASE.update({"grains": {"count": 60}, "channel": {"length": 0.02016}})
     if a.only:  # before a daemon starts: a typo costs nothing
         chosen_settings(a.only)
-        if not os.path.exists(os.path.join(a.out, "accuracy_study.json")):
-            raise SystemExit(f"--only needs a study to update: no accuracy_study.json in {a.out}")
+    if (a.only or a.adaptive) and not os.path.exists(os.path.join(a.out, "accuracy_study.json")):
+        raise SystemExit(f"--only and --adaptive need a study to update: no "
+                         f"accuracy_study.json in {a.out}")
     os.makedirs(a.db, exist_ok=True)
     os.makedirs(a.out, exist_ok=True)
     t0 = time.time()
@@ -355,6 +450,13 @@ def main():
     else:
         d.start()
     study = Study(a.build, d)
+    if a.adaptive:
+        try:
+            compare_adaptive(study, a.out)
+        finally:
+            if not a.port:
+                d.stop()
+        return
     if a.only:
         try:
             remeasure(study, a.out, a.only)
@@ -366,7 +468,7 @@ def main():
         base_job = study.sweeps(patched({"run": {"measured_cycles": 10}}))
         # The base setting itself (patch {}) is the base runs' first 1 + 5 cycles.
         jobs = [] if a.derived_only else [
-            (knob, value, best, study.sweeps(patched(p)) if p else None)
+            (knob, value, best, study.sweeps(patched(p), p.get("chain")) if p else None)
             for knob, value, p, best in SUBMITTED]
         base_runs = study.runs(base_job)
         rows = derived_rows(study, base_runs)

@@ -5,6 +5,7 @@ One ctest entry per test function or class (ctest: accuracy_study_only.<check>):
 import copy
 import json
 import os
+import sqlite3
 import subprocess
 import sys
 
@@ -83,3 +84,39 @@ def test_without_a_stored_study_it_says_so(build_dir, tmp_path):
     r = run_study(build_dir, str(tmp_path), "--only", CHOSEN)
     assert r.returncode != 0
     assert "no accuracy_study.json" in r.stderr, r.stderr
+
+
+WARM = "start=warm, f falling, 0 + 5 cycles"
+
+
+class TestWarmStartRow:
+    """One ctest entry: a warm-start row is one chained sweep, f falling, with no transient."""
+
+    def test_a_warm_row_is_one_chain_in_falling_f(self, build_dir, tmp_path):
+        out = str(tmp_path)
+        with open(os.path.join(out, "accuracy_study.json"), "w") as f:
+            json.dump(STORED, f)
+        r = run_study(build_dir, out, "--only", WARM)
+        assert r.returncode == 0, f"accuracy_study.py --only exits {r.returncode}: {r.stderr[-2000:]}"
+        with open(os.path.join(out, "accuracy_study.json")) as f:
+            study = json.load(f)
+        (row,) = [r for r in study["rows"] if (r["knob"], r["value"]) == ("start", WARM[6:])]
+        assert row["cost"]["runs"] == 6 and row["cost"]["cpu_seconds"] > 0, row["cost"]
+        (job,) = row["job"]  # one job: the grid and the exponent points in one chain
+        con = sqlite3.connect(os.path.join(out, "db", "granlab.db"))
+        runs = con.execute("SELECT frequency, chained, scene FROM runs WHERE job_id = ? "
+                           "ORDER BY id", (job,)).fetchall()
+        con.close()
+        freqs = [f for f, _, _ in runs]
+        assert len(runs) == 6 and freqs == sorted(freqs, reverse=True), freqs
+        assert all(chained == 1 for _, chained, _ in runs), runs
+        assert all(json.loads(s)["run"]["transient_cycles"] == 0 for _, _, s in runs)
+
+
+def test_the_base_row_needs_a_stored_base(build_dir, tmp_path):
+    with open(os.path.join(tmp_path, "accuracy_study.json"), "w") as f:
+        json.dump(STORED, f)  # no 'cycles averaged' = 5 row
+    # k_n = 1e4 is the base setting itself: its row is the stored base runs' 1 + 5 cycles.
+    r = run_study(build_dir, str(tmp_path), "--only", "k_n (N/m)=1e4")
+    assert r.returncode != 0
+    assert "no base row" in r.stderr, r.stderr
