@@ -35,24 +35,33 @@ def window_text(est):
 def adaptive_side_by_side(w, st, ad):
     """The grid and today's fc_search run side by side (accuracy_study.py --adaptive)."""
     g, a = ad["grid_rerun"], ad["search_fit"]
-    n_ex = len(st.get("exponent_points", []))
+    n_ex, n_grid = len(st.get("exponent_points", [])), len(st["grid"])
+    n_exp_runs = ad["runs"] - ad["search_runs"]
     w("## Adaptive search against a uniform grid\n")
+    served = ("" if not (g.get("cached_runs") or ad.get("cached_runs")) else
+              f" ({g.get('cached_runs', 0)} of the grid's and {ad.get('cached_runs', 0)} of the "
+              "search's runs served from the store: their CPU is that of the runs they copy)")
     w(f"Measured side by side through one granlabd on {ad['measured']} "
-      "(`python3 bench/accuracy_study.py BUILD --adaptive`): the base setting's uniform grid "
-      "(8 points from 0.8 to 2.0 f0, and the 3 exponent points) and an `fc_search` given the "
-      f"grid's own σ(f_c)/f_c as its tolerance ({100 * ad['tolerance']:.2f} %). Runs are counted "
-      "with the exponent points; f_c is fitted to the grid's 8 points and to the search's "
-      "search points, by the join rule.\n")
+      f"(`python3 bench/accuracy_study.py BUILD --adaptive`){served}: the base setting's "
+      f"uniform grid ({n_grid} points from 0.8 to 2.0 f0, and the {n_ex} exponent points) and an "
+      f"`fc_search` given the grid's own σ(f_c)/f_c as its tolerance "
+      f"({100 * ad['tolerance']:.2f} %) and asked for {n_ex} exponent points. Runs are counted "
+      f"with the exponent points; f_c is fitted to the grid's {n_grid} points and to the "
+      "search's search points, by the join rule.\n")
     w("| way | runs | f_c (Hz) | σ(f_c)/f_c | line over (Hz, points) | CPU (s) |")
     w("|---|---:|---:|---:|---|---:|")
-    w(f"| uniform grid, 8 points (the base setting) | 8 + {n_ex} | {fmt(g.get('fc'), '.4f')} | "
+    w(f"| uniform grid, {n_grid} points (the base setting) | {n_grid} + {n_ex} | "
+      f"{fmt(g.get('fc'), '.4f')} | "
       f"{relative_sigma(g)} | {window_text(g)} | {g['cpu_seconds']:.0f} |")
-    w(f"| adaptive `fc_search` | {ad['search_runs']} + {ad['runs'] - ad['search_runs']} | "
+    w(f"| adaptive `fc_search` | {ad['search_runs']} + {n_exp_runs} | "
       f"{fmt(a.get('fc'), '.4f')} | {relative_sigma(a)} | {window_text(a)} | {ad['cpu_seconds']:.0f} |\n")
     if not (g.get("fc") and a.get("fc")):
         return
     dz = (a["fc"] - g["fc"]) / math.hypot(a["fc_sigma"], g["fc_sigma"])
-    w(f"The search took {ad['runs']} runs against the grid's {8 + n_ex} and "
+    skipped = ("" if n_exp_runs >= n_ex else
+               f" (it ran {n_exp_runs} of its {n_ex} exponent points: the planner leaves out one "
+               "within 3 % of a frequency already measured)")
+    w(f"The search took {ad['runs']} runs against the grid's {g['runs']}{skipped} and "
       f"{ad['cpu_seconds'] / g['cpu_seconds']:.2f}× its CPU, for σ(f_c)/f_c {relative_sigma(a)} against "
       f"{relative_sigma(g)}. Its f_c differs from the grid's by {100 * (a['fc'] / g['fc'] - 1):+.2f} % "
       f"({dz:+.1f}σ of the difference).\n")
@@ -72,15 +81,24 @@ def adaptive_side_by_side(w, st, ad):
           f"points over the two windows move f_c by {100 * (gs['fc'] / g['fc'] - 1):+.2f} % (the "
           f"grid's) and {100 * (a['fc'] / sg['fc'] - 1):+.2f} % (the search's). Each σ includes "
           "the selection term (the f_c of the line without its lowest or highest point).\n")
+        if sg["window"] == a["window"] and sg["points"] == a["points"]:
+            w(f"The grid's window ({g['window'][0]:.3f}–{g['window'][1]:.3f} Hz) holds no "
+              "search point that the search's own "
+              f"line leaves out, so the search's points give the same fit over both.\n")
+    same = g.get("fc") is not None and g["fc"] == g.get("study_fc")
     w(f"The grid run again here gives f_c = {fmt(g['fc'], '.6f')} Hz; the study's base runs "
-      f"(measured {st['date']}, their first 5 cycles) gave {fmt(g['study_fc'], '.6f')} Hz.\n")
+      f"(measured {st['date']}, their first 5 cycles) gave {fmt(g['study_fc'], '.6f')} Hz: "
+      + ("the same number to the last bit, so the engine's results for this layer have not "
+         "changed since." if same else
+         f"they differ by {100 * (g['fc'] / g['study_fc'] - 1):+.4f} %: the engine's results "
+         "for this layer have changed since.") + "\n")
     for old in st.get("adaptive_history", []):
         if old.get("fc") and g.get("study_fc"):
-            w(f"Before: the search of {old.get('measured', st['date'])} (given "
-              f"{100 * old['tolerance']:.2f} %) took {old['runs']} runs and "
-              f"{old['cpu_seconds']:.0f} s CPU and found f_c = {old['fc']:.4f} ± "
-              f"{old['fc_sigma']:.4f} Hz, {100 * (old['fc'] / g['study_fc'] - 1):+.2f} % from "
-              "the grid's, its line over other frequencies than the grid's.\n")
+            w(f"Before: the search of {old.get('measured', st['date'])} (the planner and the "
+              f"engine of that day; given {100 * old['tolerance']:.2f} %) took {old['runs']} "
+              f"runs and {old['cpu_seconds']:.0f} s CPU (the grid {g['study_cpu']:.0f} s on the "
+              f"same engine) and found f_c = {old['fc']:.4f} ± {old['fc_sigma']:.4f} Hz, "
+              f"{100 * (old['fc'] / g['study_fc'] - 1):+.2f} % from the grid's.\n")
 
 
 def adaptive_against_study(w, st, ad, base5):
@@ -150,17 +168,28 @@ def verdict(r):
     return (f"{name}: {saved}, Δf_c {100 * r['fc_err']:+.2f} % ({z:.1f}σ), {lam}{extra} — {tag}.")
 
 
+def plotted_cpu(r, base_cpu):
+    """CPU on the study's scale: a row re-measured beside its own reference (another day's
+    engine) at its CPU ratio times the study's base setting, else its own CPU."""
+    ref = r.get("_ref")
+    if ref is not None and r.get("measured") and r.get("measured") == ref.get("measured"):
+        return r["cost_ratio"] * base_cpu
+    return r["cost"]["cpu_seconds"]
+
+
 def pareto_plot(rows, path):
     # The dashed line: the median sigma of the differences, below which a shift is not seen.
     sig = sorted(r["fc_err_sigma"] for r in rows if r.get("fc_err_sigma"))
     resolution = sig[len(sig) // 2] if sig else 0.01
+    base_cpu = next(r for r in rows if r["knob"] == "cycles averaged"
+                    and r["value"] == "5")["cost"]["cpu_seconds"]
     data = tempfile.NamedTemporaryFile("w", suffix=".dat", delete=False)
     for r in rows:
         if r.get("fc_err") is None or r is r.get("_ref"):
             continue
         y = max(abs(r["fc_err"]), 1e-4)
         label = f"{r['knob'].split(' (')[0]} {r['value']}".replace('"', "")
-        data.write(f"{r['cost']['cpu_seconds']:.6g} {y:.6g} \"{label}\"\n")
+        data.write(f"{plotted_cpu(r, base_cpu):.6g} {y:.6g} \"{label}\"\n")
     data.close()
     script = f"""
 set terminal pngcairo size 1000,650 font ",10"
@@ -220,11 +249,12 @@ def main():
       "nothing takes a minute).\n")
     for m in st.get("remeasured", []):
         ref = next((r for r in rows if r["knob"] == m["knob"] and r["best"]), None)
+        is_ref = ref is not None and ref["value"] == m["value"]
         same_day = ref is not None and ref.get("measured") == m["date"]
         w(f"- Re-measured on {m['date']} with `bench/accuracy_study.py --only "
           f"'{m['knob']}={m['value']}'` ({m['cpu_seconds']:.0f} s CPU), the other rows as they "
-          "were; " + ("its knob's reference was measured the same day, by the same build."
-                      if same_day else
+          "were; " + ("it is its knob's reference." if is_ref else
+                      "its knob's reference was measured the same day." if same_day else
                       "Δ and × ref CPU are against a reference measured on another day, on the "
                       "same machine model only if PERFORMANCE.md says so."))
     if st.get("remeasured"):
@@ -311,13 +341,18 @@ def main():
             and r.get("fc_err") is not None]
     if warm:
         w("Warm starts (knob 'start'): each run of one chained sweep starts from the end state of "
-          "the run before it (`\"chain\": true`, docs/api.md), so it needs no transient cycle; "
-          "the reference starts every run from the settled layer. " +
-          "; ".join(f"{r['value']}: {r['cost_ratio']:.2f}× the CPU, Δf_c "
-                    f"{100 * r['fc_err']:+.2f} % ({abs(r['fc_err']) / r['fc_err_sigma']:.1f}σ)"
+          "the run before it (`\"chain\": true`, docs/api.md), and is run with no transient "
+          "cycle; the reference starts every run from the settled layer, with one. Measured: " +
+          "; ".join(f"with f {r['value'].split(', ')[1].split()[1]}: {r['cost_ratio']:.2f}× the "
+                    f"CPU, Δf_c {100 * r['fc_err']:+.2f} % "
+                    f"({abs(r['fc_err']) / r['fc_err_sigma']:.1f}σ)"
+                    + (f", Δλ(E_kin) {r['lambda_e_err']:+.3f} ({lambda_z(r, 'lambda_e_err'):.1f}σ)"
+                       if lambda_z(r, "lambda_e_err") is not None else "")
                     for r in warm) +
-          ". A chain runs one run at a time: its wall time is its CPU time whatever the number "
-          "of workers, where independent runs share them.\n")
+          ". The first run of a chain starts from the settled layer with no transient cycle "
+          "either (f falling: the highest exponent point; f rising: the lowest grid point, "
+          "below onset). A chain runs one run at a time: its wall time is its CPU time whatever "
+          "the number of workers, where independent runs share them.\n")
 
     ad = st["adaptive"]
     base5 = next(r for r in rows if r["knob"] == "cycles averaged" and r["value"] == "5")

@@ -327,10 +327,11 @@ def remeasure(study, out_dir, only):
         row = (base5 | {"knob": knob, "value": value, "best": best} if job is None
                else submitted_row(study, knob, value, best, job))
         st["rows"] = [r for r in st["rows"] if (r["knob"], r["value"]) != (knob, value)] + [row]
-        if job is not None:
-            st.setdefault("remeasured", []).append(
+        if job is not None:  # the latest measurement of a setting replaces an earlier one
+            st["remeasured"] = [m for m in st.get("remeasured", [])
+                                if (m["knob"], m["value"]) != (knob, value)] + [
                 {"knob": knob, "value": value, "date": row["measured"],
-                 "cpu_seconds": row["cost"]["cpu_seconds"]})
+                 "cpu_seconds": row["cost"]["cpu_seconds"]}]
     # The order a whole study writes: the derived rows, then the submitted ones as listed.
     order = [(k, str(v)) for k, v, _ in DERIVED] + [(k, v) for k, v, _, _ in SUBMITTED]
     st["rows"].sort(key=lambda r: order.index((r["knob"], r["value"]))
@@ -357,6 +358,7 @@ def adaptive_row(study, tolerance, job_id=None):
     fc = (res.get("amplitudes") or [{}])[0].get("fc")
     search = [r for r in runs if r["purpose"] == "search"]
     return {"state": final["state"], "tolerance": tolerance, "runs": len(runs),
+            "cached_runs": sum(1 for r in runs if r["cached"]),
             "search_runs": len(search), "frequencies": sorted(r["frequency"] for r in runs),
             "fc": fc and fc["value"], "fc_sigma": fc and fc["sigma"],
             "cpu_seconds": sum(r["cost"]["cpu_seconds"] for r in runs),
@@ -391,16 +393,19 @@ def compare_adaptive(study, out_dir):
     search_job = submit_search(study, tolerance)
     grid_runs = study.runs(grid_job)
     grid_pts = [p for p in stored_points(grid_runs) if p["f"] not in EXPONENT_POINTS]
-    grid = fit_fc(study, grid_pts) | {"runs": len(grid_runs), **cost(grid_runs)}
+    grid = fit_fc(study, grid_pts) | cost(grid_runs)
     ad = adaptive_row(study, tolerance, search_job)
     search = fit_fc(study, ad["search_points"])
-    ad["grid_rerun"] = grid | {"study_fc": base5["fc"], "study_fc_sigma": base5["fc_sigma"]}
+    ad["grid_rerun"] = grid | {"study_fc": base5["fc"], "study_fc_sigma": base5["fc_sigma"],
+                               "study_cpu": base5["cost"]["cpu_seconds"],
+                               "cached_runs": sum(1 for r in grid_runs if r["cached"])}
     ad["search_fit"] = search
     if grid["fc"] and search["fc"]:
         ad["grid_over_search_window"] = fit_fc(study, grid_pts, search["window"])
         ad["search_over_grid_window"] = fit_fc(study, ad["search_points"], grid["window"])
-    if "grid_rerun" not in st.get("adaptive", {"grid_rerun": 0}):  # a whole study's row
-        st.setdefault("adaptive_history", []).append(st["adaptive"])
+    old = st.get("adaptive")
+    if old and "grid_rerun" not in old:  # a whole study's row: kept to be compared with
+        st.setdefault("adaptive_history", []).append(old)
     st["adaptive"] = ad
     with open(path, "w") as f:
         json.dump(st, f, indent=1)
@@ -425,10 +430,12 @@ def main():
     ap.add_argument("--adaptive", action="store_true",
                     help="run only the grid of the base setting and the adaptive fc_search "
                          "side by side, and put the comparison into OUT/accuracy_study.json in "
-                         "place of the old one (~1,000 CPU-s)")
+                         "place of the old one (~500 CPU-s)")
     ap.add_argument("--smoke", action="store_true",
                     help="the plumbing only: 60 grains, 3 frequencies, 6 settings (~3 min)")
     a = ap.parse_args()
+    if a.only and a.adaptive:
+        raise SystemExit("--only and --adaptive: one at a time (each rewrites the study file)")
     if a.smoke:
         global GRID, SUBMITTED
         GRID = GRID[1::3]

@@ -100,17 +100,45 @@ class TestWarmStartRow:
         assert r.returncode == 0, f"accuracy_study.py --only exits {r.returncode}: {r.stderr[-2000:]}"
         with open(os.path.join(out, "accuracy_study.json")) as f:
             study = json.load(f)
-        (row,) = [r for r in study["rows"] if (r["knob"], r["value"]) == ("start", WARM[6:])]
+        knob, value = WARM.split("=", 1)
+        (row,) = [r for r in study["rows"] if (r["knob"], r["value"]) == (knob, value)]
         assert row["cost"]["runs"] == 6 and row["cost"]["cpu_seconds"] > 0, row["cost"]
         (job,) = row["job"]  # one job: the grid and the exponent points in one chain
         con = sqlite3.connect(os.path.join(out, "db", "granlab.db"))
-        runs = con.execute("SELECT frequency, chained, scene FROM runs WHERE job_id = ? "
-                           "ORDER BY id", (job,)).fetchall()
+        runs = con.execute("SELECT frequency, chained, scene, started, finished FROM runs "
+                           "WHERE job_id = ? ORDER BY id", (job,)).fetchall()
         con.close()
-        freqs = [f for f, _, _ in runs]
+        freqs = [r[0] for r in runs]
         assert len(runs) == 6 and freqs == sorted(freqs, reverse=True), freqs
-        assert all(chained == 1 for _, chained, _ in runs), runs
-        assert all(json.loads(s)["run"]["transient_cycles"] == 0 for _, _, s in runs)
+        assert all(r[1] == 1 for r in runs), runs
+        assert all(json.loads(r[2])["run"]["transient_cycles"] == 0 for r in runs)
+        # One at a time: each run starts once the one before it has ended (its end state is
+        # the next one's start; that the state is passed on is chained_sweep_test.cpp's).
+        for before, after in zip(runs, runs[1:]):
+            assert before[4] <= after[3], (before, after)
+
+
+def test_a_base_setting_row_is_the_stored_base_and_runs_nothing(build_dir, tmp_path):
+    base = {"knob": "cycles averaged", "value": "5", "best": False, "derived": True,
+            "fc": 1.43, "fc_sigma": 0.009, "cost": {"cpu_seconds": 400.0, "runs": 6}}
+    with open(os.path.join(tmp_path, "accuracy_study.json"), "w") as f:
+        json.dump(STORED | {"rows": STORED["rows"] + [base]}, f)
+    r = run_study(build_dir, str(tmp_path), "--only", "k_n (N/m)=1e4")
+    assert r.returncode == 0, r.stderr[-2000:]
+    with open(os.path.join(tmp_path, "accuracy_study.json")) as f:
+        study = json.load(f)
+    (row,) = [x for x in study["rows"] if (x["knob"], x["value"]) == ("k_n (N/m)", "1e4")]
+    assert row["fc"] == 1.43 and row["cost"] == base["cost"] and "mark" not in row, row
+    assert "remeasured" not in study, study.get("remeasured")  # nothing was measured again
+    con = sqlite3.connect(os.path.join(tmp_path, "db", "granlab.db"))
+    assert con.execute("SELECT count(*) FROM runs").fetchone() == (0,)
+    con.close()
+
+
+def test_only_and_adaptive_are_refused_together(build_dir, tmp_path):
+    r = run_study(build_dir, str(tmp_path), "--only", CHOSEN, "--adaptive")
+    assert r.returncode != 0 and "one at a time" in r.stderr, r.stderr
+    assert not os.path.exists(tmp_path / "db")
 
 
 def test_the_base_row_needs_a_stored_base(build_dir, tmp_path):

@@ -142,26 +142,42 @@ class TestCancel:
         wait_for("the Slurm job is gone from the running jobs",
                  lambda: "RUNNING" not in squeue_states(d, slurm_env), timeout=30)
         (slurm_id,) = [s for _, s in submissions(d.log_text())]
-        # slurmctld hands the ended job to slurmdbd in its own time: sacct may still say
-        # RUNNING for a moment after squeue has let the job go.
-        wait_for(lambda: f"sacct reporting job {slurm_id} CANCELLED (it says "
-                         f"{sacct_state(slurm_id, slurm_env)!r})",
-                 lambda: sacct_state(slurm_id, slurm_env).startswith("CANCELLED"), timeout=30)
+        wait_for_sacct(slurm_id, slurm_env, "CANCELLED")
         assert d.get(f"/v1/jobs/{job}/runs")["runs"][0]["state"] == "cancelled"
         d.stop()
 
 
 def sacct_state(slurm_id, env):
-    return subprocess.run(["sacct", "-X", "-n", "-P", "-j", slurm_id, "-o", "State"],
-                          env=env, capture_output=True, text=True).stdout
+    """The job's state in sacct's words, or what went wrong asking."""
+    r = subprocess.run(["sacct", "-X", "-n", "-P", "-j", slurm_id, "-o", "State"],
+                       env=env, capture_output=True, text=True)
+    return r.stdout if r.returncode == 0 else f"(sacct exit {r.returncode}: {r.stderr.strip()})"
+
+
+def wait_for_sacct(slurm_id, env, state, timeout=30):
+    """Until sacct reports the job in this state: slurmctld hands an ended job to slurmdbd in
+    its own time, so sacct may still say RUNNING after squeue has let the job go."""
+    seen = [""]
+
+    def reports():
+        seen[0] = sacct_state(slurm_id, env)
+        return seen[0].startswith(state)
+
+    wait_for(lambda: f"sacct reporting job {slurm_id} {state} (it said {seen[0]!r} last)",
+             reports, timeout=timeout)
 
 
 def squeue_states(d, env):
+    """The states squeue shows for the daemon's jobs ("" once it knows none of them), or what
+    went wrong asking: a failed squeue must not read as "the jobs are gone"."""
     ids = ",".join(s for _, s in submissions(d.log_text()))
     if not ids:
         return ""
-    return subprocess.run(["squeue", "--noheader", "--states=all", "-j", ids, "-o", "%T"],
-                          env=env, capture_output=True, text=True).stdout
+    r = subprocess.run(["squeue", "--noheader", "--states=all", "-j", ids, "-o", "%T"],
+                       env=env, capture_output=True, text=True)
+    if r.returncode != 0 and "Invalid job id" not in r.stderr:
+        return f"(squeue exit {r.returncode}: {r.stderr.strip()})"
+    return r.stdout
 
 
 class TestRestartMidSweep:
@@ -206,9 +222,7 @@ class TestTimeLimit:
         log = d.log_text()
         assert re.search(r"ended TIMEOUT.*; submitted again from its checkpoint", log), log
         ids = [s for _, s in submissions(log)]
-        wait_for(lambda: f"sacct reporting job {ids[0]} TIMEOUT (it says "
-                         f"{sacct_state(ids[0], slurm_env)!r})",
-                 lambda: sacct_state(ids[0], slurm_env).startswith("TIMEOUT"), timeout=30)
+        wait_for_sacct(ids[0], slurm_env, "TIMEOUT")
         (spool,) = glob.glob(os.path.join(d.dir, "spool", "run-*"))
         worker_log = os.path.join(spool, "worker.log")
         wait_for("the second job resuming",
