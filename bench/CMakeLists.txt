@@ -21,3 +21,11 @@ target_link_libraries(cycle_phases PRIVATE granlab_engine granlab_flags)
 add_executable(contact_loop_layout contact_loop_layout.cpp)
 target_compile_options(contact_loop_layout PRIVATE -O3)
 target_link_libraries(contact_loop_layout PRIVATE granlab_flags)
+
+add_executable(contact_loop_colored contact_loop_colored.cpp)
+target_compile_options(contact_loop_colored PRIVATE -O3)
+target_link_libraries(contact_loop_colored PRIVATE granlab_flags)
+
+add_executable(contact_loop_records contact_loop_records.cpp)
+target_compile_options(contact_loop_records PRIVATE -O3)
+target_link_libraries(contact_loop_records PRIVATE granlab_flags)

@@ -11,32 +11,22 @@
 //   build/bench/contact_loop_layout SETTLED.csv [REPEATS, default 5]
 // SETTLED.csv: x,y,radius,vx,vy,w (bench/lammps_data_to_csv.py on the anchor's settled_k1e6.data).
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <initializer_list>
-#include <sstream>
-#include <stdexcept>
-#include <string>
-#include <utility>
 #include <vector>
 
+#include "touching_pairs.hpp"
+
 namespace {
+
+using namespace contact_loop;
 
 using v2 = double __attribute__((vector_size(16)));
 using mask2 = std::int64_t __attribute__((vector_size(16)));
 
-struct Layer {
-  std::vector<double> x, y, r, vx, vy, w;
-};
-struct Touch {  // a touching pair: grains, unit normal from j to i, distance
-  std::uint32_t i, j;
-  double nx, ny, dist;
-};
 struct alignas(64) Grain {
   v2 p, v, wr;  // (x, y), (vx, vy), (w, r)
 };
@@ -44,69 +34,6 @@ struct alignas(32) Sum {
   v2 f;  // (fx, fy)
   double torque;
 };
-
-// The anchor's model at k_n = 10^6 N/m: the mean pair's gamma_n (N s/m), mu, the capped
-// gamma_s, the overlap limit.
-constexpr double kKn = 1e6, kGammaN = 6.183e-2, kMu = 0.1, kGammaS = 0.4097, kLimit = 0.2;
-
-Layer read_layer(const char* path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(std::string("cannot read ") + path);
-  Layer l;
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream s(line);
-    double v[6];
-    for (double& e : v)
-      if (!(s >> e)) throw std::runtime_error(std::string(path) + ": not x,y,radius,vx,vy,w: " + line);
-    for (auto [a, e] : {std::pair{&l.x, v[0]}, {&l.y, v[1]}, {&l.r, v[2]}, {&l.vx, v[3]},
-                        {&l.vy, v[4]}, {&l.w, v[5]}})
-      a->push_back(e);
-  }
-  return l;
-}
-
-// The touching pairs in (i, j) order, as the kernel finds them (channel 0.1008 m, periodic).
-std::vector<Touch> touching(const Layer& l) {
-  std::vector<Touch> t;
-  for (std::uint32_t i = 0; i < l.x.size(); ++i)
-    for (std::uint32_t j = i + 1; j < l.x.size(); ++j) {
-      double dx = l.x[i] - l.x[j];
-      dx += -0.1008 * std::round(dx / 0.1008);
-      const double dy = l.y[i] - l.y[j], d2 = dx * dx + dy * dy;
-      if (d2 >= (l.r[i] + l.r[j]) * (l.r[i] + l.r[j])) continue;
-      const double d = std::sqrt(d2), inv = 1.0 / d;
-      t.push_back({i, j, dx * inv, dy * inv, d});
-    }
-  return t;
-}
-
-double soa(const Layer& l, const std::vector<Touch>& t, double* fx, double* fy, double* tq) {
-  double excess = -1.0;
-  for (const Touch& c : t) {
-    const std::uint32_t i = c.i, j = c.j;
-    const double ri = l.r[i], rj = l.r[j], overlap = (ri + rj) - c.dist;
-    excess = std::max(excess, overlap - kLimit * std::min(ri, rj));
-    const double dvx = l.vx[i] - l.vx[j], dvy = l.vy[i] - l.vy[j];
-    const double vn = dvx * c.nx + dvy * c.ny, fn = kKn * overlap - kGammaN * vn;
-    double cx = fn * c.nx, cy = fn * c.ny;
-    double vs = -dvx * c.ny + dvy * c.nx;
-    vs -= ri * l.w[i] + rj * l.w[j];
-    const double cap = kMu * std::fabs(fn), ft = std::clamp(-kGammaS * vs, -cap, cap);
-    cx -= ft * c.ny;
-    cy += ft * c.nx;
-    tq[i] -= ri * ft;
-    tq[j] -= rj * ft;
-    fx[i] += cx;
-    fy[i] += cy;
-    fx[j] -= cx;
-    fy[j] -= cy;
-  }
-  return excess;
-}
 
 // The same operations lane by lane: (a, b)·(c, d) as a c + b d, -a d + b c as b c - a d,
 // cx - ft ny as cx + ft (-ny): IEEE gives the same bits for each.
@@ -131,20 +58,6 @@ double aos(const Grain* g, const std::vector<Touch>& t, Sum* f) {
     f[j].torque -= rj * ft;
   }
   return excess;
-}
-
-template <class Body>
-double ns_per_contact(int repeats, std::size_t contacts, Body body) {
-  std::vector<double> runs;
-  constexpr int kLoops = 20000;
-  for (int r = 0; r < repeats; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < kLoops; ++k) body();
-    const std::chrono::duration<double> dt = std::chrono::steady_clock::now() - t0;
-    runs.push_back(dt.count() / (double(kLoops) * double(contacts)) * 1e9);
-  }
-  std::sort(runs.begin(), runs.end());
-  return runs[runs.size() / 2];
 }
 
 }  // namespace
@@ -210,8 +123,9 @@ int main(int argc, char** argv) {
   });
   std::printf("%zu grains, %zu touching pairs; the same bits: %s\n", n, t.size(),
               same ? "yes" : "NO");
-  std::printf("ns per contact (median of %d): structure of arrays %.3f, records %.3f (%.3f), "
-              "records packed and unpacked every evaluation %.3f (%.3f)\n",
-              repeats, t_soa, t_aos, t_aos / t_soa, t_packed, t_packed / t_soa);
+  std::printf(
+      "ns per contact (median of %d): structure of arrays %.3f, records %.3f (%.3f), "
+      "records packed and unpacked every evaluation %.3f (%.3f)\n",
+      repeats, t_soa, t_aos, t_aos / t_soa, t_packed, t_packed / t_soa);
   return same && sink != 1.0 ? 0 : 1;
 }
