@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # granlab against LAMMPS on the anchor's scene, serially, same settled layer, same dt, in one run.
 #   bench/lammps_compare.sh [BUILD_DIR] [REPEATS]     (default: ./build, 3)
+#   GRANLAB_BENCH_CPU=N pins both programs to core N (taskset): the cores of a shared VM can
+#   differ by 30 % and more, and a ratio should compare the two on one core.
 # Prints a markdown table of median steps/s and the ratio. Needs: deploy/install-deps.sh --bench
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -12,6 +14,15 @@ sim=$build/server/granlab-sim
 [ -d "$anchor" ] || { echo "anchor deck not found: $anchor (set GRANLAB_ANCHOR)" >&2; exit 1; }
 command -v lmp >/dev/null || { echo "lmp not found: deploy/install-deps.sh --bench" >&2; exit 1; }
 
+pin=()
+if [ -n "${GRANLAB_BENCH_CPU:-}" ]; then
+  command -v taskset >/dev/null || { echo "GRANLAB_BENCH_CPU needs taskset (util-linux)" >&2; exit 1; }
+  [[ "$GRANLAB_BENCH_CPU" =~ ^[0-9]+$ ]] && [ "$GRANLAB_BENCH_CPU" -lt "$(nproc --all)" ] || {
+    echo "GRANLAB_BENCH_CPU: got '$GRANLAB_BENCH_CPU'; allowed: a core number below $(nproc --all)" >&2
+    exit 1
+  }
+  pin=(taskset -c "$GRANLAB_BENCH_CPU")
+fi
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 for kn in 1e4 1e6; do
   python3 "$top/bench/lammps_data_to_csv.py" "$anchor/settled_k$kn.data" "$work/k$kn.csv" >/dev/null
@@ -26,11 +37,11 @@ scene() {  # kn dt drive
          \"integrator\": {\"kind\": \"verlet\", \"dt\": $2}}" > "$work/scene.json"
 }
 granlab_sps() {  # kn steps
-  "$sim" "$work/scene.json" --initial-state "$work/k$1.csv" --no-settle --steps "$2" |
+  "${pin[@]}" "$sim" "$work/scene.json" --initial-state "$work/k$1.csv" --no-settle --steps "$2" |
     python3 -c 'import json,sys; print(round(json.load(sys.stdin)["steps_per_second"]))'
 }
 lammps_sps() {  # kn steps|cycle A0
-  bash "$anchor/run-throughput.sh" "$1" "$2" 50 "$3" 2.0 | sed -n 's/lammps_steps_per_second: //p'
+  "${pin[@]}" bash "$anchor/run-throughput.sh" "$1" "$2" 50 "$3" 2.0 | sed -n 's/lammps_steps_per_second: //p'
 }
 median() { printf '%s\n' "$@" | sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 
@@ -52,6 +63,7 @@ mlc=$(median "${lc[@]}"); mgc=$(median "${gc[@]}"); mlr=$(median "${lr[@]}"); mg
 mg6=$(median "${g6[@]}")
 ratio() { python3 -c "print(f'{$1/$2:.1f}')"; }
 echo
+[ ${#pin[@]} -gt 0 ] && echo "both programs on core $GRANLAB_BENCH_CPU"
 echo "| case | LAMMPS steps/s | granlab steps/s | ratio |"
 echo "|---|---:|---:|---:|"
 echo "| one shaken cycle, A0 = 3 cm, f = 2 Hz, k_n = 1e4 N/m, dt = $dt4 s | $mlc | $mgc | $(ratio "$mgc" "$mlc") |"

@@ -137,7 +137,7 @@ int make_movie(const MovieOptions& o, const ServerAddress& address) {
     return kExitError;
   }
   std::cerr << "wrote " << o.out << ": " << frames.size() << " frames of run " << o.run << ", "
-            << frames.size() / double(o.fps) << " s at " << o.fps << " frames/s\n";
+            << double(frames.size()) / double(o.fps) << " s at " << o.fps << " frames/s\n";
   return kExitOk;
 }
 

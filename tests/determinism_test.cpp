@@ -1,8 +1,10 @@
 // The same canonical scene and seed give bit-identical samples, whatever else runs in the
 // process and however the speed knobs are set.
 #include <algorithm>
+#include <bit>
 #include <cstring>
 #include <random>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -116,8 +118,9 @@ TEST(Determinism, NearCandidatesAndFreeFlightsChangeNothing) {
   EngineTuning off;
   off.near_candidates = false;
   off.free_flights = false;
-  for (const char* patch : {R"({"integrator": {"kind": "verlet"}})", R"({"integrator": {"kind": "gear5"}})",
-                            R"({"contact": {"law": "hertz"}})", R"({"bottom": {"kind": "flat"}})"}) {
+  for (const char* patch :
+       {R"({"integrator": {"kind": "verlet"}})", R"({"integrator": {"kind": "gear5"}})",
+        R"({"contact": {"law": "hertz"}})", R"({"bottom": {"kind": "flat"}})"}) {
     nlohmann::json p = nlohmann::json::parse(patch);
     p["run"] = {{"samples_per_cycle", 1000}};
     const Scene s = test::small_layer(p);
@@ -129,13 +132,92 @@ TEST(Determinism, NearCandidatesAndFreeFlightsChangeNothing) {
   }
 }
 
+// Whole force calls eight contacts at a time (the linear law with friction and rotation, on
+// AVX-512: wide_linear_contacts.hpp) are a speed knob. For both damping models, each bottom,
+// no bottom friction, clipping and Gear; in one force call per step and in calls by ranges of
+// 16 grains (pairs reaching past their range), with two-step sweeps too: a hot shaken layer and
+// one settling into a pile have the same contacts and overlap excess at every check, and the
+// same bits of state, torques and `pushed` flags, as with the scalar loop.
+TEST(Determinism, WideContactsChangeNothing) {
+  struct Case {
+    const char* patch;
+    std::size_t range;
+    bool hot, sweeps;
+  };
+  std::vector<Case> cases;
+  for (
+      const char* patch :
+      {"{}", R"({"contact": {"damping": "mean_pair"}})", R"({"bottom": {"kind": "flat"}})",
+       R"({"bottom": {"kind": "none"}, "gravity": {"g": 0.0}, "drive": {"kind": "none", "amplitude": null}})",
+       R"({"friction": {"mu_wall": 0.0}})",
+       R"({"contact": {"clip_normal": true}, "integrator": {"steps_per_contact": 50}})",
+       R"({"integrator": {"kind": "gear5"}})"})
+    for (std::size_t range : {std::size_t(256), std::size_t(16)})
+      for (bool hot : {true, false})
+        if (hot || std::string(patch).find("none") == std::string::npos)  // no bottom: no pile
+          cases.push_back({patch, range, hot, false});
+  cases.push_back({"{}", 12, false, true});
+  cases.push_back({"{}", 12, true, true});
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  for (const Case& c : cases) {
+    const std::string what = std::string(c.patch) + " range " + std::to_string(c.range) +
+                             (c.hot ? " hot" : " settling") + (c.sweeps ? " sweeps" : "");
+    const Scene s = test::small_layer(nlohmann::json::parse(c.patch));
+    EngineTuning on, off;
+    on.grain_range = off.grain_range = c.range;
+    if (c.sweeps) on.long_layer_grains = off.long_layer_grains = 0;
+    off.wide_contacts = false;
+    Simulation wide(s, effects_for(s), initial_packing(s), on);
+    Simulation scalar(s, effects_for(s), initial_packing(s), off);
+    for (auto* sim : {&wide, &scalar}) {
+      if (c.hot) {
+        test::heat_and_shake(*sim, 11);
+      } else {
+        sim->set_body_force({0.0, -981.0, 0.0, 0.0, 0.0});  // 100 g: a pile in 20,000 steps
+        sim->restart();
+      }
+    }
+    std::int64_t seen = 0;
+    const std::int64_t steps = c.hot ? 50 : 500;
+    for (int k = 0; k < 40; ++k) {
+      wide.advance(steps);
+      scalar.advance(steps);
+      ASSERT_EQ(wide.contacts(), scalar.contacts()) << what;
+      ASSERT_EQ(bits(wide.take_overlap_excess()), bits(scalar.take_overlap_excess())) << what;
+      seen += wide.contacts();
+    }
+    EXPECT_GT(seen, c.hot ? 20 : 400) << what;
+    test::expect_same_bits(wide.state(), scalar.state());
+    const std::size_t n = s.grains.count;
+    EXPECT_EQ(0, std::memcmp(wide.state().torque.data(), scalar.state().torque.data(),
+                             n * sizeof(double)))
+        << what;
+    EXPECT_EQ(wide.state().pushed, scalar.state().pushed) << what;
+    if (c.sweeps) {
+      EXPECT_GT(wide.two_step_sweeps(), 0) << what;
+    }
+    EXPECT_EQ(scalar.wide_calls(), 0) << what;
+#ifdef __AVX512F__
+    // A pile is dense: many calls take the vectors (ranges whose pairs reach far read many
+    // grains, and some stay scalar).
+    const std::int64_t calls = 40 * steps * std::int64_t((n + c.range - 1) / c.range);
+    if (!c.hot && !c.sweeps) {
+      EXPECT_GT(wide.wide_calls(), calls / 8) << what;
+    }
+#else
+    EXPECT_EQ(wide.wide_calls(), 0) << what;  // built without AVX-512: the scalar loop only
+#endif
+  }
+}
+
 // In a shaken layer the near candidates are taken again many times per list build, and every
 // take leaves the contacts as testing all candidates finds them.
 TEST(Determinism, NearCandidatesAreTakenWithinEachListBuild) {
   const Scene s = test::small_layer();
   EngineTuning off;
   off.near_candidates = false;
-  Simulation near(s, effects_for(s), initial_packing(s)), all(s, effects_for(s), initial_packing(s), off);
+  Simulation near(s, effects_for(s), initial_packing(s)),
+      all(s, effects_for(s), initial_packing(s), off);
   for (auto* sim : {&near, &all}) test::heat_and_shake(*sim, 7);
   for (int k = 0; k < 200; ++k) {
     near.advance(50);
@@ -240,7 +322,8 @@ TEST(Determinism, LongLayerPassesEqualPlainPasses) {
   auto run = [&](std::size_t long_from) {
     EngineTuning t;
     t.long_layer_grains = long_from;
-    t.near_candidates = t.free_flights = long_from < std::size_t(s.grains.count);  // the plain run: every pass plain
+    t.near_candidates = t.free_flights =
+        long_from < std::size_t(s.grains.count);  // the plain run: every pass plain
     Simulation sim(s, effects_for(s), initial_packing(s), t);
     test::heat_and_shake(sim, 5);  // collisions within the run's 0.6 ms
     sim.advance(1500);
@@ -254,7 +337,7 @@ TEST(Determinism, LongLayerPassesEqualPlainPasses) {
   const GrainState sparse = run(4096), plain = run(1u << 30);
   std::int64_t moving = 0;
   test::expect_same_bits(sparse, plain);
-  EXPECT_GT(sweeps, 500);           // most of the 3,000 steps were swept two at a time
+  EXPECT_GT(sweeps, 500);              // most of the 3,000 steps were swept two at a time
   EXPECT_GT(near.sweeps, sweeps / 2);  // and most sweeps tested the near candidates only
   EXPECT_GT(near.takes, 10);
   for (double w : sparse.w) moving += w != 0.0;

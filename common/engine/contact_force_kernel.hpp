@@ -8,18 +8,32 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "engine/contact_candidates.hpp"
+#include "engine/contact_law_linear.hpp"
 #include "engine/force_kernel.hpp"
+#include "engine/wide_linear_contacts.hpp"
 
 namespace granlab {
+
+template <class Law>
+struct IsLinearLaw : std::false_type {};
+template <class Damping>
+struct IsLinearLaw<LinearSpringDashpot<Damping>> : std::true_type {};
+// Every pair's and wall's coefficient is the law's one gamma_n.
+template <class Law>
+struct HasOneGammaN : std::false_type {};
+template <>
+struct HasOneGammaN<LinearSpringDashpot<MeanPairDamping>> : std::true_type {};
 
 template <class Law, bool FrictionGrain, bool FrictionBottom, bool Rotation, BottomKind Bottom,
           bool Clip>
 class ContactForceKernel final : public ForceKernel {
  public:
   using Pair = typename Law::Pair;
+  using PairRecord = typename ContactCandidates<Law, Bottom>::PairRecord;
   using BottomRecord = typename ContactCandidates<Law, Bottom>::BottomRecord;
 
   ContactForceKernel(const ForceParams& p, const typename Law::Params& law) : p_(p), law_(law) {}
@@ -47,6 +61,8 @@ class ContactForceKernel final : public ForceKernel {
     candidates_.prepare(s, nl, law_, p_.bottom_radius, ahead);
   }
   NearCounts near_counts() const override { return candidates_.counts(); }
+  void use_wide_contacts(bool on) override { wide_on_ = on; }
+  std::int64_t wide_calls() const override { return wide_calls_; }
 
   void compute_grains(GrainState& s, const NeighborList& nl, std::size_t begin, std::size_t end,
                       ContactTally& tally) const override {
@@ -70,12 +86,82 @@ class ContactForceKernel final : public ForceKernel {
                         std::uint32_t split, ContactTally& tally) const {
     std::int64_t contacts = 0;
     double excess = tally.overlap_excess;
-
-    const double* x = s.x.data();
-    const double* y = s.y.data();
     const auto view = candidates_.view(s, nl, law_);
     const auto* c = view.pairs;
     const std::size_t first = view.pair_start[begin], last = view.pair_start[end];
+    const auto bottom = [&]() -> std::int64_t {
+      if constexpr (Bottom != BottomKind::none && Part != Split::lower)
+        return bottom_contacts(s, view.bottom, view.bottom_start[begin], view.bottom_start[end],
+                               excess);
+      return 0;
+    };
+    bool done = false;
+#ifdef __AVX512F__
+    if constexpr (kWide && Part == Split::none)
+      done = wide_call(s, view, begin, end, contacts, excess, bottom);
+#endif
+    if (!done) {
+      grain_pairs<Part>(s, c, first, last, split, contacts, excess);
+      contacts += bottom();
+    }
+    tally.contacts += contacts;
+    tally.overlap_excess = excess;
+  }
+
+#ifdef __AVX512F__
+  // The linear law with friction and rotation: whole calls eight contacts at a time
+  // (wide_linear_contacts.hpp) where the range was dense the last time. A range that was
+  // sparse (a fluid layer) takes the scalar loop at once: false, nothing done.
+  static constexpr bool kWide = IsLinearLaw<Law>::value && FrictionGrain && Rotation;
+  using Wide = WideLinearContacts<Clip, Bottom == BottomKind::glued_row && FrictionBottom,
+                                  HasOneGammaN<Law>::value>;
+
+  template <class View, class RestOfBottom>
+  bool wide_call(GrainState& s, const View& view, std::size_t begin, std::size_t end,
+                 std::int64_t& contacts, double& excess, const RestOfBottom& bottom) const {
+    if (dense_.size() <= begin) {
+      dense_.resize(s.size() + 1, 1);
+      span_.resize(s.size() + 1, 0);
+    }
+    const std::size_t first = view.pair_start[begin], last = view.pair_start[end];
+    if (!wide_on_ || !dense_[begin]) {
+      const std::int64_t before = contacts;
+      grain_pairs<Split::none>(s, view.pairs, first, last, 0, contacts, excess);
+      contacts += bottom();
+      // The grains a wide call would pack: as last measured, else the range's own.
+      dense_[begin] =
+          Wide::dense(std::size_t(contacts - before), span_[begin] ? span_[begin] : end - begin);
+      return true;
+    }
+    const Operands o = operands(s);
+    const auto pair = [&](std::uint32_t i, std::uint32_t j, double nx, double ny, double dist,
+                          const Pair& coef) { grain_contact(o, i, j, nx, ny, dist, coef, excess); };
+    const auto wall = [&](std::uint32_t i, double nx, double ny, double dist) {
+      const double rb = p_.bottom_radius;
+      wall_contact(o, i, nx, ny, (o.radius[i] + rb) - dist, std::min(o.radius[i], rb), excess);
+    };
+    const auto other_bottom = [&]() -> std::int64_t {
+      if constexpr (Bottom == BottomKind::glued_row && FrictionBottom) return 0;
+      return bottom();
+    };
+    const WideConstants k{law_.kn,    p_.overlap_limit, p_.mu,        p_.mu_wall,
+                          p_.gamma_s, p_.bottom_radius, wall_.data(), law_.gamma_n};
+    const WideCall call = wide_.run(s, view.pairs, first, last, view.bottom,
+                                    view.bottom_start[begin], view.bottom_start[end], begin, end, k,
+                                    excess, ScalarContacts{pair, wall, other_bottom});
+    contacts += call.contacts;
+    wide_calls_ += call.vectors;
+    dense_[begin] = call.vectors;
+    span_[begin] = std::uint32_t(call.span);
+    return true;
+  }
+#endif
+
+  template <Split Part>
+  void grain_pairs(GrainState& s, const PairRecord* c, std::size_t first, std::size_t last,
+                   std::uint32_t split, std::int64_t& contacts, double& excess) const {
+    const double* x = s.x.data();
+    const double* y = s.y.data();
     const Operands o = operands(s);
     // The touching pairs first, in order; then their distances and normals (Touching::normals);
     // then the contacts in the same order, so the same sums.
@@ -99,11 +185,6 @@ class ContactForceKernel final : public ForceKernel {
       grain_contact(o, ck.i, ck.j, t.dx[q], t.dy[q], t.dist[q], ck.coef, excess);
     }
     contacts += std::int64_t(m);
-    if constexpr (Bottom != BottomKind::none && Part != Split::lower)
-      contacts += bottom_contacts(s, view.bottom, view.bottom_start[begin],
-                                  view.bottom_start[end], excess);
-    tally.contacts += contacts;
-    tally.overlap_excess = excess;
   }
 
   // What a contact reads and writes, as plain pointers and constants taken once per call:
@@ -177,8 +258,7 @@ class ContactForceKernel final : public ForceKernel {
       t.normals(m);
       for (std::size_t q = 0; q < m; ++q) {
         const std::uint32_t i = t.k[q];
-        wall_contact(o, i, t.dx[q], t.dy[q], (r[i] + rb) - t.dist[q], std::min(r[i], rb),
-                     excess);
+        wall_contact(o, i, t.dx[q], t.dy[q], (r[i] + rb) - t.dist[q], std::min(r[i], rb), excess);
       }
       contacts += std::int64_t(m);
     } else {  // flat wall at y = 0
@@ -252,6 +332,14 @@ class ContactForceKernel final : public ForceKernel {
     }
   };
   mutable Touching touching_;
+  bool wide_on_ = true;
+  mutable std::int64_t wide_calls_ = 0;
+#ifdef __AVX512F__
+  // By a call's first grain: whether it was dense, and the grains it read (0: not measured).
+  mutable std::vector<std::uint8_t> dense_;
+  mutable std::vector<std::uint32_t> span_;
+  mutable Wide wide_;
+#endif
 };
 
 }  // namespace granlab

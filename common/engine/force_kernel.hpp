@@ -45,6 +45,10 @@ class ForceKernel {
   // second step). Without it the calls test every candidate: the same sums, only slower.
   virtual void prepare(const GrainState& s, const NeighborList& nl, double ahead) const = 0;
   virtual NearCounts near_counts() const = 0;  // for tests and benchmarks
+  // Whole calls eight contacts at a time where the kernel has that path (the linear law with
+  // friction and rotation, on AVX-512: wide_linear_contacts.hpp). Only speed: the same bits.
+  virtual void use_wide_contacts(bool on) = 0;
+  virtual std::int64_t wide_calls() const = 0;  // calls that took it, for tests and benchmarks
   // The contacts of the pairs whose first grain is in [begin, end) and of those grains with
   // the bottom; adds to tally.contacts. Since pairs have i < j, once the ranges below `end`
   // are done, the forces on grains [0, end) are final: Simulation integrates them at once,

@@ -17,6 +17,9 @@ Simulation::Simulation(const Scene& scene, const EffectSet& effects,
   force_params_ = force_params_for(scene, params_);
 
   const std::size_t n = grains.size();
+  // A layer of up to two ranges is one: its state fits in L1 or L2 anyway, and a call that
+  // covers it packs each grain once (wide_linear_contacts.hpp). The same bits either way.
+  if (n <= 2 * grain_range_) grain_range_ = std::max<std::size_t>(1, n);
   state_.resize(n);
   double r_max = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -38,6 +41,7 @@ Simulation::Simulation(const Scene& scene, const EffectSet& effects,
   neighbors_.configure(scene.channel.length, r_max, tuning.skin_fraction * r_max, bottom);
   forces_ = make_force_kernel(effects_, scene, params_);
   forces_->set_grains(state_);
+  forces_->use_wide_contacts(tuning.wide_contacts);
   integrator_ = make_integrator(effects_, params_.dt, n, n >= tuning.long_layer_grains,
                                 tuning.free_flights);
   near_on_ = tuning.near_candidates;

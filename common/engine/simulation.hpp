@@ -41,6 +41,9 @@ struct EngineTuning {
   // Verlet moves runs of grains without contacts without reading their forces. Only speed.
   bool near_candidates = true;
   bool free_flights = true;
+  // The linear law's contacts eight at a time on AVX-512 (wide_linear_contacts.hpp). Only
+  // speed, the same bits.
+  bool wide_contacts = true;
 };
 
 // Everything a run needs to continue bit for bit: the grains (with the forces of the last
@@ -92,6 +95,7 @@ class Simulation {
   std::int64_t two_step_sweeps() const { return sweeps_; }
   // How the force kernel's near candidates were used, and how often the list was rebuilt.
   NearCounts near_counts() const { return forces_->near_counts(); }
+  std::int64_t wide_calls() const { return forces_->wide_calls(); }
   std::int64_t list_builds() const { return neighbors_.builds(); }
   // Largest overlap beyond the watchdog's limit since the last call (negative: none).
   double take_overlap_excess();
