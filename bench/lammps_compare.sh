@@ -17,8 +17,9 @@ command -v lmp >/dev/null || { echo "lmp not found: deploy/install-deps.sh --ben
 pin=()
 if [ -n "${GRANLAB_BENCH_CPU:-}" ]; then
   command -v taskset >/dev/null || { echo "GRANLAB_BENCH_CPU needs taskset (util-linux)" >&2; exit 1; }
-  [[ "$GRANLAB_BENCH_CPU" =~ ^[0-9]+$ ]] && [ "$GRANLAB_BENCH_CPU" -lt "$(nproc --all)" ] || {
-    echo "GRANLAB_BENCH_CPU: got '$GRANLAB_BENCH_CPU'; allowed: a core number below $(nproc --all)" >&2
+  [[ "$GRANLAB_BENCH_CPU" =~ ^[0-9]+$ ]] && taskset -c "$GRANLAB_BENCH_CPU" true 2>/dev/null || {
+    echo "GRANLAB_BENCH_CPU: got '$GRANLAB_BENCH_CPU'; allowed: a core this process may run on" \
+      "($(taskset -cp $$ | sed 's/.*: //'))" >&2
     exit 1
   }
   pin=(taskset -c "$GRANLAB_BENCH_CPU")

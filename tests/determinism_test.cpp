@@ -156,12 +156,13 @@ TEST(Determinism, WideContactsChangeNothing) {
       for (bool hot : {true, false})
         if (hot || std::string(patch).find("none") == std::string::npos)  // no bottom: no pile
           cases.push_back({patch, range, hot, false});
-  cases.push_back({"{}", 12, false, true});
-  cases.push_back({"{}", 12, true, true});
+  for (const char* patch : {"{}", R"({"contact": {"damping": "mean_pair"}})"})
+    for (bool hot : {true, false}) cases.push_back({patch, 12, hot, true});
   const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
   for (const Case& c : cases) {
     const std::string what = std::string(c.patch) + " range " + std::to_string(c.range) +
                              (c.hot ? " hot" : " settling") + (c.sweeps ? " sweeps" : "");
+    SCOPED_TRACE(what);
     const Scene s = test::small_layer(nlohmann::json::parse(c.patch));
     EngineTuning on, off;
     on.grain_range = off.grain_range = c.range;
@@ -203,6 +204,9 @@ TEST(Determinism, WideContactsChangeNothing) {
     const std::int64_t calls = 40 * steps * std::int64_t((n + c.range - 1) / c.range);
     if (!c.hot && !c.sweeps) {
       EXPECT_GT(wide.wide_calls(), calls / 8) << what;
+    }
+    if (!c.hot && c.sweeps) {
+      EXPECT_GT(wide.wide_calls(), 0) << what;  // the sweep's whole-range calls
     }
 #else
     EXPECT_EQ(wide.wide_calls(), 0) << what;  // built without AVX-512: the scalar loop only

@@ -22,11 +22,11 @@ template <class Law>
 struct IsLinearLaw : std::false_type {};
 template <class Damping>
 struct IsLinearLaw<LinearSpringDashpot<Damping>> : std::true_type {};
-// Every pair's and wall's coefficient is the law's one gamma_n.
+// Every pair's and wall's coefficient is the law's one gamma_n (the damping model says so).
 template <class Law>
 struct HasOneGammaN : std::false_type {};
-template <>
-struct HasOneGammaN<LinearSpringDashpot<MeanPairDamping>> : std::true_type {};
+template <class Damping>
+struct HasOneGammaN<LinearSpringDashpot<Damping>> : std::bool_constant<Damping::kOneGammaN> {};
 
 template <class Law, bool FrictionGrain, bool FrictionBottom, bool Rotation, BottomKind Bottom,
           bool Clip>
@@ -110,8 +110,8 @@ class ContactForceKernel final : public ForceKernel {
 
 #ifdef __AVX512F__
   // The linear law with friction and rotation: whole calls eight contacts at a time
-  // (wide_linear_contacts.hpp) where the range was dense the last time. A range that was
-  // sparse (a fluid layer) takes the scalar loop at once: false, nothing done.
+  // (wide_linear_contacts.hpp) where the range was dense the last time; a range that was
+  // sparse (a fluid layer) takes the scalar loop at once. Either way the call is done: true.
   static constexpr bool kWide = IsLinearLaw<Law>::value && FrictionGrain && Rotation;
   using Wide = WideLinearContacts<Clip, Bottom == BottomKind::glued_row && FrictionBottom,
                                   HasOneGammaN<Law>::value>;
@@ -127,10 +127,14 @@ class ContactForceKernel final : public ForceKernel {
     if (!wide_on_ || !dense_[begin]) {
       const std::int64_t before = contacts;
       grain_pairs<Split::none>(s, view.pairs, first, last, 0, contacts, excess);
-      contacts += bottom();
-      // The grains a wide call would pack: as last measured, else the range's own.
+      const std::int64_t from_bottom = bottom();
+      contacts += from_bottom;
+      // The contacts a wide call counts (pairs and the glued row) against the grains it would
+      // pack: as last measured, else the range's own.
+      const std::int64_t counted =
+          contacts - before - (Wide::kGluedRowFriction ? 0 : from_bottom);
       dense_[begin] =
-          Wide::dense(std::size_t(contacts - before), span_[begin] ? span_[begin] : end - begin);
+          Wide::dense(std::size_t(counted), span_[begin] ? span_[begin] : end - begin);
       return true;
     }
     const Operands o = operands(s);

@@ -39,6 +39,7 @@ struct LinearContactParams {
 
 // Damping from e_n for each pair's own effective mass: gamma_n = 2 zeta sqrt(kn m_eff).
 struct PerPairDamping {
+  static constexpr bool kOneGammaN = false;
   static double gamma(const LinearContactParams& p, double inv_mass_sum) {
     return p.damping_coef / std::sqrt(inv_mass_sum);
   }
@@ -50,6 +51,7 @@ struct PerPairDamping {
 
 // One gamma_n for every pair, from two mean grains (LAMMPS's choice in the anchor deck).
 struct MeanPairDamping {
+  static constexpr bool kOneGammaN = true;  // every pair's and wall's is p.gamma_n
   static double gamma(const LinearContactParams& p, double) { return p.gamma_n; }
   static double wall_gamma(const LinearContactParams& p, double) { return p.gamma_n; }
 };

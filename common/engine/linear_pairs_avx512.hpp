@@ -4,7 +4,7 @@
 // them in registers instead of gathering 16 values each; the scalar contact's operations run
 // lane by lane (IEEE: the same result in each lane), and each pair's terms are added to the
 // sums afterwards by the kernel, in its order. So the bits are the scalar kernel's: checked by
-// tests/effect_kernel_test.cpp and by the series of the determinism tests.
+// Determinism.WideContactsChangeNothing (tests/determinism_test.cpp).
 #pragma once
 
 #ifdef __AVX512F__

@@ -19,7 +19,7 @@ Simulation::Simulation(const Scene& scene, const EffectSet& effects,
   const std::size_t n = grains.size();
   // A layer of up to two ranges is one: its state fits in L1 or L2 anyway, and a call that
   // covers it packs each grain once (wide_linear_contacts.hpp). The same bits either way.
-  if (n <= 2 * grain_range_) grain_range_ = std::max<std::size_t>(1, n);
+  if (grain_range_ >= (n + 1) / 2) grain_range_ = std::max<std::size_t>(1, n);  // n <= 2 ranges
   state_.resize(n);
   double r_max = 0.0;
   for (std::size_t i = 0; i < n; ++i) {

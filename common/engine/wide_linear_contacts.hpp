@@ -49,6 +49,8 @@ struct WideCall {
 template <bool Clip, bool GluedRowFriction, bool UniformGamma>
 class WideLinearContacts {
  public:
+  static constexpr bool kGluedRowFriction = GluedRowFriction;
+
   // Pairs [first, last) of grains [begin, end) (records with i, j, shift, reach2, coef) and
   // their bottom records [b_first, b_last) (i, bx) when GluedRowFriction; scalar.other_bottom
   // otherwise, called on the state's arrays once the pairs' sums are back in them. Returns
