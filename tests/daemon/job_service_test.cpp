@@ -98,7 +98,11 @@ TEST(JobService, AJobOfStoredRunsEndsAtSubmissionWhileWorkersAreBusy) {
   json long_scene = test::small_scene(2.5);
   long_scene["run"]["measured_cycles"] = 1000;  // hours: cancelled below
   const JobRecord busy = service.submit({{"kind", "run"}, {"scene", long_scene}});
-  ASSERT_TRUE(test::eventually([&] { return service.counters().busy_workers == 1; }));
+  // The worker counts itself busy before it marks the job running: wait for both (a
+  // sanitizer build once checked in between).
+  ASSERT_TRUE(test::eventually([&] {
+    return service.counters().busy_workers == 1 && jobs.job(busy.id)->state == JobState::running;
+  }));
 
   const JobRecord again = service.submit(run);
   EXPECT_EQ(again.state, JobState::succeeded);
