@@ -28,4 +28,4 @@ target_link_libraries(contact_loop_colored PRIVATE granlab_flags)
 
 add_executable(contact_loop_records contact_loop_records.cpp)
 target_compile_options(contact_loop_records PRIVATE -O3)
-target_link_libraries(contact_loop_records PRIVATE granlab_flags)
+target_link_libraries(contact_loop_records PRIVATE granlab_engine granlab_flags)  # its headers

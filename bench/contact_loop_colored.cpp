@@ -148,13 +148,11 @@ double relative_difference(const Sums& a, const Sums& b) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: %s SETTLED.csv [REPEATS]\n", argv[0]);
-    return 2;
-  }
-  const Layer l = read_layer(argv[1]);
-  const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
-  const std::vector<Touch> t = touching(l);
+  Input in;
+  if (!read_input(argc, argv, in)) return 2;
+  const Layer& l = in.layer;
+  const int repeats = in.repeats;
+  const std::vector<Touch>& t = in.touching;
   const std::size_t n = l.x.size();
   const Groups g = colour(t, n);
   const std::vector<Touch> coloured = without_padding(g);

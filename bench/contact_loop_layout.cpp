@@ -63,13 +63,11 @@ double aos(const Grain* g, const std::vector<Touch>& t, Sum* f) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: %s SETTLED.csv [REPEATS]\n", argv[0]);
-    return 2;
-  }
-  const Layer l = read_layer(argv[1]);
-  const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
-  const std::vector<Touch> t = touching(l);
+  Input in;
+  if (!read_input(argc, argv, in)) return 2;
+  const Layer& l = in.layer;
+  const int repeats = in.repeats;
+  const std::vector<Touch>& t = in.touching;
   const std::size_t n = l.x.size();
   std::vector<double> fx(n), fy(n), tq(n);
   std::vector<Grain> g(n);

@@ -22,6 +22,7 @@
 #include <immintrin.h>
 #endif
 
+#include "engine/linear_pairs_avx512.hpp"
 #include "touching_pairs.hpp"
 
 #ifndef __AVX512F__
@@ -40,73 +41,11 @@ namespace {
 
 using namespace contact_loop;
 
-struct alignas(32) Operand {
-  double vx, vy, w, r;
-};
-struct alignas(32) Sum {
-  double fx, fy, torque, unused;
-};
+using granlab::wide::Operand;
+using Sum = granlab::wide::SumRecord;
 struct alignas(32) Terms {
   double cx, cy, ti, tj;  // force on i (on j: its negation), torque on i, on j
 };
-
-// Four arrays into four-value records, four grains at a time (and back): 4x4 transposes.
-void to_records(std::size_t n, const double* a, const double* b, const double* c, const double* d,
-                double* rec) {
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4) {
-    const __m256d va = _mm256_loadu_pd(a + i), vb = _mm256_loadu_pd(b + i);
-    const __m256d vc = _mm256_loadu_pd(c + i), vd = _mm256_loadu_pd(d + i);
-    const __m256d ab0 = _mm256_unpacklo_pd(va, vb), ab1 = _mm256_unpackhi_pd(va, vb);
-    const __m256d cd0 = _mm256_unpacklo_pd(vc, vd), cd1 = _mm256_unpackhi_pd(vc, vd);
-    _mm256_store_pd(rec + 4 * i, _mm256_permute2f128_pd(ab0, cd0, 0x20));
-    _mm256_store_pd(rec + 4 * i + 4, _mm256_permute2f128_pd(ab1, cd1, 0x20));
-    _mm256_store_pd(rec + 4 * i + 8, _mm256_permute2f128_pd(ab0, cd0, 0x31));
-    _mm256_store_pd(rec + 4 * i + 12, _mm256_permute2f128_pd(ab1, cd1, 0x31));
-  }
-  for (; i < n; ++i) {
-    rec[4 * i] = a[i];
-    rec[4 * i + 1] = b[i];
-    rec[4 * i + 2] = c[i];
-    rec[4 * i + 3] = d[i];
-  }
-}
-void from_records(std::size_t n, const double* rec, double* a, double* b, double* c) {
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4) {
-    const __m256d r0 = _mm256_load_pd(rec + 4 * i), r1 = _mm256_load_pd(rec + 4 * i + 4);
-    const __m256d r2 = _mm256_load_pd(rec + 4 * i + 8), r3 = _mm256_load_pd(rec + 4 * i + 12);
-    const __m256d lo02 = _mm256_permute2f128_pd(r0, r2, 0x20),
-                  lo13 = _mm256_permute2f128_pd(r1, r3, 0x20);
-    const __m256d hi02 = _mm256_permute2f128_pd(r0, r2, 0x31),
-                  hi13 = _mm256_permute2f128_pd(r1, r3, 0x31);
-    _mm256_storeu_pd(a + i, _mm256_unpacklo_pd(lo02, lo13));
-    _mm256_storeu_pd(b + i, _mm256_unpackhi_pd(lo02, lo13));
-    _mm256_storeu_pd(c + i, _mm256_unpacklo_pd(hi02, hi13));
-  }
-  for (; i < n; ++i) {
-    a[i] = rec[4 * i];
-    b[i] = rec[4 * i + 1];
-    c[i] = rec[4 * i + 2];
-  }
-}
-
-// The records of eight grains as four 8-lane vectors, lane l = grain index[l].
-void load_eight(const Operand* g, const std::uint32_t* index, __m512d& vx, __m512d& vy, __m512d& w,
-                __m512d& r) {
-  __m512d t[4];
-  for (int l = 0; l < 4; ++l)
-    t[l] = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(&g[index[l]].vx)),
-                              _mm256_load_pd(&g[index[l + 4]].vx), 1);
-  const __m512d u0 = _mm512_unpacklo_pd(t[0], t[1]), u1 = _mm512_unpackhi_pd(t[0], t[1]);
-  const __m512d u2 = _mm512_unpacklo_pd(t[2], t[3]), u3 = _mm512_unpackhi_pd(t[2], t[3]);
-  const __m512i even = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
-  const __m512i odd = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
-  vx = _mm512_permutex2var_pd(u0, even, u2);
-  w = _mm512_permutex2var_pd(u0, odd, u2);
-  vy = _mm512_permutex2var_pd(u1, even, u3);
-  r = _mm512_permutex2var_pd(u1, odd, u3);
-}
 
 // `soa`'s operations on pairs [0, m), m a multiple of 8 (padding pairs excluded by `real`).
 double terms(const Operand* g, std::size_t m, std::size_t real, const std::uint32_t* pi,
@@ -116,14 +55,12 @@ double terms(const Operand* g, std::size_t m, std::size_t real, const std::uint3
   const __m512d mu = _mm512_set1_pd(kMu), minus_gamma_s = _mm512_set1_pd(-kGammaS);
   const __m512d limit = _mm512_set1_pd(kLimit);
   const __m512d sign = _mm512_set1_pd(-0.0);
-  const __m512i even = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
-  const __m512i odd = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
   __m512d excess = _mm512_set1_pd(-1.0);
   for (std::size_t q = 0; q < m; q += 8) {
     const __mmask8 lanes = real - q >= 8 ? __mmask8(0xff) : __mmask8((1u << (real - q)) - 1);
     __m512d vxi, vyi, wi, ri, vxj, vyj, wj, rj;
-    load_eight(g, pi + q, vxi, vyi, wi, ri);
-    load_eight(g, pj + q, vxj, vyj, wj, rj);
+    granlab::wide::load_eight(g, pi + q, vxi, vyi, wi, ri);
+    granlab::wide::load_eight(g, pj + q, vxj, vyj, wj, rj);
     const __m512d nx = _mm512_loadu_pd(pnx + q), ny = _mm512_loadu_pd(pny + q);
     const __m512d overlap = _mm512_sub_pd(_mm512_add_pd(ri, rj), _mm512_loadu_pd(pd + q));
     const __m512d over = _mm512_sub_pd(overlap, _mm512_mul_pd(limit, _mm512_min_pd(ri, rj)));
@@ -143,17 +80,9 @@ double terms(const Operand* g, std::size_t m, std::size_t real, const std::uint3
     // Negated by the sign bit: 0 - x would turn -0 into +0, and t -= x is t + (-x) only so.
     const __m512d ti = _mm512_xor_pd(_mm512_mul_pd(ri, ft), sign);
     const __m512d tj = _mm512_xor_pd(_mm512_mul_pd(rj, ft), sign);
-    // Back to one (cx, cy, ti, tj) per pair: u0 = (cx0 cx1 ti0 ti1 cx4 cx5 ti4 ti5), ...
-    const __m512d u0 = _mm512_permutex2var_pd(cx, even, ti),
-                  u2 = _mm512_permutex2var_pd(cx, odd, ti);
-    const __m512d u1 = _mm512_permutex2var_pd(cy, even, tj),
-                  u3 = _mm512_permutex2var_pd(cy, odd, tj);
-    const __m512d p[4] = {_mm512_unpacklo_pd(u0, u1), _mm512_unpackhi_pd(u0, u1),
-                          _mm512_unpacklo_pd(u2, u3), _mm512_unpackhi_pd(u2, u3)};
-    for (int l = 0; l < 4; ++l) {  // p[l] holds pairs q + l and q + l + 4
-      _mm256_store_pd(&out[q + l].cx, _mm512_castpd512_pd256(p[l]));
-      _mm256_store_pd(&out[q + l + 4].cx, _mm512_extractf64x4_pd(p[l], 1));
-    }
+    // Back to one (cx, cy, ti, tj) per pair (Terms has PairTerms' layout).
+    granlab::wide::store_eight(cx, cy, ti, tj,
+                               reinterpret_cast<granlab::wide::PairTerms*>(out + q));
   }
   return _mm512_reduce_max_pd(excess);
 }
@@ -181,13 +110,11 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: %s SETTLED.csv [REPEATS]\n", argv[0]);
-    return 2;
-  }
-  const Layer l = read_layer(argv[1]);
-  const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
-  const std::vector<Touch> t = touching(l);
+  Input in;
+  if (!read_input(argc, argv, in)) return 2;
+  const Layer& l = in.layer;
+  const int repeats = in.repeats;
+  const std::vector<Touch>& t = in.touching;
   const std::size_t n = l.x.size(), m = t.size(), padded = (m + 7) / 8 * 8;
   // Padding pairs read grains 0 and 1 and are masked out of the excess and never added.
   std::vector<std::uint32_t> pi(padded, 0), pj(padded, 1);
@@ -208,12 +135,12 @@ int main(int argc, char** argv) {
   };
   // From the engine's arrays and back to them, as a kernel call would.
   const auto from_arrays = [&] {
-    to_records(n, l.vx.data(), l.vy.data(), l.w.data(), l.r.data(), &g[0].vx);
-    to_records(n, gx.data(), gy.data(), gq.data(), gq.data(), &s[0].fx);
+    granlab::wide::pack_operands(l.vx.data(), l.vy.data(), l.w.data(), l.r.data(), 0, n, g.data());
+    granlab::wide::pack_sums(gx.data(), gy.data(), gq.data(), 0, n, s.data());
     const double e = terms(g.data(), padded, m, pi.data(), pj.data(), pnx.data(), pny.data(),
                            pd.data(), buffer.data());
     add_terms(m, pi.data(), pj.data(), buffer.data(), s.data());
-    from_records(n, &s[0].fx, gx.data(), gy.data(), gq.data());
+    granlab::wide::unpack_sums(s.data(), 0, n, gx.data(), gy.data(), gq.data());
     return e;
   };
 

@@ -9,6 +9,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
@@ -107,6 +109,23 @@ double ns_per_contact(int repeats, std::size_t contacts, Body body) {
   }
   std::sort(runs.begin(), runs.end());
   return runs[runs.size() / 2];
+}
+
+// The prototypes' command line: SETTLED.csv [REPEATS, default 5]; false after the usage.
+struct Input {
+  Layer layer;
+  int repeats = 5;
+  std::vector<Touch> touching;
+};
+inline bool read_input(int argc, char** argv, Input& in) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s SETTLED.csv [REPEATS]\n", argv[0]);
+    return false;
+  }
+  in.layer = read_layer(argv[1]);
+  in.repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
+  in.touching = touching(in.layer);
+  return true;
 }
 
 }  // namespace contact_loop

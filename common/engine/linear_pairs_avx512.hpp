@@ -145,6 +145,22 @@ inline void store_eight(__m512d cx, __m512d cy, __m512d ti, __m512d tj, PairTerm
   }
 }
 
+// From F_n (clipped if asked: std::max(fn, 0.0) is fn < 0 ? 0 : fn) and the tangential
+// velocity vs: F_t = std::clamp(-gamma_s vs, -cap, cap) with cap = mu |F_n| (v < -cap ? -cap :
+// (cap < v ? cap : v)), and the force c = F_n n + F_t s: cx = fn nx - ft ny, cy = fn ny + ft nx.
+template <bool Clip>
+inline void contact_force(__m512d fn, __m512d vs, __m512d nx, __m512d ny, __m512d mu,
+                          __m512d gamma_s, __m512d& cx, __m512d& cy, __m512d& ft) {
+  const __m512d zero = _mm512_setzero_pd();
+  if constexpr (Clip) fn = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(fn, zero, _CMP_LT_OQ), fn, zero);
+  const __m512d cap = _mm512_mul_pd(mu, _mm512_abs_pd(fn)), low = negate(cap);
+  const __m512d v = _mm512_mul_pd(negate(gamma_s), vs);
+  ft = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(cap, v, _CMP_LT_OQ), v, cap);
+  ft = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(v, low, _CMP_LT_OQ), ft, low);
+  cx = _mm512_sub_pd(_mm512_mul_pd(fn, nx), _mm512_mul_pd(ft, ny));
+  cy = _mm512_add_pd(_mm512_mul_pd(fn, ny), _mm512_mul_pd(ft, nx));
+}
+
 // The touching pairs' inputs: grains, coefficient, separation (dx, dy) and its square d2; every
 // array holds a multiple of 8 entries, padding included.
 struct PairInputs {
@@ -175,7 +191,6 @@ double linear_pair_terms(const Operand* g, const PairInputs& in, std::size_t rea
                          PairTerms* out) {
   const __m512d kn = _mm512_set1_pd(k.kn), limit = _mm512_set1_pd(k.limit);
   const __m512d mu = _mm512_set1_pd(k.mu), gamma_s = _mm512_set1_pd(k.gamma_s);
-  const __m512d zero = _mm512_setzero_pd();
   __m512d excess = _mm512_set1_pd(excess_in);
   for (std::size_t q = 0; q < padded; q += 8) {
     const __mmask8 lanes = real - q >= 8 ? __mmask8(0xff) : __mmask8((1u << (real - q)) - 1u);
@@ -194,19 +209,11 @@ double linear_pair_terms(const Operand* g, const PairInputs& in, std::size_t rea
     __m512d fn = _mm512_sub_pd(
         _mm512_mul_pd(kn, overlap),
         _mm512_mul_pd(Uniform ? _mm512_set1_pd(k.gamma_n) : _mm512_loadu_pd(in.gamma_n + q), vn));
-    if constexpr (Clip)  // std::max(fn, 0.0): fn < 0 ? 0 : fn
-      fn = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(fn, zero, _CMP_LT_OQ), fn, zero);
     // vs = -dvx ny + dvy nx - (r_i w_i + r_j w_j)
     __m512d vs = _mm512_add_pd(_mm512_mul_pd(negate(dvx), ny), _mm512_mul_pd(dvy, nx));
     vs = _mm512_sub_pd(vs, _mm512_add_pd(_mm512_mul_pd(ri, wi), _mm512_mul_pd(rj, wj)));
-    // std::clamp(-gamma_s vs, -cap, cap): v < -cap ? -cap : (cap < v ? cap : v)
-    const __m512d cap = _mm512_mul_pd(mu, _mm512_abs_pd(fn)), low = negate(cap);
-    const __m512d v = _mm512_mul_pd(negate(gamma_s), vs);
-    __m512d ft = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(cap, v, _CMP_LT_OQ), v, cap);
-    ft = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(v, low, _CMP_LT_OQ), ft, low);
-    // cx = fn nx - ft ny, cy = fn ny + ft nx
-    const __m512d cx = _mm512_sub_pd(_mm512_mul_pd(fn, nx), _mm512_mul_pd(ft, ny));
-    const __m512d cy = _mm512_add_pd(_mm512_mul_pd(fn, ny), _mm512_mul_pd(ft, nx));
+    __m512d cx, cy, ft;
+    contact_force<Clip>(fn, vs, nx, ny, mu, gamma_s, cx, cy, ft);
     store_eight(cx, cy, _mm512_mul_pd(ri, ft), _mm512_mul_pd(rj, ft), out + q);
   }
   return _mm512_reduce_max_pd(excess);
@@ -241,17 +248,11 @@ double linear_wall_terms(const Operand* g, const std::uint32_t* index, const dou
     const __m512d over = _mm512_sub_pd(overlap, _mm512_mul_pd(limit, _mm512_min_pd(rb, r)));
     excess = _mm512_mask_max_pd(excess, lanes, over, excess);
     const __m512d vn = _mm512_add_pd(_mm512_mul_pd(vx, nx), _mm512_mul_pd(vy, ny));
-    __m512d fn = _mm512_sub_pd(_mm512_mul_pd(kn, overlap), _mm512_mul_pd(coef, vn));
-    if constexpr (Clip)
-      fn = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(fn, zero, _CMP_LT_OQ), fn, zero);
+    const __m512d fn = _mm512_sub_pd(_mm512_mul_pd(kn, overlap), _mm512_mul_pd(coef, vn));
     __m512d vs = _mm512_add_pd(_mm512_mul_pd(negate(vx), ny), _mm512_mul_pd(vy, nx));
     vs = _mm512_sub_pd(vs, _mm512_mul_pd(r, w));
-    const __m512d cap = _mm512_mul_pd(mu, _mm512_abs_pd(fn)), low = negate(cap);
-    const __m512d v = _mm512_mul_pd(negate(gamma_s), vs);
-    __m512d ft = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(cap, v, _CMP_LT_OQ), v, cap);
-    ft = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(v, low, _CMP_LT_OQ), ft, low);
-    const __m512d cx = _mm512_sub_pd(_mm512_mul_pd(fn, nx), _mm512_mul_pd(ft, ny));
-    const __m512d cy = _mm512_add_pd(_mm512_mul_pd(fn, ny), _mm512_mul_pd(ft, nx));
+    __m512d cx, cy, ft;
+    contact_force<Clip>(fn, vs, nx, ny, mu, gamma_s, cx, cy, ft);
     store_eight(cx, cy, _mm512_mul_pd(r, ft), zero, out + q);
   }
   return _mm512_reduce_max_pd(excess);
