@@ -29,3 +29,6 @@ target_link_libraries(contact_loop_colored PRIVATE granlab_flags)
 add_executable(contact_loop_records contact_loop_records.cpp)
 target_compile_options(contact_loop_records PRIVATE -O3)
 target_link_libraries(contact_loop_records PRIVATE granlab_engine granlab_flags)  # its headers
+
+add_executable(oblique_impacts oblique_impacts.cpp)
+target_link_libraries(oblique_impacts PRIVATE granlab_engine granlab_flags)

@@ -36,11 +36,13 @@ target_link_libraries(granlab_scene PUBLIC nlohmann_json::nlohmann_json granlab_
 add_library(granlab_engine STATIC
   engine/stability_bound.cpp
   engine/run_parameters.cpp
+  engine/spring_parameters.cpp
   engine/feasible_scene.cpp
   engine/scene_hash.cpp
   engine/settle_key.cpp
   engine/dt_calibration.cpp
   engine/binary_collision.cpp
+  engine/oblique_impact.cpp
   engine/effect_set.cpp
   engine/initial_packing.cpp
   engine/initial_state_check.cpp

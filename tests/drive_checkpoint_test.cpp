@@ -166,6 +166,35 @@ INSTANTIATE_TEST_SUITE_P(, DriveCheckpointResume,
                                   (p.param.at_fraction < 0.5 ? "_transient" : "_measured");
                          });
 
+// A layer held by its springs (a drive too weak to lift it: its contacts stick): the checkpoint
+// carries every spring, and the resumed run is the uninterrupted one bit for bit.
+TEST(DriveCheckpoint, ASpringLayerResumesBitForBitWithItsSprings) {
+  for (const char* kind : {"verlet", "gear5"}) {
+    const Scene s = shaken({{"friction", {{"model", "spring"}}},
+                            {"integrator", {{"kind", kind}}},
+                            {"drive", {{"amplitude", 1e-4}}},
+                            {"run", {{"transient_cycles", 1}, {"measured_cycles", 1}}}});
+    const Outcome straight = run(s);
+    const double fraction = std::string(kind) == "verlet" ? 0.3 : 0.7;
+    const auto at = std::int64_t(fraction * double(straight.result.drive_steps));
+    const Outcome first = run(s, at);
+    ASSERT_TRUE(first.checkpoint.has_value());
+    const DriveCheckpoint c = decode_checkpoint(*first.checkpoint);
+    EXPECT_GT(c.sim.springs.pair_keys.size(), 30u) << kind;
+    EXPECT_GT(c.sim.springs.bottom_keys.size(), 10u) << kind;
+    const Outcome resumed = run(s, std::nullopt, &*first.checkpoint);
+    Outcome as_straight = resumed;
+    as_straight.result.resumed_at_step = -1;
+    expect_same_run(straight, joined(first, *first.checkpoint, resumed.samples), as_straight);
+    // Without its springs the same checkpoint gives another run: they are state.
+    DriveCheckpoint bare = c;
+    bare.sim.springs = {};
+    const std::string bytes = encode_checkpoint(bare);
+    const Outcome other = run(s, std::nullopt, &bytes);
+    EXPECT_FALSE(same_bits(other.final_state.x, straight.final_state.x)) << kind;
+  }
+}
+
 TEST(DriveCheckpoint, TwoInterruptionsInARowStillGiveTheUninterruptedRun) {
   const Scene s = shaken(nullptr);
   const Outcome straight = run(s);

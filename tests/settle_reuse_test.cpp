@@ -132,6 +132,31 @@ TEST(SettleReuse, VerletAndGear5FlatBottomDriveBitForBit) {
       shaken({{"bottom", {{"kind", "flat"}}}, {"integrator", {{"kind", "gear5"}}}}));
 }
 
+// A spring scene's layer carries its contacts' springs, and drives bit for bit only with them.
+TEST(SettleReuse, ASpringLayerCarriesItsSpringsAndDrivesBitForBit) {
+  for (const char* kind : {"verlet", "gear5"}) {
+    const Scene s =
+        shaken({{"friction", {{"model", "spring"}}}, {"integrator", {{"kind", kind}}}});
+    const Outcome settled = run(s);
+    ASSERT_EQ(settled.offered.size(), 1u);
+    EXPECT_GT(settled.offered[0].springs.pair_keys.size(), 30u) << kind;
+    EXPECT_GT(settled.offered[0].springs.bottom_keys.size(), 10u) << kind;
+    expect_reuse_is_exact(s);
+  }
+}
+
+TEST(SettleReuse, ASpringLayerWithoutItsSpringsIsNotUsed) {
+  const Scene s = shaken({{"friction", {{"model", "spring"}}}});
+  const Outcome settled = run(s);
+  ASSERT_EQ(settled.offered.size(), 1u);
+  SettledLayer bare = settled.offered[0];
+  bare.springs = {};
+  const Outcome again = run(s, bare);
+  EXPECT_FALSE(again.result.settle_reused);
+  EXPECT_EQ(again.result.settle_steps, settled.result.settle_steps);
+  expect_same_drive(settled, again);
+}
+
 // What a sweep does: the layer settled at one frequency starts the run at another.
 TEST(SettleReuse, ALayerSettledAtOneFrequencyStartsAnother) {
   const Scene at5 = shaken({}, 10.0), at7 = shaken({}, 14.0);

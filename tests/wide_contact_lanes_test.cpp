@@ -118,7 +118,7 @@ void check_pairs(unsigned seed) {
       double cx = fn * nx, cy = fn * ny;
       double vs = -dvx * ny + dvy * nx;
       vs -= a.r * a.w + b.r * b.w;
-      const double ft = Law::tangential(vs, fn, k.mu, k.gamma_s);
+      const double ft = ViscousFriction::force(vs, fn, k.mu, k.gamma_s);
       cx -= ft * ny;
       cy += ft * nx;
       want[l.i[q]].torque -= a.r * ft;
@@ -177,7 +177,7 @@ void check_walls(unsigned seed) {
       double cx = fn * nx, cy = fn * ny;
       double vs = -a.vx * ny + a.vy * nx;
       vs -= a.r * a.w;
-      const double ft = Law::tangential(vs, fn, k.mu_wall, k.gamma_s);
+      const double ft = ViscousFriction::force(vs, fn, k.mu_wall, k.gamma_s);
       cx -= ft * ny;
       cy += ft * nx;
       want[i].torque -= a.r * ft;

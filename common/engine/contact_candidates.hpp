@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "engine/grain_state.hpp"
@@ -14,20 +15,28 @@
 
 namespace granlab {
 
-template <class Law, BottomKind Bottom>
+// Tangential: the tangential law (tangential_*.hpp). One with springs gives each record the
+// slot of its spring (its index in the whole list, kept by the near subsets' copies); one
+// without adds nothing to the records.
+template <class Law, class Tangential, BottomKind Bottom>
 class ContactCandidates {
+  struct NoSlot {};
+  using Slot = std::conditional_t<Tangential::kHistory, std::uint32_t, NoSlot>;
+
  public:
   // A grain pair: its grains, its image shift (pair_image · L), its squared contact distance
-  // (r_i + r_j)^2 and its law's coefficients, which depend only on the two grains' masses and
+  // (r_i + r_j)^2 and its laws' coefficients, which depend only on the two grains' masses and
   // radii. The same values the loop computed every step, so the same bits, in fewer loads.
   struct PairRecord {
     std::uint32_t i, j;
     double shift, reach2;
     typename Law::Pair coef;
+    [[no_unique_address]] typename Tangential::Pair tan;
   };
   // A grain and the glued sphere centred at (bx, 0) (bx unused for a flat wall).
   struct BottomRecord {
     std::uint32_t i;
+    [[no_unique_address]] Slot slot;  // in the padding: the record keeps its 16 bytes
     double bx;
   };
   // The records one step tests: [pair_start[a], pair_start[b]) are those of grains [a, b).
@@ -42,8 +51,8 @@ class ContactCandidates {
   // hold while every grain moves up to `ahead` more (a two-step sweep's bound on its first
   // step). The reach then spans 4 ahead; past a quarter of the skin the step uses every record.
   void prepare(const GrainState& s, const NeighborList& nl, const typename Law::Params& law,
-               double bottom_radius, double ahead) {
-    refresh(s, nl, law);
+               const typename Tangential::Params& tan, double bottom_radius, double ahead) {
+    refresh(s, nl, law, tan);
     near_ready_ = false;
     const double reach = std::max(kNearReach, 4.0 * ahead / nl.skin()) * nl.skin();
     if (reach > kNearReachMax * nl.skin()) return;
@@ -55,8 +64,9 @@ class ContactCandidates {
   }
 
   // The near subsets when prepare() took them for this list at this step's travel, else all.
-  View view(const GrainState& s, const NeighborList& nl, const typename Law::Params& law) {
-    refresh(s, nl, law);
+  View view(const GrainState& s, const NeighborList& nl, const typename Law::Params& law,
+            const typename Tangential::Params& tan) {
+    refresh(s, nl, law, tan);
     if (near_ready_ && prepared_at_ == nl.travelled() &&
         reach_.holds(nl.builds(), nl.travelled(), 0.0))
       return {near_pairs_.records(), near_pairs_.start(), near_bottom_.records(),
@@ -68,7 +78,8 @@ class ContactCandidates {
 
  private:
   // The records of the list's candidates, made again when the list was rebuilt.
-  void refresh(const GrainState& s, const NeighborList& nl, const typename Law::Params& law) {
+  void refresh(const GrainState& s, const NeighborList& nl, const typename Law::Params& law,
+               const typename Tangential::Params& tan) {
     if (&nl == list_ && nl.builds() == build_) return;
     list_ = &nl;
     build_ = nl.builds();
@@ -78,12 +89,20 @@ class ContactCandidates {
     for (std::size_t k = 0; k < nl.pair_count(); ++k) {
       const std::uint32_t i = nl.pair_i[k], j = nl.pair_j[k];
       const double rs = s.radius[i] + s.radius[j];
-      pairs_[k] = {i, j, double(nl.pair_image[k]) * nl.length(), rs * rs,
-                   Law::pair(law, s.inv_mass[i] + s.inv_mass[j], s.radius[i], s.radius[j])};
+      const double inv_mass_sum = s.inv_mass[i] + s.inv_mass[j];
+      pairs_[k] = {i,
+                   j,
+                   double(nl.pair_image[k]) * nl.length(),
+                   rs * rs,
+                   Law::pair(law, inv_mass_sum, s.radius[i], s.radius[j]),
+                   Tangential::pair(tan, inv_mass_sum, std::uint32_t(k))};
     }
     bottom_.resize(nl.bottom_pair_count());
-    for (std::size_t k = 0; k < nl.bottom_pair_count(); ++k)
-      bottom_[k] = {nl.bottom_i[k], Bottom == BottomKind::glued_row ? nl.bottom_x[k] : 0.0};
+    for (std::size_t k = 0; k < nl.bottom_pair_count(); ++k) {
+      Slot slot{};
+      if constexpr (Tangential::kHistory) slot = std::uint32_t(k);
+      bottom_[k] = {nl.bottom_i[k], slot, Bottom == BottomKind::glued_row ? nl.bottom_x[k] : 0.0};
+    }
   }
 
   void take_near(const GrainState& s, const NeighborList& nl, double bottom_radius,

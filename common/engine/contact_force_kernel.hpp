@@ -14,6 +14,8 @@
 #include "engine/contact_candidates.hpp"
 #include "engine/contact_law_linear.hpp"
 #include "engine/force_kernel.hpp"
+#include "engine/spring_slots.hpp"
+#include "engine/tangential_viscous.hpp"
 #include "engine/wide_linear_contacts.hpp"
 
 namespace granlab {
@@ -28,15 +30,47 @@ struct HasOneGammaN : std::false_type {};
 template <class Damping>
 struct HasOneGammaN<LinearSpringDashpot<Damping>> : std::bool_constant<Damping::kOneGammaN> {};
 
-template <class Law, bool FrictionGrain, bool FrictionBottom, bool Rotation, BottomKind Bottom,
-          bool Clip>
+// Law: the normal law (contact_law_*.hpp); Tangential: the tangential law (tangential_*.hpp).
+template <class Law, class Tangential, bool FrictionGrain, bool FrictionBottom, bool Rotation,
+          BottomKind Bottom, bool Clip>
 class ContactForceKernel final : public ForceKernel {
  public:
   using Pair = typename Law::Pair;
-  using PairRecord = typename ContactCandidates<Law, Bottom>::PairRecord;
-  using BottomRecord = typename ContactCandidates<Law, Bottom>::BottomRecord;
+  using TanPair = typename Tangential::Pair;
+  using Candidates = ContactCandidates<Law, Tangential, Bottom>;
+  using PairRecord = typename Candidates::PairRecord;
+  using BottomRecord = typename Candidates::BottomRecord;
+  static constexpr bool kSprings = Tangential::kHistory;
 
-  ContactForceKernel(const ForceParams& p, const typename Law::Params& law) : p_(p), law_(law) {}
+ private:
+  // The tangential springs, when the law has them: the slots, each grain's dashpot against
+  // the bottom, and the step the current call evaluates (ContactTally::step).
+  struct WithSprings {
+    SpringSlots slots;
+    std::vector<typename Tangential::Wall> wall;
+    std::int64_t step = 0;
+    typename Tangential::Params tan;
+    struct Operands {
+      SpringSlot *pairs, *bottom;
+      const typename Tangential::Wall* wall;
+      std::int64_t step;
+      typename Tangential::Params tan;
+    };
+    Operands operands() { return {slots.pairs(), slots.bottom(), wall.data(), step, tan}; }
+  };
+  struct WithoutSprings {
+    struct Operands {};
+    Operands operands() const { return {}; }
+  };
+  using Springs = std::conditional_t<kSprings, WithSprings, WithoutSprings>;
+
+ public:
+
+  ContactForceKernel(const ForceParams& p, const typename Law::Params& law,
+                     const typename Tangential::Params& tan)
+      : p_(p), law_(law), tan_(tan) {
+    if constexpr (kSprings) springs_.tan = tan;
+  }
 
   void set_grains(const GrainState& s) override {
     double mass_max = 0.0, radius_max = 0.0;
@@ -50,7 +84,30 @@ class ContactForceKernel final : public ForceKernel {
       wall_.resize(s.size());
       for (std::size_t i = 0; i < s.size(); ++i)
         wall_[i] = Law::wall(law_, s.mass[i], s.radius[i], p_.bottom_radius);
+      if constexpr (kSprings) {
+        springs_.wall.resize(s.size());
+        for (std::size_t i = 0; i < s.size(); ++i)
+          springs_.wall[i] = Tangential::wall(tan_, s.mass[i]);
+      }
     }
+  }
+
+  bool has_contact_history() const override { return kSprings; }
+  ContactHistory contact_history(std::int64_t step) const override {
+    if constexpr (kSprings) return springs_.slots.history(step);
+    return {};
+  }
+  void restore_contact_history(const ContactHistory& h, std::int64_t step,
+                               const NeighborList& nl) override {
+    if constexpr (kSprings) {
+      springs_.slots.restore(h, step, nl);
+    } else if (!h.empty()) {
+      throw std::invalid_argument("contact history of " + std::to_string(h.size()) +
+                                  " springs for a kernel without tangential springs");
+    }
+  }
+  void shift_history_clock(std::int64_t by) override {
+    if constexpr (kSprings) springs_.slots.shift_clock(by);
   }
 
   double normal_force_bound(double overlap, double v) const override {
@@ -58,7 +115,7 @@ class ContactForceKernel final : public ForceKernel {
   }
 
   void prepare(const GrainState& s, const NeighborList& nl, double ahead) const override {
-    candidates_.prepare(s, nl, law_, p_.bottom_radius, ahead);
+    candidates_.prepare(s, nl, law_, tan_, p_.bottom_radius, ahead);
   }
   NearCounts near_counts() const override { return candidates_.counts(); }
   void use_wide_contacts(bool on) override { wide_on_ = on; }
@@ -86,7 +143,11 @@ class ContactForceKernel final : public ForceKernel {
                         std::uint32_t split, ContactTally& tally) const {
     std::int64_t contacts = 0;
     double excess = tally.overlap_excess;
-    const auto view = candidates_.view(s, nl, law_);
+    if constexpr (kSprings) {
+      springs_.slots.follow(nl);
+      springs_.step = tally.step;
+    }
+    const auto view = candidates_.view(s, nl, law_, tan_);
     const auto* c = view.pairs;
     const std::size_t first = view.pair_start[begin], last = view.pair_start[end];
     const auto bottom = [&]() -> std::int64_t {
@@ -112,7 +173,7 @@ class ContactForceKernel final : public ForceKernel {
   // The linear law with friction and rotation: whole calls eight contacts at a time
   // (wide_linear_contacts.hpp) where the range was dense the last time; a range that was
   // sparse (a fluid layer) takes the scalar loop at once. Either way the call is done: true.
-  static constexpr bool kWide = IsLinearLaw<Law>::value && FrictionGrain && Rotation;
+  static constexpr bool kWide = IsLinearLaw<Law>::value && !kSprings && FrictionGrain && Rotation;
   using Wide = WideLinearContacts<Clip, Bottom == BottomKind::glued_row && FrictionBottom,
                                   HasOneGammaN<Law>::value>;
 
@@ -139,10 +200,13 @@ class ContactForceKernel final : public ForceKernel {
     }
     const Operands o = operands(s);
     const auto pair = [&](std::uint32_t i, std::uint32_t j, double nx, double ny, double dist,
-                          const Pair& coef) { grain_contact(o, i, j, nx, ny, dist, coef, excess); };
+                          const Pair& coef) {
+      grain_contact(o, i, j, nx, ny, dist, coef, TanPair{}, excess);
+    };
     const auto wall = [&](std::uint32_t i, double nx, double ny, double dist) {
       const double rb = p_.bottom_radius;
-      wall_contact(o, i, nx, ny, (o.radius[i] + rb) - dist, std::min(o.radius[i], rb), excess);
+      wall_contact(o, i, nx, ny, (o.radius[i] + rb) - dist, std::min(o.radius[i], rb), 0,
+                   excess);
     };
     const auto other_bottom = [&]() -> std::int64_t {
       if constexpr (Bottom == BottomKind::glued_row && FrictionBottom) return 0;
@@ -186,7 +250,7 @@ class ContactForceKernel final : public ForceKernel {
     t.normals(m);
     for (std::size_t q = 0; q < m; ++q) {
       const auto& ck = c[t.k[q]];
-      grain_contact(o, ck.i, ck.j, t.dx[q], t.dy[q], t.dist[q], ck.coef, excess);
+      grain_contact(o, ck.i, ck.j, t.dx[q], t.dy[q], t.dist[q], ck.coef, ck.tan, excess);
     }
     contacts += std::int64_t(m);
   }
@@ -201,16 +265,17 @@ class ContactForceKernel final : public ForceKernel {
     const Pair* wall;  // each grain's coefficients against the bottom
     typename Law::Params law;
     double limit, mu, mu_wall, gamma_s;
+    [[no_unique_address]] typename Springs::Operands springs;
   };
   Operands operands(GrainState& s) const {
     return {s.radius.data(),  s.vx.data(),     s.vy.data(),     s.w.data(),   s.fx.data(),
             s.fy.data(),      s.torque.data(), s.pushed.data(), wall_.data(), law_,
-            p_.overlap_limit, p_.mu,           p_.mu_wall,      p_.gamma_s};
+            p_.overlap_limit, p_.mu,           p_.mu_wall,      p_.gamma_s,   springs_.operands()};
   }
 
   // (nx, ny): the unit normal from j to i, at distance `dist`.
   void grain_contact(const Operands& s, std::uint32_t i, std::uint32_t j, double nx, double ny,
-                     double dist, const Pair& coef, double& excess) const {
+                     double dist, const Pair& coef, const TanPair& tan, double& excess) const {
     const double ri = s.radius[i], rj = s.radius[j];
     const double overlap = (ri + rj) - dist;
     excess = std::max(excess, overlap - s.limit * std::min(ri, rj));
@@ -223,7 +288,12 @@ class ContactForceKernel final : public ForceKernel {
       // s = z x n; the contact-point velocity includes the spins: docs/model.md#tangential-force.
       double vs = -dvx * ny + dvy * nx;
       if constexpr (Rotation) vs -= ri * s.w[i] + rj * s.w[j];
-      const double ft = Law::tangential(vs, fn, s.mu, s.gamma_s);
+      double ft;
+      if constexpr (kSprings)
+        ft = Tangential::force(s.springs.tan, tan.damp, Law::stiffness(s.law, overlap, coef), vs, fn,
+                               s.mu, s.springs.pairs[tan.slot], s.springs.step);
+      else
+        ft = Tangential::force(vs, fn, s.mu, s.gamma_s);
       cx -= ft * ny;
       cy += ft * nx;
       if constexpr (Rotation) {
@@ -257,12 +327,18 @@ class ContactForceKernel final : public ForceKernel {
         const double dx = x[i] - b[k].bx, dy = y[i];
         const double reach = r[i] + rb;
         const double d2 = dx * dx + dy * dy;
-        if (d2 < reach * reach) t.keep(m, i, dx, dy, d2);
+        // The record's index when the contact has a spring (its slot), else the grain's.
+        if (d2 < reach * reach) t.keep(m, kSprings ? std::uint32_t(k) : i, dx, dy, d2);
       }
       t.normals(m);
       for (std::size_t q = 0; q < m; ++q) {
-        const std::uint32_t i = t.k[q];
-        wall_contact(o, i, t.dx[q], t.dy[q], (r[i] + rb) - t.dist[q], std::min(r[i], rb), excess);
+        std::uint32_t i = t.k[q], slot = 0;
+        if constexpr (kSprings) {
+          slot = spring_slot(b[i]);
+          i = b[i].i;
+        }
+        wall_contact(o, i, t.dx[q], t.dy[q], (r[i] + rb) - t.dist[q], std::min(r[i], rb), slot,
+                     excess);
       }
       contacts += std::int64_t(m);
     } else {  // flat wall at y = 0
@@ -270,15 +346,21 @@ class ContactForceKernel final : public ForceKernel {
         const std::uint32_t i = b[k].i;
         if (y[i] < r[i]) {
           ++contacts;
-          wall_contact(o, i, 0.0, 1.0, r[i] - y[i], r[i], excess);
+          wall_contact(o, i, 0.0, 1.0, r[i] - y[i], r[i], spring_slot(b[k]), excess);
         }
       }
     }
     return contacts;
   }
 
+  static std::uint32_t spring_slot(const BottomRecord& b) {
+    if constexpr (kSprings) return b.slot;
+    return 0;
+  }
+
+  // `slot`: the contact's spring (with a tangential spring only).
   void wall_contact(const Operands& s, std::size_t i, double nx, double ny, double overlap,
-                    double r_small, double& excess) const {
+                    double r_small, std::uint32_t slot, double& excess) const {
     excess = std::max(excess, overlap - s.limit * r_small);
     const double vn = s.vx[i] * nx + s.vy[i] * ny;
     double fn = Law::normal(s.law, overlap, vn, s.wall[i]);
@@ -287,7 +369,12 @@ class ContactForceKernel final : public ForceKernel {
     if constexpr (FrictionBottom) {
       double vs = -s.vx[i] * ny + s.vy[i] * nx;
       if constexpr (Rotation) vs -= s.radius[i] * s.w[i];
-      const double ft = Law::tangential(vs, fn, s.mu_wall, s.gamma_s);
+      double ft;
+      if constexpr (kSprings)
+        ft = Tangential::force(s.springs.tan, s.springs.wall[i], Law::stiffness(s.law, overlap, s.wall[i]),
+                               vs, fn, s.mu_wall, s.springs.bottom[slot], s.springs.step);
+      else
+        ft = Tangential::force(vs, fn, s.mu_wall, s.gamma_s);
       cx -= ft * ny;
       cy += ft * nx;
       if constexpr (Rotation) s.torque[i] -= s.radius[i] * ft;
@@ -297,11 +384,14 @@ class ContactForceKernel final : public ForceKernel {
     s.pushed[i] = 1;
   }
 
+
   ForceParams p_;
   typename Law::Params law_;
+  typename Tangential::Params tan_;
   Pair strongest_{};
   std::vector<Pair> wall_;  // each grain's against the bottom
-  mutable ContactCandidates<Law, Bottom> candidates_;
+  mutable Springs springs_;
+  mutable Candidates candidates_;
   // One call's touching pairs (or grain-bottom pairs): record index, separation, distance.
   struct Touching {
     std::vector<std::uint32_t> k;

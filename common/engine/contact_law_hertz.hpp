@@ -1,4 +1,4 @@
-// Hertz's normal law with a Tsuji dashpot, and the linear law's tangential rule:
+// Hertz's normal law with a Tsuji dashpot:
 //   F_n = k delta^{3/2} - c delta^{1/4} (v_ij . n),  k = (4/3) E* sqrt(R*),  c = alpha sqrt(m* k).
 // The 2D discs are treated as spheres, as the linear law treats them (sphere masses and
 // inertia): R* = r_i r_j / (r_i + r_j) is that of two spheres, not the logarithmic law of two
@@ -134,8 +134,10 @@ struct HertzTsuji {
     const double root = std::sqrt(overlap);
     return q.k * overlap * root - q.c * std::sqrt(root) * vn;
   }
-  static double tangential(double vs, double fn, double mu, double gamma_s) {
-    return coulomb_capped_viscous(vs, fn, mu, gamma_s);
+  // dF_n/d delta of the spring, 1.5 k sqrt(delta): Mindlin's k_t is a fixed ratio of it.
+  static constexpr bool kConstantStiffness = false;
+  static double stiffness(const Params&, double overlap, const Pair& q) {
+    return 1.5 * q.k * std::sqrt(overlap);
   }
   static double normal_bound(const Params&, const Pair& q, double overlap, double v) {
     const double root = std::sqrt(overlap);

@@ -1,6 +1,5 @@
-// The paper's contact law (its eqs. 1 and 2; docs/model.md#contact-law): a linear
-// spring-dashpot along the normal and a Coulomb-capped viscous force along the tangent, no
-// tangential history.
+// The paper's normal contact law (its eq. 1; docs/model.md#contact-law): a linear
+// spring-dashpot along the normal. The tangential law is a separate type (tangential_*.hpp).
 //
 // A contact law is one header (HOOMD-blue's evaluator / param_type pattern). The generic loop
 // in contact_force_kernel.hpp does the geometry and the bookkeeping; the law type gives:
@@ -8,7 +7,9 @@
 //   Pair, pair(p, 1/m_i + 1/m_j, r_i, r_j)   a pair's coefficients, once per list build;
 //   wall(p, m_i, r_i, r_bottom)              a grain's against the bottom (r_bottom 0: flat);
 //   strongest(p, m_max, r_max)               coefficients bounding every pair's and wall's;
-//   normal(p, overlap, vn, pair), tangential(vs, fn, mu, gamma_s),
+//   normal(p, overlap, vn, pair),
+//   stiffness(p, overlap, pair)              dF_n/d delta of the spring (a tangential spring's
+//                                            k_t is a ratio of it; kConstantStiffness: one value),
 //   normal_bound(p, strongest, overlap, v)   |F_n| bound at relative speeds up to 2 v.
 // A new law is a new header and one line in force_kernel_instances.hpp.
 #pragma once
@@ -17,15 +18,10 @@
 #include <cmath>
 
 #include "engine/run_parameters.hpp"
+#include "engine/tangential_viscous.hpp"
 #include "scene/scene.hpp"
 
 namespace granlab {
-
-// -sign(vs) min(gamma_s |vs|, mu |F_n|), written as a clamp: every law's tangential rule.
-inline double coulomb_capped_viscous(double vs, double fn, double mu, double gamma_s) {
-  const double cap = mu * std::fabs(fn);
-  return std::clamp(-gamma_s * vs, -cap, cap);
-}
 
 struct LinearContactParams {
   double kn = 0;            // N/m
@@ -78,9 +74,8 @@ struct LinearSpringDashpot {
     return p.kn * overlap - gamma_n * vn;
   }
 
-  static double tangential(double vs, double fn, double mu, double gamma_s) {
-    return coulomb_capped_viscous(vs, fn, mu, gamma_s);
-  }
+  static constexpr bool kConstantStiffness = true;
+  static double stiffness(const Params& p, double, Pair) { return p.kn; }
 
   static double normal_bound(const Params& p, Pair gamma_max, double overlap, double v) {
     return p.kn * overlap + gamma_max * 2.0 * v;

@@ -11,8 +11,10 @@ namespace granlab {
 namespace {
 
 constexpr char kMagic[8] = {'G', 'L', 'D', 'R', 'I', 'V', 'E', 'C'};
-// Bumped whenever the layout below changes: an older image is refused, never misread.
-constexpr std::uint32_t kFormat = 1;
+// Bumped whenever the layout below changes: an older image is refused, never misread, unless
+// this engine reads it. Format 2 added the tangential springs at the end; a format-1 image is
+// read as one without springs (a viscous run's: its bits are the same).
+constexpr std::uint32_t kFormat = 2;
 
 // FNV-1a over the bytes before it: catches a torn or bit-flipped image, not an attacker.
 std::uint64_t checksum(std::string_view bytes) {
@@ -86,7 +88,7 @@ class Reader {
 
 // One list of fields for both directions, so the two cannot drift apart.
 template <class Io, class Grains, class Check>
-void fields(Io& io, Grains& g, Check& c) {
+void fields(Io& io, Grains& g, Check& c, std::uint32_t format) {
   for (auto* v : {&g.x, &g.y, &g.vx, &g.vy, &g.w, &g.fx, &g.fy, &g.torque, &g.radius, &g.mass,
                   &g.inv_mass, &g.inv_inertia})
     io(*v);
@@ -127,6 +129,12 @@ void fields(Io& io, Grains& g, Check& c) {
   io(c.drive_wall_seconds);
   io(c.neighbor_builds);
   io(c.two_step_sweeps);
+  if (format >= 2) {
+    io(c.sim.springs.pair_keys);
+    io(c.sim.springs.pair_force);
+    io(c.sim.springs.bottom_keys);
+    io(c.sim.springs.bottom_force);
+  }
 }
 
 }  // namespace
@@ -137,7 +145,7 @@ std::string encode_checkpoint(const DriveCheckpoint& c) {
   w.put(kFormat);
   w.put(std::int32_t(c.engine_version));
   auto io = [&](const auto& v) { w.put(v); };
-  fields(io, c.sim.state, c);
+  fields(io, c.sim.state, c, kFormat);
   return w.finish();
 }
 
@@ -152,9 +160,9 @@ DriveCheckpoint decode_checkpoint(std::string_view bytes) {
   std::int32_t version = 0;
   r.get(format);
   r.get(version);
-  if (format != kFormat)
+  if (format != kFormat && format != 1)
     throw CheckpointRefused("checkpoint format " + std::to_string(format) + ", this engine reads " +
-                            std::to_string(kFormat));
+                            "1 to " + std::to_string(kFormat));
   if (version != kEngineVersion)
     throw CheckpointRefused("checkpoint of engine version " + std::to_string(version) +
                             ", this engine is version " + std::to_string(kEngineVersion));
@@ -162,7 +170,7 @@ DriveCheckpoint decode_checkpoint(std::string_view bytes) {
   DriveCheckpoint c;
   c.engine_version = version;
   auto io = [&](auto& v) { r.get(v); };
-  fields(io, c.sim.state, c);
+  fields(io, c.sim.state, c, format);
   if (r.left()) throw CheckpointRefused("checkpoint has bytes after its end");
   const std::size_t n = c.sim.state.x.size();
   for (const auto* v : {&c.sim.state.y, &c.sim.state.vx, &c.sim.state.vy, &c.sim.state.w,
@@ -171,6 +179,9 @@ DriveCheckpoint decode_checkpoint(std::string_view bytes) {
     if (v->size() != n) throw CheckpointRefused("checkpoint's grain arrays differ in length");
   if (c.sim.state.pushed.size() != n)
     throw CheckpointRefused("checkpoint's grain arrays differ in length");
+  if (c.sim.springs.pair_keys.size() != c.sim.springs.pair_force.size() ||
+      c.sim.springs.bottom_keys.size() != c.sim.springs.bottom_force.size())
+    throw CheckpointRefused("checkpoint's springs and their keys differ in number");
   return c;
 }
 

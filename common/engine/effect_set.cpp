@@ -14,13 +14,14 @@ EffectSet effects_for(const Scene& s) {
   e.law = s.contact.law;
   e.damping = s.contact.damping;
   e.integrator = s.integrator.kind;
+  if (e.friction_grain || e.friction_bottom) e.tangential = s.friction.model;
   return e;
 }
 
 std::string kernel_name(const EffectSet& e) {
   std::string k = std::string(to_string(e.law)) + "/" + to_string(e.damping);
   if (e.friction_grain || e.friction_bottom) {
-    k += "+friction(";
+    k += e.tangential == TangentialModel::spring ? "+spring(" : "+friction(";
     k += e.friction_grain ? (e.friction_bottom ? "grain,bottom" : "grain") : "bottom";
     k += ")";
   }

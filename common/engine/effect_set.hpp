@@ -19,6 +19,8 @@ struct EffectSet {
   BottomKind bottom = BottomKind::glued_row;
   ContactLawKind law = ContactLawKind::linear;
   DampingModel damping = DampingModel::per_pair;
+  // The tangential law where there is friction (viscous when there is none: nothing to keep).
+  TangentialModel tangential = TangentialModel::viscous;
   IntegratorKind integrator = IntegratorKind::gear5;
 
   bool body_force() const { return gravity || drive != DriveKind::none; }
@@ -26,7 +28,7 @@ struct EffectSet {
 };
 
 // The smallest set that simulates the scene: a coefficient of zero turns its effect off
-// (mu = 0: no friction kernel; no friction anywhere: no rotation).
+// (mu = 0: no friction kernel; no friction anywhere: no rotation, no tangential springs).
 EffectSet effects_for(const Scene& scene);
 
 // A short name of the compiled kernel; the ristow1997 scene's is

@@ -33,6 +33,7 @@ nlohmann::json to_json(const EffectSet& e) {
           {"contact_law", to_string(e.law)},
           {"damping", to_string(e.damping)},
           {"integrator", to_string(e.integrator)},
+          {"tangential", to_string(e.tangential)},
           {"kernel", kernel_name(e)}};
 }
 
@@ -68,6 +69,12 @@ nlohmann::json to_json(const RunResult& r) {
       {"two_step_sweeps", r.two_step_sweeps},
       {"effects", to_json(r.effects)},
       {"cycles", cycles}};
+  if (p.spring)  // the spring's derived constants (docs/model.md#tangential-spring)
+    j["tangential_spring"] = {{"kt_over_kn", p.kt_over_kn},
+                              {"beta0", p.beta0},
+                              {"damping_ratio", p.tangential_damping_ratio},
+                              {"gamma_t_mean", p.gamma_t_mean},
+                              {"t_contact_tangential", p.t_contact_tangential}};
   j["settle_reused"] = r.settle_reused;
   j["settle_key"] = r.settle_key.empty() ? nlohmann::json() : nlohmann::json(r.settle_key);
   j["reused_settle_steps"] = r.reused_settle_steps;

@@ -137,6 +137,7 @@ class PhaseRunner {
     SettledLayer layer;
     layer.key = key;
     layer.grains = grains_of(sim_.state());
+    layer.springs = sim_.contact_history();
     layer.settle_steps = r_.settle_steps;
     layer.settle_cpu_seconds = r_.settle_phase.cpu_seconds;
     layer.peak_speed = settle_peak_speed_;
@@ -401,7 +402,11 @@ RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl)
                                 std::to_string(layer->grains.size()) + " grains for a scene of " +
                                 std::to_string(scene.grains.count));
   if (ctl.initial_state) check_initial_state(scene, *ctl.initial_state);
-  const bool reuse = layer && layer->peak_speed <= Watchdog::speed_limit(scene, layer->start_speed);
+  // A spring scene's layer without springs (stored before they were kept) would not drive bit
+  // for bit: the run settles itself.
+  const bool springs = r.effects.tangential == TangentialModel::spring;
+  const bool reuse = layer && layer->peak_speed <= Watchdog::speed_limit(scene, layer->start_speed) &&
+                     (!springs || !layer->springs.empty());
   std::vector<GrainInit> packing;
   if (from)
     packing = grains_of(from->sim.state);  // the Simulation takes its state from the checkpoint
@@ -425,6 +430,7 @@ RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl)
     if (from) {
       // Settled and kicked before the checkpoint.
     } else if (reuse) {
+      if (!layer->springs.empty()) sim.set_contact_history(layer->springs);
       r.settle_reused = true;
       r.reused_settle_steps = layer->settle_steps;
       r.reused_settle_cpu_seconds = layer->settle_cpu_seconds;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "engine/contact_history.hpp"
 #include "engine/effect_set.hpp"
 #include "engine/grain_state.hpp"
 #include "engine/near_candidates.hpp"
@@ -23,11 +24,13 @@ struct ForceParams {
 
 ForceParams force_params_for(const Scene& scene, const RunParameters& run);
 
-// What one force evaluation saw, for samples and watchdogs.
+// What one force evaluation saw, for samples and watchdogs; and the one thing it is told.
 struct ContactTally {
   std::int64_t contacts = 0;
   // max over contacts of overlap - limit * min(r_i, r_j); > 0 means the watchdog must stop.
   double overlap_excess = -1.0;
+  // In: the step whose forces these are, the tangential springs' clock (spring_slots.hpp).
+  std::int64_t step = 0;
 };
 
 class ForceKernel {
@@ -66,6 +69,16 @@ class ForceKernel {
   virtual void set_grains(const GrainState& s) = 0;
   // A bound on |F_n| of any contact with this overlap and a relative speed up to 2 v.
   virtual double normal_force_bound(double overlap, double v) const = 0;
+
+  // The tangential springs (a tangential law with history, tangential_spring.hpp; the others
+  // have none and these do nothing): those of the contacts evaluated at `step`, in a form no
+  // list owns; replacing them all by a history evaluated at `step` (nl: the list built at its
+  // positions); moving their clock with Simulation's.
+  virtual bool has_contact_history() const = 0;
+  virtual ContactHistory contact_history(std::int64_t step) const = 0;
+  virtual void restore_contact_history(const ContactHistory& h, std::int64_t step,
+                                       const NeighborList& nl) = 0;
+  virtual void shift_history_clock(std::int64_t by) = 0;
 };
 
 // The law is effects.law; its constants come from the scene (the law's Params::from_scene).

@@ -118,11 +118,14 @@ void NeighborList::collect_pairs(const GrainState& s) {
 void NeighborList::collect_bottom(const GrainState& s) {
   bottom_i.clear();
   bottom_x.clear();
+  bottom_sphere.clear();
   const std::size_t n = s.size();
   if (bottom_.kind == BottomKind::flat) {
     for (std::uint32_t i = 0; i < n; ++i)
       if (s.y[i] < s.radius[i] + skin_) bottom_i.push_back(i);
+    bottom_sphere.assign(bottom_i.size(), 0);
   } else if (bottom_.kind == BottomKind::glued_row) {
+    const auto spheres = std::int64_t(std::llround(length_ / bottom_.spacing));
     for (std::uint32_t i = 0; i < n; ++i) {
       const double reach = s.radius[i] + bottom_.radius + skin_;
       if (s.y[i] >= reach) continue;
@@ -134,6 +137,8 @@ void NeighborList::collect_bottom(const GrainState& s) {
         if (dx * dx + s.y[i] * s.y[i] < reach * reach) {
           bottom_i.push_back(i);
           bottom_x.push_back(cx);
+          const std::int64_t m = std::int64_t(k) % spheres;
+          bottom_sphere.push_back(std::uint32_t(m < 0 ? m + spheres : m));
         }
       }
     }

@@ -54,6 +54,9 @@ class NeighborList {
   // for a flat wall only bottom_i is used.
   std::vector<std::uint32_t> bottom_i;
   std::vector<double> bottom_x;
+  // The bottom sphere's index in the row, 0 .. spheres - 1 whatever image bottom_x is of (0 for
+  // a flat wall): a contact's identity for the tangential springs (contact_history.hpp).
+  std::vector<std::uint32_t> bottom_sphere;
   // pair_start[g]: the first pair whose i >= g (size n + 1); bottom_start likewise. The pairs
   // of grains [a, b) are [pair_start[a], pair_start[b]): the force loop can run by grain range.
   std::vector<std::uint32_t> pair_start, bottom_start;

@@ -9,6 +9,8 @@
 
 #include "engine/contact_law_hertz.hpp"
 #include "engine/dt_calibration.hpp"
+#include "engine/effect_set.hpp"
+#include "engine/spring_parameters.hpp"
 #include "engine/stability_bound.hpp"
 #include "scene/field_error.hpp"
 
@@ -34,6 +36,30 @@ double max_contacts(const Scene& s, double r_min, double r_max) {
 }
 
 std::string num(double x) { return nlohmann::json(x).dump(); }
+
+// The tangential spring's constants (spring_parameters.hpp), where the scene has one and
+// friction to carry it: zeta_t from beta0 (NaN when beta0 is out of reach: check_feasible),
+// or beta0 from the given gamma_t.
+void derive_spring(const Scene& s, RunParameters& p) {
+  p.spring = effects_for(s).tangential == TangentialModel::spring;
+  if (!p.spring) return;
+  const double q = tangential_inertia_factor(s);
+  p.tangential_inertia_factor = q;
+  p.kt_over_kn = spring_stiffness_ratio(s);
+  p.t_contact_tangential = p.t_contact / std::sqrt(q * p.kt_over_kn);
+  const double m_t = 0.5 * p.mass_mean / q;  // two mean grains
+  if (s.friction.gamma_t) {
+    p.gamma_t_mean = *s.friction.gamma_t;
+    p.tangential_damping_ratio = p.gamma_t_mean / (2.0 * std::sqrt(p.kt_over_kn * s.contact.kn * m_t));
+    p.beta0 = sticking_restitution(s, p.tangential_damping_ratio);
+  } else {
+    p.beta0 = s.friction.beta0.value_or(kGlassBeta0);
+    p.tangential_damping_ratio = damping_ratio_for_beta0(s, p.beta0);
+    if (s.contact.law == ContactLawKind::linear)
+      p.gamma_t_mean = 2.0 * p.tangential_damping_ratio *
+                       std::sqrt(p.kt_over_kn * s.contact.kn * m_t);
+  }
+}
 
 }  // namespace
 
@@ -101,15 +127,18 @@ RunParameters derive_run_parameters(const Scene& s) {
     p.gamma_n_mean = 2.0 * zeta * std::sqrt(kn * m_eff_mean);
   }
 
+  derive_spring(s, p);
+  // The dt rule's duration: the contact's, or the sticking spring's when that is shorter.
+  const double t_rule = p.spring ? std::min(p.t_contact, p.t_contact_tangential) : p.t_contact;
   if (s.integrator.dt) {
     p.dt = *s.integrator.dt;
   } else if (s.integrator.steps_per_contact) {
-    p.dt = p.t_contact / *s.integrator.steps_per_contact;
+    p.dt = t_rule / *s.integrator.steps_per_contact;
   } else {
-    p.dt = p.t_contact / calibrated_steps_per_contact(s);  // NaN when nothing qualifies
+    p.dt = t_rule / calibrated_steps_per_contact(s);  // NaN when nothing qualifies
     p.dt_calibrated = true;
   }
-  p.steps_per_contact = p.t_contact / p.dt;
+  p.steps_per_contact = t_rule / p.dt;
 
   p.period = 1.0 / s.drive.frequency;
   // A step count past int64 (a frequency of 1e-300 Hz) must not wrap to a small or negative
@@ -134,6 +163,22 @@ RunParameters derive_run_parameters(const Scene& s) {
                              ? 2.0 * z * zeta_mode * std::sqrt(k_mode / p.mass_min)
                              : z * p.gamma_n_mean / p.mass_min;
   p.dt_stable = max_stable_step(s.integrator.kind, omega_max, eta_max, p.planned_steps);
+  if (p.spring) {
+    // The springs add their mode to each contact's: q k_t beside k (translation and spin of
+    // both grains; m_t = m_eff / q), and their dashpot likewise (one_gamma: the one gamma_t
+    // on the lightest grain, as the mean-pair gamma_n above).
+    const double q = p.tangential_inertia_factor, k_t = p.kt_over_kn * k_mode;
+    const double omega = std::sqrt(2.0 * z * (k_mode + q * k_t) / p.mass_min);
+    const bool one_gamma = s.contact.law == ContactLawKind::linear &&
+                           (s.friction.gamma_t || s.contact.damping == DampingModel::mean_pair);
+    const double eta_t = one_gamma ? z * q * p.gamma_t_mean / p.mass_min
+                                   : 2.0 * z * p.tangential_damping_ratio *
+                                         std::sqrt(q * k_t / p.mass_min);
+    p.dt_stable_without_spring = p.dt_stable;
+    p.dt_stable_undamped_spring =
+        max_stable_step(s.integrator.kind, omega, eta_max, p.planned_steps);
+    p.dt_stable = max_stable_step(s.integrator.kind, omega, eta_max + eta_t, p.planned_steps);
+  }
 
   // Tangential dashpot: d v_s/dt = -gamma_s v_s / m_t, 1/m_t = (1 + r^2 m/I)(1/m_i + 1/m_j);
   // capped so that even a grain with z such contacts stays within the integrator's bound.
@@ -169,7 +214,45 @@ void check_feasible(const Scene& s) {
     errors.push_back({dt_field, dt_value, a.str()});
     throw InvalidInput(std::move(errors));
   }
-  if (!(p.dt <= p.dt_stable)) {
+  if (p.spring && !std::isfinite(p.tangential_damping_ratio)) {
+    const SpringReach reach = spring_reach(s);
+    std::ostringstream a;
+    a << "a tangential restitution this contact law's spring can give a sticking impact: from "
+      << std::max(0.0, std::min(reach.undamped, reach.largest)) << " to " << reach.largest
+      << " (exclusive of 0)";
+    if (s.contact.law == ContactLawKind::hertz)
+      a << "; with Mindlin's k_t the sticking contact swings through most of a period, so "
+           "it leaves the contact point's tangential velocity nearly as it came";
+    errors.push_back({"friction.beta0", num(p.beta0), a.str()});
+    throw InvalidInput(std::move(errors));
+  }
+  if (p.spring && p.dt <= p.dt_stable_without_spring && !(p.dt <= p.dt_stable)) {
+    // The springs make dt unstable: their stiffness, or their dashpot.
+    const bool stiffness = !(p.dt <= p.dt_stable_undamped_spring);
+    std::ostringstream a;
+    a << "a tangential spring stable at dt = " << p.dt << " s (" << to_string(s.integrator.kind)
+      << ", six contacts on the smallest grain): its "
+      << (stiffness ? "stiffness k_t" : "dashpot gamma_t") << " needs dt <= "
+      << (stiffness ? p.dt_stable_undamped_spring : p.dt_stable) << " s; allowed: ";
+    if (stiffness && s.contact.law == ContactLawKind::linear)
+      a << "a smaller friction.kt_over_kn, or a smaller dt";
+    else if (stiffness)
+      a << "a smaller dt (Mindlin's k_t is fixed by the material)";
+    else if (s.friction.gamma_t)
+      a << "a smaller friction.gamma_t, or a smaller dt";
+    else
+      a << "a larger friction.beta0 (a weaker dashpot), or a smaller dt";
+    const char* field = stiffness ? (s.contact.law == ContactLawKind::linear ? "friction.kt_over_kn"
+                                                                          : dt_field)
+                        : s.friction.gamma_t ? "friction.gamma_t"
+                                             : "friction.beta0";
+    const std::string value = stiffness ? (s.contact.law == ContactLawKind::linear
+                                               ? num(*s.friction.kt_over_kn)
+                                               : dt_value)
+                              : s.friction.gamma_t ? num(*s.friction.gamma_t)
+                                                   : num(p.beta0);
+    errors.push_back({field, value, a.str()});
+  } else if (!(p.dt <= p.dt_stable)) {
     std::ostringstream a;
     a << "dt = " << p.dt << " s is above the stability bound " << p.dt_stable << " s of "
       << to_string(s.integrator.kind) << " for this scene's stiffest mode (";

@@ -33,6 +33,19 @@ struct RunParameters {
   double dt_stable = 0;       // the largest stable dt for this scene's stiffest modes
   double steps_per_contact = 0;  // t_contact / dt
   bool dt_calibrated = false;     // chosen by "steps_per_contact": "auto"
+  // Tangential spring (friction.model "spring" where there is friction; zeros otherwise).
+  bool spring = false;
+  double kt_over_kn = 0;  // k_t / (dF_n/d delta): linear k_t / k_n; hertz Mindlin's ratio
+  double tangential_inertia_factor = 1;  // q = 1 + r^2 m / I: 1/m_t = q (1/m_i + 1/m_j)
+  double tangential_damping_ratio = 0;   // zeta_t: gamma_t = 2 zeta_t sqrt(k_t m_t)
+  double beta0 = 0;  // a sticking impact's tangential restitution (given, or of gamma_t)
+  double gamma_t_mean = 0;  // N s/m: two mean grains' (linear law), or the scene's gamma_t
+  // The tangential period's share of the dt rule: t_contact / sqrt(q k_t / k), two mean
+  // grains. dt = min(t_contact, it) / steps_per_contact (equal with the default k_t / k_n).
+  double t_contact_tangential = 0;
+  // The stability bound without the springs' dashpot, and without the springs at all: which
+  // setting is to blame when dt is above dt_stable (check_feasible).
+  double dt_stable_undamped_spring = 0, dt_stable_without_spring = 0;
   // Tangential damping.
   double gamma_s = 0;          // the value used, N s/m
   double gamma_s_cap = 0;      // the largest stable value

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/contact_history.hpp"
 #include "engine/initial_packing.hpp"
 
 namespace granlab {
@@ -15,6 +16,9 @@ namespace granlab {
 struct SettledLayer {
   std::string key;                // settle_key() of the scenes it serves
   std::vector<GrainInit> grains;  // in storage order, as settling left them (exact doubles)
+  // The tangential springs of its contacts at the last step of settling (empty without a
+  // spring law): a spring scene's layer drives bit for bit only with them.
+  ContactHistory springs;
   std::int64_t settle_steps = 0;
   double settle_cpu_seconds = 0;  // thread CPU of the settling that made it
   // The settle watchdog's speed check is the one part of settling the drive enters (its limit

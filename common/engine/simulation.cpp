@@ -72,8 +72,21 @@ void Simulation::restart() {
   for (auto* f : {&state_.fx, &state_.fy, &state_.torque}) std::fill(f->begin(), f->end(), 0.0);
   std::fill(state_.pushed.begin(), state_.pushed.end(), 0);
   if (near_on_) forces_->prepare(state_, neighbors_, 0.0);
+  tally_.step = step_;
   forces_->compute(state_, neighbors_, tally_);
   integrator_->prime(state_, body_at(step_));
+}
+
+void Simulation::reset_clock() {
+  forces_->shift_history_clock(-step_);
+  step_ = 0;
+}
+
+void Simulation::set_contact_history(const ContactHistory& h) {
+  wrap_positions();
+  neighbors_.build(state_);
+  forces_->restore_contact_history(h, step_, neighbors_);
+  restart();
 }
 
 void Simulation::wrap_positions() {
@@ -121,6 +134,7 @@ void Simulation::one_step(bool last) {
   const std::size_t n = state_.size();
   TravelParts moved{};
   tally_.contacts = 0;
+  tally_.step = step_;
   for (std::size_t begin = 0; begin < n; begin += grain_range_) {
     const std::size_t end = std::min(n, begin + grain_range_);
     forces_->compute_grains(state_, neighbors_, begin, end, tally_);
@@ -133,7 +147,8 @@ void Simulation::one_step(bool last) {
 }
 
 SimulationCheckpoint Simulation::checkpoint() const {
-  return {step_, state_, integrator_->history(), tally_.contacts};
+  return {step_, state_, integrator_->history(), tally_.contacts,
+          forces_->contact_history(step_)};
 }
 
 void Simulation::resume(const SimulationCheckpoint& c) {
@@ -147,6 +162,7 @@ void Simulation::resume(const SimulationCheckpoint& c) {
   tally_.contacts = c.contacts;
   // The list's build time and skin never change the results (tests/determinism_test.cpp).
   neighbors_.build(state_);
+  forces_->restore_contact_history(c.springs, step_, neighbors_);
 }
 
 double Simulation::take_overlap_excess() {

@@ -47,13 +47,15 @@ struct EngineTuning {
 };
 
 // Everything a run needs to continue bit for bit: the grains (with the forces of the last
-// step), the integrator's history, the step counter and the contact count. Taken between
-// advance() calls; positions stay as they are (unwrapped), since wrapping changes their bits.
+// step), the integrator's history, the step counter, the contact count and the tangential
+// springs (empty without them). Taken between advance() calls; positions stay as they are
+// (unwrapped), since wrapping changes their bits.
 struct SimulationCheckpoint {
   std::int64_t step = 0;
   GrainState state;
   std::vector<double> history;
   std::int64_t contacts = 0;
+  ContactHistory springs;
 };
 
 class Simulation {
@@ -88,7 +90,14 @@ class Simulation {
 
   std::int64_t step() const { return step_; }
   double time() const { return double(step_) * params_.dt; }  // never an accumulated sum
-  void reset_clock() { step_ = 0; }
+  void reset_clock();  // step 0 from here on; the springs' clock moves with it
+
+  // The tangential springs of the contacts now touching (none without a spring law), and
+  // replacing them, e.g. by those of a settled layer's last step: the forces are then
+  // evaluated again with them (restart()).
+  bool has_contact_history() const { return forces_->has_contact_history(); }
+  ContactHistory contact_history() const { return forces_->contact_history(step_); }
+  void set_contact_history(const ContactHistory& h);
 
   std::int64_t contacts() const { return tally_.contacts; }
   // How many pairs of steps were advanced by one two-step sweep (for tests and benchmarks).

@@ -72,8 +72,9 @@ void Simulation::sweep_two_steps() {
   const auto ring = std::uint32_t((ranges - 1) * g);  // first grain of the last range
   const BodyAcceleration a1 = body_at(step_), a2 = body_at(step_ + 1);
   TravelParts moved1{}, moved2{};
-  ContactTally second{0, tally_.overlap_excess};
+  ContactTally second{0, tally_.overlap_excess, step_ + 1};
   tally_.contacts = 0;
+  tally_.step = step_;
   auto lo = [g](std::size_t r) { return r * g; };
   auto hi = [g, n](std::size_t r) { return std::min(n, (r + 1) * g); };
   auto step_two = [&](std::size_t r) {  // step n + 1 of a range whose forces can be final

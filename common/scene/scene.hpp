@@ -56,11 +56,29 @@ struct ContactSpec {
   DampingModel damping{};
 };
 
+// viscous: the paper's eq. 2, a dashpot capped by Coulomb, no memory; spring: Cundall-Strack,
+// a spring and a dashpot on each contact's tangential displacement, capped by Coulomb
+// (engine/tangential_spring.hpp, docs/model.md#tangential-spring).
+enum class TangentialModel { viscous, spring };
+
+// Foerster, Louge, Chang & Allia, Phys. Fluids 6 (1994) 1108, glass spheres: the tangential
+// restitution of a sticking impact (their e = 0.97, mu = 0.092, beta0 = 0.44 +- 0.07). The
+// spring's default when neither friction.beta0 nor friction.gamma_t is given.
+inline constexpr double kGlassBeta0 = 0.44;
+
 struct FrictionSpec {
   double mu{};       // grain-grain Coulomb coefficient
   double mu_wall{};  // grain-bottom
   // Tangential viscous coefficient, N s/m. Empty: the largest stable value for the integrator.
+  // The viscous law's only (the spring has its own dashpot, gamma_t).
   std::optional<double> gamma_s;
+  TangentialModel model{TangentialModel::viscous};
+  // The spring's settings, set only with model spring (scene_json.cpp fills the defaults):
+  // k_t / k_n (linear law; hertz takes Mindlin's from E and nu), and its dashpot as the
+  // tangential restitution beta0 of a sticking impact or as gamma_t in N s/m (one of the two).
+  std::optional<double> kt_over_kn;
+  std::optional<double> beta0;
+  std::optional<double> gamma_t;
 };
 
 struct RotationSpec {
@@ -171,6 +189,11 @@ template <>
 struct EnumNames<ContactLawKind> {
   static constexpr std::array table{std::pair{ContactLawKind::linear, "linear"},
                                     std::pair{ContactLawKind::hertz, "hertz"}};
+};
+template <>
+struct EnumNames<TangentialModel> {
+  static constexpr std::array table{std::pair{TangentialModel::viscous, "viscous"},
+                                    std::pair{TangentialModel::spring, "spring"}};
 };
 template <>
 struct EnumNames<DampingModel> {

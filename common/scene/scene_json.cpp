@@ -21,6 +21,27 @@ void drop_replaced_alternative(json& merged, const json& user) {
   json& mi = merged["integrator"];
   if (ui.contains("dt") && !ui.contains("steps_per_contact")) mi.erase("steps_per_contact");
   if (ui.contains("steps_per_contact") && !ui.contains("dt")) mi.erase("dt");
+  // Likewise the spring's dashpot: friction.beta0 or friction.gamma_t.
+  if (user.contains("friction") && user["friction"].is_object() && merged.contains("friction") &&
+      merged["friction"].is_object()) {
+    const json& uf = user["friction"];
+    json& mf = merged["friction"];
+    if (uf.contains("beta0") && !uf.contains("gamma_t")) mf.erase("gamma_t");
+    if (uf.contains("gamma_t") && !uf.contains("beta0")) mf.erase("beta0");
+  }
+}
+
+// The spring's defaults, filled in so that the canonical form names every setting the engine
+// reads (an explicit default and an absent one are the same scene): k_t / k_n from the
+// spheres' moment of inertia (the sticking contact's tangential period is then the normal
+// one: 1 / (1 + m r^2 / I) = 2/7 with rotation, 1 without), beta0 of glass (kGlassBeta0).
+// Hertz has Mindlin's k_t, so no ratio is filled in there.
+void fill_spring_defaults(Scene& s) {
+  if (s.friction.model != TangentialModel::spring) return;
+  if (!s.friction.kt_over_kn && s.contact.law == ContactLawKind::linear)
+    s.friction.kt_over_kn = s.rotation.enabled ? 1.0 / (1.0 + 2.5) : 1.0;
+  if (!s.friction.beta0 && !s.friction.gamma_t && s.contact.law == ContactLawKind::linear)
+    s.friction.beta0 = kGlassBeta0;
 }
 
 void read_gamma_s(JsonObjectReader& r, std::optional<double>& out, std::vector<FieldError>& errors,
@@ -92,6 +113,10 @@ Scene read_scene(const json& m, const std::string& preset, std::vector<FieldErro
     r.number("mu", s.friction.mu, "dimensionless");
     r.number("mu_wall", s.friction.mu_wall, "dimensionless");
     read_gamma_s(r, s.friction.gamma_s, errors, fo);
+    if (r.has("model")) r.choice("model", s.friction.model);
+    r.optional_number("kt_over_kn", s.friction.kt_over_kn, "k_t / k_n, dimensionless");
+    r.optional_number("beta0", s.friction.beta0, "tangential restitution of a sticking impact");
+    r.optional_number("gamma_t", s.friction.gamma_t, "N s/m");
     r.finish();
   }
   {
@@ -173,6 +198,7 @@ Scene read_scene(const json& m, const std::string& preset, std::vector<FieldErro
     r.finish();
   }
   top.finish();
+  fill_spring_defaults(s);
   return s;
 }
 
@@ -252,6 +278,13 @@ json scene_to_json(const Scene& s) {
     j["friction"]["gamma_s"] = *s.friction.gamma_s;
   else
     j["friction"]["gamma_s"] = "max";
+  // The spring's fields only with the spring: every viscous scene keeps its text and hash.
+  if (s.friction.model == TangentialModel::spring) {
+    j["friction"]["model"] = to_string(s.friction.model);
+    if (s.friction.kt_over_kn) j["friction"]["kt_over_kn"] = *s.friction.kt_over_kn;
+    if (s.friction.beta0) j["friction"]["beta0"] = *s.friction.beta0;
+    if (s.friction.gamma_t) j["friction"]["gamma_t"] = *s.friction.gamma_t;
+  }
   j["rotation"] = {{"enabled", s.rotation.enabled}};
   j["gravity"] = {{"g", s.gravity.g}};
   j["integrator"] = {{"kind", to_string(s.integrator.kind)}};

@@ -39,6 +39,42 @@ class Checker {
   std::vector<FieldError>& errors_;
 };
 
+// The spring's fields: only with friction.model "spring"; its dashpot one way; a stiffness ratio
+// only where the law has no stiffness of its own. Whether the dashpot and the springs are
+// stable at dt, and whether beta0 is reachable, is the feasibility check's
+// (run_parameters.cpp): it needs the derived dt.
+void validate_spring(const Scene& s, Checker& c) {
+  const FrictionSpec& f = s.friction;
+  if (f.model != TangentialModel::spring) {
+    const char* allowed = "absent unless friction.model is \"spring\"";
+    if (f.kt_over_kn) c.fail("friction.kt_over_kn", num(*f.kt_over_kn), allowed);
+    if (f.beta0) c.fail("friction.beta0", num(*f.beta0), allowed);
+    if (f.gamma_t) c.fail("friction.gamma_t", num(*f.gamma_t), allowed);
+    return;
+  }
+  if (f.beta0 && f.gamma_t)
+    c.fail("friction.gamma_t", num(*f.gamma_t),
+           "either friction.beta0 or friction.gamma_t, not both (gamma_t is derived from beta0)");
+  if (f.beta0 && !(*f.beta0 > -1.0 && *f.beta0 < 1.0))
+    c.fail("friction.beta0", num(*f.beta0),
+           "between -1 and 1, both excluded (-1: a sticking impact leaves the contact point's "
+           "tangential velocity as it came, 0: stops it, 1: reverses it; glass: 0.44)");
+  if (f.gamma_t) c.range("friction.gamma_t", *f.gamma_t, 0.0, 1e12, "N s/m");
+  if (s.contact.law == ContactLawKind::hertz) {
+    if (f.kt_over_kn)
+      c.fail("friction.kt_over_kn", num(*f.kt_over_kn),
+             "absent with contact.law \"hertz\": Mindlin's k_t = 8 G* a follows from "
+             "contact.youngs_modulus and contact.poisson_ratio");
+    if (f.gamma_t)
+      c.fail("friction.gamma_t", num(*f.gamma_t),
+             "absent with contact.law \"hertz\": Mindlin's dashpot grows with the contact "
+             "radius; give friction.beta0");
+  } else if (f.kt_over_kn) {
+    c.range("friction.kt_over_kn", *f.kt_over_kn, 0.0, 100.0,
+            "(2/7 makes a sticking contact's tangential period the normal one)", true);
+  }
+}
+
 }  // namespace
 
 void validate_scene(const Scene& s, std::vector<FieldError>& errors) {
@@ -81,6 +117,7 @@ void validate_scene(const Scene& s, std::vector<FieldError>& errors) {
   c.range("friction.mu", s.friction.mu, 0.0, 10.0, "");
   c.range("friction.mu_wall", s.friction.mu_wall, 0.0, 10.0, "");
   if (s.friction.gamma_s) c.range("friction.gamma_s", *s.friction.gamma_s, 0.0, 1e12, "N s/m");
+  validate_spring(s, c);
   c.range("gravity.g", s.gravity.g, 0.0, 1e4, "m/s^2");
   if (s.integrator.steps_per_contact)
     c.range("integrator.steps_per_contact", *s.integrator.steps_per_contact, 1.0, 1e7, "");

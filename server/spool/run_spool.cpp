@@ -178,12 +178,19 @@ std::vector<GrainInit> grains_from_json(const nlohmann::json& j) {
 }
 
 nlohmann::json settled_layer_json(const SettledLayer& l) {
-  return {{"key", l.key},
-          {"grains", grains_json(l.grains)},
-          {"settle_steps", l.settle_steps},
-          {"settle_cpu_seconds", l.settle_cpu_seconds},
-          {"peak_speed", l.peak_speed},
-          {"start_speed", l.start_speed}};
+  nlohmann::json j = {{"key", l.key},
+                      {"grains", grains_json(l.grains)},
+                      {"settle_steps", l.settle_steps},
+                      {"settle_cpu_seconds", l.settle_cpu_seconds},
+                      {"peak_speed", l.peak_speed},
+                      {"start_speed", l.start_speed}};
+  // A spring scene's layer drives bit for bit only with its springs (settled_layer.hpp).
+  if (!l.springs.empty())
+    j["springs"] = {{"pair_keys", l.springs.pair_keys},
+                    {"pair_force", l.springs.pair_force},
+                    {"bottom_keys", l.springs.bottom_keys},
+                    {"bottom_force", l.springs.bottom_force}};
+  return j;
 }
 
 SettledLayer settled_layer_from_json(const nlohmann::json& j) {
@@ -194,6 +201,13 @@ SettledLayer settled_layer_from_json(const nlohmann::json& j) {
   l.settle_cpu_seconds = j.at("settle_cpu_seconds").get<double>();
   l.peak_speed = j.at("peak_speed").get<double>();
   l.start_speed = j.at("start_speed").get<double>();
+  if (j.contains("springs")) {
+    const nlohmann::json& h = j.at("springs");
+    l.springs.pair_keys = h.at("pair_keys").get<std::vector<std::uint64_t>>();
+    l.springs.pair_force = h.at("pair_force").get<std::vector<double>>();
+    l.springs.bottom_keys = h.at("bottom_keys").get<std::vector<std::uint64_t>>();
+    l.springs.bottom_force = h.at("bottom_force").get<std::vector<double>>();
+  }
   return l;
 }
 

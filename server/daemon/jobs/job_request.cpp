@@ -108,6 +108,13 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
       r.amplitudes = positive_list(body, "amplitudes", "m", 100, errors);
       r.frequencies = positive_list(body, "frequencies", "Hz", 1000, errors);
       if (top.has("chain")) top.boolean("chain", r.chain);
+      // A chained run starts from the grains the run before it left, not its tangential
+      // springs: it would not continue that run bit for bit, so a spring scene is not chained.
+      if (r.chain && r.scene.is_object() && r.scene.contains("friction") &&
+          r.scene["friction"].value("model", "viscous") == "spring")
+        errors.push_back({"chain", "true",
+                          "false with scene.friction.model \"spring\": a chained start carries the "
+                          "grains, not the contacts' tangential springs"});
       if (!r.amplitudes.empty() && !r.frequencies.empty() &&
           double(r.amplitudes.size()) * double(r.frequencies.size()) > limits.max_runs_per_job)
         errors.push_back({"frequencies",

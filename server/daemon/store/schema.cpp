@@ -160,6 +160,11 @@ CREATE TABLE run_frames (
   PRIMARY KEY (run_id, step)
 ) WITHOUT ROWID;
 )sql",
+    // 7: a spring scene's settled layer keeps its contacts' tangential springs
+    // (settled_layer_store.hpp); NULL for the layers of every other scene.
+    R"sql(
+ALTER TABLE settled_layers ADD COLUMN springs BLOB;
+)sql",
 };
 
 constexpr int kLatest = int(sizeof kMigrations / sizeof kMigrations[0]);
