@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
     const bool grain = std::string(bottom) == "none";
     const auto partner = grain ? CollisionPartner::grain : CollisionPartner::bottom;
     const double mu = grain ? s.friction.mu : s.friction.mu_wall;
-    std::printf("# partner %s: beta0 %.4f, zeta_t %.6f, gamma_t(mean pair) %.6g N s/m, dt %.6g s\n",
+    std::printf("# partner %s: beta0 %.4f, zeta_t %.17g, gamma_t(mean pair) %.6g N s/m, dt %.17g s\n",
                 grain ? "grain" : "bottom", p.beta0, p.tangential_damping_ratio, p.gamma_t_mean,
                 p.dt);
     std::printf("partner,psi_deg,e_n,beta,beta_walton,spin,spin_walton\n");

@@ -109,7 +109,8 @@ void add_reproduce_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--no-sensitivity", o->no_sensitivity,
                 "skip the work at 3 cm beyond its f_c search: sensitivity, causes, high ε, hysteresis");
   cmd->add_flag("--no-causes", o->no_causes,
-                "skip the candidate-cause searches at 3 cm (γ_n, cycles, Gear, bottom row, seeds)");
+                "skip the candidate-cause searches at 3 cm (γ_n, cycles, Gear, bottom row, "
+                "tangential spring, seeds)");
   cmd->add_option("--state", o->state,
                   "file remembering the study's jobs (default var/studies/STUDY-ACCURACY.json)");
   cmd->add_option("--report", o->report,

@@ -97,7 +97,8 @@ StudyPlan study_plan(const std::string& name, const StudyOptions& o) {
   }
   // Candidate causes of a difference from the paper's f_c at 3 cm, each a search of its own:
   // the reading of γ_n (the paper's eq. (1) has one), more measured cycles, its integrator,
-  // another bottom row, and other seeds (is the spread of f_c larger than its σ?).
+  // another bottom row, the paper's own check of its shear force (a tangential spring matched
+  // to glass collisions), and other seeds (is the spread of f_c larger than its σ?).
   if (o.causes) {
     variants.push_back({"cause/damping=mean_pair",
                         "one γ_n for every contact, as eq. (1) writes it",
@@ -111,6 +112,10 @@ StudyPlan study_plan(const std::string& name, const StudyOptions& o) {
     variants.push_back({"cause/bottom=0.12mm",
                         "a bottom row of 0.12 mm spheres instead of 0.14",
                         {{"bottom.diameter", 0.12e-3}}});
+    variants.push_back({"cause/tangential=spring",
+                        "a tangential spring matched to glass (β₀ = 0.44, Foerster et al.): "
+                        "the paper's check, which \"shifted slightly\" the transition",
+                        {{"friction.model", "spring"}}});
     for (int seed = 2; seed <= 5; ++seed)
       variants.push_back(
           {"cause/seed=" + std::to_string(seed), "another random packing", {{"seed", seed}}});
