@@ -161,5 +161,21 @@ TEST(ChainedSweep, ChainIsRefusedOutsideASweep) {
   }
 }
 
+// A chained start carries the grains, not the contacts' tangential springs: refused for a
+// spring scene, naming the field.
+TEST(ChainedSweep, ChainIsRefusedForASpringScene) {
+  json r = chain_request();
+  r["scene"]["friction"] = {{"model", "spring"}};
+  try {
+    parse_job_request(r);
+    ADD_FAILURE() << "a chained spring sweep accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.errors().front().path, "chain");
+    EXPECT_NE(e.errors().front().allowed.find("spring"), std::string::npos);
+  }
+  r.erase("chain");
+  EXPECT_NO_THROW(parse_job_request(r));
+}
+
 }  // namespace
 }  // namespace granlab::daemon

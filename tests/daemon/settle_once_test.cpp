@@ -10,6 +10,7 @@
 #include "daemon_test_support.hpp"
 #include "engine/engine_version.hpp"
 #include "jobs/job_service.hpp"
+#include "spool/run_spool.hpp"
 #include "store/schema.hpp"
 #include "store/settled_layer_store.hpp"
 
@@ -133,6 +134,75 @@ TEST(SettledLayerStore, GrainsRoundTripAsExactDoubles) {
     EXPECT_EQ(std::memcmp(&(*back)[i], &grains[i], sizeof(GrainInit)), 0) << i;
   EXPECT_FALSE(decode_grains(blob, 3));
   EXPECT_FALSE(decode_grains({blob.begin(), blob.end() - 1}, 2));
+}
+
+// A spring scene's layer keeps its springs through the store and the Slurm spool's JSON, bit
+// for bit; a layer without springs is stored as NULL and read back without them.
+TEST(SettledLayerStore, SpringsRoundTripThroughTheStoreAndTheSpool) {
+  SettledLayer layer;
+  layer.key = "k";
+  layer.grains = {{0.1, 0.2, 3e-4, 0, 0, 0}, {0.3, 0.2, 3e-4, 0, 0, 0}};
+  layer.springs.pair_keys = {contact_key(0, 1)};
+  layer.springs.pair_force = {-1e-300};
+  layer.springs.bottom_keys = {contact_key(0, 719), contact_key(1, 3)};
+  layer.springs.bottom_force = {1.0 / 3.0, -0.0};
+  const auto blob = encode_springs(layer.springs);
+  const auto back = decode_springs(blob);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(encode_springs(*back), blob);  // every bit, -0 and subnormals included
+  EXPECT_FALSE(decode_springs({blob.begin(), blob.end() - 1}));
+  EXPECT_FALSE(decode_springs({}));
+
+  test::TempDatabase tmp;
+  Database db(tmp.path());
+  SettledLayerStore store(db);
+  store.put(layer, 7);
+  const auto found = store.find("k", 7);
+  ASSERT_TRUE(found.layer) << found.defect;
+  EXPECT_EQ(encode_springs(found.layer->springs), blob);
+  SettledLayer bare = layer;
+  bare.key = "bare";
+  bare.springs = {};
+  store.put(bare, 7);
+  const auto plain = store.find("bare", 7);
+  ASSERT_TRUE(plain.layer);
+  EXPECT_TRUE(plain.layer->springs.empty());
+
+  const SettledLayer spooled =
+      spool::settled_layer_from_json(json::parse(spool::settled_layer_json(layer).dump()));
+  EXPECT_EQ(encode_springs(spooled.springs), blob);
+  EXPECT_FALSE(spool::settled_layer_json(bare).contains("springs"));
+}
+
+// A spring sweep settles once too, and its runs from the stored layer (with its springs) drive
+// as the run that settled it: the second sweep of the same scenes is served from the store.
+TEST(SettleOnce, ASpringSweepSettlesOnceAndReusesItsSprings) {
+  Daemon d(1);
+  json scene = scene_at(2.0);
+  scene["friction"] = {{"model", "spring"}};
+  const auto runs = d.finished_runs(
+      {{"kind", "sweep"}, {"scene", scene}, {"amplitudes", {0.03}}, {"frequencies", {2.0, 2.5}}});
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(d.layers.count(), 1);
+  int reused = 0;
+  for (const auto& r : runs) reused += r.summary["settle_reused"].get<bool>();
+  EXPECT_EQ(reused, 1);
+  const auto found = d.layers.find(runs[0].summary["settle_key"].get<std::string>(), kEngineVersion);
+  ASSERT_TRUE(found.layer);
+  EXPECT_GT(found.layer->springs.size(), 30u);
+  // A fresh database settles at 2.5 Hz itself: the same samples as the reused run's.
+  Daemon fresh(1);
+  json at25 = scene;
+  at25["drive"]["frequency"] = 2.5;
+  const auto alone = fresh.finished_runs({{"kind", "run"}, {"scene", at25}});
+  ASSERT_EQ(alone.size(), 1u);
+  EXPECT_FALSE(alone[0].summary["settle_reused"].get<bool>());
+  const auto& reused_run = runs[0].summary["settle_reused"].get<bool>() ? runs[0] : runs[1];
+  const SeriesTable a = d.samples(reused_run.id), b = fresh.samples(alone[0].id);
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  ASSERT_GT(a.rows.size(), 10u);
+  for (std::size_t k = 0; k < a.rows.size(); ++k)
+    ASSERT_EQ(a.rows[k], b.rows[k]) << "sample " << k;
 }
 
 // A database written before settled layers existed (schema 1) gains the table and keeps
