@@ -25,7 +25,7 @@ struct SceneArgs {
 
 nlohmann::json derived_json(const Scene& scene) {
   const RunParameters p = derive_run_parameters(scene);
-  return {{"dt", p.dt},
+  nlohmann::json d = {{"dt", p.dt},
           {"dt_stable", p.dt_stable},
           {"t_contact", p.t_contact},
           {"t_contact_bottom", p.t_contact_bottom},
@@ -38,6 +38,12 @@ nlohmann::json derived_json(const Scene& scene) {
           {"settle_max_steps", p.settle_max_steps},
           {"sample_interval", p.sample_interval},
           {"effects", to_json(effects_for(scene))}};
+  if (p.spring)
+    d["tangential_spring"] = {{"kt_over_kn", p.kt_over_kn},
+                              {"beta0", p.beta0},
+                              {"damping_ratio", p.tangential_damping_ratio},
+                              {"gamma_t_mean_pair", p.gamma_t_mean}};
+  return d;
 }
 
 int check(const SceneArgs& a) {
@@ -59,7 +65,14 @@ int check(const SceneArgs& a) {
                 << d["dt_stable"].get<double>() << " s; t_c = " << d["t_contact"].get<double>()
                 << " s)\n"
                 << "  gamma_s   " << d["gamma_s"]["value"].get<double>() << " N s/m"
-                << (d["gamma_s"]["capped"].get<bool>() ? " (the stable cap)" : "") << "\n"
+                << (d["gamma_s"]["capped"].get<bool>() ? " (the stable cap)" : "") << "\n";
+      if (d.contains("tangential_spring")) {
+        const auto& t = d["tangential_spring"];
+        std::cout << "  spring    k_t/k_n " << t["kt_over_kn"].get<double>() << ", beta0 "
+                  << t["beta0"].get<double>() << " (zeta_t " << t["damping_ratio"].get<double>()
+                  << ")\n";
+      }
+      std::cout
                 << "  steps     " << d["drive_steps"].get<long long>() << " driven + up to "
                 << d["settle_max_steps"].get<long long>() << " settling\n";
     }

@@ -366,6 +366,14 @@ TEST(SpringScene, FieldsDefaultsAndRefusals) {
                           {{"contact", {{"law", "hertz"}}}}),
             "friction.kt_over_kn");
   EXPECT_EQ(refused_field({{"model", "sticky"}}), "friction.model");
+  // Hertz without beta0: Mindlin's spring with the normal law's damping ratio, accepted.
+  const Scene mindlin = parsed({{"model", "spring"}}, {{"contact", {{"law", "hertz"}}}});
+  EXPECT_FALSE(mindlin.friction.beta0.has_value());
+  EXPECT_EQ(refused_field({{"model", "spring"}}, {{"contact", {{"law", "hertz"}}}}), "accepted");
+  const RunParameters pm = derive_run_parameters(mindlin);
+  EXPECT_EQ(pm.tangential_damping_ratio, pm.damping_ratio);
+  EXPECT_LT(pm.beta0, 0.0);
+  EXPECT_GT(pm.beta0, -1.0);
   // Stability: a stiff spring at the quick preset's dt, a dashpot far beyond its bound.
   EXPECT_EQ(refused_field({{"model", "spring"}, {"kt_over_kn", 100.0}},
                           {{"integrator", {{"kind", "verlet"}, {"dt", 2e-7}}}}),

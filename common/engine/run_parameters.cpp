@@ -52,8 +52,14 @@ void derive_spring(const Scene& s, RunParameters& p) {
     p.gamma_t_mean = *s.friction.gamma_t;
     p.tangential_damping_ratio = p.gamma_t_mean / (2.0 * std::sqrt(p.kt_over_kn * s.contact.kn * m_t));
     p.beta0 = sticking_restitution(s, p.tangential_damping_ratio);
+  } else if (!s.friction.beta0) {
+    // Hertz without beta0 (the linear law always has one: scene_json.cpp fills it): the
+    // dashpot of the normal law's damping ratio, Tsuji's alpha / sqrt(5); glass's beta0 is out
+    // of Mindlin's reach (docs/model.md#tangential-spring).
+    p.tangential_damping_ratio = p.damping_ratio;
+    p.beta0 = sticking_restitution(s, p.tangential_damping_ratio);
   } else {
-    p.beta0 = s.friction.beta0.value_or(kGlassBeta0);
+    p.beta0 = *s.friction.beta0;
     p.tangential_damping_ratio = damping_ratio_for_beta0(s, p.beta0);
     if (s.contact.law == ContactLawKind::linear)
       p.gamma_t_mean = 2.0 * p.tangential_damping_ratio *
