@@ -137,12 +137,14 @@ TEST(Determinism, NearCandidatesAndFreeFlightsChangeNothing) {
 // no bottom friction, clipping and Gear; in one force call per step and in calls by ranges of
 // 16 grains (pairs reaching past their range), with two-step sweeps too: a hot shaken layer and
 // one settling into a pile have the same contacts and overlap excess at every check, and the
-// same bits of state, torques and `pushed` flags, as with the scalar loop.
+// same bits of state, torques and `pushed` flags, as with the scalar loop; with the tangential
+// spring too (every case again), and then the same springs.
 TEST(Determinism, WideContactsChangeNothing) {
   struct Case {
     const char* patch;
     std::size_t range;
     bool hot, sweeps;
+    bool spring = false;
   };
   std::vector<Case> cases;
   for (
@@ -158,12 +160,23 @@ TEST(Determinism, WideContactsChangeNothing) {
           cases.push_back({patch, range, hot, false});
   for (const char* patch : {"{}", R"({"contact": {"damping": "mean_pair"}})"})
     for (bool hot : {true, false}) cases.push_back({patch, 12, hot, true});
+  for (std::size_t k = 0, n = cases.size(); k < n; ++k) {
+    cases.push_back(cases[k]);
+    cases.back().spring = true;
+  }
   const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
   for (const Case& c : cases) {
     const std::string what = std::string(c.patch) + " range " + std::to_string(c.range) +
-                             (c.hot ? " hot" : " settling") + (c.sweeps ? " sweeps" : "");
+                             (c.hot ? " hot" : " settling") + (c.sweeps ? " sweeps" : "") +
+                             (c.spring ? " spring" : "");
     SCOPED_TRACE(what);
-    const Scene s = test::small_layer(nlohmann::json::parse(c.patch));
+    nlohmann::json patch = nlohmann::json::parse(c.patch);
+    if (c.spring) patch.merge_patch({{"friction", {{"model", "spring"}}}});
+    // Gear's "auto" dt with the springs' dashpot is about three times as fine (its damping
+    // bound): three times the steps for the same time.
+    const bool fine = c.spring && patch.contains("integrator") &&
+                      patch["integrator"].value("kind", "") == "gear5";
+    const Scene s = test::small_layer(patch);
     EngineTuning on, off;
     on.grain_range = off.grain_range = c.range;
     if (c.sweeps) on.long_layer_grains = off.long_layer_grains = 0;
@@ -179,7 +192,7 @@ TEST(Determinism, WideContactsChangeNothing) {
       }
     }
     std::int64_t seen = 0;
-    const std::int64_t steps = c.hot ? 50 : 500;
+    const std::int64_t steps = (c.hot ? 50 : 500) * (fine ? 3 : 1);
     for (int k = 0; k < 40; ++k) {
       wide.advance(steps);
       scalar.advance(steps);
@@ -194,6 +207,10 @@ TEST(Determinism, WideContactsChangeNothing) {
                              n * sizeof(double)))
         << what;
     EXPECT_EQ(wide.state().pushed, scalar.state().pushed) << what;
+    EXPECT_EQ(wide.contact_history(), scalar.contact_history()) << what;
+    if (c.spring && !c.hot) {  // a pile holds many springs (a hot gas may hold none)
+      EXPECT_GT(wide.contact_history().size(), 50u) << what;
+    }
     if (c.sweeps) {
       EXPECT_GT(wide.two_step_sweeps(), 0) << what;
     }

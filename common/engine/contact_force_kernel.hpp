@@ -173,9 +173,9 @@ class ContactForceKernel final : public ForceKernel {
   // The linear law with friction and rotation: whole calls eight contacts at a time
   // (wide_linear_contacts.hpp) where the range was dense the last time; a range that was
   // sparse (a fluid layer) takes the scalar loop at once. Either way the call is done: true.
-  static constexpr bool kWide = IsLinearLaw<Law>::value && !kSprings && FrictionGrain && Rotation;
+  static constexpr bool kWide = IsLinearLaw<Law>::value && FrictionGrain && Rotation;
   using Wide = WideLinearContacts<Clip, Bottom == BottomKind::glued_row && FrictionBottom,
-                                  HasOneGammaN<Law>::value>;
+                                  HasOneGammaN<Law>::value, kSprings>;
 
   template <class View, class RestOfBottom>
   bool wide_call(GrainState& s, const View& view, std::size_t begin, std::size_t end,
@@ -200,20 +200,34 @@ class ContactForceKernel final : public ForceKernel {
     }
     const Operands o = operands(s);
     const auto pair = [&](std::uint32_t i, std::uint32_t j, double nx, double ny, double dist,
-                          const Pair& coef) {
-      grain_contact(o, i, j, nx, ny, dist, coef, TanPair{}, excess);
+                          const Pair& coef, std::uint32_t slot, double gamma_t) {
+      TanPair tan{};
+      if constexpr (kSprings) tan = {gamma_t, slot};
+      (void)slot;
+      (void)gamma_t;
+      grain_contact(o, i, j, nx, ny, dist, coef, tan, excess);
     };
-    const auto wall = [&](std::uint32_t i, double nx, double ny, double dist) {
+    const auto wall = [&](std::uint32_t i, double nx, double ny, double dist, std::uint32_t slot) {
       const double rb = p_.bottom_radius;
-      wall_contact(o, i, nx, ny, (o.radius[i] + rb) - dist, std::min(o.radius[i], rb), 0,
+      wall_contact(o, i, nx, ny, (o.radius[i] + rb) - dist, std::min(o.radius[i], rb), slot,
                    excess);
     };
     const auto other_bottom = [&]() -> std::int64_t {
       if constexpr (Bottom == BottomKind::glued_row && FrictionBottom) return 0;
       return bottom();
     };
-    const WideConstants k{law_.kn,    p_.overlap_limit, p_.mu,        p_.mu_wall,
-                          p_.gamma_s, p_.bottom_radius, wall_.data(), law_.gamma_n};
+    WideConstants k{law_.kn,    p_.overlap_limit, p_.mu,        p_.mu_wall,
+                    p_.gamma_s, p_.bottom_radius, wall_.data(), law_.gamma_n};
+    if constexpr (kSprings) {
+      // A slot is its force then its stamp (spring_slots.hpp): the vector passes address them
+      // as pairs of doubles.
+      k.pair_springs = reinterpret_cast<double*>(springs_.slots.pairs());
+      k.bottom_springs = reinterpret_cast<double*>(springs_.slots.bottom());
+      k.wall_gamma_t = springs_.wall.data();
+      k.kt = tan_.kt;
+      k.dt = tan_.dt;
+      k.step = springs_.step;
+    }
     const WideCall call = wide_.run(s, view.pairs, first, last, view.bottom,
                                     view.bottom_start[begin], view.bottom_start[end], begin, end, k,
                                     excess, ScalarContacts{pair, wall, other_bottom});

@@ -161,11 +161,61 @@ inline void contact_force(__m512d fn, __m512d vs, __m512d nx, __m512d ny, __m512
   cy = _mm512_add_pd(_mm512_mul_pd(fn, ny), _mm512_mul_pd(ft, nx));
 }
 
+// The tangential spring (tangential_spring.hpp, the linear law's constant k_t) of eight
+// contacts: their slots (SpringSlot: the force, then the stamp, 16 bytes) by index, each
+// contact's gamma_t, and the step. SpringFriction::force lane by lane, with its operations.
+struct SpringLanes {
+  double* slots;        // SpringSlot array, as doubles
+  double kt, dt;
+  std::int64_t step;
+};
+
+// F_t of the spring from F_n (clipped if asked) and vs, the slots read and (but for a second
+// evaluation at the same step, and the padding lanes) written; then c = F_n n + F_t s.
+template <bool Clip>
+inline void spring_contact_force(__m512d fn, __m512d vs, __m512d nx, __m512d ny, __m512d mu,
+                                 __m512d gamma, __m256i slot, __mmask8 lanes,
+                                 const SpringLanes& sp, __m512d& cx, __m512d& cy, __m512d& ft) {
+  const __m512d zero = _mm512_setzero_pd();
+  if constexpr (Clip) fn = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(fn, zero, _CMP_LT_OQ), fn, zero);
+  const __m256i at = _mm256_slli_epi32(slot, 1);  // in doubles: a slot is two
+  const __m512d prev = _mm512_mask_i32gather_pd(zero, lanes, at, sp.slots, 8);
+  const __m512i stamp = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), lanes, at,
+                                                    reinterpret_cast<const long long*>(sp.slots) + 1, 8);
+  const __mmask8 again = _mm512_cmpeq_epi64_mask(stamp, _mm512_set1_epi64(sp.step));
+  const __mmask8 goes_on = _mm512_cmpeq_epi64_mask(stamp, _mm512_set1_epi64(sp.step - 1));
+  // f = again ? h.force : (goes on ? h.force : 0.0) - kt * (vs * dt)
+  const __m512d base = _mm512_mask_blend_pd(goes_on, zero, prev);
+  const __m512d step_force =
+      _mm512_mul_pd(_mm512_set1_pd(sp.kt), _mm512_mul_pd(vs, _mm512_set1_pd(sp.dt)));
+  __m512d f = _mm512_mask_blend_pd(again, _mm512_sub_pd(base, step_force), prev);
+  const __m512d damping = _mm512_mul_pd(gamma, vs);
+  ft = _mm512_sub_pd(f, damping);
+  const __m512d cap = _mm512_mul_pd(mu, _mm512_abs_pd(fn));
+  // Sliding (|ft| > cap, false for NaN): ft = copysign(cap, ft), the spring what it leaves.
+  const __mmask8 slide = _mm512_cmp_pd_mask(_mm512_abs_pd(ft), cap, _CMP_GT_OQ);
+  const __m512i sign = _mm512_set1_epi64(std::int64_t(1) << 63);
+  const __m512d capped = _mm512_castsi512_pd(
+      _mm512_or_si512(_mm512_and_si512(_mm512_castpd_si512(ft), sign),
+                      _mm512_andnot_si512(sign, _mm512_castpd_si512(cap))));
+  ft = _mm512_mask_blend_pd(slide, ft, capped);
+  f = _mm512_mask_blend_pd(slide, f, _mm512_add_pd(capped, damping));
+  const __mmask8 write = lanes & __mmask8(~again);
+  _mm512_mask_i32scatter_pd(sp.slots, write, at, f, 8);
+  _mm512_mask_i32scatter_epi64(reinterpret_cast<long long*>(sp.slots) + 1, write, at,
+                               _mm512_set1_epi64(sp.step), 8);
+  cx = _mm512_sub_pd(_mm512_mul_pd(fn, nx), _mm512_mul_pd(ft, ny));
+  cy = _mm512_add_pd(_mm512_mul_pd(fn, ny), _mm512_mul_pd(ft, nx));
+}
+
 // The touching pairs' inputs: grains, coefficient, separation (dx, dy) and its square d2; every
-// array holds a multiple of 8 entries, padding included.
+// array holds a multiple of 8 entries, padding included. With a spring, each pair's slot and
+// gamma_t too.
 struct PairInputs {
   const std::uint32_t *i, *j;
   const double *gamma_n, *dx, *dy, *d2;
+  const std::uint32_t* slot = nullptr;
+  const double* gamma_t = nullptr;
 };
 
 // The distance and the unit normal of eight separations, as ContactForceKernel::Touching::normals
@@ -184,11 +234,12 @@ struct LinearConstants {
 };
 
 // The scalar contact (ContactForceKernel::grain_contact with LinearSpringDashpot, friction and
-// rotation) for pairs [0, padded); `real` of them count towards the overlap excess.
-template <bool Clip, bool Uniform>
+// rotation; Spring: with SpringFriction's spring) for pairs [0, padded); `real` of them count
+// towards the overlap excess (and, with a spring, have slots).
+template <bool Clip, bool Uniform, bool Spring = false>
 double linear_pair_terms(const Operand* g, const PairInputs& in, std::size_t real,
                          std::size_t padded, double excess_in, const LinearConstants& k,
-                         PairTerms* out) {
+                         PairTerms* out, const SpringLanes* sp = nullptr) {
   const __m512d kn = _mm512_set1_pd(k.kn), limit = _mm512_set1_pd(k.limit);
   const __m512d mu = _mm512_set1_pd(k.mu), gamma_s = _mm512_set1_pd(k.gamma_s);
   __m512d excess = _mm512_set1_pd(excess_in);
@@ -213,7 +264,12 @@ double linear_pair_terms(const Operand* g, const PairInputs& in, std::size_t rea
     __m512d vs = _mm512_add_pd(_mm512_mul_pd(negate(dvx), ny), _mm512_mul_pd(dvy, nx));
     vs = _mm512_sub_pd(vs, _mm512_add_pd(_mm512_mul_pd(ri, wi), _mm512_mul_pd(rj, wj)));
     __m512d cx, cy, ft;
-    contact_force<Clip>(fn, vs, nx, ny, mu, gamma_s, cx, cy, ft);
+    if constexpr (Spring)
+      spring_contact_force<Clip>(
+          fn, vs, nx, ny, mu, _mm512_loadu_pd(in.gamma_t + q),
+          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(in.slot + q)), lanes, *sp, cx, cy, ft);
+    else
+      contact_force<Clip>(fn, vs, nx, ny, mu, gamma_s, cx, cy, ft);
     store_eight(cx, cy, _mm512_mul_pd(ri, ft), _mm512_mul_pd(rj, ft), out + q);
   }
   return _mm512_reduce_max_pd(excess);
@@ -225,12 +281,14 @@ struct WallConstants {
 
 // ContactForceKernel::wall_contact against the glued row (linear law, bottom friction,
 // rotation) for contacts [0, padded) of grains index[q]; gamma_n[i] is grain i's coefficient.
+// Spring: with the spring, slot[q] each contact's and gamma_t[i] grain i's dashpot.
 // Terms: (cx, cy, r F_t, unused).
-template <bool Clip, bool Uniform>
+template <bool Clip, bool Uniform, bool Spring = false>
 double linear_wall_terms(const Operand* g, const std::uint32_t* index, const double* gamma_n,
                          const double* pdx, const double* pdy, const double* pd2, std::size_t real,
                          std::size_t padded, double excess_in, const WallConstants& k,
-                         PairTerms* out) {
+                         PairTerms* out, const std::uint32_t* slot = nullptr,
+                         const double* gamma_t = nullptr, const SpringLanes* sp = nullptr) {
   const __m512d kn = _mm512_set1_pd(k.kn), limit = _mm512_set1_pd(k.limit);
   const __m512d mu = _mm512_set1_pd(k.mu_wall), gamma_s = _mm512_set1_pd(k.gamma_s);
   const __m512d rb = _mm512_set1_pd(k.bottom_radius);
@@ -252,7 +310,12 @@ double linear_wall_terms(const Operand* g, const std::uint32_t* index, const dou
     __m512d vs = _mm512_add_pd(_mm512_mul_pd(negate(vx), ny), _mm512_mul_pd(vy, nx));
     vs = _mm512_sub_pd(vs, _mm512_mul_pd(r, w));
     __m512d cx, cy, ft;
-    contact_force<Clip>(fn, vs, nx, ny, mu, gamma_s, cx, cy, ft);
+    if constexpr (Spring)
+      spring_contact_force<Clip>(
+          fn, vs, nx, ny, mu, _mm512_i32gather_pd(idx, gamma_t, 8),
+          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(slot + q)), lanes, *sp, cx, cy, ft);
+    else
+      contact_force<Clip>(fn, vs, nx, ny, mu, gamma_s, cx, cy, ft);
     store_eight(cx, cy, _mm512_mul_pd(r, ft), zero, out + q);
   }
   return _mm512_reduce_max_pd(excess);

@@ -10,6 +10,7 @@
 // spheres are matched among themselves).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -25,6 +26,9 @@ struct SpringSlot {
   std::int64_t stamp = kNever;        // step of the last evaluation
   static constexpr std::int64_t kNever = INT64_MIN / 4;  // survives any clock shift
 };
+
+// The vector passes (linear_pairs_avx512.hpp) read a slot as two 8-byte words.
+static_assert(sizeof(SpringSlot) == 16 && offsetof(SpringSlot, stamp) == 8);
 
 class SpringSlots {
  public:

@@ -25,10 +25,18 @@ struct WideConstants {
   double kn, limit, mu, mu_wall, gamma_s, bottom_radius;
   const double* wall_gamma_n;  // each grain's against the bottom
   double gamma_n;              // every pair's and wall's, when UniformGamma
+  // With the tangential spring (Spring): the pairs' and the bottom's slots (SpringSlot arrays
+  // as doubles), each grain's gamma_t against the bottom, k_t, dt and the step.
+  double* pair_springs = nullptr;
+  double* bottom_springs = nullptr;
+  const double* wall_gamma_t = nullptr;
+  double kt = 0, dt = 0;
+  std::int64_t step = 0;
 };
 
-// What the scalar kernel does with one touching pair (i, j, nx, ny, dist, coef), with one
-// grain-bottom contact (i, nx, ny, dist), and with the rest of the bottom (a flat one).
+// What the scalar kernel does with one touching pair (i, j, nx, ny, dist, coef, slot, gamma_t),
+// with one grain-bottom contact (i, nx, ny, dist, slot), and with the rest of the bottom (a flat
+// one); slot and gamma_t are the spring's (0 without one).
 template <class Pair, class Wall, class OtherBottom>
 struct ScalarContacts {
   Pair pair;
@@ -45,8 +53,9 @@ struct WideCall {
 };
 
 // UniformGamma: every pair's and wall's gamma_n is k.gamma_n (the mean_pair model): it is
-// neither stored per contact nor gathered.
-template <bool Clip, bool GluedRowFriction, bool UniformGamma>
+// neither stored per contact nor gathered. Spring: the tangential spring's law (the records
+// carry tan.slot and tan.damp, the bottom records slot).
+template <bool Clip, bool GluedRowFriction, bool UniformGamma, bool Spring = false>
 class WideLinearContacts {
  public:
   static constexpr bool kGluedRowFriction = GluedRowFriction;
@@ -72,11 +81,12 @@ class WideLinearContacts {
       for (std::size_t q = 0; q < m; ++q) {
         const double d = std::sqrt(d2_[q]), inv = 1.0 / d;
         scalar.pair(i_[q], j_[q], dx_[q] * inv, dy_[q] * inv, d,
-                    UniformGamma ? k.gamma_n : coef_[q]);
+                    UniformGamma ? k.gamma_n : coef_[q], Spring ? slot_[q] : 0u,
+                    Spring ? gamma_t_[q] : 0.0);
       }
       for (std::size_t q = 0; q < mb; ++q) {
         const double d = std::sqrt(bd2_[q]), inv = 1.0 / d;
-        scalar.wall(bi_[q], bdx_[q] * inv, bdy_[q] * inv, d);
+        scalar.wall(bi_[q], bdx_[q] * inv, bdy_[q] * inv, d, Spring ? bslot_[q] : 0u);
       }
       call.contacts += scalar.other_bottom();
       return call;
@@ -86,19 +96,21 @@ class WideLinearContacts {
     wide::pack_sums(s.fx.data(), s.fy.data(), s.torque.data(), begin, hi, sums_.data());
     if (m > 0) {
       const std::size_t padded = pad_pairs(m);
-      const wide::PairInputs in{i_.data(),  j_.data(),  coef_.data(),
-                                dx_.data(), dy_.data(), d2_.data()};
-      excess = wide::linear_pair_terms<Clip, UniformGamma>(
+      const wide::PairInputs in{i_.data(),  j_.data(),  coef_.data(), dx_.data(),
+                                dy_.data(), d2_.data(), slot_.data(), gamma_t_.data()};
+      const wide::SpringLanes springs{k.pair_springs, k.kt, k.dt, k.step};
+      excess = wide::linear_pair_terms<Clip, UniformGamma, Spring>(
           operands_.data(), in, m, padded, excess, {k.kn, k.limit, k.mu, k.gamma_s, k.gamma_n},
-          terms_.data());
+          terms_.data(), &springs);
       wide::add_pair_terms(terms_.data(), i_.data(), j_.data(), m, sums_.data(), s.pushed.data());
     }
     if (mb > 0) {
       const std::size_t padded = pad_bottom(mb);
-      excess = wide::linear_wall_terms<Clip, UniformGamma>(
+      const wide::SpringLanes springs{k.bottom_springs, k.kt, k.dt, k.step};
+      excess = wide::linear_wall_terms<Clip, UniformGamma, Spring>(
           operands_.data(), bi_.data(), k.wall_gamma_n, bdx_.data(), bdy_.data(), bd2_.data(), mb,
           padded, excess, {k.kn, k.limit, k.mu_wall, k.gamma_s, k.bottom_radius, k.gamma_n},
-          terms_.data());
+          terms_.data(), bslot_.data(), k.wall_gamma_t, &springs);
       wide::add_wall_terms(terms_.data(), bi_.data(), mb, sums_.data(), s.pushed.data());
     }
     wide::unpack_sums(sums_.data(), begin, hi, s.fx.data(), s.fy.data(), s.torque.data());
@@ -115,10 +127,15 @@ class WideLinearContacts {
     if (i_.size() < pairs) {
       for (auto* v : {&i_, &j_}) v->resize(pairs);
       for (auto* v : {&coef_, &dx_, &dy_, &d2_}) v->resize(pairs);
+      if constexpr (Spring) {
+        slot_.resize(pairs);
+        gamma_t_.resize(pairs);
+      }
     }
     if (bi_.size() < bottom) {
       bi_.resize(bottom);
       for (auto* v : {&bdx_, &bdy_, &bd2_}) v->resize(bottom);
+      if constexpr (Spring) bslot_.resize(bottom);
     }
     if (terms_.size() < std::max(pairs, bottom)) terms_.resize(std::max(pairs, bottom));
     if (operands_.size() < grains) {
@@ -149,6 +166,10 @@ class WideLinearContacts {
         pi[m] = i;
         pj[m] = j;
         if constexpr (!UniformGamma) coef[m] = c[k].coef;
+        if constexpr (Spring) {
+          slot_[m] = c[k].tan.slot;
+          gamma_t_[m] = c[k].tan.damp;
+        }
         dx[m] = sx;
         dy[m] = sy;
         d2[m] = r2;
@@ -176,6 +197,7 @@ class WideLinearContacts {
       const double r2 = sx * sx + sy * sy;
       if (r2 < reach * reach) {
         pi[m] = i;
+        if constexpr (Spring) bslot_[m] = b[k].slot;
         dx[m] = sx;
         dy[m] = sy;
         d2[m] = r2;
@@ -195,6 +217,10 @@ class WideLinearContacts {
       coef_[q] = 0.0;
       dx_[q] = dy_[q] = 0.0;
       d2_[q] = 1.0;
+      if constexpr (Spring) {  // masked off: never read or written
+        slot_[q] = 0;
+        gamma_t_[q] = 0.0;
+      }
     }
     return padded;
   }
@@ -204,12 +230,15 @@ class WideLinearContacts {
       bi_[q] = bi_[m - 1];
       bdx_[q] = bdy_[q] = 0.0;
       bd2_[q] = 1.0;
+      if constexpr (Spring) bslot_[q] = 0;
     }
     return padded;
   }
 
   std::vector<std::uint32_t> i_, j_, bi_;  // touching pairs; grains touching the bottom
   std::vector<double> coef_, dx_, dy_, d2_, bdx_, bdy_, bd2_;
+  std::vector<std::uint32_t> slot_, bslot_;  // the spring's slots of those (Spring)
+  std::vector<double> gamma_t_;
   std::vector<wide::Operand> operands_;  // by grain index
   std::vector<wide::SumRecord> sums_;    // by grain index
   std::vector<wide::PairTerms> terms_;
