@@ -20,30 +20,12 @@
 namespace granlab {
 namespace {
 
-class Recorder final : public SampleSink {
- public:
-  void on_sample(const Sample& s) override { samples.push_back(s); }
-  std::vector<Sample> samples;
-};
-
 std::vector<Sample> series(const Scene& scene, EngineTuning tuning = {}) {
-  Recorder rec;
-  RunControl ctl;
-  ctl.drive_steps = 40000;
-  ctl.tuning = tuning;
-  const RunResult r = run_scene(scene, rec, ctl);
-  EXPECT_EQ(r.status, RunStatus::completed);
-  return rec.samples;
+  return test::drive_samples(scene, tuning);
 }
 
 bool bitwise_equal(const std::vector<Sample>& a, const std::vector<Sample>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const double va[] = {a[i].time, a[i].e_kin, a[i].t_gran, a[i].e_rot, a[i].y_mean};
-    const double vb[] = {b[i].time, b[i].e_kin, b[i].t_gran, b[i].e_rot, b[i].y_mean};
-    if (std::memcmp(va, vb, sizeof va) != 0 || a[i].contacts != b[i].contacts) return false;
-  }
-  return true;
+  return test::same_samples(a, b);
 }
 
 TEST(Determinism, TwoRunsBitwiseEqual) {
@@ -172,8 +154,8 @@ TEST(Determinism, WideContactsChangeNothing) {
     SCOPED_TRACE(what);
     nlohmann::json patch = nlohmann::json::parse(c.patch);
     if (c.spring) patch.merge_patch({{"friction", {{"model", "spring"}}}});
-    // Gear's "auto" dt with the springs' dashpot is about three times as fine (its damping
-    // bound): three times the steps for the same time.
+    // Gear's "auto" dt with the springs' dashpot is twice as fine or finer (its damping bound):
+    // three times the steps, for at least the same time.
     const bool fine = c.spring && patch.contains("integrator") &&
                       patch["integrator"].value("kind", "") == "gear5";
     const Scene s = test::small_layer(patch);

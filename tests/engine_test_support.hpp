@@ -5,12 +5,14 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "engine/engine_run.hpp"
 #include "engine/feasible_scene.hpp"
 #include "engine/simulation.hpp"
 #include "scene/scene_json.hpp"
@@ -98,6 +100,31 @@ inline void expect_same_bits(const GrainState& a, const GrainState& b, bool spin
       ASSERT_EQ(bits(a.w[i]), bits(b.w[i])) << "grain " << i << ": " << a.w[i] << ", " << b.w[i];
     }
   }
+}
+
+// The samples of a run's first 40,000 driven steps (after its settling), with these knobs.
+inline std::vector<Sample> drive_samples(const Scene& scene, EngineTuning tuning = {}) {
+  struct Recorder final : SampleSink {
+    std::vector<Sample> samples;
+    void on_sample(const Sample& x) override { samples.push_back(x); }
+  } rec;
+  RunControl ctl;
+  ctl.drive_steps = 40000;
+  ctl.tuning = tuning;
+  const RunResult r = run_scene(scene, rec, ctl);
+  EXPECT_EQ(r.status, RunStatus::completed);
+  return rec.samples;
+}
+
+// Two series bit for bit: time, e_kin, t_gran, e_rot, y_mean and the contact count.
+inline bool same_samples(const std::vector<Sample>& a, const std::vector<Sample>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double va[] = {a[i].time, a[i].e_kin, a[i].t_gran, a[i].e_rot, a[i].y_mean};
+    const double vb[] = {b[i].time, b[i].e_kin, b[i].t_gran, b[i].e_rot, b[i].y_mean};
+    if (std::memcmp(va, vb, sizeof va) != 0 || a[i].contacts != b[i].contacts) return false;
+  }
+  return true;
 }
 
 }  // namespace granlab::test

@@ -143,7 +143,9 @@ Slide on_a_tilted_wall(const char* model, double tan_theta, double seconds) {
           {"bottom", {{"kind", "flat"}}},
           {"rotation", {{"enabled", false}}},
           {"contact", {{"kn", 1e4}}},
-          {"friction", {{"model", model}, {"mu_wall", 0.13}, {"gamma_s", 0.01}}},
+          {"friction", std::string(model) == "viscous"
+                           ? json{{"model", model}, {"mu_wall", 0.13}, {"gamma_s", 0.01}}
+                           : json{{"model", model}, {"mu_wall", 0.13}}},
           {"integrator", {{"kind", "verlet"}, {"steps_per_contact", 50}}}});
   const double r = 0.5 * s.grains.diameter, m = s.grains.density * M_PI * 8 * r * r * r / 6;
   const double g = 9.81, theta = std::atan(tan_theta);
@@ -166,8 +168,7 @@ TEST(StaticFriction, ASpringHoldsBelowAtanMuTheViscousLawCreepsAndAboveBothSlide
   EXPECT_LT(std::fabs(held.moved), 1e-9);  // m g sin / k_t at most: 0.5 nm, and no drift
   EXPECT_LT(std::fabs(held.speed), 1e-6);
   // Creeping at the speed where the dashpot carries the weight's share along the wall.
-  const double theta = std::atan(0.8 * 0.13);
-  const double creep = crept.mass * g * std::sin(theta) / 0.01;
+  const double creep = crept.mass * g * std::sin(std::atan(0.8 * 0.13)) / 0.01;
   EXPECT_NEAR(crept.speed, creep, 0.01 * creep);
   EXPECT_NEAR(crept.moved, creep * seconds, 0.02 * creep * seconds);
   for (const char* model : {"spring", "viscous"}) {
@@ -245,29 +246,6 @@ TEST(SpringHistory, ASpringEndsWithItsContact) {
 
 // The speed knobs change no bit with springs either: the skin (when the lists are rebuilt and
 // the springs move to new slots), the grain ranges, the near candidates, fused steps.
-std::vector<Sample> spring_series(const Scene& scene, EngineTuning tuning = {}) {
-  struct Recorder final : SampleSink {
-    std::vector<Sample> samples;
-    void on_sample(const Sample& x) override { samples.push_back(x); }
-  } rec;
-  RunControl ctl;
-  ctl.drive_steps = 40000;
-  ctl.tuning = tuning;
-  const RunResult r = run_scene(scene, rec, ctl);
-  EXPECT_EQ(r.status, RunStatus::completed);
-  return rec.samples;
-}
-
-bool same_series(const std::vector<Sample>& a, const std::vector<Sample>& b) {
-  if (a.size() != b.size() || a.empty()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const double va[] = {a[i].e_kin, a[i].t_gran, a[i].e_rot, a[i].y_mean};
-    const double vb[] = {b[i].e_kin, b[i].t_gran, b[i].e_rot, b[i].y_mean};
-    if (std::memcmp(va, vb, sizeof va) != 0 || a[i].contacts != b[i].contacts) return false;
-  }
-  return true;
-}
-
 TEST(SpringDeterminism, SkinRangesNearCandidatesAndFusedStepsChangeNothing) {
   for (const char* patch :
        {R"({"integrator": {"kind": "verlet"}})", R"({"integrator": {"kind": "gear5"}})",
@@ -286,13 +264,13 @@ TEST(SpringDeterminism, SkinRangesNearCandidatesAndFusedStepsChangeNothing) {
     one.grain_range = 7;
     off.near_candidates = false;
     off.free_flights = false;
-    const auto a = spring_series(s);
+    const auto a = test::drive_samples(s);
     ASSERT_GE(a.size(), 5u) << patch;
     EXPECT_TRUE(std::any_of(a.begin(), a.end(), [](const Sample& x) { return x.contacts > 0; }));
-    EXPECT_TRUE(same_series(a, spring_series(s, thin))) << patch;
-    EXPECT_TRUE(same_series(a, spring_series(s, thick))) << patch;
-    EXPECT_TRUE(same_series(a, spring_series(s, one))) << patch;
-    EXPECT_TRUE(same_series(a, spring_series(s, off))) << patch;
+    EXPECT_TRUE(test::same_samples(a, test::drive_samples(s, thin))) << patch;
+    EXPECT_TRUE(test::same_samples(a, test::drive_samples(s, thick))) << patch;
+    EXPECT_TRUE(test::same_samples(a, test::drive_samples(s, one))) << patch;
+    EXPECT_TRUE(test::same_samples(a, test::drive_samples(s, off))) << patch;
   }
 }
 
@@ -366,6 +344,15 @@ TEST(SpringScene, FieldsDefaultsAndRefusals) {
                           {{"contact", {{"law", "hertz"}}}}),
             "friction.kt_over_kn");
   EXPECT_EQ(refused_field({{"model", "sticky"}}), "friction.model");
+  EXPECT_EQ(refused_field({{"model", "spring"}, {"gamma_s", 0.01}}), "friction.gamma_s");
+  EXPECT_EQ(canonical_text(spring).find("gamma_s"), std::string::npos);  // the viscous law's
+  try {  // out of reach: the range the law can give, with numbers
+    check_feasible(parsed({{"model", "spring"}, {"beta0", 1e-6}}));
+    ADD_FAILURE() << "beta0 = 1e-6 accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.errors().at(0).path, "friction.beta0");
+    EXPECT_NE(e.errors()[0].allowed.find("to 0.99"), std::string::npos) << e.errors()[0].allowed;
+  }
   // Hertz without beta0: Mindlin's spring with the normal law's damping ratio, accepted.
   const Scene mindlin = parsed({{"model", "spring"}}, {{"contact", {{"law", "hertz"}}}});
   EXPECT_FALSE(mindlin.friction.beta0.has_value());

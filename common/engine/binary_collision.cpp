@@ -19,14 +19,19 @@ double crossing(double t0, double g0, double t1, double g1) {
 
 }  // namespace
 
-CollisionMeasurement measure_collision(const Scene& base, double r, CollisionPartner partner,
-                                       double phase, double v0) {
+Scene collision_scene(const Scene& base, CollisionPartner partner) {
   Scene s = base;
   s.gravity.g = 0.0;
   s.drive.kind = DriveKind::none;
   s.drive.amplitude = 0.0;
   s.grains.count = partner == CollisionPartner::grain ? 2 : 1;
   if (partner == CollisionPartner::grain) s.bottom.kind = BottomKind::none;
+  return s;
+}
+
+CollisionMeasurement measure_collision(const Scene& base, double r, CollisionPartner partner,
+                                       double phase, double v0) {
+  const Scene s = collision_scene(base, partner);
   const bool glued = s.bottom.kind == BottomKind::glued_row;
   const double rb = glued ? 0.5 * s.bottom.diameter : 0.0;
   const double dt = derive_run_parameters(s).dt;

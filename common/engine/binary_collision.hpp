@@ -17,6 +17,10 @@ struct CollisionMeasurement {
   bool separated = false;
 };
 
+// The scene of one collision in free space: `base` without gravity or drive, with two grains
+// (and no bottom) or one grain over the scene's bottom.
+Scene collision_scene(const Scene& base, CollisionPartner partner);
+
 // Two grains of `radius` (or one against the scene's bottom), everything else from `scene`
 // (contact law, integrator, dt), without gravity or drive. v0: approach speed, m/s.
 // `phase` in [0, 1) shifts the moment of first touch by that fraction of a step: the error

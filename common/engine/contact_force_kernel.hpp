@@ -15,6 +15,7 @@
 #include "engine/contact_law_linear.hpp"
 #include "engine/force_kernel.hpp"
 #include "engine/spring_slots.hpp"
+#include "engine/tangential_spring.hpp"
 #include "engine/tangential_viscous.hpp"
 #include "engine/wide_linear_contacts.hpp"
 
@@ -106,8 +107,8 @@ class ContactForceKernel final : public ForceKernel {
                                   " springs for a kernel without tangential springs");
     }
   }
-  void shift_history_clock(std::int64_t by) override {
-    if constexpr (kSprings) springs_.slots.shift_clock(by);
+  void shift_history_clock(std::int64_t now, std::int64_t by) override {
+    if constexpr (kSprings) springs_.slots.shift_clock(now, by);
   }
 
   double normal_force_bound(double overlap, double v) const override {
@@ -173,7 +174,10 @@ class ContactForceKernel final : public ForceKernel {
   // The linear law with friction and rotation: whole calls eight contacts at a time
   // (wide_linear_contacts.hpp) where the range was dense the last time; a range that was
   // sparse (a fluid layer) takes the scalar loop at once. Either way the call is done: true.
-  static constexpr bool kWide = IsLinearLaw<Law>::value && FrictionGrain && Rotation;
+  // The vector passes know two tangential laws: the viscous clamp and the linear law's spring.
+  static constexpr bool kWide =
+      IsLinearLaw<Law>::value && FrictionGrain && Rotation &&
+      (std::is_same_v<Tangential, ViscousFriction> || std::is_same_v<Tangential, SpringFriction<true>>);
   using Wide = WideLinearContacts<Clip, Bottom == BottomKind::glued_row && FrictionBottom,
                                   HasOneGammaN<Law>::value, kSprings>;
 

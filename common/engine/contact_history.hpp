@@ -21,7 +21,8 @@ inline constexpr std::uint64_t contact_key(std::uint32_t i, std::uint32_t other)
 
 struct ContactHistory {
   // The elastic tangential force of each spring (N, along s = z x n on grain i; the spring's
-  // force is -k_t xi, kept as the force: tangential_spring.hpp says why), by sorted key.
+  // force is -k_t xi, kept as the force: tangential_spring.hpp says why), by key in the list's
+  // order: by grain i, then j for pairs; a grain's bottom spheres as its list has them.
   std::vector<std::uint64_t> pair_keys;
   std::vector<double> pair_force;
   std::vector<std::uint64_t> bottom_keys;

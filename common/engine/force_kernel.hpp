@@ -73,12 +73,13 @@ class ForceKernel {
   // The tangential springs (a tangential law with history, tangential_spring.hpp; the others
   // have none and these do nothing): those of the contacts evaluated at `step`, in a form no
   // list owns; replacing them all by a history evaluated at `step` (nl: the list built at its
-  // positions); moving their clock with Simulation's.
+  // positions); moving their clock with Simulation's from step `now` by `by` (those not
+  // evaluated at `now` are forgotten).
   virtual bool has_contact_history() const = 0;
   virtual ContactHistory contact_history(std::int64_t step) const = 0;
   virtual void restore_contact_history(const ContactHistory& h, std::int64_t step,
                                        const NeighborList& nl) = 0;
-  virtual void shift_history_clock(std::int64_t by) = 0;
+  virtual void shift_history_clock(std::int64_t now, std::int64_t by) = 0;
 };
 
 // The law is effects.law; its constants come from the scene (the law's Params::from_scene).

@@ -12,13 +12,8 @@ namespace granlab {
 
 ObliqueImpact measure_oblique_impact(const Scene& base, double r, CollisionPartner partner,
                                      double psi, double v0) {
-  Scene s = base;
-  s.gravity.g = 0.0;
-  s.drive.kind = DriveKind::none;
-  s.drive.amplitude = 0.0;
+  const Scene s = collision_scene(base, partner);
   const bool grain = partner == CollisionPartner::grain;
-  s.grains.count = grain ? 2 : 1;
-  if (grain) s.bottom.kind = BottomKind::none;
   const double rb = s.bottom.kind == BottomKind::glued_row ? 0.5 * s.bottom.diameter : 0.0;
   const double vn = v0 * std::cos(psi), vt = v0 * std::sin(psi);
   const double dt = derive_run_parameters(s).dt;

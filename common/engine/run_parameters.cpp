@@ -223,9 +223,15 @@ void check_feasible(const Scene& s) {
   if (p.spring && !std::isfinite(p.tangential_damping_ratio)) {
     const SpringReach reach = spring_reach(s);
     std::ostringstream a;
+    if (!std::isfinite(reach.largest)) {
+      a << "a contact that ends: with contact.restitution = " << s.contact.restitution
+        << " and no clipping a sticking impact never separates, so it has no beta0; "
+           "raise contact.restitution or set contact.clip_normal";
+      errors.push_back({"friction.beta0", num(p.beta0), a.str()});
+      throw InvalidInput(std::move(errors));
+    }
     a << "a tangential restitution this contact law's spring can give a sticking impact: from "
-      << std::max(0.0, std::min(reach.undamped, reach.largest)) << " to " << reach.largest
-      << " (exclusive of 0)";
+      << reach.smallest << " to " << reach.largest;
     if (s.contact.law == ContactLawKind::hertz)
       a << "; with Mindlin's k_t the sticking contact swings through most of a period, so "
            "it leaves the contact point's tangential velocity nearly as it came";

@@ -38,6 +38,14 @@ std::string settle_key(const Scene& scene, const RunParameters& p) {
                                {"bottom_spheres", p.bottom_spheres},
                                {"bottom_spacing", p.bottom_spacing},
                                {"settle_max_steps", p.settle_max_steps}};
+  // The spring's derived constants, only with it: every other key stays as it was.
+  if (p.spring)
+    j["derived_for_settling"]["tangential_spring"] = {
+        {"kt_over_kn", p.kt_over_kn},
+        {"inertia_factor", p.tangential_inertia_factor},
+        {"damping_ratio", p.tangential_damping_ratio},
+        {"gamma_t_mean", p.gamma_t_mean},
+        {"t_contact_tangential", p.t_contact_tangential}};
   return sha256_hex(j.dump() + "\nengine_version=" + std::to_string(kEngineVersion));
 }
 

@@ -78,7 +78,7 @@ void Simulation::restart() {
 }
 
 void Simulation::reset_clock() {
-  forces_->shift_history_clock(-step_);
+  forces_->shift_history_clock(step_, -step_);
   step_ = 0;
 }
 
@@ -86,7 +86,6 @@ void Simulation::set_contact_history(const ContactHistory& h) {
   wrap_positions();
   neighbors_.build(state_);
   forces_->restore_contact_history(h, step_, neighbors_);
-  restart();
 }
 
 void Simulation::wrap_positions() {

@@ -93,8 +93,10 @@ class Simulation {
   void reset_clock();  // step 0 from here on; the springs' clock moves with it
 
   // The tangential springs of the contacts now touching (none without a spring law), and
-  // replacing them, e.g. by those of a settled layer's last step: the forces are then
-  // evaluated again with them (restart()).
+  // replacing them all, e.g. by those of a settled layer's last step, as evaluated at this
+  // step. The forces are evaluated with them at the next restart() (start_drive does one):
+  // until then fx, fy and torque are the last evaluation's. A restart() in between would
+  // stamp the contacts missing from h with this step, so that one would not start them anew.
   bool has_contact_history() const { return forces_->has_contact_history(); }
   ContactHistory contact_history() const { return forces_->contact_history(step_); }
   void set_contact_history(const ContactHistory& h);

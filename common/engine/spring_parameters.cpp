@@ -85,21 +85,33 @@ UnitImpact unit_impact(const Scene& s) {
   return u;
 }
 
-// beta0(zeta_t) is asked for by every derivation of a scene's parameters: remembered.
-double memo_beta(const UnitImpact& u, double zeta_t) {
-  using Key = std::tuple<bool, bool, double, double, double, double>;
-  static std::mutex mutex;
-  static std::map<Key, double> memo;
-  const Key key{u.hertz, u.clip, u.zeta_n, u.alpha, u.w2, zeta_t};
-  {
-    std::lock_guard lock(mutex);
-    if (auto it = memo.find(key); it != memo.end()) return it->second;
+// A unit impact's answers for one more number x (zeta_t, or a beta0 to reach), remembered:
+// every derivation of a scene's parameters asks for them, several times a run.
+class UnitMemo {
+ public:
+  template <class Compute>
+  double get(const UnitImpact& u, double x, Compute compute) {
+    const Key key{u.hertz, u.clip, u.zeta_n, u.alpha, u.w2, x};
+    {
+      std::lock_guard lock(mutex_);
+      if (auto it = memo_.find(key); it != memo_.end()) return it->second;
+    }
+    const double value = compute();
+    std::lock_guard lock(mutex_);
+    if (memo_.size() > 10000) memo_.clear();
+    memo_.emplace(key, value);
+    return value;
   }
-  const double b = u.beta(zeta_t);
-  std::lock_guard lock(mutex);
-  if (memo.size() > 10000) memo.clear();
-  memo.emplace(key, b);
-  return b;
+
+ private:
+  using Key = std::tuple<bool, bool, double, double, double, double>;
+  std::mutex mutex_;
+  std::map<Key, double> memo_;
+};
+
+double memo_beta(const UnitImpact& u, double zeta_t) {
+  static UnitMemo memo;
+  return memo.get(u, zeta_t, [&] { return u.beta(zeta_t); });
 }
 
 // The first local maximum of beta0 over a grid of zeta_t (the linear law's is at 0).
@@ -134,24 +146,14 @@ double sticking_restitution(const Scene& s, double zeta_t) {
 
 SpringReach spring_reach(const Scene& s) {
   const UnitImpact u = unit_impact(s);
-  return {memo_beta(u, 0.0), memo_beta(u, zeta_of_largest(u))};
+  const double undamped = memo_beta(u, 0.0);
+  return {undamped, std::min(undamped, memo_beta(u, kZetaMax)), memo_beta(u, zeta_of_largest(u))};
 }
 
 double damping_ratio_for_beta0(const Scene& s, double beta0) {
   const UnitImpact u = unit_impact(s);
-  using Key = std::tuple<bool, bool, double, double, double, double>;
-  static std::mutex mutex;
-  static std::map<Key, double> memo;
-  const Key key{u.hertz, u.clip, u.zeta_n, u.alpha, u.w2, beta0};
-  {
-    std::lock_guard lock(mutex);
-    if (auto it = memo.find(key); it != memo.end()) return it->second;
-  }
-  const double zeta = solve_zeta(u, beta0);
-  std::lock_guard lock(mutex);
-  if (memo.size() > 10000) memo.clear();
-  memo.emplace(key, zeta);
-  return zeta;
+  static UnitMemo memo;
+  return memo.get(u, beta0, [&] { return solve_zeta(u, beta0); });
 }
 
 namespace {

@@ -31,9 +31,10 @@ double sticking_restitution(const Scene& s, double zeta_t);
 // Mindlin's k_t it rises first (a sticking contact swings through more than a half period).
 double damping_ratio_for_beta0(const Scene& s, double beta0);
 
-// The beta0 a scene's law can have: at zeta_t = 0, and the largest over zeta_t >= 0.
+// The beta0 a scene's law can have: at zeta_t = 0, the smallest and the largest over the
+// zeta_t searched (NaN when its sticking impact never ends: e_n = 0 without clipping).
 struct SpringReach {
-  double undamped = 0, largest = 0;
+  double undamped = 0, smallest = 0, largest = 0;
 };
 SpringReach spring_reach(const Scene& s);
 

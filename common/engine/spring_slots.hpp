@@ -5,7 +5,8 @@
 // A slot is live while its contact touches: it holds the step of its last evaluation, and a
 // contact evaluated at step n whose slot was evaluated at n - 1 continues its spring; any other
 // stamp starts a new one (the pair separated in between, or never touched). So a contact that
-// ends needs no pass to clear it. At a list build the slots follow their contacts to the new
+// ends needs no pass to clear it. Keys are grouped by grain i in ascending order (pairs also by
+// j; a grain's bottom spheres in the list's order, which wraps from the last sphere to 0). At a list build the slots follow their contacts to the new
 // list, by key: both lists are sorted by (i, j), so a merge in O(n) (a grain's few bottom
 // spheres are matched among themselves).
 #pragma once
@@ -80,10 +81,12 @@ class SpringSlots {
     place(h.bottom_keys, h.bottom_force, bottom_keys_, bottom_, step, "grain-bottom");
   }
 
-  // The clock was moved (Simulation::reset_clock): stamps move with it.
-  void shift_clock(std::int64_t by) {
+  // The clock was moved from `now` by `by` (Simulation::reset_clock): the springs evaluated at
+  // `now` move with it; any other is forgotten, since "the step before" has no meaning across
+  // the move (a contact that touched before `now` but not at it has ended).
+  void shift_clock(std::int64_t now, std::int64_t by) {
     for (auto* v : {&pairs_, &bottom_})
-      for (SpringSlot& s : *v) s.stamp += by;
+      for (SpringSlot& s : *v) s.stamp = s.stamp == now ? now + by : SpringSlot::kNever;
   }
 
  private:

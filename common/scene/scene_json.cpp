@@ -276,7 +276,7 @@ json scene_to_json(const Scene& s) {
   j["friction"] = {{"mu", s.friction.mu}, {"mu_wall", s.friction.mu_wall}};
   if (s.friction.gamma_s)
     j["friction"]["gamma_s"] = *s.friction.gamma_s;
-  else
+  else if (s.friction.model != TangentialModel::spring)  // the spring has no gamma_s
     j["friction"]["gamma_s"] = "max";
   // The spring's fields only with the spring: every viscous scene keeps its text and hash.
   if (s.friction.model == TangentialModel::spring) {

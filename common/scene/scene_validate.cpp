@@ -45,6 +45,10 @@ class Checker {
 // (run_parameters.cpp): it needs the derived dt.
 void validate_spring(const Scene& s, Checker& c) {
   const FrictionSpec& f = s.friction;
+  if (f.model == TangentialModel::spring && f.gamma_s)
+    c.fail("friction.gamma_s", num(*f.gamma_s),
+           "\"max\" or absent with friction.model \"spring\": gamma_s is the viscous law's "
+           "dashpot; the spring's is friction.beta0 or friction.gamma_t");
   if (f.model != TangentialModel::spring) {
     const char* allowed = "absent unless friction.model is \"spring\"";
     if (f.kt_over_kn) c.fail("friction.kt_over_kn", num(*f.kt_over_kn), allowed);

@@ -175,6 +175,10 @@ TEST(ChainedSweep, ChainIsRefusedForASpringScene) {
   }
   r.erase("chain");
   EXPECT_NO_THROW(parse_job_request(r));
+  // Without friction a spring scene has no springs: it chains as any other.
+  r["chain"] = true;
+  r["scene"]["friction"] = {{"model", "spring"}, {"mu", 0.0}, {"mu_wall", 0.0}};
+  EXPECT_NO_THROW(parse_job_request(r));
 }
 
 }  // namespace

@@ -111,7 +111,10 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
       // A chained run starts from the grains the run before it left, not its tangential
       // springs: it would not continue that run bit for bit, so a spring scene is not chained.
       if (r.chain && r.scene.is_object() && r.scene.contains("friction") &&
-          r.scene["friction"].value("model", "viscous") == "spring")
+          r.scene["friction"].value("model", "viscous") == "spring" &&
+          (r.scene["friction"].value("mu", 0.0) > 0.0 ||
+           (r.scene["friction"].value("mu_wall", 0.0) > 0.0 &&
+            r.scene["bottom"].value("kind", "none") != "none")))
         errors.push_back({"chain", "true",
                           "false with scene.friction.model \"spring\": a chained start carries the "
                           "grains, not the contacts' tangential springs"});
