@@ -9,9 +9,9 @@
 #include <cstdlib>
 #include <string>
 
+#include "engine/feasible_scene.hpp"
 #include "engine/oblique_impact.hpp"
 #include "engine/run_parameters.hpp"
-#include "engine/feasible_scene.hpp"
 #include "scene/scene_json.hpp"
 
 int main(int argc, char** argv) {
@@ -22,23 +22,23 @@ int main(int argc, char** argv) {
   for (const char* bottom : {"none", "glued_row"}) {
     nlohmann::json friction = {{"model", "spring"}, {"beta0", beta0}};
     if (const char* m = std::getenv("MU")) friction["mu"] = friction["mu_wall"] = std::atof(m);
-    const Scene s = parse_scene(nlohmann::json{
-        {"grains", {{"count", 2}, {"diameter_spread", 0.0}}},
-        {"gravity", {{"g", 0.0}}},
-        {"bottom", {{"kind", bottom}}},
-        {"drive", {{"kind", "none"}, {"frequency", 100.0}}},
-        {"contact", {{"law", law}, {"kn", 1e4}}},
-        {"friction", friction},
-        {"integrator", {{"kind", "verlet"}, {"steps_per_contact", steps}}},
-        {"run", {{"transient_cycles", 0}, {"measured_cycles", 1}}},
-        {"settle", {{"max_time", 0.01}}}});
+    const Scene s = parse_scene(
+        nlohmann::json{{"grains", {{"count", 2}, {"diameter_spread", 0.0}}},
+                       {"gravity", {{"g", 0.0}}},
+                       {"bottom", {{"kind", bottom}}},
+                       {"drive", {{"kind", "none"}, {"frequency", 100.0}}},
+                       {"contact", {{"law", law}, {"kn", 1e4}}},
+                       {"friction", friction},
+                       {"integrator", {{"kind", "verlet"}, {"steps_per_contact", steps}}},
+                       {"run", {{"transient_cycles", 0}, {"measured_cycles", 1}}},
+                       {"settle", {{"max_time", 0.01}}}});
     const RunParameters p = derive_run_parameters(s);
     const bool grain = std::string(bottom) == "none";
     const auto partner = grain ? CollisionPartner::grain : CollisionPartner::bottom;
     const double mu = grain ? s.friction.mu : s.friction.mu_wall;
-    std::printf("# partner %s: beta0 %.4f, zeta_t %.17g, gamma_t(mean pair) %.6g N s/m, dt %.17g s\n",
-                grain ? "grain" : "bottom", p.beta0, p.tangential_damping_ratio, p.gamma_t_mean,
-                p.dt);
+    std::printf(
+        "# partner %s: beta0 %.4f, zeta_t %.17g, gamma_t(mean pair) %.6g N s/m, dt %.17g s\n",
+        grain ? "grain" : "bottom", p.beta0, p.tangential_damping_ratio, p.gamma_t_mean, p.dt);
     std::printf("partner,psi_deg,e_n,beta,beta_walton,spin,spin_walton\n");
     for (double deg = 1.0; deg < 89.5; deg += (deg < 30 ? 1.0 : 2.0)) {
       const double psi = deg * M_PI / 180.0;

@@ -135,8 +135,7 @@ TEST(SettleReuse, VerletAndGear5FlatBottomDriveBitForBit) {
 // A spring scene's layer carries its contacts' springs, and drives bit for bit only with them.
 TEST(SettleReuse, ASpringLayerCarriesItsSpringsAndDrivesBitForBit) {
   for (const char* kind : {"verlet", "gear5"}) {
-    const Scene s =
-        shaken({{"friction", {{"model", "spring"}}}, {"integrator", {{"kind", kind}}}});
+    const Scene s = shaken({{"friction", {{"model", "spring"}}}, {"integrator", {{"kind", kind}}}});
     const Outcome settled = run(s);
     ASSERT_EQ(settled.offered.size(), 1u);
     EXPECT_GT(settled.offered[0].springs.pair_keys.size(), 30u) << kind;

@@ -93,8 +93,8 @@ TEST(ObliqueImpact, BetaFollowsWaltonsModelOnAGrainAndOnTheBottomRow) {
 TEST(ObliqueImpact, ASpringThatNeverSlidesGivesBeta0) {
   for (const char* bottom : {"none", "glued_row"}) {
     const Scene s = impact_scene(bottom, {{"beta0", 0.44}, {"mu", 10.0}, {"mu_wall", 10.0}});
-    const auto partner = std::string(bottom) == "none" ? CollisionPartner::grain
-                                                       : CollisionPartner::bottom;
+    const auto partner =
+        std::string(bottom) == "none" ? CollisionPartner::grain : CollisionPartner::bottom;
     for (double deg : {1.0, 5.0, 10.0}) {
       const ObliqueImpact m =
           measure_oblique_impact(s, 0.5 * s.grains.diameter, partner, deg * M_PI / 180.0);
@@ -107,9 +107,8 @@ TEST(ObliqueImpact, ASpringThatNeverSlidesGivesBeta0) {
 TEST(ObliqueImpact, TheViscousLawNeverReversesTheContactPoint) {
   Scene s = impact_scene("none", {{"model", "viscous"}});
   for (double deg : {1.0, 5.0, 20.0, 60.0}) {
-    const ObliqueImpact m =
-        measure_oblique_impact(s, 0.5 * s.grains.diameter, CollisionPartner::grain,
-                               deg * M_PI / 180.0);
+    const ObliqueImpact m = measure_oblique_impact(s, 0.5 * s.grains.diameter,
+                                                   CollisionPartner::grain, deg * M_PI / 180.0);
     EXPECT_LE(m.beta, 1e-9) << deg;
   }
 }
@@ -188,8 +187,8 @@ TEST(SpringEnergy, ACollisionNeverEndsWithMoreEnergyThanItBegan) {
     for (const json& f : {json{{"gamma_t", 0.0}}, json{{"beta0", 0.44}}}) {
       Scene s = impact_scene(bottom, f);
       s.contact.restitution = 1.0;
-      const auto partner = std::string(bottom) == "none" ? CollisionPartner::grain
-                                                         : CollisionPartner::bottom;
+      const auto partner =
+          std::string(bottom) == "none" ? CollisionPartner::grain : CollisionPartner::bottom;
       for (double deg = 0.5; deg < 89.0; deg += 4.0) {
         const double psi = deg * M_PI / 180.0;
         const ObliqueImpact m = measure_oblique_impact(s, 0.5 * s.grains.diameter, partner, psi);
@@ -249,7 +248,8 @@ TEST(SpringHistory, ASpringEndsWithItsContact) {
 TEST(SpringDeterminism, SkinRangesNearCandidatesAndFusedStepsChangeNothing) {
   for (const char* patch :
        {R"({"integrator": {"kind": "verlet"}})", R"({"integrator": {"kind": "gear5"}})",
-        R"({"bottom": {"kind": "flat"}})", R"({"contact": {"law": "hertz"}, "friction": {"beta0": -0.5}})",
+        R"({"bottom": {"kind": "flat"}})",
+        R"({"contact": {"law": "hertz"}, "friction": {"beta0": -0.5}})",
         R"({"contact": {"damping": "mean_pair", "clip_normal": true},
             "integrator": {"kind": "verlet", "steps_per_contact": 25}})"}) {
     json p = json::parse(patch);
@@ -318,8 +318,9 @@ TEST(SpringScene, FieldsDefaultsAndRefusals) {
   const Scene spring = parsed({{"model", "spring"}});
   EXPECT_EQ(spring.friction.kt_over_kn.value(), 2.0 / 7.0);
   EXPECT_EQ(spring.friction.beta0.value(), kGlassBeta0);
-  EXPECT_EQ(canonical_text(spring),
-            canonical_text(parsed({{"model", "spring"}, {"kt_over_kn", 2.0 / 7.0}, {"beta0", 0.44}})));
+  EXPECT_EQ(
+      canonical_text(spring),
+      canonical_text(parsed({{"model", "spring"}, {"kt_over_kn", 2.0 / 7.0}, {"beta0", 0.44}})));
   EXPECT_EQ(parsed({{"model", "spring"}}, {{"rotation", {{"enabled", false}}}})
                 .friction.kt_over_kn.value(),
             1.0);
@@ -340,9 +341,9 @@ TEST(SpringScene, FieldsDefaultsAndRefusals) {
             "friction.gamma_t");
   EXPECT_EQ(refused_field({{"model", "spring"}, {"beta0", 1.0}}), "friction.beta0");
   EXPECT_EQ(refused_field({{"model", "spring"}, {"beta0", 0.0}}), "friction.beta0");
-  EXPECT_EQ(refused_field({{"model", "spring"}, {"kt_over_kn", 0.5}},
-                          {{"contact", {{"law", "hertz"}}}}),
-            "friction.kt_over_kn");
+  EXPECT_EQ(
+      refused_field({{"model", "spring"}, {"kt_over_kn", 0.5}}, {{"contact", {{"law", "hertz"}}}}),
+      "friction.kt_over_kn");
   EXPECT_EQ(refused_field({{"model", "sticky"}}), "friction.model");
   EXPECT_EQ(refused_field({{"model", "spring"}, {"gamma_s", 0.01}}), "friction.gamma_s");
   EXPECT_EQ(canonical_text(spring).find("gamma_s"), std::string::npos);  // the viscous law's

@@ -66,7 +66,6 @@ class ContactForceKernel final : public ForceKernel {
   using Springs = std::conditional_t<kSprings, WithSprings, WithoutSprings>;
 
  public:
-
   ContactForceKernel(const ForceParams& p, const typename Law::Params& law,
                      const typename Tangential::Params& tan)
       : p_(p), law_(law), tan_(tan) {
@@ -175,9 +174,9 @@ class ContactForceKernel final : public ForceKernel {
   // (wide_linear_contacts.hpp) where the range was dense the last time; a range that was
   // sparse (a fluid layer) takes the scalar loop at once. Either way the call is done: true.
   // The vector passes know two tangential laws: the viscous clamp and the linear law's spring.
-  static constexpr bool kWide =
-      IsLinearLaw<Law>::value && FrictionGrain && Rotation &&
-      (std::is_same_v<Tangential, ViscousFriction> || std::is_same_v<Tangential, SpringFriction<true>>);
+  static constexpr bool kWide = IsLinearLaw<Law>::value && FrictionGrain && Rotation &&
+                                (std::is_same_v<Tangential, ViscousFriction> ||
+                                 std::is_same_v<Tangential, SpringFriction<true>>);
   using Wide = WideLinearContacts<Clip, Bottom == BottomKind::glued_row && FrictionBottom,
                                   HasOneGammaN<Law>::value, kSprings>;
 
@@ -308,8 +307,8 @@ class ContactForceKernel final : public ForceKernel {
       if constexpr (Rotation) vs -= ri * s.w[i] + rj * s.w[j];
       double ft;
       if constexpr (kSprings)
-        ft = Tangential::force(s.springs.tan, tan.damp, Law::stiffness(s.law, overlap, coef), vs, fn,
-                               s.mu, s.springs.pairs[tan.slot], s.springs.step);
+        ft = Tangential::force(s.springs.tan, tan.damp, Law::stiffness(s.law, overlap, coef), vs,
+                               fn, s.mu, s.springs.pairs[tan.slot], s.springs.step);
       else
         ft = Tangential::force(vs, fn, s.mu, s.gamma_s);
       cx -= ft * ny;
@@ -389,8 +388,9 @@ class ContactForceKernel final : public ForceKernel {
       if constexpr (Rotation) vs -= s.radius[i] * s.w[i];
       double ft;
       if constexpr (kSprings)
-        ft = Tangential::force(s.springs.tan, s.springs.wall[i], Law::stiffness(s.law, overlap, s.wall[i]),
-                               vs, fn, s.mu_wall, s.springs.bottom[slot], s.springs.step);
+        ft = Tangential::force(s.springs.tan, s.springs.wall[i],
+                               Law::stiffness(s.law, overlap, s.wall[i]), vs, fn, s.mu_wall,
+                               s.springs.bottom[slot], s.springs.step);
       else
         ft = Tangential::force(vs, fn, s.mu_wall, s.gamma_s);
       cx -= ft * ny;
@@ -401,7 +401,6 @@ class ContactForceKernel final : public ForceKernel {
     s.fy[i] += cy;
     s.pushed[i] = 1;
   }
-
 
   ForceParams p_;
   typename Law::Params law_;

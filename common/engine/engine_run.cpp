@@ -405,7 +405,8 @@ RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl)
   // A spring scene's layer without springs (stored before they were kept) would not drive bit
   // for bit: the run settles itself.
   const bool springs = r.effects.tangential == TangentialModel::spring;
-  const bool reuse = layer && layer->peak_speed <= Watchdog::speed_limit(scene, layer->start_speed) &&
+  const bool reuse = layer &&
+                     layer->peak_speed <= Watchdog::speed_limit(scene, layer->start_speed) &&
                      (!springs || !layer->springs.empty());
   std::vector<GrainInit> packing;
   if (from)

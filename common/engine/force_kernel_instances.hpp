@@ -3,9 +3,9 @@
 #pragma once
 
 #include "engine/compile_time_switch.hpp"
+#include "engine/contact_force_kernel.hpp"
 #include "engine/contact_law_hertz.hpp"
 #include "engine/contact_law_linear.hpp"
-#include "engine/contact_force_kernel.hpp"
 #include "engine/tangential_spring.hpp"
 #include "engine/tangential_viscous.hpp"
 

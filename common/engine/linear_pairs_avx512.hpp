@@ -165,7 +165,7 @@ inline void contact_force(__m512d fn, __m512d vs, __m512d nx, __m512d ny, __m512
 // contacts: their slots (SpringSlot: the force, then the stamp, 16 bytes) by index, each
 // contact's gamma_t, and the step. SpringFriction::force lane by lane, with its operations.
 struct SpringLanes {
-  double* slots;        // SpringSlot array, as doubles
+  double* slots;  // SpringSlot array, as doubles
   double kt, dt;
   std::int64_t step;
 };
@@ -174,14 +174,14 @@ struct SpringLanes {
 // evaluation at the same step, and the padding lanes) written; then c = F_n n + F_t s.
 template <bool Clip>
 inline void spring_contact_force(__m512d fn, __m512d vs, __m512d nx, __m512d ny, __m512d mu,
-                                 __m512d gamma, __m256i slot, __mmask8 lanes,
-                                 const SpringLanes& sp, __m512d& cx, __m512d& cy, __m512d& ft) {
+                                 __m512d gamma, __m256i slot, __mmask8 lanes, const SpringLanes& sp,
+                                 __m512d& cx, __m512d& cy, __m512d& ft) {
   const __m512d zero = _mm512_setzero_pd();
   if constexpr (Clip) fn = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(fn, zero, _CMP_LT_OQ), fn, zero);
   const __m256i at = _mm256_slli_epi32(slot, 1);  // in doubles: a slot is two
   const __m512d prev = _mm512_mask_i32gather_pd(zero, lanes, at, sp.slots, 8);
-  const __m512i stamp = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), lanes, at,
-                                                    reinterpret_cast<const long long*>(sp.slots) + 1, 8);
+  const __m512i stamp = _mm512_mask_i32gather_epi64(
+      _mm512_setzero_si512(), lanes, at, reinterpret_cast<const long long*>(sp.slots) + 1, 8);
   const __mmask8 again = _mm512_cmpeq_epi64_mask(stamp, _mm512_set1_epi64(sp.step));
   const __mmask8 goes_on = _mm512_cmpeq_epi64_mask(stamp, _mm512_set1_epi64(sp.step - 1));
   // f = again ? h.force : (goes on ? h.force : 0.0) - kt * (vs * dt)
@@ -195,9 +195,9 @@ inline void spring_contact_force(__m512d fn, __m512d vs, __m512d nx, __m512d ny,
   // Sliding (|ft| > cap, false for NaN): ft = copysign(cap, ft), the spring what it leaves.
   const __mmask8 slide = _mm512_cmp_pd_mask(_mm512_abs_pd(ft), cap, _CMP_GT_OQ);
   const __m512i sign = _mm512_set1_epi64(std::int64_t(1) << 63);
-  const __m512d capped = _mm512_castsi512_pd(
-      _mm512_or_si512(_mm512_and_si512(_mm512_castpd_si512(ft), sign),
-                      _mm512_andnot_si512(sign, _mm512_castpd_si512(cap))));
+  const __m512d capped =
+      _mm512_castsi512_pd(_mm512_or_si512(_mm512_and_si512(_mm512_castpd_si512(ft), sign),
+                                          _mm512_andnot_si512(sign, _mm512_castpd_si512(cap))));
   ft = _mm512_mask_blend_pd(slide, ft, capped);
   f = _mm512_mask_blend_pd(slide, f, _mm512_add_pd(capped, damping));
   const __mmask8 write = lanes & __mmask8(~again);
@@ -265,9 +265,9 @@ double linear_pair_terms(const Operand* g, const PairInputs& in, std::size_t rea
     vs = _mm512_sub_pd(vs, _mm512_add_pd(_mm512_mul_pd(ri, wi), _mm512_mul_pd(rj, wj)));
     __m512d cx, cy, ft;
     if constexpr (Spring)
-      spring_contact_force<Clip>(
-          fn, vs, nx, ny, mu, _mm512_loadu_pd(in.gamma_t + q),
-          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(in.slot + q)), lanes, *sp, cx, cy, ft);
+      spring_contact_force<Clip>(fn, vs, nx, ny, mu, _mm512_loadu_pd(in.gamma_t + q),
+                                 _mm256_loadu_si256(reinterpret_cast<const __m256i*>(in.slot + q)),
+                                 lanes, *sp, cx, cy, ft);
     else
       contact_force<Clip>(fn, vs, nx, ny, mu, gamma_s, cx, cy, ft);
     store_eight(cx, cy, _mm512_mul_pd(ri, ft), _mm512_mul_pd(rj, ft), out + q);
@@ -311,9 +311,9 @@ double linear_wall_terms(const Operand* g, const std::uint32_t* index, const dou
     vs = _mm512_sub_pd(vs, _mm512_mul_pd(r, w));
     __m512d cx, cy, ft;
     if constexpr (Spring)
-      spring_contact_force<Clip>(
-          fn, vs, nx, ny, mu, _mm512_i32gather_pd(idx, gamma_t, 8),
-          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(slot + q)), lanes, *sp, cx, cy, ft);
+      spring_contact_force<Clip>(fn, vs, nx, ny, mu, _mm512_i32gather_pd(idx, gamma_t, 8),
+                                 _mm256_loadu_si256(reinterpret_cast<const __m256i*>(slot + q)),
+                                 lanes, *sp, cx, cy, ft);
     else
       contact_force<Clip>(fn, vs, nx, ny, mu, gamma_s, cx, cy, ft);
     store_eight(cx, cy, _mm512_mul_pd(r, ft), zero, out + q);

@@ -50,7 +50,8 @@ void derive_spring(const Scene& s, RunParameters& p) {
   const double m_t = 0.5 * p.mass_mean / q;  // two mean grains
   if (s.friction.gamma_t) {
     p.gamma_t_mean = *s.friction.gamma_t;
-    p.tangential_damping_ratio = p.gamma_t_mean / (2.0 * std::sqrt(p.kt_over_kn * s.contact.kn * m_t));
+    p.tangential_damping_ratio =
+        p.gamma_t_mean / (2.0 * std::sqrt(p.kt_over_kn * s.contact.kn * m_t));
     p.beta0 = sticking_restitution(s, p.tangential_damping_ratio);
   } else if (!s.friction.beta0) {
     // Hertz without beta0 (the linear law always has one: scene_json.cpp fills it): the
@@ -62,8 +63,8 @@ void derive_spring(const Scene& s, RunParameters& p) {
     p.beta0 = *s.friction.beta0;
     p.tangential_damping_ratio = damping_ratio_for_beta0(s, p.beta0);
     if (s.contact.law == ContactLawKind::linear)
-      p.gamma_t_mean = 2.0 * p.tangential_damping_ratio *
-                       std::sqrt(p.kt_over_kn * s.contact.kn * m_t);
+      p.gamma_t_mean =
+          2.0 * p.tangential_damping_ratio * std::sqrt(p.kt_over_kn * s.contact.kn * m_t);
   }
 }
 
@@ -177,9 +178,9 @@ RunParameters derive_run_parameters(const Scene& s) {
     const double omega = std::sqrt(2.0 * z * (k_mode + q * k_t) / p.mass_min);
     const bool one_gamma = s.contact.law == ContactLawKind::linear &&
                            (s.friction.gamma_t || s.contact.damping == DampingModel::mean_pair);
-    const double eta_t = one_gamma ? z * q * p.gamma_t_mean / p.mass_min
-                                   : 2.0 * z * p.tangential_damping_ratio *
-                                         std::sqrt(q * k_t / p.mass_min);
+    const double eta_t =
+        one_gamma ? z * q * p.gamma_t_mean / p.mass_min
+                  : 2.0 * z * p.tangential_damping_ratio * std::sqrt(q * k_t / p.mass_min);
     p.dt_stable_without_spring = p.dt_stable;
     p.dt_stable_undamped_spring =
         max_stable_step(s.integrator.kind, omega, eta_max, p.planned_steps);
@@ -244,8 +245,9 @@ void check_feasible(const Scene& s) {
     std::ostringstream a;
     a << "a tangential spring stable at dt = " << p.dt << " s (" << to_string(s.integrator.kind)
       << ", six contacts on the smallest grain): its "
-      << (stiffness ? "stiffness k_t" : "dashpot gamma_t") << " needs dt <= "
-      << (stiffness ? p.dt_stable_undamped_spring : p.dt_stable) << " s; allowed: ";
+      << (stiffness ? "stiffness k_t" : "dashpot gamma_t")
+      << " needs dt <= " << (stiffness ? p.dt_stable_undamped_spring : p.dt_stable)
+      << " s; allowed: ";
     if (stiffness && s.contact.law == ContactLawKind::linear)
       a << "a smaller friction.kt_over_kn, or a smaller dt";
     else if (stiffness)
@@ -254,15 +256,15 @@ void check_feasible(const Scene& s) {
       a << "a smaller friction.gamma_t, or a smaller dt";
     else
       a << "a larger friction.beta0 (a weaker dashpot), or a smaller dt";
-    const char* field = stiffness ? (s.contact.law == ContactLawKind::linear ? "friction.kt_over_kn"
-                                                                          : dt_field)
-                        : s.friction.gamma_t ? "friction.gamma_t"
-                                             : "friction.beta0";
-    const std::string value = stiffness ? (s.contact.law == ContactLawKind::linear
-                                               ? num(*s.friction.kt_over_kn)
-                                               : dt_value)
-                              : s.friction.gamma_t ? num(*s.friction.gamma_t)
-                                                   : num(p.beta0);
+    const char* field =
+        stiffness ? (s.contact.law == ContactLawKind::linear ? "friction.kt_over_kn" : dt_field)
+        : s.friction.gamma_t ? "friction.gamma_t"
+                             : "friction.beta0";
+    const std::string value =
+        stiffness
+            ? (s.contact.law == ContactLawKind::linear ? num(*s.friction.kt_over_kn) : dt_value)
+        : s.friction.gamma_t ? num(*s.friction.gamma_t)
+                             : num(p.beta0);
     errors.push_back({field, value, a.str()});
   } else if (!(p.dt <= p.dt_stable)) {
     std::ostringstream a;

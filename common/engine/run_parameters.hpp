@@ -38,7 +38,7 @@ struct RunParameters {
   double kt_over_kn = 0;  // k_t / (dF_n/d delta): linear k_t / k_n; hertz Mindlin's ratio
   double tangential_inertia_factor = 1;  // q = 1 + r^2 m / I: 1/m_t = q (1/m_i + 1/m_j)
   double tangential_damping_ratio = 0;   // zeta_t: gamma_t = 2 zeta_t sqrt(k_t m_t)
-  double beta0 = 0;  // a sticking impact's tangential restitution (given, or of gamma_t)
+  double beta0 = 0;         // a sticking impact's tangential restitution (given, or of gamma_t)
   double gamma_t_mean = 0;  // N s/m: two mean grains' (linear law), or the scene's gamma_t
   // The tangential period's share of the dt rule: t_contact / sqrt(q k_t / k), two mean
   // grains. dt = min(t_contact, it) / steps_per_contact (equal with the default k_t / k_n).

@@ -146,8 +146,7 @@ void Simulation::one_step(bool last) {
 }
 
 SimulationCheckpoint Simulation::checkpoint() const {
-  return {step_, state_, integrator_->history(), tally_.contacts,
-          forces_->contact_history(step_)};
+  return {step_, state_, integrator_->history(), tally_.contacts, forces_->contact_history(step_)};
 }
 
 void Simulation::resume(const SimulationCheckpoint& c) {

@@ -25,7 +25,7 @@ constexpr double kZetaMax = 50.0;
 struct UnitImpact {
   bool hertz = false, clip = false;
   double zeta_n = 0, alpha = 0;  // the normal dashpot (linear; Tsuji)
-  double w2 = 1;                  // q k_t / k: the tangential mode's stiffness in these units
+  double w2 = 1;                 // q k_t / k: the tangential mode's stiffness in these units
 
   double beta(double zeta_t) const {
     const double h = hertz ? 2e-4 : 1e-3;
@@ -130,7 +130,9 @@ double solve_zeta(const UnitImpact& u, double beta0);
 
 }  // namespace
 
-double tangential_inertia_factor(const Scene& s) { return s.rotation.enabled ? 3.5 : 1.0; }
+double tangential_inertia_factor(const Scene& s) {
+  return s.rotation.enabled ? 3.5 : 1.0;
+}
 
 double spring_stiffness_ratio(const Scene& s) {
   if (s.contact.law == ContactLawKind::hertz) {

@@ -6,9 +6,9 @@
 // contact evaluated at step n whose slot was evaluated at n - 1 continues its spring; any other
 // stamp starts a new one (the pair separated in between, or never touched). So a contact that
 // ends needs no pass to clear it. Keys are grouped by grain i in ascending order (pairs also by
-// j; a grain's bottom spheres in the list's order, which wraps from the last sphere to 0). At a list build the slots follow their contacts to the new
-// list, by key: both lists are sorted by (i, j), so a merge in O(n) (a grain's few bottom
-// spheres are matched among themselves).
+// j; a grain's bottom spheres in the list's order, which wraps from the last sphere to 0). At a
+// list build the slots follow their contacts to the new list, by key: both lists are sorted by (i,
+// j), so a merge in O(n) (a grain's few bottom spheres are matched among themselves).
 #pragma once
 
 #include <cstddef>
@@ -23,8 +23,8 @@
 namespace granlab {
 
 struct SpringSlot {
-  double force = 0;                   // elastic tangential force, N
-  std::int64_t stamp = kNever;        // step of the last evaluation
+  double force = 0;                                      // elastic tangential force, N
+  std::int64_t stamp = kNever;                           // step of the last evaluation
   static constexpr std::int64_t kNever = INT64_MIN / 4;  // survives any clock shift
 };
 
@@ -113,8 +113,8 @@ class SpringSlots {
                     const std::vector<std::uint64_t>& slot_keys, std::vector<SpringSlot>& slots,
                     std::int64_t step, const char* what) {
     if (keys.size() != force.size())
-      throw std::invalid_argument("contact history: " + std::to_string(keys.size()) + " " +
-                                  what + " keys for " + std::to_string(force.size()) + " springs");
+      throw std::invalid_argument("contact history: " + std::to_string(keys.size()) + " " + what +
+                                  " keys for " + std::to_string(force.size()) + " springs");
     std::size_t a = 0;
     for (std::size_t q = 0; q < keys.size(); ++q) {
       const std::uint64_t grain = keys[q] >> 32;
@@ -122,10 +122,10 @@ class SpringSlots {
       std::size_t b = a;
       while (b < slot_keys.size() && (slot_keys[b] >> 32) == grain && slot_keys[b] != keys[q]) ++b;
       if (b == slot_keys.size() || slot_keys[b] != keys[q])
-        throw std::invalid_argument(
-            std::string("contact history: a ") + what + " spring (grain " +
-            std::to_string(grain) + ", partner " + std::to_string(keys[q] & 0xffffffffu) +
-            ") is not among this layer's candidate contacts");
+        throw std::invalid_argument(std::string("contact history: a ") + what + " spring (grain " +
+                                    std::to_string(grain) + ", partner " +
+                                    std::to_string(keys[q] & 0xffffffffu) +
+                                    ") is not among this layer's candidate contacts");
       slots[b] = {force[q], step};
     }
   }

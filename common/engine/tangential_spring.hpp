@@ -47,8 +47,8 @@ struct SpringFriction {
       p.ratio = run.kt_over_kn;
       p.kt = run.kt_over_kn * s.contact.kn;
       p.zeta = run.tangential_damping_ratio;
-      p.one_gamma = ConstantStiffness &&
-                    (s.friction.gamma_t.has_value() || s.contact.damping == DampingModel::mean_pair);
+      p.one_gamma = ConstantStiffness && (s.friction.gamma_t.has_value() ||
+                                          s.contact.damping == DampingModel::mean_pair);
       p.gamma_t = run.gamma_t_mean;
       p.inertia_factor = run.tangential_inertia_factor;
       p.dt = run.dt;

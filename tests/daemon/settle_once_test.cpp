@@ -187,7 +187,8 @@ TEST(SettleOnce, ASpringSweepSettlesOnceAndReusesItsSprings) {
   int reused = 0;
   for (const auto& r : runs) reused += r.summary["settle_reused"].get<bool>();
   EXPECT_EQ(reused, 1);
-  const auto found = d.layers.find(runs[0].summary["settle_key"].get<std::string>(), kEngineVersion);
+  const auto found =
+      d.layers.find(runs[0].summary["settle_key"].get<std::string>(), kEngineVersion);
   ASSERT_TRUE(found.layer);
   EXPECT_GT(found.layer->springs.size(), 30u);
   // A fresh database settles at 2.5 Hz itself: the same samples as the reused run's.
@@ -201,8 +202,7 @@ TEST(SettleOnce, ASpringSweepSettlesOnceAndReusesItsSprings) {
   const SeriesTable a = d.samples(reused_run.id), b = fresh.samples(alone[0].id);
   ASSERT_EQ(a.rows.size(), b.rows.size());
   ASSERT_GT(a.rows.size(), 10u);
-  for (std::size_t k = 0; k < a.rows.size(); ++k)
-    ASSERT_EQ(a.rows[k], b.rows[k]) << "sample " << k;
+  for (std::size_t k = 0; k < a.rows.size(); ++k) ASSERT_EQ(a.rows[k], b.rows[k]) << "sample " << k;
 }
 
 // A database written before settled layers existed (schema 1) gains the table and keeps
