@@ -2,6 +2,7 @@
 (deploy/slurm-dev-cluster.sh, brought up here if it is not: it is idempotent). Each class is one
 ctest entry (label slurm):
 - a sweep on Slurm stores what the local pool stores, bit for bit (samples, cycle means, runs);
+- a spring scene's settled layer reaches the node with its springs (the spool's layer JSON);
 - a cancellation through the API cancels the Slurm job;
 - granlabd killed mid-sweep re-attaches at its restart: no run lost, none submitted twice;
 - a job stopped by its time limit is submitted again and continues from its checkpoint;
@@ -129,6 +130,36 @@ class TestSweepBitIdentical:
         assert "sacct answers" in d.log_text()
         # The ended runs' spools are removed; nothing is left on Slurm's side in slurm_runs.
         assert rows(d.database, "SELECT count(*) FROM slurm_runs") == [(0,)]
+
+
+class TestSpringLayerThroughTheSpool:
+    def test_a_spring_layer_reaches_the_node_with_its_springs(self, build_dir, slurm_env):
+        """A run of a spring scene settles and stores its layer; a second run of that settle key
+        starts from it, on Slurm through the spool's settled_layer.json, springs and all: the
+        same samples, cycle means and result as the local pool's second run."""
+        def run_at(f):
+            scene = small_scene(frequency=f)
+            scene["friction"] = {"model": "spring"}
+            return {"kind": "run", "scene": scene}
+        stored = []
+        for make in (lambda: Daemon(build_dir, workers=2), lambda: slurm_daemon(build_dir, slurm_env)):
+            d = make().start()
+            first = submit(d, run_at(2.0))
+            assert d.wait_job(first, timeout=300)["state"] == "succeeded", d.log_text()
+            second = submit(d, run_at(2.5))
+            assert d.wait_job(second, timeout=300)["state"] == "succeeded", d.log_text()
+            d.stop()
+            reused = rows(d.database, "SELECT json_extract(summary, '$.settle_reused') FROM runs "
+                                      "WHERE job_id = ?", second)
+            assert reused == [(1,)], (reused, d.log_text())
+            springs = rows(d.database, "SELECT length(springs) FROM settled_layers")
+            assert len(springs) == 1 and springs[0][0] > 16 * 30, springs
+            stored.append(stored_runs(d.database, second))
+        a, b = stored
+        assert list(a) == list(b) == [2.5]
+        assert a[2.5]["row"] == b[2.5]["row"]
+        assert a[2.5]["cycles"] == b[2.5]["cycles"]
+        assert len(a[2.5]["samples"]) > 50 and a[2.5]["samples"] == b[2.5]["samples"]
 
 
 class TestCancel:
