@@ -11,16 +11,7 @@ set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$top/build}
 reps=${2:-5}
-anchor=${GRANLAB_ANCHOR:-$top/../shared/anchors/lammps}
-sim=$build/server/granlab-sim
-[ -x "$sim" ] || { echo "build granlab-sim first ($sim)" >&2; exit 1; }
-pin=()
-[ -n "${GRANLAB_BENCH_CPU:-}" ] && pin=(taskset -c "$GRANLAB_BENCH_CPU")
-work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-for kn in 1e4 1e6; do
-  python3 "$top/bench/lammps_data_to_csv.py" "$anchor/settled_k$kn.data" "$work/k$kn.csv" >/dev/null
-done
-dt_of() { python3 "$anchor/params.py" "$1" 50 | sed -E 's/.*-var dt ([^ ]+).*/\1/'; }
+source "$top/bench/anchor_bench.sh"  # sim, anchor, pin, work with the layers, dt_of
 scene() {  # model kn dt rest|shaken
   local drive='{"amplitude": 0.03, "frequency": 2.0}'
   [ "$4" = rest ] && drive='{"kind": "none", "frequency": 2.0}'

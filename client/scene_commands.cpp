@@ -39,11 +39,7 @@ nlohmann::json derived_json(const Scene& scene) {
       {"settle_max_steps", p.settle_max_steps},
       {"sample_interval", p.sample_interval},
       {"effects", to_json(effects_for(scene))}};
-  if (p.spring)
-    d["tangential_spring"] = {{"kt_over_kn", p.kt_over_kn},
-                              {"beta0", p.beta0},
-                              {"damping_ratio", p.tangential_damping_ratio},
-                              {"gamma_t_mean_pair", p.gamma_t_mean}};
+  if (p.spring) d["tangential_spring"] = spring_json(p);
   return d;
 }
 

@@ -42,6 +42,15 @@ nlohmann::json to_json(const WatchdogDiagnostic& d) {
           {"quantity", d.quantity}, {"value", d.value}, {"limit", d.limit}, {"message", d.message}};
 }
 
+nlohmann::json spring_json(const RunParameters& p) {
+  if (!p.spring) return nullptr;
+  return {{"kt_over_kn", p.kt_over_kn},
+          {"beta0", p.beta0},
+          {"damping_ratio", p.tangential_damping_ratio},
+          {"gamma_t_mean_pair", p.gamma_t_mean},
+          {"t_contact_tangential", p.t_contact_tangential}};
+}
+
 nlohmann::json to_json(const RunResult& r) {
   const RunParameters& p = r.params;
   nlohmann::json cycles = nlohmann::json::array();
@@ -69,12 +78,7 @@ nlohmann::json to_json(const RunResult& r) {
       {"two_step_sweeps", r.two_step_sweeps},
       {"effects", to_json(r.effects)},
       {"cycles", cycles}};
-  if (p.spring)  // the spring's derived constants (docs/model.md#tangential-spring)
-    j["tangential_spring"] = {{"kt_over_kn", p.kt_over_kn},
-                              {"beta0", p.beta0},
-                              {"damping_ratio", p.tangential_damping_ratio},
-                              {"gamma_t_mean", p.gamma_t_mean},
-                              {"t_contact_tangential", p.t_contact_tangential}};
+  if (p.spring) j["tangential_spring"] = spring_json(p);
   j["settle_reused"] = r.settle_reused;
   j["settle_key"] = r.settle_key.empty() ? nlohmann::json() : nlohmann::json(r.settle_key);
   j["reused_settle_steps"] = r.reused_settle_steps;

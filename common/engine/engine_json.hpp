@@ -21,5 +21,8 @@ nlohmann::json to_json(const Estimate& e);
 nlohmann::json to_json(const EffectSet& effects);
 nlohmann::json to_json(const WatchdogDiagnostic& d);
 nlohmann::json to_json(const RunResult& r);
+// The tangential spring's derived constants (docs/model.md#tangential-spring), for a run's
+// summary and `granlab scene check`; null without a spring.
+nlohmann::json spring_json(const RunParameters& p);
 
 }  // namespace granlab

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <optional>
 
 #include "daemon_test_support.hpp"
 #include "engine/engine_run.hpp"
@@ -142,23 +143,27 @@ TEST(ChainedSweep, ARunAfterAFailedOneFailsNamingIt) {
   EXPECT_EQ(s.jobs.job(job)->state, JobState::failed);
 }
 
-TEST(ChainedSweep, ChainIsRefusedOutsideASweep) {
-  json r = {{"kind", "run"}, {"scene", test::small_scene()}, {"chain", true}};
+// The first error of refusing `request`, or none when it is accepted.
+std::optional<FieldError> refusal(const json& request) {
   try {
-    parse_job_request(r);
-    ADD_FAILURE() << "chain accepted on a run";
+    parse_job_request(request);
   } catch (const InvalidInput& e) {
-    EXPECT_EQ(e.errors().front().path, "chain");
+    return e.errors().front();
   }
+  return std::nullopt;
+}
+
+TEST(ChainedSweep, ChainIsRefusedOutsideASweep) {
+  const auto on_a_run =
+      refusal({{"kind", "run"}, {"scene", test::small_scene()}, {"chain", true}});
+  ASSERT_TRUE(on_a_run) << "chain accepted on a run";
+  EXPECT_EQ(on_a_run->path, "chain");
   json bad = chain_request();
   bad["chain"] = "yes";
-  try {
-    parse_job_request(bad);
-    ADD_FAILURE() << "a string accepted for chain";
-  } catch (const InvalidInput& e) {
-    EXPECT_EQ(e.errors().front().path, "chain");
-    EXPECT_NE(e.errors().front().allowed.find("true or false"), std::string::npos);
-  }
+  const auto a_string = refusal(bad);
+  ASSERT_TRUE(a_string) << "a string accepted for chain";
+  EXPECT_EQ(a_string->path, "chain");
+  EXPECT_NE(a_string->allowed.find("true or false"), std::string::npos);
 }
 
 // A chained start carries the grains, not the contacts' tangential springs: refused for a
@@ -166,19 +171,16 @@ TEST(ChainedSweep, ChainIsRefusedOutsideASweep) {
 TEST(ChainedSweep, ChainIsRefusedForASpringScene) {
   json r = chain_request();
   r["scene"]["friction"] = {{"model", "spring"}};
-  try {
-    parse_job_request(r);
-    ADD_FAILURE() << "a chained spring sweep accepted";
-  } catch (const InvalidInput& e) {
-    EXPECT_EQ(e.errors().front().path, "chain");
-    EXPECT_NE(e.errors().front().allowed.find("spring"), std::string::npos);
-  }
+  const auto spring = refusal(r);
+  ASSERT_TRUE(spring) << "a chained spring sweep accepted";
+  EXPECT_EQ(spring->path, "chain");
+  EXPECT_NE(spring->allowed.find("spring"), std::string::npos);
   r.erase("chain");
-  EXPECT_NO_THROW(parse_job_request(r));
+  EXPECT_FALSE(refusal(r));
   // Without friction a spring scene has no springs: it chains as any other.
   r["chain"] = true;
   r["scene"]["friction"] = {{"model", "spring"}, {"mu", 0.0}, {"mu_wall", 0.0}};
-  EXPECT_NO_THROW(parse_job_request(r));
+  EXPECT_FALSE(refusal(r));
 }
 
 }  // namespace
