@@ -413,6 +413,20 @@ def main():
             "fc": row["fc"], "fc_sigma_hz": row["fc_sigma"], "fc_shift": e["fc_err"],
             "lambda_e": (row["lambda_e"] or {}).get("value"),
             "lambda_t": (row["lambda_t"] or {}).get("value")}
+    # The stiff preset is the study's reference (standard's shortcuts at k_n = 1e6): its error is
+    # the paper preset's shift read the other way, its cost the reference sweep's.
+    if stiff and "fc_shift" in figs["paper"]:
+        p = figs["paper"]
+        figs["stiff"] = {
+            "measured": p["measured"], "fc_error": p["fc_error"],
+            "fc_error_sigma": p["fc_error_sigma"], "fc_sigma": stiff["fc_sigma"] / stiff["fc"],
+            "lambda_e_error": p["lambda_e_error"], "lambda_t_error": p["lambda_t_error"],
+            "cpu_seconds_per_amplitude": stiff["cost"]["cpu_seconds"],
+            "runs_per_amplitude": stiff["cost"]["runs"],
+            "reference": "the paper preset at A0 = 3 cm (gear5, dt \"auto\", 5 + 10 cycles)"}
+    else:
+        figs["stiff"] = {"why": "the paper preset's run at 3 cm is its reference: not run yet"}
+    figs = {name: figs[name] for name in ("quick", "standard", "stiff", "paper")}
     with open(a.figures, "w") as f:
         json.dump(figs, f, indent=1)
         f.write("\n")
@@ -441,7 +455,7 @@ def main():
       "presets whose errors differ by less than that are not ranked by them.\n")
     w("| preset | f_c error | its σ | λ(E_kin) error | λ(T_gran) error | CPU per amplitude (8 + 3 points) |")
     w("|---|---:|---:|---:|---:|---:|")
-    for name in ("quick", "standard", "paper"):
+    for name in ("quick", "standard", "stiff", "paper"):
         f = figs[name]
         fe = "not measured" if f.get("fc_error") is None else f"{100 * f['fc_error']:.2f} %"
         if f.get("fc_error_sigma"):

@@ -9,7 +9,9 @@
 #                                                          (without the time series once done)
 # `run` on a fresh checkout starts from bench/data/study_ACCURACY.sqlite and the state file
 # beside it when they exist: finished runs are served from the store, running ones continue
-# from their checkpoints. ACCURACY defaults to quick.
+# from their checkpoints. ACCURACY defaults to quick. The quick study's report is docs/; another
+# preset's goes to docs/reproduction/ACCURACY/ (REPORT_DIR overrides), and STUDY_ARGS adds
+# options of `granlab reproduce` (e.g. STUDY_ARGS=--no-causes).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$top/build}
@@ -19,6 +21,7 @@ dir=$top/var/study-$accuracy
 seed=$top/bench/data/study_$accuracy.sqlite
 db=$dir/db.sqlite
 state=$dir/state.json
+if [ "$accuracy" = quick ]; then report=${REPORT_DIR:-$top/docs}; else report=${REPORT_DIR:-$top/docs/reproduction/$accuracy}; fi
 
 case $action in
   run)
@@ -38,8 +41,9 @@ case $action in
     [ -s "$dir/port" ] || { echo "granlabd did not start: $dir/daemon.log" >&2; exit 1; }
     export GRANLAB_SERVER=http://127.0.0.1:$(cat "$dir/port")
     cd "$top"
+    # shellcheck disable=SC2086 # STUDY_ARGS is a list of options
     "$build/client/granlab" reproduce ristow1997 --accuracy "$accuracy" --state "$state" \
-      --report docs >/dev/null
+      --report "$report" ${STUDY_ARGS:-} >/dev/null
     ;;
   seed)
     [ -f "$db" ] || { echo "no $db: nothing to seed" >&2; exit 1; }

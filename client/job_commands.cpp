@@ -69,7 +69,7 @@ void add_scene_options(CLI::App* cmd, SceneOptions& s) {
   cmd->add_option("--preset", s.preset,
                   "start from a preset instead of a file (default ristow1997)");
   cmd->add_option("--accuracy", s.accuracy,
-                  "accuracy preset: quick, standard or paper (granlab presets)");
+                  "accuracy preset: quick, standard, stiff or paper (granlab presets)");
   cmd->add_option("--set", s.sets, "override a scene field: KEY=VALUE, e.g. contact.kn=1e4");
 }
 

@@ -11,7 +11,7 @@
 namespace granlab::client {
 
 struct DigitizedPoint {
-  double f_hz, t_gran;
+  double f_hz, value;  // value in the units of the figure's axis
 };
 
 inline constexpr DigitizedPoint kPaperFig4bTgran3cm[] = {

@@ -51,7 +51,7 @@ json paper_window_comparison(const StudyStatus& status) {
     if (it == status.jobs.end() || !it->second.runs.is_array()) continue;
     FrequencySeries paper{"T_gran", {}};
     for (const DigitizedPoint& p : paper_fig4b_tgran(a0))
-      paper.points.push_back({p.f_hz, p.t_gran, 0});
+      paper.points.push_back({p.f_hz, p.value, 0});
     json entry;
     try {
       const CriticalFrequency theirs = critical_frequency(validated(paper));

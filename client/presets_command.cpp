@@ -27,7 +27,8 @@ void flatten(const nlohmann::json& j, const std::string& prefix, std::string& ou
 
 void add_presets_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "presets", "the accuracy presets (quick, standard, paper): knobs, measured error and cost");
+      "presets",
+      "the accuracy presets (quick, standard, stiff, paper): knobs, measured error and cost");
   auto json = std::make_shared<bool>(false);
   cmd->add_flag("--json", *json, "machine-readable output (as GET /v1/presets)");
   cmd->callback([json] {

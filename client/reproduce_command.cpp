@@ -24,7 +24,7 @@ namespace {
 
 struct ReproduceOptions {
   ConnectionOptions connection;
-  std::string study, accuracy = "standard", state, report, amplitudes, timeout;
+  std::string study, accuracy = "standard", state, report, amplitudes, timeout, beside;
   std::vector<std::string> sets;
   bool no_wait = false, no_sensitivity = false, no_causes = false, json = false;
 };
@@ -40,6 +40,24 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
   std::filesystem::rename(tmp, path);
 }
 
+// Another preset's results of the same study (its results.json), for the report's second column.
+nlohmann::json read_beside(const std::string& path) {
+  std::ifstream in(path);
+  if (!in)
+    throw InvalidInput({{"--beside", "\"" + path + "\"", "a readable results.json of the study"}});
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidInput({{"--beside", "\"" + path + "\"", std::string("valid JSON: ") + e.what()}});
+  }
+  if (!j.is_object() || !j.contains("preset") || !j["preset"].is_string() ||
+      !j.contains("accuracy") || !j.contains("amplitudes"))
+    throw InvalidInput({{"--beside", "\"" + path + "\"",
+                         "the results.json of a study (with preset, accuracy and amplitudes)"}});
+  return j;
+}
+
 int reproduce(const ReproduceOptions& o, const std::string& command) {
   StudyOptions so;
   so.accuracy = o.accuracy;
@@ -48,6 +66,8 @@ int reproduce(const ReproduceOptions& o, const std::string& command) {
   so.sensitivity = !o.no_sensitivity;
   so.causes = !o.no_causes;
   StudyPlan plan = study_plan(o.study, so);
+  nlohmann::json beside;  // read first: a bad file is refused before the study is followed
+  if (!o.beside.empty()) beside = read_beside(o.beside);
   std::cerr << "study " << plan.name << ": " << plan.items.size() << " jobs, accuracy preset "
             << accuracy_summary_line(accuracy_preset(o.accuracy)) << "\n";
   DaemonClient client(o.connection.resolve());
@@ -76,15 +96,15 @@ int reproduce(const ReproduceOptions& o, const std::string& command) {
       }
     }
     write_file(dir / "reproduction" / "results.json", results.dump(2) + "\n");
-    const auto figures = write_study_figures(status, results, dir / "reproduction");
-    write_file(dir / "REPRODUCTION.md", study_report_markdown(results, command, figures));
+    const auto figures = write_study_figures(status, results, dir / "reproduction", beside);
+    write_file(dir / "REPRODUCTION.md", study_report_markdown(results, command, figures, beside));
     std::cerr << "wrote " << (dir / "REPRODUCTION.md").string() << " and "
               << (dir / "reproduction" / "results.json").string() << "\n";
   }
   if (o.json)
     std::cout << results.dump(2) << "\n";
   else
-    std::cout << study_report_markdown(results, command, {});
+    std::cout << study_report_markdown(results, command, {}, beside);
   int failed = 0;
   for (const auto& [key, job] : status.jobs)
     if (job.state == "failed") ++failed;
@@ -102,7 +122,7 @@ void add_reproduce_command(CLI::App& app, int& exit_code) {
   o->connection.add_to(cmd);
   cmd->add_option("study", o->study, "the study: ristow1997")->required();
   cmd->add_option("--accuracy", o->accuracy,
-                  "accuracy preset of every run: quick, standard (default) or paper");
+                  "accuracy preset of every run: quick, standard (default), stiff or paper");
   cmd->add_option("--set", o->sets, "override a field of every scene: KEY=VALUE");
   cmd->add_option("--amplitudes", o->amplitudes,
                   "only these amplitudes, e.g. 1cm,3cm,7cm (default: the paper's 13)");
@@ -115,6 +135,8 @@ void add_reproduce_command(CLI::App& app, int& exit_code) {
                   "file remembering the study's jobs (default var/studies/STUDY-ACCURACY.json)");
   cmd->add_option("--report", o->report,
                   "write DIR/REPRODUCTION.md and DIR/reproduction/results.json (e.g. docs)");
+  cmd->add_option("--beside", o->beside,
+                  "another preset's results.json of the study: its verdicts in a second column");
   cmd->add_flag("--no-wait", o->no_wait, "submit what can be submitted and return");
   cmd->add_option("--timeout", o->timeout, "stop following after 90s, 30m, 4h (exit 3)");
   cmd->add_flag("--json", o->json, "print the results as JSON instead of the report");
@@ -125,6 +147,7 @@ void add_reproduce_command(CLI::App& app, int& exit_code) {
     if (o->no_sensitivity) command += " --no-sensitivity";
     if (o->no_causes) command += " --no-causes";
     if (!o->report.empty()) command += " --report " + o->report;
+    if (!o->beside.empty()) command += " --beside " + o->beside;
     (void)cmd;
     exit_code = guarded([&] { return reproduce(*o, command); });
   });

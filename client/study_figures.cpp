@@ -10,6 +10,8 @@
 #include <numbers>
 
 #include "analysis/amplitude_scaling.hpp"
+#include "paper_figure_4a.hpp"
+#include "paper_values.hpp"
 #include "study_plan.hpp"
 
 namespace granlab::client {
@@ -50,6 +52,14 @@ std::string points_file(const StudyStatus& status, double a0, const fs::path& di
   return file.string();
 }
 
+// One colour per amplitude, ours filled and the paper's open.
+std::string colour(double a0) {
+  if (std::fabs(a0 - 0.01) < 1e-9) return " lc rgb '#2ca02c'";
+  if (std::fabs(a0 - 0.03) < 1e-9) return " lc rgb '#1f77b4'";
+  if (std::fabs(a0 - 0.07) < 1e-9) return " lc rgb '#d62728'";
+  return "";
+}
+
 std::string label(double a0) {
   char b[32];
   std::snprintf(b, sizeof b, "A0 = %g cm", a0 * 100);
@@ -67,6 +77,21 @@ void run_gnuplot(const fs::path& script) {
                            "): " + std::string(std::istreambuf_iterator<char>(e), {}));
 }
 
+// The paper's digitized points of one amplitude as a data file: f, value.
+std::string paper_points_file(std::span<const DigitizedPoint> points, const fs::path& dir,
+                              const std::string& figure, double a0) {
+  const fs::path file =
+      dir / ("paper_" + figure + "_" + std::to_string(int(std::lround(a0 * 1e4))) + ".dat");
+  std::ofstream out(file);
+  for (const DigitizedPoint& p : points) out << num(p.f_hz) << " " << num(p.value) << "\n";
+  return file.string();
+}
+
+// A vertical line across the plot at x.
+std::string vertical(double x, const std::string& style) {
+  return "set arrow from " + num(x) + ", graph 0 to " + num(x) + ", graph 1 nohead " + style + "\n";
+}
+
 const char* kHead =
     "set terminal pngcairo size 900,650 font 'sans,11'\nset termoption noenhanced\n"
     "set grid\nset key top left\n";
@@ -74,7 +99,7 @@ const char* kHead =
 }  // namespace
 
 std::vector<std::string> write_study_figures(const StudyStatus& status, const json& results,
-                                             const fs::path& dir) {
+                                             const fs::path& dir, const json& beside) {
   fs::create_directories(dir);
   const fs::path work = dir / ".figures";
   fs::create_directories(work);
@@ -86,28 +111,48 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
     written.push_back(name);
   };
 
-  // T_gran and E_kin against f at 7 and 3 cm (the paper's fig. 4), f_c marked.
-  std::string p, marks;
-  for (double a0 : {0.07, 0.03}) {
-    const std::string file = points_file(status, a0, work);
-    const json* a = amplitude_result(results, a0);
-    if (file.empty() || !a) continue;
-    p += std::string(p.empty() ? "plot " : ", ") + "'" + file +
-         "' using 1:4:5 with yerrorbars pt 7 title 'T_gran, " + label(a0) + "', '" + file +
-         "' using 1:2:3 axes x1y2 with yerrorbars pt 6 title 'E_kin (right), " + label(a0) + "'";
-    if ((*a)["fc"].is_object() && (*a)["fc"]["value"].is_number())
-      marks += "set arrow from " + num((*a)["fc"]["value"]) + ", graph 0 to " +
-               num((*a)["fc"]["value"]) + ", graph 1 nohead dt 2\n";
-  }
-  if (!p.empty())
-    plot("tgran_ekin_vs_f.png", marks +
-                                    "set xrange [0.5:3.2]\nset xlabel 'f (Hz)'\n"
-                                    "set ylabel 'T_gran (J per grain)'\n"
-                                    "set y2label 'E_kin (J per grain)'\nset y2tics\nset ytics "
-                                    "nomirror\n" +
-                                    p + "\n");
+  const PocketGeometry geo;
+  const double g_tan = geo.g * std::tan(geo.theta());
+  const double four_pi2 = 4 * std::numbers::pi * std::numbers::pi;
 
-  // f_c against A0, log-log (fig. 5): the fit, A0 f_c² = const. and the force balance.
+  // E_kin (fig. 4a) and T_gran (fig. 4b) against f at 7 and 3 cm, ours on the left axis (J per
+  // grain), the paper's digitized points on the right (its figure's units, which it does not
+  // name); f_c marked, ours dashed, the text's dotted: the onsets are compared on one f axis.
+  struct Fig4 {
+    const char* name;
+    const char* quantity;
+    int column;
+    std::span<const DigitizedPoint> (*paper)(double);
+  };
+  for (const Fig4& fig : {Fig4{"fig4a_ekin_vs_f.png", "E_kin", 2, paper_fig4a_ekin},
+                          Fig4{"fig4b_tgran_vs_f.png", "T_gran", 4, paper_fig4b_tgran}}) {
+    std::string p, marks;
+    for (double a0 : {0.07, 0.03}) {
+      const std::string file = points_file(status, a0, work);
+      const json* a = amplitude_result(results, a0);
+      if (file.empty() || !a) continue;
+      const std::string c = std::to_string(fig.column);
+      p += std::string(p.empty() ? "plot " : ", ") + "'" + file + "' using 1:" + c + ":" +
+           std::to_string(fig.column + 1) + " with yerrorbars pt 7" + colour(a0) +
+           " title 'granlab, " + label(a0) + "'";
+      const std::string paper = paper_points_file(fig.paper(a0), work, fig.name, a0);
+      p += ", '" + paper + "' using 1:2 axes x1y2 with linespoints pt 6 dt 3" + colour(a0) +
+           " title 'paper (right), " + label(a0) + "'";
+      if ((*a)["fc"].is_object() && (*a)["fc"]["value"].is_number())
+        marks += vertical((*a)["fc"]["value"], "dt 2");
+      if (const auto fc = paper_fc(a0)) marks += vertical(fc->value, "dt 3");
+    }
+    if (!p.empty())
+      plot(fig.name, marks + "set xrange [0.5:5]\nset xlabel 'f (Hz)'\nset ylabel '" +
+                         fig.quantity + " (J per grain)'\nset y2label '" + fig.quantity +
+                         " (the paper, its units)'\nset y2tics\nset ytics nomirror\n"
+                         "set yrange [0:*]\nset y2range [0:*]\n" +
+                         p + "\n");
+  }
+
+  // f_c against A0, log-log (fig. 5): ours with the fit, the paper's text values and its fig. 4b
+  // read by our estimator, and the curve its Γ'_c = 1.07 (fig. 6, ω² axis) implies. Its fig. 5
+  // points are not in the source we have (an empty picture environment): not drawn.
   {
     const fs::path file = work / "fc.dat";
     std::ofstream out(file);
@@ -116,35 +161,83 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
         out << num(a["A0_m"]) << " " << num(a["fc"]["value"]) << " " << num(sigma_of(a["fc"]))
             << "\n";
     out.close();
+    const fs::path paper = work / "fc_paper.dat";
+    std::ofstream pout(paper);
+    for (double a0 : {0.03, 0.07}) {
+      const json& w = results["paper_window"];
+      const std::string key = a0 == 0.03 ? "A0=3cm" : "A0=7cm";
+      const double text = paper_fc(a0)->value;
+      const bool read = w.contains(key) && w[key]["paper"]["value"].is_number();
+      pout << num(a0) << " " << num(text) << " " << (read ? num(w[key]["paper"]["value"]) : "NaN")
+           << " " << (read ? num(w[key]["paper"]["sigma"]) : "NaN") << "\n";
+    }
+    pout.close();
     std::string body =
         "set logscale xy\nset xrange [0.004:0.1]\nset yrange [0.5:5]\nset xlabel 'A0 (m)'\n"
         "set ylabel 'f_c (Hz)'\n";
-    body += "plot '" + file.string() + "' using 1:2:3 with yerrorbars pt 7 title 'granlab f_c'";
+    body += "plot '" + file.string() + "' using 1:2:3 with yerrorbars pt 7 title 'granlab f_c, " +
+            results["preset"].get<std::string>() + "'";
+    if (beside.is_object()) {
+      const fs::path other = work / "fc_beside.dat";
+      std::ofstream bout(other);
+      for (const json& a : beside["amplitudes"])
+        if (a["fc"].is_object() && a["fc"]["value"].is_number())
+          bout << num(a["A0_m"].get<double>() * 0.97) << " " << num(a["fc"]["value"]) << " "
+               << num(sigma_of(a["fc"])) << "\n";
+      bout.close();
+      body += ", '" + other.string() + "' using 1:2:3 with yerrorbars pt 5 title 'granlab f_c, " +
+              beside["preset"].get<std::string>() + " (shifted left 3 %)'";
+    }
     const json& sc = results["scaling"];
     if (sc.is_object() && sc.contains("a0_fc2") && sc["a0_fc2"]["value"].is_number())
       body += ", sqrt(" + num(sc["a0_fc2"]["value"]) + "/x) dt 2 title 'A0 f_c^2 = const. (ours)'";
-    const PocketGeometry geo;
-    const double g_tan = geo.g * std::tan(geo.theta());
-    body +=
-        ", sqrt(" + num(g_tan) + "/x)/(2*pi) dt 3 title 'force balance A0 w^2 = g tan(11.5 deg)'";
+    body += ", '" + paper.string() + "' using 1:2 with points pt 4 ps 1.5 title 'paper, text'";
+    body += ", '" + paper.string() +
+            "' using ($1*1.04):3:4 with yerrorbars pt 6 title 'paper fig. 4b, our estimator'";
+    body += ", sqrt(" + num(kPaperGammaC * g_tan) +
+            "/x)/(2*pi) dt 3 title \"paper: Gamma'_c = 1.07 (A0 w^2 = 1.07 g tan 11.5 deg)\"";
     plot("fc_vs_amplitude.png", body + "\n");
   }
 
-  // E_kin/A0 against Γ' = A0 f²/(g tan Θ) at 1, 3 and 7 cm (fig. 6).
+  // Fig. 6 on its own axis: E_kin/A0 against Γ' = A0 ω²/(g tan Θ) (the paper's text writes f²;
+  // its numbers are on ω²). Ours at 1, 3 and 7 cm on the left (J/m), the paper's fig. 4a points
+  // at 3 and 7 cm rescaled the same way on the right; each line's zero marked, and the 1.07 the
+  // paper states.
   {
-    const PocketGeometry geo;
-    const double g_tan = geo.g * std::tan(geo.theta());
     std::string body =
-        "set xlabel \"Gamma' = A0 f^2/(g tan Theta)\"\nset ylabel 'E_kin/A0 (J/m)'\n";
+        "set xlabel \"Gamma' = A0 w^2/(g tan Theta)\"\nset ylabel 'E_kin/A0 (J/m)'\n"
+        "set y2label 'E_kin/A0 (the paper: its units per cm)'\nset y2tics\nset ytics nomirror\n"
+        "set xrange [0:15]\nset yrange [0:*]\nset y2range [0:*]\nset key top left\n";
     std::string q;
     for (double a0 : {0.01, 0.03, 0.07}) {
       const std::string file = points_file(status, a0, work);
       if (file.empty()) continue;
-      q += std::string(q.empty() ? "plot " : ", ") + "'" + file + "' using (" + num(a0) +
-           "*$1**2/" + num(g_tan) + "):($2/" + num(a0) + ") with points pt 7 title '" + label(a0) +
-           "'";
+      q += std::string(q.empty() ? "plot " : ", ") + "'" + file + "' using (" + num(four_pi2 * a0) +
+           "*$1**2/" + num(g_tan) + "):($2/" + num(a0) + ") with points pt 7" + colour(a0) +
+           " title 'granlab, " + label(a0) + "'";
     }
-    if (!q.empty()) plot("collapse.png", body + q + "\n");
+    for (double a0 : {0.03, 0.07}) {
+      const std::string paper = paper_points_file(paper_fig4a_ekin(a0), work, "collapse", a0);
+      q += std::string(q.empty() ? "plot " : ", ") + "'" + paper + "' using (" +
+           num(four_pi2 * a0) + "*$1**2/" + num(g_tan) + "):($2/" + num(100 * a0) +
+           ") axes x1y2 with points pt 6" + colour(a0) + " title 'paper fig. 4a (right), " +
+           label(a0) + "'";
+    }
+    const json& col = results["collapse"];
+    std::string marks = vertical(kPaperGammaC, "dt 3 lc rgb 'black'");
+    auto line = [&](const json& fit, const char* axes, const std::string& title) {
+      if (!fit.is_object() || !fit["line_omega2"].is_object()) return;
+      const json& l = fit["line_omega2"];
+      const double zero = fit["gamma_c_omega2"]["value"];
+      marks += vertical(zero, "dt 2");
+      q += ", (x > " + num(zero) + " ? " + num(l["intercept"]) + " + " + num(l["slope"]) +
+           "*x : 1/0) axes " + axes + " dt 2 title '" + title + "'";
+    };
+    if (!q.empty()) {
+      line(col, "x1y1", "granlab line, 0 < eps <= 1");
+      line(col["paper_points"], "x1y2", "paper points, same rule (right)");
+      plot("collapse.png", marks + body + q + "\n");
+    }
   }
 
   // E_kin and T_gran against ε at 1, 3 and 7 cm, log-log, with the fitted exponents (fig. 7).

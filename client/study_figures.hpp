@@ -16,8 +16,10 @@ namespace granlab::client {
 
 // Writes the PNGs into `dir` and returns their file names; throws std::runtime_error with
 // gnuplot's message when it fails.
+// `beside`: another preset's results.json of the study (or null): its f_c drawn in fig. 5.
 std::vector<std::string> write_study_figures(const StudyStatus& status,
                                              const nlohmann::json& results,
-                                             const std::filesystem::path& dir);
+                                             const std::filesystem::path& dir,
+                                             const nlohmann::json& beside = nullptr);
 
 }  // namespace granlab::client

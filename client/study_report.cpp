@@ -48,37 +48,58 @@ std::string verdict(const Ours& o, double paper, std::optional<double> paper_sig
   return b;
 }
 
-class Table {
- public:
-  explicit Table(std::ostringstream& out) : out_(out) {
-    out_ << "| claim of the paper | paper | granlab | verdict |\n|---|---|---|---|\n";
-  }
-  void row(const std::string& claim, const std::string& paper, const std::string& mine,
-           const std::string& v) {
-    out_ << "| " << claim << " | " << paper << " | " << mine << " | " << v << " |\n";
-  }
-
- private:
-  std::ostringstream& out_;
+struct Row {
+  std::string claim, paper, mine, verdict;
 };
 
-}  // namespace
+class Table {
+ public:
+  void row(const std::string& claim, const std::string& paper, const std::string& mine,
+           const std::string& v) {
+    rows.push_back({claim, paper, mine, v});
+  }
+  std::vector<Row> rows;
+};
 
-std::string study_report_markdown(const json& r, const std::string& command,
-                                  const std::vector<std::string>& figures) {
-  std::ostringstream out;
-  out << "# Reproducing Ristow (1997) through granlab\n\n"
-      << "Regenerated from the stored results by `" << command << "`; every number below is\n"
-      << "also in `docs/reproduction/results.json`. Accuracy preset **"
-      << r["preset"].get<std::string>() << "**: " << r["accuracy"]["summary"].get<std::string>()
-      << ".\n\n";
-  Table t(out);
+Ours fc_of(const json& amps, double a0) {
+  for (const json& a : amps)
+    if (std::fabs(a["A0_m"].get<double>() - a0) < 1e-9) return ours(a["fc"]);
+  return Ours{};
+}
+
+// A mean over amplitudes with the preset's measured systematic error (docs/ACCURACY.md) beside
+// its statistical σ, and both in the verdict's σ: a verdict a lab can cite whichever preset.
+Ours with_systematic(const Ours& o, const json& figures, const char* key) {
+  const double sys = figures.is_object() && figures.value(key, json()).is_number()
+                         ? figures[key].get<double>()
+                         : NAN;
+  Ours total = o;
+  if (std::isfinite(sys)) total.sigma = std::hypot(o.sigma, sys);
+  return total;
+}
+
+std::string mean_text(const Ours& o, const json& figures, const char* key) {
+  if (!o.known()) return "not determined";
+  std::string s = num(o.value, 4) + " ± " + num(o.sigma, 2);
+  if (figures.is_object() && figures.value(key, json()).is_number())
+    s += " ± " + num(figures[key].get<double>(), 2) + " (preset)";
+  return s;
+}
+
+// "agrees", "differs", "hysteretic", ...: the kind of a verdict, to see whether two presets'
+// verdicts on one claim are the same.
+std::string verdict_kind(const std::string& v) {
+  for (const char* k : {"agrees", "differs", "hysteretic", "changes", "no change"})
+    if (v.find(k) != std::string::npos) return k;
+  return v;
+}
+
+// One row per claim of the paper: the verdict table of one study's results.
+std::vector<Row> verdict_rows(const json& r) {
+  Table t;
   const json& amps = r["amplitudes"];
-  auto fc_at = [&](double a0) {
-    for (const json& a : amps)
-      if (std::fabs(a["A0_m"].get<double>() - a0) < 1e-9) return ours(a["fc"]);
-    return Ours{};
-  };
+  auto fc_at = [&](double a0) { return fc_of(amps, a0); };
+  const json& figures = r["accuracy"]["figures"];
   for (double a0 : {0.07, 0.03}) {
     const Ours o = fc_at(a0);
     t.row("f_c at A0 = " + num(a0 * 100) + " cm (T_gran extrapolation)",
@@ -122,10 +143,12 @@ std::string study_report_markdown(const json& r, const std::string& command,
           with_sigma(ours(col["gamma_c_omega2"])),
           verdict(ours(col["gamma_c_omega2"]), kPaperGammaC));
   const Ours le = ours(r["exponent_means"]["e_kin"]), lt = ours(r["exponent_means"]["t_gran"]);
-  t.row("λ(E_kin), mean over amplitudes", "1.25 ± 0.15", with_sigma(le),
-        verdict(le, kPaperLambdaEkin.value, kPaperLambdaEkin.sigma));
-  t.row("λ(T_gran), mean over amplitudes", "1.0 ± 0.15", with_sigma(lt),
-        verdict(lt, kPaperLambdaTgran.value, kPaperLambdaTgran.sigma));
+  t.row("λ(E_kin), mean over amplitudes", "1.25 ± 0.15", mean_text(le, figures, "lambda_e_error"),
+        verdict(with_systematic(le, figures, "lambda_e_error"), kPaperLambdaEkin.value,
+                kPaperLambdaEkin.sigma));
+  t.row("λ(T_gran), mean over amplitudes", "1.0 ± 0.15", mean_text(lt, figures, "lambda_t_error"),
+        verdict(with_systematic(lt, figures, "lambda_t_error"), kPaperLambdaTgran.value,
+                kPaperLambdaTgran.sigma));
   for (const char* name : {"e_kin", "t_gran"}) {
     const json& m = r["exponent_means"][name];
     if (m.is_object() && m["dof"].get<int>() > 0)
@@ -196,9 +219,56 @@ std::string study_report_markdown(const json& r, const std::string& command,
           "up " + with_sigma(ours(hy["fc"]["up"]), " Hz") + ", down " +
               with_sigma(ours(hy["fc"]["down"]), " Hz"),
           verdict(ours(hy["fc"]["difference"]), 0.0));
+  return t.rows;
+}
+
+}  // namespace
+
+std::string study_report_markdown(const json& r, const std::string& command,
+                                  const std::vector<std::string>& figures, const json& beside) {
+  std::ostringstream out;
+  const std::string preset = r["preset"].get<std::string>();
+  out << "# Reproducing Ristow (1997) through granlab\n\n"
+      << "Regenerated from the stored results by `" << command << "`; every number below is\n"
+      << "also in `docs/reproduction/results.json`. Accuracy preset **" << preset
+      << "**: " << r["accuracy"]["summary"].get<std::string>() << ".\n\n";
+  const std::vector<Row> rows = verdict_rows(r);
+  if (!beside.is_object()) {
+    out << "| claim of the paper | paper | granlab | verdict |\n|---|---|---|---|\n";
+    for (const Row& w : rows)
+      out << "| " << w.claim << " | " << w.paper << " | " << w.mine << " | " << w.verdict << " |\n";
+  } else {
+    // Two presets side by side: a verdict that changes with the preset is marked as one.
+    const std::string other = beside["preset"].get<std::string>();
+    const std::vector<Row> theirs = verdict_rows(beside);
+    out << "Beside it, the same study at the **" << other
+        << "** preset: " << beside["accuracy"]["summary"].get<std::string>() << ".\n\n"
+        << "| claim of the paper | paper | granlab, " << preset << " | verdict | granlab, " << other
+        << " | verdict |\n|---|---|---|---|---|---|\n";
+    int depends = 0;
+    for (const Row& w : rows) {
+      const Row* b = nullptr;
+      for (const Row& x : theirs)
+        if (x.claim == w.claim) b = &x;
+      std::string v2 = b ? b->verdict : "not run";
+      if (b && verdict_kind(b->verdict) != verdict_kind(w.verdict)) {
+        v2 += " (**depends on the preset**)";
+        ++depends;
+      }
+      out << "| " << w.claim << " | " << w.paper << " | " << w.mine << " | " << w.verdict << " | "
+          << (b ? b->mine : "—") << " | " << v2 << " |\n";
+    }
+    out << "\n"
+        << depends << " of " << rows.size()
+        << " verdicts depend on the preset (their kinds differ: agrees, differs, hysteretic).\n";
+  }
   out << "\nVerdicts: |granlab − paper| over the combined σ (the paper's where it gives one);\n"
-      << "\"agrees\" within 2σ. The preset's own systematic error (measured in docs/ACCURACY.md)\n"
-      << "is not in σ: " << r["accuracy"]["summary"].get<std::string>() << ".\n";
+      << "\"agrees\" within 2σ. The exponent means carry the preset's measured systematic error\n"
+      << "(\"preset\", docs/ACCURACY.md) in that σ; the other rows' σ is statistical only: "
+      << r["accuracy"]["summary"].get<std::string>() << ".\n";
+  const json& amps = r["amplitudes"];
+  auto fc_at = [&](double a0) { return fc_of(amps, a0); };
+  const json& hy = r["hysteresis"];
   if (!hy.value("computed", false))
     out << "\nHysteresis: " << hy.value("reason", std::string("not computed")) << ".\n";
   else

@@ -12,7 +12,10 @@ namespace granlab::client {
 
 // `command`: the command line that produced the results, printed in the report.
 // `figures`: PNG names in reproduction/ beside the report (study_figures.hpp), shown at its end.
+// `beside`: another preset's results of the same study (its results.json), or null: the
+// verdict table then has a column for each, and marks the verdicts that differ.
 std::string study_report_markdown(const nlohmann::json& results, const std::string& command,
-                                  const std::vector<std::string>& figures);
+                                  const std::vector<std::string>& figures,
+                                  const nlohmann::json& beside = nullptr);
 
 }  // namespace granlab::client

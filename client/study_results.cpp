@@ -9,6 +9,8 @@
 #include "analysis/hysteresis.hpp"
 #include "analysis/line_fit.hpp"
 #include "engine/engine_json.hpp"
+#include "paper_figure_4a.hpp"
+#include "paper_values.hpp"
 #include "paper_window_comparison.hpp"
 #include "scene/accuracy_presets.hpp"
 #include "scene/field_error.hpp"
@@ -94,13 +96,37 @@ json collapse(const StudyPlan& plan, const StudyStatus& status, double tan_theta
   }
   json j = {{"amplitudes_m", used}, {"rule", "points with 0 < ε ≤ 1 at each amplitude's f_c"}};
   if (curves.size() >= 2) j["quality"] = to_json(collapse_quality(curves));
+  const double four_pi2 = 4 * std::numbers::pi * std::numbers::pi;
   if (x.size() >= 3) {
     const LineFit line = fit_line(x, y, {});
     const Estimate zero = line.root();
-    const double four_pi2 = 4 * std::numbers::pi * std::numbers::pi;
     j["gamma_c_f2"] = value_sigma_json(zero.value, zero.sigma);
     j["gamma_c_omega2"] = value_sigma_json(four_pi2 * zero.value, four_pi2 * zero.sigma);
     j["points"] = int(x.size());
+    // On the figure's ω² axis: E_kin/A0 = intercept + slope Γ'.
+    j["line_omega2"] = {{"intercept", line.intercept}, {"slope", line.slope / four_pi2}};
+  }
+  // The paper's own fig. 4a points (3 and 7 cm) by the same rule at the text's f_c: where its
+  // data put the zero, beside the Γ'_c ≈ 1.07 it states (its units of E_kin; Γ' is unitless).
+  std::vector<double> px, py;
+  for (double a0 : {0.03, 0.07}) {
+    const double fc = paper_fc(a0)->value;
+    for (const DigitizedPoint& p : paper_fig4a_ekin(a0)) {
+      const double eps = (p.f_hz - fc) / fc;
+      if (eps > 0 && eps <= 1) {
+        px.push_back(four_pi2 * a0 * p.f_hz * p.f_hz / (g * tan_theta));
+        py.push_back(p.value / (100 * a0));  // per cm of A0, as the figure's units are unknown
+      }
+    }
+  }
+  if (px.size() >= 3) {
+    const LineFit line = fit_line(px, py, {});
+    const Estimate zero = line.root();
+    j["paper_points"] = {{"source", "its fig. 4a at 3 and 7 cm, 0 < ε ≤ 1 at the text's f_c"},
+                         {"points", int(px.size())},
+                         {"gamma_c_omega2", value_sigma_json(zero.value, zero.sigma)},
+                         {"line_omega2", {{"intercept", line.intercept}, {"slope", line.slope}}},
+                         {"units", "E_kin in the figure's units per cm of A0"}};
   }
   return j;
 }

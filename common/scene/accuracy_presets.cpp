@@ -59,6 +59,12 @@ std::vector<AccuracyPreset> build() {
              "results to quote with their error bars: springs 10x softer than the paper's, "
              "velocity Verlet at t_c/25, 1 + 5 cycles, solid runs stopped early",
              {1e5, "verlet", coarse, 1, 5, true}, 0.02),
+      // standard's shortcuts at the paper's springs: the accuracy study's reference, and the
+      // study preset whose verdicts do not rest on soft springs (issue 37).
+      preset("stiff",
+             "the paper's springs (k_n = 1e6 N/m) with standard's shortcuts: velocity Verlet "
+             "at t_c/25, 1 + 5 cycles, solid runs stopped early",
+             {1e6, "verlet", coarse, 1, 5, true}, 0.02),
       preset("paper",
              "the paper's own settings: k_n = 1e6 N/m, Gear predictor-corrector (dt \"auto\"), "
              "5 + 10 cycles, every run to its end",
@@ -104,7 +110,17 @@ const AccuracyPreset& accuracy_preset(std::string_view name) {
   for (const auto& p : accuracy_presets())
     if (p.name == name) return p;
   throw InvalidInput({{"accuracy", json(std::string(name)).dump(),
-                       "\"quick\", \"standard\" or \"paper\" (granlab presets)"}});
+                       accuracy_preset_choices() + " (granlab presets)"}});
+}
+
+std::string accuracy_preset_choices() {
+  const auto names = accuracy_preset_names();
+  std::string s;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i) s += i + 1 == names.size() ? " or " : ", ";
+    s += "\"" + names[i] + "\"";
+  }
+  return s;
 }
 
 std::string accuracy_summary_line(const AccuracyPreset& p) {

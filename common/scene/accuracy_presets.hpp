@@ -33,6 +33,8 @@ nlohmann::json patch_for(const AccuracyPreset& p, const nlohmann::json& user);
 // Throws InvalidInput on "accuracy" naming the presets when the name is unknown.
 const AccuracyPreset& accuracy_preset(std::string_view name);
 std::vector<std::string> accuracy_preset_names();
+// "\"quick\", \"standard\", \"stiff\" or \"paper\"": for refusals and help texts.
+std::string accuracy_preset_choices();
 
 // One line for people: "quick: f_c within 0.9 % (±0.8 %) of the reference, ... ~5 CPU-min
 // per amplitude (docs/ACCURACY.md, 2026-12-15)"; says so when a figure was not measured.

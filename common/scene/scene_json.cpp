@@ -220,7 +220,7 @@ Scene parse_scene_fields(const json& user) {
   if (overrides.contains("accuracy")) {  // over the scene preset, under the user's fields
     if (!overrides["accuracy"].is_string())
       throw InvalidInput({{"accuracy", JsonObjectReader::describe(overrides["accuracy"]),
-                           "\"quick\", \"standard\" or \"paper\" (granlab presets)"}});
+                           accuracy_preset_choices() + " (granlab presets)"}});
     accuracy = overrides["accuracy"].get<std::string>();
     merged.merge_patch(patch_for(accuracy_preset(accuracy), overrides));
     overrides.erase("accuracy");

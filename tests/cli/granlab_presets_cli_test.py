@@ -21,20 +21,27 @@ def doc(build_dir):
     return json.loads(r.stdout)
 
 
-def test_quick_standard_paper_in_that_order(doc):
-    assert [p["name"] for p in doc["presets"]] == ["quick", "standard", "paper"]
+def test_quick_standard_stiff_paper_in_that_order(doc):
+    assert [p["name"] for p in doc["presets"]] == ["quick", "standard", "stiff", "paper"]
 
 
 def test_paper_is_the_papers_own_settings(doc):
-    knobs = doc["presets"][2]["knobs"]
+    knobs = doc["presets"][3]["knobs"]
     assert knobs["contact"]["kn"] == 1e6, knobs
     assert knobs["integrator"]["kind"] == "gear5", knobs
     assert knobs["run"]["measured_cycles"] == 10, knobs
 
 
+def test_stiff_is_standard_at_the_papers_springs(doc):
+    by_name = {p["name"]: p["knobs"] for p in doc["presets"]}
+    stiff, standard = by_name["stiff"], by_name["standard"]
+    assert stiff["contact"]["kn"] == 1e6, stiff
+    assert stiff["integrator"] == standard["integrator"] and stiff["run"] == standard["run"], stiff
+
+
 def test_quick_and_standard_stop_solid_runs_early_paper_runs_each_to_its_end(doc):
     stops = {p["name"]: p["knobs"]["run"]["stop_when_solid"] for p in doc["presets"]}
-    assert stops == {"quick": True, "standard": True, "paper": False}, stops
+    assert stops == {"quick": True, "standard": True, "stiff": True, "paper": False}, stops
     standard = doc["presets"][1]
     assert "solid runs stopped early" in standard["description"], standard["description"]
 
@@ -53,4 +60,4 @@ def test_each_preset_has_a_measured_fc_error_or_says_why_not(doc):
 def test_text_lists_each_presets_knobs_and_points_to_accuracy_md(build_dir):
     t = presets(build_dir)
     assert t.returncode == 0, t.stderr
-    assert t.stdout.count("knobs: ") == 3 and "docs/ACCURACY.md" in t.stdout, t.stdout
+    assert t.stdout.count("knobs: ") == 4 and "docs/ACCURACY.md" in t.stdout, t.stdout

@@ -43,6 +43,14 @@ def study(build_dir, daemon, tmp_path_factory):
     s["report"] = (work / "docs" / "REPRODUCTION.md").read_text()
     s["third"] = run("--json")
     s["jobs_after_third"] = job_ids()
+    # Another preset's results beside these: the same numbers, but one verdict turned round.
+    other = json.loads(json.dumps(s["results"]))
+    other["preset"] = "stiff"
+    other["sensitivity"]["L=7.56cm"]["shift"] = {"value": 1.0, "sigma": 0.01}
+    (work / "other.json").write_text(json.dumps(other))
+    s["beside"] = run("--beside", str(work / "other.json"))
+    (work / "broken.json").write_text("{\"preset\": 1}")
+    s["beside_broken"] = run("--beside", str(work / "broken.json"))
     s["env"] = env
     s["binary"] = binary
     return s
@@ -117,12 +125,31 @@ class TestReproduce:
                       "hysteresis of T_gran", "hysteresis of E_kin", "over the paper's window"):
             assert claim in text, claim
         assert "agrees" in text or "differs" in text
-        for figure in ("tgran_ekin_vs_f.png", "fc_vs_amplitude.png", "collapse.png",
+        for figure in ("fig4a_ekin_vs_f.png", "fig4b_tgran_vs_f.png", "fc_vs_amplitude.png", "collapse.png",
                        "epsilon_e_kin.png", "epsilon_t_gran.png"):
             png = study["work"] / "docs" / "reproduction" / figure
             assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", figure
             assert f"(reproduction/{figure})" in text, figure
         assert f"{study['results']['amplitudes'][1]['fc']['value']:.4g}" in text
+
+
+    def test_beside_puts_a_second_presets_verdicts_in_a_column_and_marks_the_changed_one(self, study):
+        b = study["beside"]
+        assert b["rc"] == 0, b["err"]
+        assert "| granlab, quick | verdict | granlab, stiff | verdict |" in b["out"], b["out"]
+        changed = [l for l in b["out"].splitlines() if "depends on the preset" in l and "|" in l]
+        assert len(changed) == 1 and "L=7.56cm" in changed[0], changed
+        assert "1 of " in b["out"] and "verdicts depend on the preset" in b["out"]
+        broken = study["beside_broken"]
+        assert broken["rc"] == 1 and "--beside" in broken["err"], broken
+
+
+    def test_the_figures_hold_the_papers_points(self, study):
+        r = study["results"]
+        # fig. 6: the paper's own fig. 4a points by our collapse rule cross zero near its 1.07.
+        paper = r["collapse"]["paper_points"]
+        assert paper["points"] >= 3 and 0.8 < paper["gamma_c_omega2"]["value"] < 1.4, paper
+        assert set(r["collapse"]["line_omega2"]) == {"intercept", "slope"}
 
 
     def test_a_third_call_submits_nothing_and_gives_the_same_numbers(self, study):

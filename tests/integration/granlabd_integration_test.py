@@ -138,7 +138,7 @@ def test_sweep_settles_its_layer_at_most_once(daemon, sweep_job):
 
 
 def test_presets_listed_in_order(daemon):
-    assert [p["name"] for p in daemon.get("/v1/presets")["presets"]] == ["quick", "standard", "paper"]
+    assert [p["name"] for p in daemon.get("/v1/presets")["presets"]] == ["quick", "standard", "stiff", "paper"]
 
 
 def test_served_openapi_is_the_document_the_tests_check_against(daemon):
