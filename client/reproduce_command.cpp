@@ -27,6 +27,7 @@ struct ReproduceOptions {
   std::string study, accuracy = "standard", state, report, amplitudes, timeout, beside;
   std::vector<std::string> sets;
   bool no_wait = false, no_sensitivity = false, no_causes = false, json = false;
+  int hysteresis_seeds = 3, hysteresis_wait = 64;
 };
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
@@ -65,6 +66,14 @@ int reproduce(const ReproduceOptions& o, const std::string& command) {
   if (!o.amplitudes.empty()) so.amplitudes = parse_lengths(o.amplitudes, "--amplitudes");
   so.sensitivity = !o.no_sensitivity;
   so.causes = !o.no_causes;
+  if (o.hysteresis_seeds < 0 || o.hysteresis_seeds > 10)
+    throw InvalidInput({{"--hysteresis-seeds", std::to_string(o.hysteresis_seeds),
+                         "0 (no slow chains) to 10 packings"}});
+  if (o.hysteresis_wait < 8 || o.hysteresis_wait > 1000)
+    throw InvalidInput({{"--hysteresis-wait", std::to_string(o.hysteresis_wait),
+                         "8 to 1000 cycles after each step in f"}});
+  so.hysteresis_seeds = o.hysteresis_seeds;
+  so.hysteresis_wait_cycles = o.hysteresis_wait;
   StudyPlan plan = study_plan(o.study, so);
   nlohmann::json beside;  // read first: a bad file is refused before the study is followed
   if (!o.beside.empty()) beside = read_beside(o.beside);
@@ -131,6 +140,10 @@ void add_reproduce_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--no-causes", o->no_causes,
                 "skip the candidate-cause searches at 3 cm (γ_n, cycles, Gear, bottom row, "
                 "tangential spring, seeds)");
+  cmd->add_option("--hysteresis-seeds", o->hysteresis_seeds,
+                  "packings of the slow up/down chains at 3 cm (default 3; 0: none)");
+  cmd->add_option("--hysteresis-wait", o->hysteresis_wait,
+                  "cycles each step of the slow chains waits before its last window (default 64)");
   cmd->add_option("--state", o->state,
                   "file remembering the study's jobs (default var/studies/STUDY-ACCURACY.json)");
   cmd->add_option("--report", o->report,
@@ -146,6 +159,10 @@ void add_reproduce_command(CLI::App& app, int& exit_code) {
     if (!o->amplitudes.empty()) command += " --amplitudes " + o->amplitudes;
     if (o->no_sensitivity) command += " --no-sensitivity";
     if (o->no_causes) command += " --no-causes";
+    if (o->hysteresis_seeds != 3)
+      command += " --hysteresis-seeds " + std::to_string(o->hysteresis_seeds);
+    if (o->hysteresis_wait != 64)
+      command += " --hysteresis-wait " + std::to_string(o->hysteresis_wait);
     if (!o->report.empty()) command += " --report " + o->report;
     if (!o->beside.empty()) command += " --beside " + o->beside;
     (void)cmd;

@@ -134,6 +134,21 @@ void StudyDriver::refresh() {
       const ApiReply res = client_.get(path + "/result");
       job.result = res.ok() ? res.json() : nlohmann::json::object();
       job.runs = get_json(client_, path + "/runs")["runs"];
+      // The slow chains are read cycle by cycle (waiting times, relaxation): each run's
+      // per-cycle means from its summary.
+      if (key.rfind("hysteresis/slow/", 0) == 0 && job.runs.is_array())
+        for (auto& run : job.runs) {
+          const nlohmann::json one =
+              get_json(client_, "/v1/runs/" + std::to_string(run["id"].get<long long>()));
+          nlohmann::json e = nlohmann::json::array(), t = nlohmann::json::array();
+          if (one["summary"].is_object() && one["summary"]["cycles"].is_array())
+            for (const auto& c : one["summary"]["cycles"]) {
+              e.push_back(c["e_kin"]);
+              t.push_back(c["t_gran"]);
+            }
+          run["cycle_e_kin"] = std::move(e);
+          run["cycle_t_gran"] = std::move(t);
+        }
     }
     if ((job.id > 0 && terminal(job.state)) || !job.note.empty()) ++status_.ended;
   }

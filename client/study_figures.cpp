@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string num(double v) {
+std::string gp_num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
@@ -46,9 +46,9 @@ std::string points_file(const StudyStatus& status, double a0, const fs::path& di
   for (const json& r : it->second.runs)
     if (r.value("state", "") == "succeeded" && r["e_kin"].is_object() && r["t_gran"].is_object() &&
         r["e_kin"]["value"].is_number() && r["t_gran"]["value"].is_number())
-      out << num(r["frequency"]) << " " << num(r["e_kin"]["value"]) << " "
-          << num(sigma_of(r["e_kin"])) << " " << num(r["t_gran"]["value"]) << " "
-          << num(sigma_of(r["t_gran"])) << "\n";
+      out << gp_num(r["frequency"]) << " " << gp_num(r["e_kin"]["value"]) << " "
+          << gp_num(sigma_of(r["e_kin"])) << " " << gp_num(r["t_gran"]["value"]) << " "
+          << gp_num(sigma_of(r["t_gran"])) << "\n";
   return file.string();
 }
 
@@ -83,13 +83,14 @@ std::string paper_points_file(std::span<const DigitizedPoint> points, const fs::
   const fs::path file =
       dir / ("paper_" + figure + "_" + std::to_string(int(std::lround(a0 * 1e4))) + ".dat");
   std::ofstream out(file);
-  for (const DigitizedPoint& p : points) out << num(p.f_hz) << " " << num(p.value) << "\n";
+  for (const DigitizedPoint& p : points) out << gp_num(p.f_hz) << " " << gp_num(p.value) << "\n";
   return file.string();
 }
 
 // A vertical line across the plot at x.
 std::string vertical(double x, const std::string& style) {
-  return "set arrow from " + num(x) + ", graph 0 to " + num(x) + ", graph 1 nohead " + style + "\n";
+  return "set arrow from " + gp_num(x) + ", graph 0 to " + gp_num(x) + ", graph 1 nohead " + style +
+         "\n";
 }
 
 const char* kHead =
@@ -158,8 +159,8 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
     std::ofstream out(file);
     for (const json& a : results["amplitudes"])
       if (a["fc"].is_object() && a["fc"]["value"].is_number())
-        out << num(a["A0_m"]) << " " << num(a["fc"]["value"]) << " " << num(sigma_of(a["fc"]))
-            << "\n";
+        out << gp_num(a["A0_m"]) << " " << gp_num(a["fc"]["value"]) << " "
+            << gp_num(sigma_of(a["fc"])) << "\n";
     out.close();
     const fs::path paper = work / "fc_paper.dat";
     std::ofstream pout(paper);
@@ -168,8 +169,9 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
       const std::string key = a0 == 0.03 ? "A0=3cm" : "A0=7cm";
       const double text = paper_fc(a0)->value;
       const bool read = w.contains(key) && w[key]["paper"]["value"].is_number();
-      pout << num(a0) << " " << num(text) << " " << (read ? num(w[key]["paper"]["value"]) : "NaN")
-           << " " << (read ? num(w[key]["paper"]["sigma"]) : "NaN") << "\n";
+      pout << gp_num(a0) << " " << gp_num(text) << " "
+           << (read ? gp_num(w[key]["paper"]["value"]) : "NaN") << " "
+           << (read ? gp_num(w[key]["paper"]["sigma"]) : "NaN") << "\n";
     }
     pout.close();
     std::string body =
@@ -182,19 +184,20 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
       std::ofstream bout(other);
       for (const json& a : beside["amplitudes"])
         if (a["fc"].is_object() && a["fc"]["value"].is_number())
-          bout << num(a["A0_m"].get<double>() * 0.97) << " " << num(a["fc"]["value"]) << " "
-               << num(sigma_of(a["fc"])) << "\n";
+          bout << gp_num(a["A0_m"].get<double>() * 0.97) << " " << gp_num(a["fc"]["value"]) << " "
+               << gp_num(sigma_of(a["fc"])) << "\n";
       bout.close();
       body += ", '" + other.string() + "' using 1:2:3 with yerrorbars pt 5 title 'granlab f_c, " +
               beside["preset"].get<std::string>() + " (shifted left 3 %)'";
     }
     const json& sc = results["scaling"];
     if (sc.is_object() && sc.contains("a0_fc2") && sc["a0_fc2"]["value"].is_number())
-      body += ", sqrt(" + num(sc["a0_fc2"]["value"]) + "/x) dt 2 title 'A0 f_c^2 = const. (ours)'";
+      body +=
+          ", sqrt(" + gp_num(sc["a0_fc2"]["value"]) + "/x) dt 2 title 'A0 f_c^2 = const. (ours)'";
     body += ", '" + paper.string() + "' using 1:2 with points pt 4 ps 1.5 title 'paper, text'";
     body += ", '" + paper.string() +
             "' using ($1*1.04):3:4 with yerrorbars pt 6 title 'paper fig. 4b, our estimator'";
-    body += ", sqrt(" + num(kPaperGammaC * g_tan) +
+    body += ", sqrt(" + gp_num(kPaperGammaC * g_tan) +
             "/x)/(2*pi) dt 3 title \"paper: Gamma'_c = 1.07 (A0 w^2 = 1.07 g tan 11.5 deg)\"";
     plot("fc_vs_amplitude.png", body + "\n");
   }
@@ -212,14 +215,14 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
     for (double a0 : {0.01, 0.03, 0.07}) {
       const std::string file = points_file(status, a0, work);
       if (file.empty()) continue;
-      q += std::string(q.empty() ? "plot " : ", ") + "'" + file + "' using (" + num(four_pi2 * a0) +
-           "*$1**2/" + num(g_tan) + "):($2/" + num(a0) + ") with points pt 7" + colour(a0) +
-           " title 'granlab, " + label(a0) + "'";
+      q += std::string(q.empty() ? "plot " : ", ") + "'" + file + "' using (" +
+           gp_num(four_pi2 * a0) + "*$1**2/" + gp_num(g_tan) + "):($2/" + gp_num(a0) +
+           ") with points pt 7" + colour(a0) + " title 'granlab, " + label(a0) + "'";
     }
     for (double a0 : {0.03, 0.07}) {
       const std::string paper = paper_points_file(paper_fig4a_ekin(a0), work, "collapse", a0);
       q += std::string(q.empty() ? "plot " : ", ") + "'" + paper + "' using (" +
-           num(four_pi2 * a0) + "*$1**2/" + num(g_tan) + "):($2/" + num(100 * a0) +
+           gp_num(four_pi2 * a0) + "*$1**2/" + gp_num(g_tan) + "):($2/" + gp_num(100 * a0) +
            ") axes x1y2 with points pt 6" + colour(a0) + " title 'paper fig. 4a (right), " +
            label(a0) + "'";
     }
@@ -230,7 +233,7 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
       const json& l = fit["line_omega2"];
       const double zero = fit["gamma_c_omega2"]["value"];
       marks += vertical(zero, "dt 2");
-      q += ", (x > " + num(zero) + " ? " + num(l["intercept"]) + " + " + num(l["slope"]) +
+      q += ", (x > " + gp_num(zero) + " ? " + gp_num(l["intercept"]) + " + " + gp_num(l["slope"]) +
            "*x : 1/0) axes " + axes + " dt 2 title '" + title + "'";
     };
     if (!q.empty()) {
@@ -238,6 +241,37 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
       line(col["paper_points"], "x1y2", "paper points, same rule (right)");
       plot("collapse.png", marks + body + q + "\n");
     }
+  }
+
+  // The slow chains: T_gran up and down against f right after each step and after the longest
+  // wait, per packing: a loop that closes as the wait grows is relaxation, not hysteresis.
+  const json& slow = results.value("hysteresis_slow", json());
+  if (slow.is_object() && slow.value("computed", false) && slow["curves"].is_array()) {
+    const int longest = slow["waits"].back();
+    std::string q;
+    for (const json& seed : slow["seeds"])
+      for (const int wait : {0, longest}) {
+        const fs::path file = work / ("slow_" + std::to_string(seed.get<int>()) + "_" +
+                                      std::to_string(wait) + ".dat");
+        std::ofstream out(file);
+        for (const json& c : slow["curves"])
+          if (c["seed"] == seed && c["wait"] == wait)
+            out << gp_num(c["f"]) << " " << gp_num(c["up"]) << " " << gp_num(c["down"]) << "\n";
+        out.close();
+        const std::string tag = "seed " + std::to_string(seed.get<int>()) + ", after " +
+                                std::to_string(wait) + " cycles";
+        const std::string style = wait == 0 ? " dt 3 pt 6" : " dt 1 pt 7";
+        q += std::string(q.empty() ? "plot " : ", ") + "'" + file.string() +
+             "' using 1:2 with linespoints" + style + " lc " + std::to_string(seed.get<int>()) +
+             " title 'up, " + tag + "', '" + file.string() + "' using 1:3 with linespoints" +
+             style + " lc " + std::to_string(seed.get<int>()) + " title 'down, " + tag + "'";
+      }
+    plot("hysteresis_slow.png",
+         vertical(slow["fc"], "dt 2") +
+             "set logscale y\nset xlabel 'f (Hz)'\nset ylabel 'T_gran (J per grain), 4-cycle "
+             "mean'\nset key outside right\nset terminal pngcairo size 1200,650 font 'sans,11'\n"
+             "set output '" +
+             (dir / "hysteresis_slow.png").string() + "'\n" + q + "\n");
   }
 
   // E_kin and T_gran against ε at 1, 3 and 7 cm, log-log, with the fitted exponents (fig. 7).
@@ -251,8 +285,8 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
       if (file.empty() || !a || !(*a)["fc"].is_object() || !(*a)["fc"]["value"].is_number())
         continue;
       const double fc = (*a)["fc"]["value"];
-      q += std::string(q.empty() ? "plot " : ", ") + "'" + file + "' using (($1-" + num(fc) + ")/" +
-           num(fc) + "):($1 > " + num(fc) + " ? $" + std::to_string(column) +
+      q += std::string(q.empty() ? "plot " : ", ") + "'" + file + "' using (($1-" + gp_num(fc) +
+           ")/" + gp_num(fc) + "):($1 > " + gp_num(fc) + " ? $" + std::to_string(column) +
            " : 1/0) with points pt 7 title '" + label(a0);
       const json& e = (*a)["exponents"][quantity];
       if (e.is_object() && e["value"].is_number()) {

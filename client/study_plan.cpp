@@ -19,6 +19,8 @@ constexpr double kSensitivityAmplitude = 0.03;  // m: the paper's sensitivity st
 const std::vector<double> kHighEpsilon = {3.0, 4.0, 5.0, 6.5, 8.0, 10.0};
 // f/f_c of the hysteresis chains: through the transition, both ways.
 const std::vector<double> kHysteresisRatios = {0.8, 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.3};
+// f/f_c of the slow chains: where the fast chains' loop is (at and below f_c), and past it.
+const std::vector<double> kSlowHysteresisRatios = {0.9, 0.95, 1.0, 1.05, 1.1};
 
 const nlohmann::json& field(const nlohmann::json& scene, const std::string& dotted) {
   const nlohmann::json* node = &scene;
@@ -166,7 +168,39 @@ StudyPlan study_plan(const std::string& name, const StudyOptions& o) {
     };
     plan.items.push_back(std::move(h));
   }
+  // The same chains slowly, one per packing: each step lasts the waiting time plus a 4-cycle
+  // window, and its per-cycle means give the loop at every waiting time up to it (issue 37:
+  // hysteresis told from slow relaxation, and the relaxation time against ε).
+  for (int seed = 1; seed <= o.hysteresis_seeds; ++seed)
+    for (const bool up : {true, false}) {
+      StudyItem h{slow_hysteresis_key(up, seed),
+                  "no hysteresis at steady state: slow ramps, f up and f down, several packings",
+                  nullptr,
+                  amplitude_key(kSensitivityAmplitude),
+                  {}};
+      nlohmann::json scene = base;
+      set_field(scene, "seed", seed);
+      set_field(scene, "run.measured_cycles", o.hysteresis_wait_cycles + kSlowWindowCycles);
+      h.plan_after = [scene, up](const nlohmann::json& result) -> nlohmann::json {
+        const auto& a = result["amplitudes"];
+        if (!a.is_array() || a.empty() || !a[0]["fc"].is_object()) return nullptr;
+        const double fc = a[0]["fc"]["value"];
+        nlohmann::json f = nlohmann::json::array();
+        for (double r : kSlowHysteresisRatios) f.push_back(fc * r);
+        if (!up) std::reverse(f.begin(), f.end());
+        return {{"kind", "sweep"},
+                {"scene", scene},
+                {"amplitudes", {kSensitivityAmplitude}},
+                {"frequencies", f},
+                {"chain", true}};
+      };
+      plan.items.push_back(std::move(h));
+    }
   return plan;
+}
+
+std::string slow_hysteresis_key(bool up, int seed) {
+  return std::string("hysteresis/slow/") + (up ? "up" : "down") + "/seed=" + std::to_string(seed);
 }
 
 }  // namespace granlab::client

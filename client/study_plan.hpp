@@ -2,8 +2,10 @@
 // amplitude of the paper (0.5 to 9 cm), the sensitivity searches at 3 cm (μ = 0 and 1,
 // another e_n, L = 7.56 and 15.12 cm), and, once the 3 cm search has its f_c, a sweep at
 // ε = 3 to 10 there for the high-ε exponent and two chained sweeps through f_c, f up and f
-// down, each run from the previous one's end state, for hysteresis. Plain data: the driver submits
-// the requests, the daemon caches their runs, so planning the same study again costs nothing.
+// down, each run from the previous one's end state, for hysteresis; and the same slowly (64
+// cycles per step) over three packings, to tell hysteresis from slow relaxation. Plain data: the
+// driver submits the requests, the daemon caches their runs, so planning the same study again costs
+// nothing.
 #pragma once
 
 #include <functional>
@@ -38,7 +40,14 @@ struct StudyOptions {
   std::vector<double> amplitudes = paper_amplitudes();
   bool sensitivity = true;
   bool causes = true;  // the candidate-cause searches at 3 cm (with sensitivity only)
+  // The slow up/down chains at 3 cm (with sensitivity only): packings, and the longest
+  // waiting time after each step in f (cycles).
+  int hysteresis_seeds = 3;
+  int hysteresis_wait_cycles = 64;
 };
+
+// The slow chains' window: cycles averaged at each waiting time.
+inline constexpr int kSlowWindowCycles = 4;
 
 struct StudyPlan {
   std::string name;  // "ristow1997"
@@ -52,5 +61,7 @@ StudyPlan study_plan(const std::string& name, const StudyOptions& options);
 
 // "fc/A0=3cm" for 0.03.
 std::string amplitude_key(double a0);
+// "hysteresis/slow/up/seed=1": the slow chain of one direction and packing.
+std::string slow_hysteresis_key(bool up, int seed);
 
 }  // namespace granlab::client

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "paper_values.hpp"
+#include "study_cost.hpp"
+#include "study_slow_hysteresis.hpp"
 
 namespace granlab::client {
 
@@ -219,6 +221,25 @@ std::vector<Row> verdict_rows(const json& r) {
           "up " + with_sigma(ours(hy["fc"]["up"]), " Hz") + ", down " +
               with_sigma(ours(hy["fc"]["down"]), " Hz"),
           verdict(ours(hy["fc"]["difference"]), 0.0));
+  const json& slow = r.value("hysteresis_slow", json());
+  if (slow.is_object() && slow.value("computed", false)) {
+    const json& w = slow["width"];
+    std::string mine = "ln(T_down/T_up) " + num(w.front()["value"].get<double>(), 3) + " ± " +
+                       num(w.front()["sigma"].get<double>(), 2) + " after " +
+                       std::to_string(w.front()["wait"].get<int>()) + " cycles, " +
+                       num(w.back()["value"].get<double>(), 3) + " ± " +
+                       num(w.back()["sigma"].get<double>(), 2) + " after " +
+                       std::to_string(w.back()["wait"].get<int>()) + ", " +
+                       std::to_string(slow["seeds"].size()) + " packings";
+    if (slow.contains("infinite_wait"))
+      mine += "; extrapolated " + with_sigma(ours(slow["infinite_wait"]));
+    const json& h = slow["hysteretic"];
+    t.row("no hysteresis of T_gran at 3 cm once the layer has relaxed (slow ramps)", "none found",
+          mine,
+          h.is_boolean() ? (h.get<bool>() ? "**hysteretic**"
+                                          : "agrees (" + slow["verdict"].get<std::string>() + ")")
+                         : "— (" + slow["verdict"].get<std::string>() + ")");
+  }
   return t.rows;
 }
 
@@ -277,6 +298,7 @@ std::string study_report_markdown(const json& r, const std::string& command,
         << "measured cycles after its transient cycles. A difference can also mean that after a\n"
         << "step in f the layer relaxes more slowly than the transient lasts (critical slowing\n"
         << "down near f_c); the paper does not say how long its runs at each f were.\n";
+  slow_hysteresis_markdown(out, r.value("hysteresis_slow", json()));
   const json& causes = r.value("causes", json::object());
   if (!causes.empty()) {
     out << "\n## f_c at 3 cm: candidate causes of a difference from the paper\n\n"
@@ -327,10 +349,7 @@ std::string study_report_markdown(const json& r, const std::string& command,
     out << "\n## Figures (our data, in the style of the paper's)\n\n";
     for (const auto& f : figures) out << "![" << f << "](reproduction/" << f << ")\n\n";
   }
-  const json& cost = r["cost"];
-  out << "\nCost: " << num(cost["cpu_seconds"].get<double>() / 3600, 3) << " CPU-hours in "
-      << cost["runs"].get<long long>() << " runs (" << cost["cached_runs"].get<long long>()
-      << " served from stored results).\n";
+  study_cost_markdown(out, r, beside);
   return out.str();
 }
 

@@ -14,6 +14,8 @@
 #include "paper_window_comparison.hpp"
 #include "scene/accuracy_presets.hpp"
 #include "scene/field_error.hpp"
+#include "study_cost.hpp"
+#include "study_slow_hysteresis.hpp"
 
 namespace granlab::client {
 
@@ -317,8 +319,12 @@ json study_results(const StudyPlan& plan, const StudyStatus& status) {
   }
   out["causes"] = causes;
   out["hysteresis"] = hysteresis_of(status);
+  out["hysteresis_slow"] = slow_hysteresis(plan, status);
   out["paper_window"] = paper_window_comparison(status);
-  out["cost"] = {{"cpu_seconds", cpu}, {"runs", runs}, {"cached_runs", cached}};
+  out["cost"] = study_cost(status);
+  out["cost"]["cpu_seconds_this_call"] = cpu;  // the jobs' own CPU: cached runs cost nothing
+  (void)runs;
+  (void)cached;
   return out;
 }
 

@@ -74,6 +74,7 @@ add_library(granlab_analysis STATIC
   analysis/power_law_onset.cpp
   analysis/amplitude_scaling.cpp
   analysis/hysteresis.cpp
+  analysis/relaxation.cpp
   analysis/next_frequency.cpp
   analysis/csv_table.cpp
   analysis/analysis_json.cpp

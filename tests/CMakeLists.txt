@@ -32,6 +32,7 @@ add_executable(granlab_tests
   snapshot_files_test.cpp
   wide_contact_lanes_test.cpp
   tangential_spring_test.cpp
+  relaxation_test.cpp
 )
 target_link_libraries(granlab_tests PRIVATE granlab_analysis granlab_snapshot GTest::gtest_main
   granlab_flags)

@@ -14,8 +14,10 @@ import pytest
 
 SMALL = ["--accuracy", "quick", "--set", "grains.count=60", "--set", "channel.length=0.02016",
          "--set", "run.transient_cycles=0", "--set", "run.measured_cycles=1",
-         "--amplitudes", "1cm,3cm,7cm", "--no-causes"]
-ITEMS = 3 + 5 + 1 + 2  # amplitudes, sensitivity searches, high-ε sweep, two chains (no causes)
+         "--amplitudes", "1cm,3cm,7cm", "--no-causes", "--hysteresis-seeds", "2",
+         "--hysteresis-wait", "8"]
+# amplitudes, sensitivity searches, high-ε sweep, two chains, two slow chains per packing
+ITEMS = 3 + 5 + 1 + 2 + 2 * 2
 
 
 @pytest.fixture(scope="module")
@@ -126,7 +128,7 @@ class TestReproduce:
             assert claim in text, claim
         assert "agrees" in text or "differs" in text
         for figure in ("fig4a_ekin_vs_f.png", "fig4b_tgran_vs_f.png", "fc_vs_amplitude.png", "collapse.png",
-                       "epsilon_e_kin.png", "epsilon_t_gran.png"):
+                       "epsilon_e_kin.png", "epsilon_t_gran.png", "hysteresis_slow.png"):
             png = study["work"] / "docs" / "reproduction" / figure
             assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", figure
             assert f"(reproduction/{figure})" in text, figure
@@ -150,6 +152,21 @@ class TestReproduce:
         paper = r["collapse"]["paper_points"]
         assert paper["points"] >= 3 and 0.8 < paper["gamma_c_omega2"]["value"] < 1.4, paper
         assert set(r["collapse"]["line_omega2"]) == {"intercept", "slope"}
+
+
+    def test_the_slow_chains_give_the_loop_at_each_wait_and_the_relaxation_times(self, study):
+        s = study["results"]["hysteresis_slow"]
+        assert s["computed"], s
+        assert s["seeds"] == [1, 2] and s["waits"] == [0, 8]  # the standard waits up to 8
+        for w in s["width"]:
+            assert len(w["per_seed"]) == 2 and w["sigma"] >= 0, w
+        # Each step ran the wait (8) plus the 4-cycle window, or stopped as solid.
+        steps = s["relaxation"]
+        assert len(steps) == 2 * 2 * 5, steps
+        for r in steps:
+            assert r["measured_cycles"] == 12 or r["solid_at"] is not None, r
+        assert "is_hysteretic" not in s and isinstance(s["verdict"], str)
+        assert "the loop against the waiting time" in study["report"]
 
 
     def test_a_third_call_submits_nothing_and_gives_the_same_numbers(self, study):

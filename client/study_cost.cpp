@@ -1,0 +1,119 @@
+#include "study_cost.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "study_plan.hpp"
+
+namespace granlab::client {
+
+namespace {
+
+using nlohmann::json;
+
+// The part of the study an item belongs to, from its key.
+std::string part_of(const std::string& key) {
+  if (key.rfind("fc/", 0) == 0) return "f_c searches (one per amplitude)";
+  if (key.rfind("sensitivity/", 0) == 0) return "sensitivity searches at 3 cm";
+  if (key.rfind("cause/", 0) == 0) return "candidate-cause searches at 3 cm";
+  if (key.rfind("high_eps/", 0) == 0) return "high-ε sweep at 3 cm";
+  if (key.rfind("hysteresis/slow/", 0) == 0) return "slow up/down chains";
+  if (key.rfind("hysteresis/", 0) == 0) return "fast up/down chains";
+  return "other";
+}
+
+double run_cpu(const json& r) {
+  return r["cost"].is_object() ? r["cost"].value("cpu_seconds", 0.0) : 0.0;
+}
+
+std::string hours(double s) {
+  char b[32];
+  if (s < 120)
+    std::snprintf(b, sizeof b, "%.0f s", s);
+  else if (s < 3600)
+    std::snprintf(b, sizeof b, "%.0f min", s / 60);
+  else
+    std::snprintf(b, sizeof b, "%.2g h", s / 3600);
+  return b;
+}
+
+}  // namespace
+
+json study_cost(const StudyStatus& status) {
+  json parts = json::object();
+  double cpu = 0, longest_chain = 0, base_wall = 0;
+  long long runs = 0, cached = 0;
+  for (const auto& [key, job] : status.jobs) {
+    if (!job.runs.is_array()) continue;
+    double item = 0;
+    for (const json& r : job.runs) {
+      item += run_cpu(r);
+      ++runs;
+      if (r.value("cached", false)) ++cached;
+    }
+    json& p = parts[part_of(key)];
+    if (p.is_null()) p = {{"cpu_seconds", 0.0}, {"runs", 0}};
+    p["cpu_seconds"] = p["cpu_seconds"].get<double>() + item;
+    p["runs"] = p["runs"].get<int>() + int(job.runs.size());
+    cpu += item;
+    if (job.request.is_object() && job.request.value("chain", false))
+      longest_chain = std::max(longest_chain, item);
+    if (key == amplitude_key(0.03) && job.result.is_object() && job.result["cost"].is_object())
+      base_wall = job.result["cost"].value("wall_seconds", 0.0);
+  }
+  // The 3 cm search's wall as measured (2 workers; an upper bound with more), then its longest
+  // chain, run for run.
+  const double serial = base_wall + longest_chain;
+  json wall = json::object();
+  for (int cores : {2, 64}) wall[std::to_string(cores)] = std::max(cpu / cores, serial);
+  return {{"cpu_seconds", cpu},
+          {"runs", runs},
+          {"cached_runs", cached},
+          {"by_part", parts},
+          {"serial_seconds", serial},
+          {"longest_chain_cpu_seconds", longest_chain},
+          {"base_search_wall_seconds", base_wall},
+          {"wall_seconds", wall}};
+}
+
+void study_cost_markdown(std::ostream& out, const json& r, const json& beside) {
+  const json& c = r["cost"];
+  if (!c.is_object() || !c.contains("by_part")) return;
+  const bool two =
+      beside.is_object() && beside["cost"].is_object() && beside["cost"].contains("by_part");
+  const std::string name = r["preset"], other = two ? beside["preset"].get<std::string>() : "";
+  out << "\n## What the study costs, and where\n\nCPU of every run as measured when it was "
+         "computed (runs served from the store count what they cost then).\n\n| part | "
+      << name << (two ? " | " + other : "") << " |\n|---|---:" << (two ? "|---:" : "") << "|\n";
+  auto cell = [](const json& cost, const std::string& part) {
+    if (!cost["by_part"].contains(part)) return std::string("not run");
+    const json& p = cost["by_part"][part];
+    return hours(p["cpu_seconds"]) + " CPU, " + std::to_string(p["runs"].get<int>()) + " runs";
+  };
+  std::vector<std::string> names;
+  for (const auto& [part, p] : c["by_part"].items()) names.push_back(part);
+  if (two)
+    for (const auto& [part, p] : beside["cost"]["by_part"].items())
+      if (std::find(names.begin(), names.end(), part) == names.end()) names.push_back(part);
+  for (const auto& part : names)
+    out << "| " << part << " | " << cell(c, part) << (two ? " | " + cell(beside["cost"], part) : "")
+        << " |\n";
+  auto total = [](const json& cost) {
+    return "**" + hours(cost["cpu_seconds"]) + " CPU**, " +
+           std::to_string(cost["runs"].get<long long>()) + " runs";
+  };
+  auto wall = [](const json& cost, const char* cores) {
+    return cost.contains("wall_seconds") ? hours(cost["wall_seconds"][cores]) : std::string("—");
+  };
+  out << "| total | " << total(c) << (two ? " | " + total(beside["cost"]) : "") << " |\n"
+      << "| wall on 2 cores (estimate) | " << wall(c, "2")
+      << (two ? " | " + wall(beside["cost"], "2") : "") << " |\n"
+      << "| wall on 64 cores, Slurm (estimate) | " << wall(c, "64")
+      << (two ? " | " + wall(beside["cost"], "64") : "") << " |\n"
+      << "\nWall estimates: the larger of CPU / cores and the serial part, the 3 cm search's own "
+         "wall time as measured (with the daemon's workers; an upper bound on more cores) plus "
+         "the longest chained sweep, whose runs follow one another ("
+      << hours(c["serial_seconds"]) << " here).\n";
+}
+
+}  // namespace granlab::client
