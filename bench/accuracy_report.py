@@ -391,7 +391,7 @@ def main():
                      "settings; too costly for the study", "cpu_seconds_per_amplitude": paper_cpu,
                      "cost_estimated": True,
                      "runs_per_amplitude": len(st["grid"]) + len(st.get("exponent_points", []))}
-    # The paper preset run for real at 3 cm (bench/paper_preset_3cm.sh seed writes its result):
+    # The paper preset run for real at 3 cm (bench/paper_preset.sh build 3cm seed writes its result):
     # measured figures replace the estimate, against the same reference as the other presets.
     paper_run = os.path.join(here, "data", "paper_preset_3cm.result.json")
     if os.path.exists(paper_run) and stiff:
@@ -467,7 +467,7 @@ def main():
           f"{' (estimated: ' + paper_how + ')' if f.get('cost_estimated') else ''} |")
     p = figs["paper"]
     if not p.get("cost_estimated"):
-        w(f"\nThe paper row is its preset run for real at A0 = 3 cm (`bench/paper_preset_3cm.sh`, "
+        w(f"\nThe paper row is its preset run for real at A0 = 3 cm (`bench/paper_preset.sh build 3cm`, "
           f"{p['measured']}; its runs are in `bench/data/paper_preset_3cm.sqlite`): f_c = "
           f"{p['fc']:.4f} ± {p['fc_sigma_hz']:.4f} Hz ({pct(p['fc_shift'])} from the reference's "
           f"{stiff['fc']:.4f} Hz; the paper: 1.40 Hz), λ(E_kin) = {fmt(p.get('lambda_e'), '.3f')}, "
@@ -480,7 +480,7 @@ def main():
           "from it as much as the reverse.")
     if figs["paper"].get("cost_estimated"):
         w("\nThe paper preset run for real at 3 cm, through a private granlabd, is "
-          "`bench/paper_preset_3cm.sh` (several hours on 2 cores; resumable on another machine "
+          "`bench/paper_preset.sh build 3cm` (several hours on 2 cores; resumable on another machine "
           "from the runs it has finished, `bench/data/paper_preset_3cm.sqlite`). Its measured "
           "f_c, exponents and cost replace this row when it ends.")
     w("")

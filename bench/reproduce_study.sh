@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The paper's whole study through the product: `granlab reproduce ristow1997` against a private
 # granlabd (one worker per core) whose database lives in var/study-ACCURACY, resumable across
-# machines like bench/paper_preset_3cm.sh:
+# machines like bench/paper_preset.sh:
 #   bench/reproduce_study.sh [BUILD_DIR] [ACCURACY] run     start or continue; at the end write
 #                                                          docs/REPRODUCTION.md and
 #                                                          docs/reproduction/results.json

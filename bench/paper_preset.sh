@@ -1,32 +1,36 @@
 #!/usr/bin/env bash
-# The `paper` accuracy preset run for real: `granlab fc --accuracy paper --amplitude 3cm` through
+# The `paper` accuracy preset run for real: `granlab fc --accuracy paper --amplitude A0` through
 # a private granlabd with one worker per core. It takes longer than one sitting (~5 h on 2
-# cores: every run to its end, Gear at t_c/80, 5 + 10 cycles), so it is resumable across
-# machines:
-#   bench/paper_preset_3cm.sh [BUILD_DIR] run     start, or continue the search in var/paper-3cm
-#   bench/paper_preset_3cm.sh [BUILD_DIR] seed    copy the finished runs into bench/data/ (commit it)
-#   bench/paper_preset_3cm.sh [BUILD_DIR] report  the job's result and cost breakdown (markdown)
-# `run` on a fresh checkout starts from bench/data/paper_preset_3cm.sqlite when it exists: the
+# cores at 3 cm: every run to its end, Gear at t_c/80, 5 + 10 cycles; more at 7 cm, where the
+# cycles are longer), so it is resumable across machines:
+#   bench/paper_preset.sh [BUILD_DIR] [A0] run     start, or continue the search in var/paper-A0
+#   bench/paper_preset.sh [BUILD_DIR] [A0] seed    copy the finished runs into bench/data/ (commit it)
+#   bench/paper_preset.sh [BUILD_DIR] [A0] report  the job's result and cost breakdown (markdown)
+# A0 is 3cm (default) or 7cm, the paper's two amplitudes with an f_c in its text. NICE=19 runs
+# the daemon at the lowest priority, beside other work.
+# `run` on a fresh checkout starts from bench/data/paper_preset_A0.sqlite when it exists: the
 # daemon requeues the job, keeps every finished run (cached by scene hash and engine version)
 # and simulates the rest. A run that was in progress when the seed was taken continues from
 # its last checkpoint (granlabd checkpoints every 60 s), not from its first step.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$top/build}
-action=${2:-run}
-dir=$top/var/paper-3cm
-seed=$top/bench/data/paper_preset_3cm.sqlite
+amplitude=${2:-3cm}
+action=${3:-run}
+case $amplitude in 3cm | 7cm) ;; *) echo "A0: got '$amplitude'; allowed: 3cm or 7cm" >&2; exit 2 ;; esac
+dir=$top/var/paper-$amplitude
+seed=$top/bench/data/paper_preset_$amplitude.sqlite
 db=$dir/db.sqlite
 
 start_daemon() {
   mkdir -p "$dir"
   if [ ! -f "$db" ] && [ -f "$seed" ]; then
     cp "$seed" "$db"
-    echo "paper-3cm: continuing from $seed" >&2
+    echo "paper-$amplitude: continuing from $seed" >&2
   fi
   rm -f "$dir/port"
   # Lives 24 h at most: a forgotten benchmark must not hold the cores for ever.
-  timeout 24h "$build/server/granlabd" --port 0 --port-file "$dir/port" --database "$db" \
+  timeout 24h nice -n "${NICE:-0}" "$build/server/granlabd" --port 0 --port-file "$dir/port" --database "$db" \
     --workers 0 >>"$dir/daemon.log" 2>&1 &
   echo $! >"$dir/daemon.pid"
   for _ in $(seq 100); do [ -s "$dir/port" ] && break; sleep 0.1; done
@@ -46,10 +50,10 @@ case $action in
     trap 'kill "$(cat "$dir/daemon.pid")" 2>/dev/null || true' EXIT
     id=$(job_id)
     if [ -z "$id" ]; then
-      id=$("$build/client/granlab" fc --accuracy paper --amplitude 3cm)
-      echo "paper-3cm: submitted job $id" >&2
+      id=$("$build/client/granlab" fc --accuracy paper --amplitude "$amplitude")
+      echo "paper-$amplitude: submitted job $id" >&2
     else
-      echo "paper-3cm: following job $id, resumed by granlabd" >&2
+      echo "paper-$amplitude: following job $id, resumed by granlabd" >&2
     fi
     "$build/client/granlab" watch "$id" || true
     "$build/client/granlab" result "$id"
@@ -66,7 +70,7 @@ case $action in
       sed 's/^/runs (state, count, CPU s): /'
     # The search's result, once it has one: bench/accuracy_report.py turns it into the paper
     # preset's measured figures (granlab presets, docs/ACCURACY.md).
-    python3 - "$seed" "$top/bench/data/paper_preset_3cm.result.json" <<'PY'
+    python3 - "$seed" "$top/bench/data/paper_preset_$amplitude.result.json" <<'PY'
 import json, sqlite3, sys
 db = sqlite3.connect(f"file:{sys.argv[1]}?mode=ro", uri=True)
 row = db.execute("SELECT r.result, r.created FROM results r JOIN jobs j ON j.id = r.job_id "
@@ -84,7 +88,7 @@ PY
     python3 "$top/bench/search_breakdown.py" "$db" "$id"
     ;;
   *)
-    echo "usage: $0 [BUILD_DIR] run|seed|report" >&2
+    echo "usage: $0 [BUILD_DIR] [3cm|7cm] run|seed|report" >&2
     exit 2
     ;;
 esac
