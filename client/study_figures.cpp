@@ -165,7 +165,7 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
     const fs::path paper = work / "fc_paper.dat";
     std::ofstream pout(paper);
     for (double a0 : {0.03, 0.07}) {
-      const json& w = results["paper_window"];
+      const json w = results.value("paper_window", json::object());
       const std::string key = a0 == 0.03 ? "A0=3cm" : "A0=7cm";
       const double text = paper_fc(a0)->value;
       const bool read = w.contains(key) && w[key]["paper"]["value"].is_number();
@@ -226,10 +226,11 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
            ") axes x1y2 with points pt 6" + colour(a0) + " title 'paper fig. 4a (right), " +
            label(a0) + "'";
     }
-    const json& col = results["collapse"];
+    const json col = results.value("collapse", json());
     std::string marks = vertical(kPaperGammaC, "dt 3 lc rgb 'black'");
     auto line = [&](const json& fit, const char* axes, const std::string& title) {
-      if (!fit.is_object() || !fit["line_omega2"].is_object()) return;
+      if (!fit.is_object() || !fit.contains("line_omega2") || !fit.contains("gamma_c_omega2"))
+        return;
       const json& l = fit["line_omega2"];
       const double zero = fit["gamma_c_omega2"]["value"];
       marks += vertical(zero, "dt 2");
@@ -238,7 +239,7 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
     };
     if (!q.empty()) {
       line(col, "x1y1", "granlab line, 0 < eps <= 1");
-      line(col["paper_points"], "x1y2", "paper points, same rule (right)");
+      line(col.value("paper_points", json()), "x1y2", "paper points, same rule (right)");
       plot("collapse.png", marks + body + q + "\n");
     }
   }
