@@ -297,7 +297,8 @@ std::string study_report_markdown(const json& r, const std::string& command,
         << "down; each run from the previous run's end state), the runs' means over the preset's\n"
         << "measured cycles after its transient cycles. A difference can also mean that after a\n"
         << "step in f the layer relaxes more slowly than the transient lasts (critical slowing\n"
-        << "down near f_c); the paper does not say how long its runs at each f were.\n";
+        << "down near f_c); the paper does not say how long its runs at each f were. The slow\n"
+        << "chains (below, when the study ran them) tell the two apart.\n";
   slow_hysteresis_markdown(out, r.value("hysteresis_slow", json()));
   const json& causes = r.value("causes", json::object());
   if (!causes.empty()) {

@@ -29,7 +29,8 @@ std::vector<Step> steps_of(const StudyJob& job) {
   for (const json& r : job.runs) {
     if (r.value("state", "") != "succeeded" || !r["cycle_t_gran"].is_array()) continue;
     Step s{r["frequency"], r["cycle_t_gran"].get<std::vector<double>>(), -1};
-    const json& stop = r["cost"].is_object() ? r["cost"].value("solid_stop", json()) : json();
+    const json cost = r.value("cost", json());
+    const json stop = cost.is_object() ? cost.value("solid_stop", json()) : json();
     if (stop.is_object() && stop["cycle"].is_number()) s.solid_at = stop["cycle"];
     if (!s.t_gran.empty()) out.push_back(std::move(s));
   }
