@@ -96,6 +96,29 @@ std::string verdict_kind(const std::string& v) {
   return v;
 }
 
+// What each figure holds of the paper, beside ours.
+const char* figure_caption(const std::string& name) {
+  if (name == "fig4a_ekin_vs_f.png" || name == "fig4b_tgran_vs_f.png")
+    return "The paper's fig. 4 (a: E_kin, b: T_gran) at 3 and 7 cm: ours on the left axis, its "
+           "digitized points on the right (its units, which it does not name), f_c marked (ours "
+           "dashed, the text's dotted). Compare where each curve leaves zero, not the heights.";
+  if (name == "fc_vs_amplitude.png")
+    return "Fig. 5, f_c against A0. The paper's own 13 points are not in the source we have: its "
+           "fig. 5 is an empty picture environment in ../shared/paper/ristow1997-text.tex (the "
+           "plot was an external file), so they are not drawn and not digitized. Standing in "
+           "for them: the text's f_c at 3 and 7 cm, its fig. 4b read by our estimator (with its "
+           "error bar), and the f_c its Γ'_c = 1.07 implies at every amplitude.";
+  if (name == "collapse.png")
+    return "Fig. 6 on its own axis, Γ' = A0 ω²/(g tan Θ) (the text writes f²; its 1.07 is on "
+           "ω²): ours at 1, 3 and 7 cm on the left, the paper's fig. 4a points at 3 and 7 cm "
+           "rescaled the same way on the right, each set's line over 0 < ε ≤ 1 and its zero "
+           "(dashed), the paper's stated 1.07 (dotted).";
+  if (name == "hysteresis_slow.png")
+    return "The slow chains: T_gran up and down against f right after each step (dotted) and "
+           "after the longest wait (solid), per packing; f_c dashed.";
+  return nullptr;
+}
+
 // One row per claim of the paper: the verdict table of one study's results.
 std::vector<Row> verdict_rows(const json& r) {
   Table t;
@@ -348,7 +371,10 @@ std::string study_report_markdown(const json& r, const std::string& command,
         << (a.contains("job") ? std::to_string(a["job"].get<long long>()) : "—") << " |\n";
   if (!figures.empty()) {
     out << "\n## Figures (our data, in the style of the paper's)\n\n";
-    for (const auto& f : figures) out << "![" << f << "](reproduction/" << f << ")\n\n";
+    for (const auto& f : figures) {
+      out << "![" << f << "](reproduction/" << f << ")\n\n";
+      if (const char* c = figure_caption(f)) out << c << "\n\n";
+    }
   }
   study_cost_markdown(out, r, beside);
   return out.str();
