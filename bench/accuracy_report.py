@@ -210,6 +210,47 @@ plot "{data.name}" using 1:2 with points pt 7 ps 1.3, \\
     os.unlink(data.name)
 
 
+def transients(w, docs):
+    """Which presets' points near f_c are transients: the study's slow chains measured how long
+    the layer takes to settle after a step in f (docs/reproduction/results.json)."""
+    for name, path in (("quick", os.path.join(docs, "reproduction", "results.json")),
+                       ("stiff", os.path.join(docs, "reproduction", "stiff", "reproduction",
+                                              "results.json"))):
+        if not os.path.exists(path):
+            continue
+        slow = json.load(open(path)).get("hysteresis_slow") or {}
+        if not slow.get("computed"):
+            continue
+        steps = [r for r in slow["relaxation"] if r.get("determined", True)]
+        slower = slow["slower_than_preset"]
+        w(f"\n### Transients near f_c ({name} preset)\n")
+        by_eps = {}
+        for r in steps:
+            by_eps.setdefault(round(r["epsilon"], 3), []).append(r)
+        cells = []
+        for eps in sorted(by_eps):
+            rs = by_eps[eps]
+            cyc = sorted(r["cycles"] for r in rs)
+            lower = any(not r["steady"] for r in rs)
+            cells.append(f"ε = {eps:+.2f}: {cyc[len(cyc) // 2]}{'+' if lower else ''} cycles "
+                         f"(median of {len(rs)})")
+        w(f"After a step in f the layer took this long to settle (the study's slow chains at "
+          f"3 cm, `docs/REPRODUCTION.md`; cycles until T_gran's 4-cycle means stay within 3σ of "
+          f"its last 12 cycles; a frozen step: the cycle it went solid): " + "; ".join(cells) +
+          ".")
+        if slower.get("epsilon_range"):
+            lo, hi = slower["epsilon_range"]
+            w(f"A run of the preset lasts {slower['preset_cycles']} cycles, so its points at "
+              f"ε = {lo:+.2f} to {hi:+.2f} (of the range the chains cover, −0.10 to +0.10) are "
+              f"transients, not steady states: {len(slower['search_points'])} points of the 3 cm "
+              "search lie there. They are what the f_c fit's lowest points, the exponent fits' "
+              "smallest ε and the early stop of solid runs rest on; longer runs there are the "
+              "remedy, at the cost the table above gives for more cycles.")
+        else:
+            w(f"Every step settled within one run of the preset ({slower['preset_cycles']} "
+              "cycles): its points there are steady states.")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("study")
@@ -483,6 +524,7 @@ def main():
           "`bench/paper_preset.sh build 3cm` (several hours on 2 cores; resumable on another machine "
           "from the runs it has finished, `bench/data/paper_preset_3cm.sqlite`). Its measured "
           "f_c, exponents and cost replace this row when it ends.")
+    transients(w, a.docs)
     w("")
     with open(os.path.join(a.docs, "ACCURACY.md"), "w") as f:
         f.write("\n".join(md) + "\n")
