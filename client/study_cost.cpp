@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "scene/accuracy_presets.hpp"
 #include "study_plan.hpp"
 
 namespace granlab::client {
@@ -22,6 +23,12 @@ std::string part_of(const std::string& key) {
   return "other";
 }
 
+json paper_preset_figures() {
+  for (const auto& p : accuracy_presets())
+    if (p.name == "paper") return p.figures;
+  return json::object();
+}
+
 double run_cpu(const json& r) {
   return r["cost"].is_object() ? r["cost"].value("cpu_seconds", 0.0) : 0.0;
 }
@@ -37,11 +44,37 @@ std::string hours(double s) {
   return b;
 }
 
+// The paper preset's study, not run whole: a study at the paper's springs (stiff) scaled by what
+// the paper preset's 3 cm search cost (measured, docs/ACCURACY.md) over that study's own.
+std::string paper_estimate(const json& r, const json& beside) {
+  const json* stiff = r["preset"] == "stiff" ? &r : nullptr;
+  if (!stiff && beside.is_object() && beside["preset"] == "stiff") stiff = &beside;
+  if (!stiff || !(*stiff)["cost"].contains("base_search_cpu_seconds")) return "";
+  const json& c = (*stiff)["cost"];
+  const double base = c["base_search_cpu_seconds"];
+  const json paper = paper_preset_figures();
+  if (!(base > 0) || !paper.value("cpu_seconds_per_amplitude", json()).is_number()) return "";
+  const double ratio = paper["cpu_seconds_per_amplitude"].get<double>() / base;
+  const double cpu = c["cpu_seconds"].get<double>() * ratio;
+  const double serial = c["serial_seconds"].get<double>() * ratio;
+  return "| paper preset, the same study (estimate) | " + hours(cpu) + " CPU; wall " +
+         hours(std::max(cpu / 2, serial)) + " on 2 cores, " + hours(std::max(cpu / 64, serial)) +
+         " on 64 |" + (beside.is_object() ? " |" : "") +
+         "\n\nThe paper preset's row scales the stiff study by what the paper preset's 3 cm "
+         "search cost (" +
+         hours(paper["cpu_seconds_per_amplitude"]) +
+         " CPU, measured, docs/ACCURACY.md) over the stiff study's own 3 cm search (" +
+         hours(base) + "): ×" + std::to_string(int(std::lround(ratio))) +
+         ". It does not fit on 2 cores; on a Slurm-backed granlabd (`granlabd --executor slurm`, "
+         "docs/deploy.md) each run is a Slurm job that checkpoints, and `granlab reproduce "
+         "ristow1997 --accuracy paper` resumes from the stored runs when called again.\n";
+}
+
 }  // namespace
 
 json study_cost(const StudyStatus& status) {
   json parts = json::object();
-  double cpu = 0, longest_chain = 0, base_wall = 0;
+  double cpu = 0, longest_chain = 0, base_wall = 0, base_cpu = 0;
   long long runs = 0, cached = 0;
   for (const auto& [key, job] : status.jobs) {
     if (!job.runs.is_array()) continue;
@@ -58,8 +91,11 @@ json study_cost(const StudyStatus& status) {
     cpu += item;
     if (job.request.is_object() && job.request.value("chain", false))
       longest_chain = std::max(longest_chain, item);
-    if (key == amplitude_key(0.03) && job.result.is_object() && job.result["cost"].is_object())
-      base_wall = job.result["cost"].value("wall_seconds", 0.0);
+    if (key == amplitude_key(0.03)) {
+      base_cpu = item;
+      if (job.result.is_object() && job.result["cost"].is_object())
+        base_wall = job.result["cost"].value("wall_seconds", 0.0);
+    }
   }
   // The 3 cm search's wall as measured (2 workers; an upper bound with more), then its longest
   // chain, run for run.
@@ -73,6 +109,7 @@ json study_cost(const StudyStatus& status) {
           {"serial_seconds", serial},
           {"longest_chain_cpu_seconds", longest_chain},
           {"base_search_wall_seconds", base_wall},
+          {"base_search_cpu_seconds", base_cpu},
           {"wall_seconds", wall}};
 }
 
@@ -110,6 +147,7 @@ void study_cost_markdown(std::ostream& out, const json& r, const json& beside) {
       << (two ? " | " + wall(beside["cost"], "2") : "") << " |\n"
       << "| wall on 64 cores, Slurm (estimate) | " << wall(c, "64")
       << (two ? " | " + wall(beside["cost"], "64") : "") << " |\n"
+      << paper_estimate(r, two ? beside : json())
       << "\nWall estimates: the larger of CPU / cores and the serial part, the 3 cm search's own "
          "wall time as measured (with the daemon's workers; an upper bound on more cores) plus "
          "the longest chained sweep, whose runs follow one another ("
