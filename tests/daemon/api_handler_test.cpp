@@ -153,11 +153,14 @@ TEST(ApiHandler, PresetsListTheirKnobsAndFigures) {
   const auto r = a.call("GET", "/v1/presets");
   ASSERT_EQ(r.status, 200);
   const json p = json::parse(r.body)["presets"];
-  ASSERT_EQ(p.size(), 3u);
+  ASSERT_EQ(p.size(), 4u);
   EXPECT_EQ(p[0]["name"], "quick");
-  EXPECT_EQ(p[2]["name"], "paper");
+  EXPECT_EQ(p[2]["name"], "stiff");
   EXPECT_EQ(p[2]["knobs"]["contact"]["kn"], 1e6);
-  EXPECT_EQ(p[2]["knobs"]["integrator"]["kind"], "gear5");
+  EXPECT_EQ(p[2]["knobs"]["integrator"]["kind"], "verlet");
+  EXPECT_EQ(p[3]["name"], "paper");
+  EXPECT_EQ(p[3]["knobs"]["contact"]["kn"], 1e6);
+  EXPECT_EQ(p[3]["knobs"]["integrator"]["kind"], "gear5");
   for (const auto& x : p)
     EXPECT_EQ(x["summary"].get<std::string>().rfind(x["name"].get<std::string>() + ": ", 0), 0u);
   // A preset that does not exist is refused by name, with the ones that do.
