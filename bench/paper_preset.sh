@@ -35,6 +35,13 @@ start_daemon() {
   echo $! >"$dir/daemon.pid"
   for _ in $(seq 100); do [ -s "$dir/port" ] && break; sleep 0.1; done
   [ -s "$dir/port" ] || { echo "granlabd did not start: $dir/daemon.log" >&2; exit 1; }
+  # granlabd puts its engine threads at nice 10 itself: NICE above that is applied to every
+  # thread once they exist (the pool's threads live as long as the daemon).
+  if [ "${NICE:-0}" -gt 10 ]; then
+    for t in /proc/"$(pgrep -P "$(cat "$dir/daemon.pid")" granlabd)"/task/*; do
+      renice -n "$NICE" -p "${t##*/}" >/dev/null
+    done
+  fi
   export GRANLAB_SERVER=http://127.0.0.1:$(cat "$dir/port")
 }
 
