@@ -10,6 +10,8 @@ build_pkgs=(
   build-essential cmake ninja-build pkg-config python3
   python3-pytest python3-jsonschema  # tests/cli, tests/integration (responses vs openapi.json)
   python3-vtk9            # tests/cli/snapshot_cli_test.py: VTK's own reader loads our .vtp
+  python3-requests python3-pandas python3-tqdm  # client/python (the granlab package)
+  python3-mypy            # tests/python: the package's type hints checked
   libboost-dev            # Boost 1.74: Asio + Beast (headers only)
   nlohmann-json3-dev libeigen3-dev
   libsqlite3-dev sqlite3 libsqlitecpp-dev

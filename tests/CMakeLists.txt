@@ -58,6 +58,7 @@ granlab_python_checks(accuracy_study_only cli/accuracy_study_only_test.py TIMEOU
 granlab_python_checks(window_compare cli/window_compare_test.py TIMEOUT 900)
 granlab_python_checks(reproduce_cli cli/reproduce_cli_test.py TIMEOUT 900)
 granlab_python_checks(paper_figures_data cli/paper_figures_data_test.py)
+granlab_python_checks(python_client python/client_test.py TIMEOUT 600)
 
 # The hard-case matrix (docs/stability.md): each case a named test asserting bounds.
 add_executable(granlab_hard_case_tests

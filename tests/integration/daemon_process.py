@@ -25,12 +25,13 @@ class Daemon:
         self.proc = None
         self.port = None
 
-    def start(self):
+    def start(self, port=0):
+        """`port` 0: an ephemeral one; a daemon restarted with its old port keeps its address."""
         port_file = os.path.join(self.dir, "port")
         if os.path.exists(port_file):
             os.remove(port_file)
         self.log = open(os.path.join(self.dir, "granlabd.log"), "ab")
-        args = [self.binary, "--bind", "127.0.0.1", "--port", "0", "--port-file", port_file,
+        args = [self.binary, "--bind", "127.0.0.1", "--port", str(port), "--port-file", port_file,
                 "--database", self.database] + self.extra_args
         if self.workers is not None:
             args += ["--workers", str(self.workers)]
