@@ -23,6 +23,7 @@ build_pkgs=(
   ffmpeg                  # granlab movie (the frames into an .mp4)
   chromium chromium-driver  # tests/integration/dashboard_browser_test.py (headless)
   help2man                # man pages from --help (cmake/granlab_package.cmake)
+  nodejs                  # tests/openapi: openapi.json through an external OpenAPI validator
 )
 bench_pkgs=(lammps valgrind hyperfine linux-perf)
 fuzz_pkgs=(clang libclang-rt-14-dev)
@@ -41,13 +42,26 @@ missing=()
 for p in "${want[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
 done
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#want[@]} packages present"
-  exit 0
-fi
-
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"
-echo "install-deps: installing ${missing[*]}"
-$sudo apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#want[@]} packages present"
+else
+  echo "install-deps: installing ${missing[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The OpenAPI validator of tests/openapi, from the npm registry at its locked version; skipped
+# when that version is already there.
+top=$(cd "$(dirname "$0")/.." && pwd)
+if ! command -v npm >/dev/null; then  # a nodejs that does not bundle npm (Debian's)
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends npm
+fi
+want_oav=$(sed -n 's/.*"@apidevtools\/swagger-parser": "\(.*\)".*/\1/p' "$top/tests/openapi/package.json")
+have_oav=$(sed -n 's/^ *"version": "\(.*\)".*/\1/p' \
+  "$top/tests/openapi/node_modules/@apidevtools/swagger-parser/package.json" 2>/dev/null | head -1)
+if [ "$want_oav" != "$have_oav" ]; then
+  echo "install-deps: npm ci in tests/openapi (@apidevtools/swagger-parser $want_oav)"
+  npm ci --prefix "$top/tests/openapi" --silent --no-audit --no-fund
+fi
