@@ -12,6 +12,7 @@ build_pkgs=(
   python3-vtk9            # tests/cli/snapshot_cli_test.py: VTK's own reader loads our .vtp
   python3-requests python3-pandas python3-tqdm  # client/python (the granlab package)
   python3-mypy            # tests/python: the package's type hints checked
+  python3-venv python3-setuptools  # tests/python: pip install of the package, offline
   libboost-dev            # Boost 1.74: Asio + Beast (headers only)
   nlohmann-json3-dev libeigen3-dev
   libsqlite3-dev sqlite3 libsqlitecpp-dev
