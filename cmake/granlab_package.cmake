@@ -6,8 +6,12 @@ include(GNUInstallDirs)
 install(TARGETS granlabd granlab granlab-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES deploy/systemd/granlabd.service DESTINATION lib/systemd/system)
 install(FILES deploy/debian/granlabd.json DESTINATION /etc/granlab)
-install(FILES README.md docs/deploy.md docs/api.md docs/security.md docs/cli.md
+install(FILES README.md docs/deploy.md docs/api.md docs/security.md docs/cli.md docs/python.md
         DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# The Python client, for Debian's python3 (its dependencies are recommended, not required: a
+# server needs none of them).
+install(DIRECTORY client/python/granlab DESTINATION lib/python3/dist-packages
+        FILES_MATCHING PATTERN "*.py" PATTERN "py.typed" PATTERN "__pycache__" EXCLUDE)
 
 find_program(GRANLAB_HELP2MAN help2man)
 if(GRANLAB_HELP2MAN)
@@ -44,6 +48,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "adduser")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "slurm-client, gnuplot-nox")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-requests, python3-pandas, python3-tqdm")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA
     ${CMAKE_SOURCE_DIR}/deploy/debian/postinst ${CMAKE_SOURCE_DIR}/deploy/debian/prerm
     ${CMAKE_SOURCE_DIR}/deploy/debian/postrm ${CMAKE_SOURCE_DIR}/deploy/debian/conffiles)

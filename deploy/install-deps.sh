@@ -13,6 +13,7 @@ build_pkgs=(
   python3-requests python3-pandas python3-tqdm  # client/python (the granlab package)
   python3-mypy            # tests/python: the package's type hints checked
   python3-venv python3-setuptools  # tests/python: pip install of the package, offline
+  python3-nbclient python3-nbformat python3-ipykernel python3-matplotlib  # tests/python: the notebook
   libboost-dev            # Boost 1.74: Asio + Beast (headers only)
   nlohmann-json3-dev libeigen3-dev
   libsqlite3-dev sqlite3 libsqlitecpp-dev

@@ -15,7 +15,9 @@ import pytest
 WANT = ["./usr/bin/granlabd", "./usr/bin/granlab", "./usr/bin/granlab-sim",
         "./usr/lib/systemd/system/granlabd.service", "./etc/granlab/granlabd.json",
         "./usr/share/man/man1/granlabd.1.gz", "./usr/share/man/man1/granlab.1.gz",
-        "./usr/share/doc/granlab/deploy.md"]
+        "./usr/share/doc/granlab/deploy.md",
+        "./usr/lib/python3/dist-packages/granlab/__init__.py",
+        "./usr/lib/python3/dist-packages/granlab/py.typed"]
 
 
 def sh(*args, **kw):
@@ -72,6 +74,13 @@ class TestDebianPackage:
                             env=dict(os.environ, GRANLAB_SERVER=server))
                 assert status.returncode == 0, status.stdout + status.stderr
                 assert "0.1.0" in status.stdout and "workers" in status.stdout, status.stdout
+                # The installed Python client, from Debian's python3, talks to it.
+                py = subprocess.run(
+                    ["/usr/bin/python3", "-c", "import granlab; c = granlab.Client(); "
+                     "print(granlab.__file__, c.health()['ready'])"],
+                    capture_output=True, text=True, cwd="/", env=dict(os.environ, GRANLAB_SERVER=server))
+                assert py.returncode == 0, py.stderr
+                assert py.stdout.startswith("/usr/lib/python3/dist-packages/granlab/") and "True" in py.stdout, py.stdout
             finally:
                 daemon.terminate()
                 daemon.wait(30)
