@@ -185,3 +185,22 @@ def test_the_package_type_checks():
     r = subprocess.run([sys.executable, "-m", "mypy", "granlab"], cwd=here, capture_output=True,
                        text=True, timeout=300)
     assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_ctrl_c_stops_the_wait_and_leaves_the_job_running(client, daemon):
+    import signal
+    import subprocess
+    slow = dict(SMALL, run={"transient_cycles": 0, "measured_cycles": 400})
+    job = client.sweep(slow, amplitudes=["3cm"], frequencies=[2.0])
+    here = os.path.join(os.path.dirname(__file__), "..", "..", "client", "python")
+    waiter = subprocess.Popen(
+        [sys.executable, "-c", "import sys, granlab; sys.stdout.write('waiting\\n'); sys.stdout.flush(); "
+         f"granlab.Client('http://127.0.0.1:{daemon.port}').job({job.id}).wait(progress=False)"],
+        cwd=here, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert waiter.stdout.readline() == "waiting\n"
+    time.sleep(1.0)
+    waiter.send_signal(signal.SIGINT)
+    _, err = waiter.communicate(timeout=60)
+    assert waiter.returncode != 0 and "KeyboardInterrupt" in err, err
+    assert job.state in ("queued", "running"), "the wait's end did not cancel the job"
+    job.cancel()
