@@ -60,6 +60,7 @@ granlab_python_checks(reproduce_cli cli/reproduce_cli_test.py TIMEOUT 900)
 granlab_python_checks(paper_figures_data cli/paper_figures_data_test.py)
 granlab_python_checks(python_client python/client_test.py TIMEOUT 600)
 granlab_python_checks(python_install python/install_test.py TIMEOUT 300)
+granlab_python_checks(python_openapi_fields python/openapi_fields_test.py)
 granlab_python_checks(python_notebook python/notebook_test.py TIMEOUT 900)
 # openapi.json through an external OpenAPI 3.0 validator, as client generators read it.
 find_program(GRANLAB_NODE node REQUIRED)
