@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 
 #include "scene/accuracy_presets.hpp"
 #include "study_plan.hpp"
@@ -75,14 +76,31 @@ std::string paper_estimate(const json& r, const json& beside) {
 json study_cost(const StudyStatus& status) {
   json parts = json::object();
   double cpu = 0, longest_chain = 0, base_wall = 0, base_cpu = 0;
-  long long runs = 0, cached = 0;
+  long long runs = 0, cached = 0, unpriced = 0;
+  // A run served from the store cost nothing itself: it counts its source's CPU when the source
+  // is one of the study's runs (else it is counted as unpriced).
+  std::map<long long, double> computed;
+  for (const auto& [key, job] : status.jobs)
+    if (job.runs.is_array())
+      for (const json& r : job.runs)
+        if (!r.value("cached", false) && r["id"].is_number())
+          computed[r["id"].get<long long>()] = run_cpu(r);
   for (const auto& [key, job] : status.jobs) {
     if (!job.runs.is_array()) continue;
     double item = 0;
     for (const json& r : job.runs) {
-      item += run_cpu(r);
       ++runs;
-      if (r.value("cached", false)) ++cached;
+      if (!r.value("cached", false)) {
+        item += run_cpu(r);
+        continue;
+      }
+      ++cached;
+      const json& from = r.contains("cached_from") ? r["cached_from"] : json();
+      const auto it = from.is_number() ? computed.find(from.get<long long>()) : computed.end();
+      if (it != computed.end())
+        item += it->second;
+      else
+        ++unpriced;
     }
     json& p = parts[part_of(key)];
     if (p.is_null()) p = {{"cpu_seconds", 0.0}, {"runs", 0}};
@@ -105,6 +123,7 @@ json study_cost(const StudyStatus& status) {
   return {{"cpu_seconds", cpu},
           {"runs", runs},
           {"cached_runs", cached},
+          {"cached_runs_unpriced", unpriced},
           {"by_part", parts},
           {"serial_seconds", serial},
           {"longest_chain_cpu_seconds", longest_chain},
@@ -120,8 +139,10 @@ void study_cost_markdown(std::ostream& out, const json& r, const json& beside) {
       beside.is_object() && beside["cost"].is_object() && beside["cost"].contains("by_part");
   const std::string name = r["preset"], other = two ? beside["preset"].get<std::string>() : "";
   out << "\n## What the study costs, and where\n\nCPU of every run as measured when it was "
-         "computed (runs served from the store count what they cost then).\n\n| part | "
-      << name << (two ? " | " + other : "") << " |\n|---|---:" << (two ? "|---:" : "") << "|\n";
+         "computed (a run served from the store counts its source's CPU; "
+      << c.value("cached_runs_unpriced", 0)
+      << " runs served from outside the study are not priced).\n\n| part | " << name
+      << (two ? " | " + other : "") << " |\n|---|---:" << (two ? "|---:" : "") << "|\n";
   auto cell = [](const json& cost, const std::string& part) {
     if (!cost["by_part"].contains(part)) return std::string("not run");
     const json& p = cost["by_part"][part];

@@ -261,16 +261,21 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
         out.close();
         const std::string tag = "seed " + std::to_string(seed.get<int>()) + ", after " +
                                 std::to_string(wait) + " cycles";
-        const std::string style = wait == 0 ? " dt 3 pt 6" : " dt 1 pt 7";
+        // Up: triangles up, down: triangles down; open and dotted right after the step.
+        const std::string line = wait == 0 ? " dt 3" : " dt 1";
+        const std::string up = wait == 0 ? " pt 8" : " pt 9",
+                          down = wait == 0 ? " pt 10" : " pt 11";
+        const std::string lc = " lc " + std::to_string(seed.get<int>());
         q += std::string(q.empty() ? "plot " : ", ") + "'" + file.string() +
-             "' using 1:2 with linespoints" + style + " lc " + std::to_string(seed.get<int>()) +
-             " title 'up, " + tag + "', '" + file.string() + "' using 1:3 with linespoints" +
-             style + " lc " + std::to_string(seed.get<int>()) + " title 'down, " + tag + "'";
+             "' using 1:2 with linespoints" + line + up + lc + " title 'up, " + tag + "', '" +
+             file.string() + "' using 1:3 with linespoints" + line + down + lc + " title 'down, " +
+             tag + "'";
       }
     plot("hysteresis_slow.png",
          vertical(slow["fc"], "dt 2") +
              "set logscale y\nset xlabel 'f (Hz)'\nset ylabel 'T_gran (J per grain), 4-cycle "
              "mean'\nset key outside right\nset terminal pngcairo size 1200,650 font 'sans,11'\n"
+             "set termoption noenhanced\n"
              "set output '" +
              (dir / "hysteresis_slow.png").string() + "'\n" + q + "\n");
   }

@@ -254,8 +254,8 @@ std::vector<Row> verdict_rows(const json& r) {
                        num(w.back()["sigma"].get<double>(), 2) + " after " +
                        std::to_string(w.back()["wait"].get<int>()) + ", " +
                        std::to_string(slow["seeds"].size()) + " packings";
-    if (slow.contains("infinite_wait"))
-      mine += "; extrapolated " + with_sigma(ours(slow["infinite_wait"]));
+    if (slow.contains("relaxed_loop") && slow["relaxed_loop"]["value"].is_number())
+      mine += "; once relaxed " + with_sigma(ours(slow["relaxed_loop"]));
     const json& h = slow["hysteretic"];
     t.row("no hysteresis of T_gran at 3 cm once the layer has relaxed (slow ramps)", "none found",
           mine,

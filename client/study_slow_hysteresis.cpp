@@ -43,6 +43,16 @@ const Step* at(const std::vector<Step>& steps, double f) {
   return nullptr;
 }
 
+// The mean of a step's cycles from `from` to its end (the last 4 if it ended before).
+double late_mean(const std::vector<double>& v, int from) {
+  if (int(v.size()) >= from + 2 * kSlowWindowCycles) {
+    double s = 0;
+    for (std::size_t i = std::size_t(from); i < v.size(); ++i) s += v[i];
+    return s / double(v.size() - std::size_t(from));
+  }
+  return window_mean(v, from, kSlowWindowCycles);
+}
+
 std::string fmt(const char* format, double a, double b = 0) {
   char buf[256];
   std::snprintf(buf, sizeof buf, format, a, b);
@@ -65,6 +75,10 @@ json slow_hysteresis(const StudyPlan& plan, const StudyStatus& status) {
     if (w < plan.options.hysteresis_wait_cycles) waits.push_back(w);
   waits.push_back(plan.options.hysteresis_wait_cycles);
   std::vector<std::vector<double>> widths;  // [seed][wait]
+  // ln(down/up) per (packing, f) over the second half of each step: the loop once relaxed.
+  const int late_from = plan.options.hysteresis_wait_cycles / 2;
+  std::vector<double> late;
+  json late_points = json::array();
   json seeds = json::array(), curves = json::array(), relaxation = json::array();
   // ln T at the longest wait, per (direction, f), over seeds: the packings' own scatter.
   std::map<std::pair<bool, double>, std::vector<double>> last_window;
@@ -104,6 +118,14 @@ json slow_hysteresis(const StudyPlan& plan, const StudyStatus& status) {
         }
     }
     if (per_wait.size() != waits.size()) continue;
+    for (const Step& u : su)
+      if (const Step* d = at(sd, u.f)) {
+        const double tu = late_mean(u.t_gran, late_from), td = late_mean(d->t_gran, late_from);
+        if (tu > 0 && td > 0) {
+          late.push_back(std::log(td / tu));
+          late_points.push_back({{"seed", seed}, {"f", u.f}, {"ln_down_over_up", late.back()}});
+        }
+      }
     widths.push_back(per_wait);
     seeds.push_back(seed);
     for (const auto* steps : {&su, &sd})
@@ -180,24 +202,28 @@ json slow_hysteresis(const StudyPlan& plan, const StudyStatus& status) {
       }
   }
   out["slower_than_preset"] = slower;
-  const Estimate last = loop.width.back();
-  if (loop.determinable) {
-    const Estimate inf = loop.infinite_wait;
-    out["infinite_wait"] = value_sigma_json(inf.value, inf.sigma);
-    // A loop that remains: w∞ beyond 2σ and the longest wait's loop beyond 2σ of its seeds.
-    const bool remains = std::fabs(inf.value) > 2 * inf.sigma && last.sigma > 0 &&
-                         std::fabs(last.value) > 2 * last.sigma;
+  if (loop.determinable)
+    out["infinite_wait"] = value_sigma_json(loop.infinite_wait.value, loop.infinite_wait.sigma);
+  // The verdict rests on the relaxed loop, measured: ln(down/up) over each step's second half,
+  // one value per (packing, f), their mean and standard error. A loop remains when that mean
+  // is beyond 2σ; else the bound is |mean| + 2σ.
+  const Estimate relaxed = mean_and_standard_error(late);
+  out["late_from_cycle"] = late_from;
+  out["relaxed_loop"] = value_sigma_json(relaxed.value, relaxed.sigma);
+  out["relaxed_loop"]["values"] = late_points;
+  if (late.size() >= 4 && relaxed.sigma > 0) {
+    const bool remains = std::fabs(relaxed.value) > 2 * relaxed.sigma;
+    const double bound = std::fabs(relaxed.value) + 2 * relaxed.sigma;
     out["hysteretic"] = remains;
-    const double bound = std::fabs(inf.value) + 2 * inf.sigma;
     out["verdict"] =
-        remains
-            ? fmt("hysteretic: the loop remains, ln(down/up) → %.3g ± %.2g", inf.value, inf.sigma)
-            : fmt("relaxation, no hysteresis within a factor %.3g of T_gran (ln %.2g, "
-                  "extrapolated to an infinitely slow ramp, 2σ)",
-                  std::exp(bound), bound);
+        remains ? fmt("hysteretic: once relaxed the loop remains, ln(down/up) = %.3g ± %.2g",
+                      relaxed.value, relaxed.sigma)
+                : fmt("relaxation, no hysteresis within a factor %.3g of T_gran once relaxed "
+                      "(|ln(down/up)| < %.2g, 2σ)",
+                      std::exp(bound), bound);
   } else {
     out["hysteretic"] = nullptr;
-    out["verdict"] = "not determined: " + loop.reason;
+    out["verdict"] = "not determined: fewer than 4 (packing, f) pairs after the relaxation";
   }
   return out;
 }
@@ -226,8 +252,16 @@ void slow_hysteresis_markdown(std::ostream& out, const json& s) {
     out << "; their own scatter of ln T_gran at one f and direction after the longest wait: "
         << fmt("%.3f", s["packing_scatter"]);
   if (s.contains("infinite_wait"))
-    out << ". Extrapolated as w∞ + b/(W + 2): w∞ = "
+    out << ". The loop against the wait, extrapolated as w∞ + b/(W + 2) over every "
+           "(packing, wait): w∞ = "
         << fmt("%.3f ± %.2g", s["infinite_wait"]["value"], s["infinite_wait"]["sigma"]);
+  const json& relaxed = s["relaxed_loop"];
+  if (relaxed["value"].is_number()) {
+    out << ". Once relaxed (each step's cycles " << s["late_from_cycle"].get<int>()
+        << " to its end), ln(T_down/T_up) per (packing, f):";
+    for (const json& v : relaxed["values"]) out << " " << fmt("%+.2f", v["ln_down_over_up"]);
+    out << "; mean " << fmt("%.3f ± %.2g", relaxed["value"], relaxed["sigma"]);
+  }
   out << ". Verdict: **" << s["verdict"].get<std::string>() << "**.\n\n"
       << "Relaxation time after each step (cycles until the 4-cycle means stay within 3σ of "
          "the last 12 cycles' level; a step that froze: the cycle it went solid):\n\n"

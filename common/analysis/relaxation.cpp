@@ -15,7 +15,9 @@ double mean(const std::vector<double>& v, std::size_t from, std::size_t to) {
   return s / double(to - from);
 }
 
-Estimate mean_and_error(const std::vector<double>& v) {
+}  // namespace
+
+Estimate mean_and_standard_error(const std::vector<double>& v) {
   Estimate e;
   e.count = int(v.size());
   if (v.empty()) return e;
@@ -26,8 +28,6 @@ Estimate mean_and_error(const std::vector<double>& v) {
   e.sigma = std::sqrt(ss / double(v.size() - 1) / double(v.size()));
   return e;
 }
-
-}  // namespace
 
 double window_mean(const std::vector<double>& values, int start, int width) {
   if (width <= 0 || values.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -91,7 +91,7 @@ LoopAgainstWait loop_against_wait(const std::vector<int>& waits,
   for (std::size_t w = 0; w < waits.size(); ++w) {
     std::vector<double> v;
     for (const auto& s : per_seed) v.push_back(s[w]);
-    out.width.push_back(mean_and_error(v));
+    out.width.push_back(mean_and_standard_error(v));
   }
   if (per_seed.size() < 2) {
     out.reason = "one packing: no seed-to-seed error to weigh the waiting times by";
@@ -101,13 +101,13 @@ LoopAgainstWait loop_against_wait(const std::vector<int>& waits,
     out.reason = "fewer than 3 waiting times";
     return out;
   }
-  std::vector<double> x, y, sigma;
-  for (std::size_t w = 0; w < waits.size(); ++w) {
-    x.push_back(1.0 / (waits[w] + 2.0));
-    y.push_back(out.width[w].value);
-    sigma.push_back(std::max(out.width[w].sigma, 1e-12));
-  }
-  const LineFit line = fit_line(x, y, sigma);
+  std::vector<double> x, y;
+  for (const auto& s : per_seed)
+    for (std::size_t w = 0; w < waits.size(); ++w) {
+      x.push_back(1.0 / (waits[w] + 2.0));
+      y.push_back(s[w]);
+    }
+  const LineFit line = fit_line(x, y, {});
   out.infinite_wait = {line.intercept, std::sqrt(line.cov(0, 0)), int(x.size())};
   out.determinable = std::isfinite(out.infinite_wait.sigma);
   if (!out.determinable) out.reason = "the fit has no finite error";

@@ -38,7 +38,9 @@ double loop_log_width(const RampPair& pair);
 
 // The loop's width against the waiting time over several packings (seeds), extrapolated to an
 // infinitely slow ramp: width = w∞ + b/(W + 2), W the waiting time in cycles (2: the middle
-// of a 4-cycle window), each waiting time weighted by its seeds' standard error.
+// of a 4-cycle window), fitted to every (packing, wait) point alike, its σ from their scatter
+// about the line: a few packings' standard error at one wait is itself too uncertain to
+// weigh by.
 struct LoopAgainstWait {
   std::vector<int> waits;
   std::vector<Estimate> width;  // mean over seeds, with their standard error
@@ -49,5 +51,8 @@ struct LoopAgainstWait {
 };
 LoopAgainstWait loop_against_wait(const std::vector<int>& waits,
                                   const std::vector<std::vector<double>>& width_per_seed);
+
+// Mean and standard error of values (n − 1 in the variance); sigma 0 for fewer than two.
+Estimate mean_and_standard_error(const std::vector<double>& values);
 
 }  // namespace granlab
