@@ -242,8 +242,9 @@ def transients(w, docs):
             lo, hi = slower["epsilon_range"]
             w(f"A run of the preset lasts {slower['preset_cycles']} cycles, so its points at "
               f"ε = {lo:+.2f} to {hi:+.2f} (of the range the chains cover, −0.10 to +0.10) are "
-              f"transients, not steady states: {len(slower['search_points'])} points of the 3 cm "
-              "search lie there. They are what the f_c fit's lowest points, the exponent fits' "
+              f"transients, not steady states: {len(slower['search_points'])} "
+              f"{'point' if len(slower['search_points']) == 1 else 'points'} of the 3 cm "
+              f"search {'lies' if len(slower['search_points']) == 1 else 'lie'} there. They are what the f_c fit's lowest points, the exponent fits' "
               "smallest ε and the early stop of solid runs rest on; longer runs there are the "
               "remedy, at the cost the table above gives for more cycles.")
         else:
