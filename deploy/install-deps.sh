@@ -61,8 +61,9 @@ if ! command -v npm >/dev/null; then  # a nodejs that does not bundle npm (Debia
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends npm
 fi
 want_oav=$(sed -n 's/.*"@apidevtools\/swagger-parser": "\(.*\)".*/\1/p' "$top/tests/openapi/package.json")
-have_oav=$(sed -n 's/^ *"version": "\(.*\)".*/\1/p' \
-  "$top/tests/openapi/node_modules/@apidevtools/swagger-parser/package.json" 2>/dev/null | head -1)
+installed=$top/tests/openapi/node_modules/@apidevtools/swagger-parser/package.json
+have_oav=""
+[ -f "$installed" ] && have_oav=$(sed -n 's/^ *"version": "\(.*\)".*/\1/p' "$installed" | head -1)
 if [ "$want_oav" != "$have_oav" ]; then
   echo "install-deps: npm ci in tests/openapi (@apidevtools/swagger-parser $want_oav)"
   npm ci --prefix "$top/tests/openapi" --silent --no-audit --no-fund
