@@ -204,3 +204,17 @@ def test_ctrl_c_stops_the_wait_and_leaves_the_job_running(client, daemon):
     assert waiter.returncode != 0 and "KeyboardInterrupt" in err, err
     assert job.state in ("queued", "running"), "the wait's end did not cancel the job"
     job.cancel()
+
+
+def test_presets_one_run_and_a_plain_submit(client):
+    names = [p["name"] for p in client.presets()]
+    assert names == ["quick", "standard", "stiff", "paper"]
+    job = client.submit({"kind": "run", "scene": dict(SMALL, drive={"amplitude": 0.03,
+                                                                    "frequency": 2.0})})
+    job.wait(timeout=120, progress=False)
+    run_id = int(job.runs()["id"][0])
+    run = client.run(run_id)
+    assert run["id"] == run_id and run["scene"]["grains"]["count"] == 60
+    assert run["summary"]["steps"] > 0
+    with pytest.raises(granlab.InvalidArgument, match="request.kind"):
+        client.submit({"kind": "walk"})
