@@ -36,6 +36,25 @@ const nlohmann::json& field(const nlohmann::json& scene, const std::string& dott
   }
 }
 
+// A chained sweep at 3 cm through the 3 cm search's f_c, f up (or down) over f/f_c = ratios,
+// each run from the previous one's end state; null until that search has an f_c.
+std::function<nlohmann::json(const nlohmann::json&)> chain_through_fc(
+    nlohmann::json scene, const std::vector<double>& ratios, bool up) {
+  return [scene = std::move(scene), ratios, up](const nlohmann::json& result) -> nlohmann::json {
+    const auto& a = result["amplitudes"];
+    if (!a.is_array() || a.empty() || !a[0]["fc"].is_object()) return nullptr;
+    const double fc = a[0]["fc"]["value"];
+    nlohmann::json f = nlohmann::json::array();
+    for (double r : ratios) f.push_back(fc * r);
+    if (!up) std::reverse(f.begin(), f.end());
+    return {{"kind", "sweep"},
+            {"scene", scene},
+            {"amplitudes", {kSensitivityAmplitude}},
+            {"frequencies", f},
+            {"chain", true}};
+  };
+}
+
 }  // namespace
 
 std::string amplitude_key(double a0) {
@@ -153,19 +172,7 @@ StudyPlan study_plan(const std::string& name, const StudyOptions& o) {
                 nullptr,
                 amplitude_key(kSensitivityAmplitude),
                 {}};
-    h.plan_after = [base, up](const nlohmann::json& result) -> nlohmann::json {
-      const auto& a = result["amplitudes"];
-      if (!a.is_array() || a.empty() || !a[0]["fc"].is_object()) return nullptr;
-      const double fc = a[0]["fc"]["value"];
-      nlohmann::json f = nlohmann::json::array();
-      for (double r : kHysteresisRatios) f.push_back(fc * r);
-      if (!up) std::reverse(f.begin(), f.end());
-      return {{"kind", "sweep"},
-              {"scene", base},
-              {"amplitudes", {kSensitivityAmplitude}},
-              {"frequencies", f},
-              {"chain", true}};
-    };
+    h.plan_after = chain_through_fc(base, kHysteresisRatios, up);
     plan.items.push_back(std::move(h));
   }
   // The same chains slowly, one per packing: each step lasts the waiting time plus a 4-cycle
@@ -181,19 +188,7 @@ StudyPlan study_plan(const std::string& name, const StudyOptions& o) {
       nlohmann::json scene = base;
       set_field(scene, "seed", seed);
       set_field(scene, "run.measured_cycles", o.hysteresis_wait_cycles + kSlowWindowCycles);
-      h.plan_after = [scene, up](const nlohmann::json& result) -> nlohmann::json {
-        const auto& a = result["amplitudes"];
-        if (!a.is_array() || a.empty() || !a[0]["fc"].is_object()) return nullptr;
-        const double fc = a[0]["fc"]["value"];
-        nlohmann::json f = nlohmann::json::array();
-        for (double r : kSlowHysteresisRatios) f.push_back(fc * r);
-        if (!up) std::reverse(f.begin(), f.end());
-        return {{"kind", "sweep"},
-                {"scene", scene},
-                {"amplitudes", {kSensitivityAmplitude}},
-                {"frequencies", f},
-                {"chain", true}};
-      };
+      h.plan_after = chain_through_fc(scene, kSlowHysteresisRatios, up);
       plan.items.push_back(std::move(h));
     }
   return plan;
