@@ -110,6 +110,23 @@ TEST(ApiHandler, RunJobLifecycle) {
   const auto csv = a.call("GET", "/v1/runs/" + std::to_string(run) + "/series?format=csv");
   EXPECT_EQ(csv.content_type, "text/csv");
   EXPECT_EQ(csv.body.substr(0, csv.body.find('\n')), "step,time,e_kin,t_gran");
+  {  // Every CSV number reads back to the JSON reply's value, bit for bit.
+    const json js = json::parse(
+        a.call("GET", "/v1/runs/" + std::to_string(run) + "/series?quantity=time,e_kin,t_gran").body);
+    std::istringstream lines(csv.body);
+    std::string line;
+    std::getline(lines, line);
+    std::size_t k = 0;
+    for (; std::getline(lines, line); ++k) {
+      std::istringstream cells(line);
+      std::string cell;
+      for (const char* name : {"step", "time", "e_kin", "t_gran"}) {
+        ASSERT_TRUE(std::getline(cells, cell, ','));
+        EXPECT_EQ(std::stod(cell), js["columns"][name][k].get<double>()) << name << " row " << k;
+      }
+    }
+    EXPECT_EQ(k, js["count"].get<std::size_t>());
+  }
   const json events = a.get("/v1/jobs/" + std::to_string(id) + "/events?after=0");
   ASSERT_GE(events["events"].size(), 3u);
   EXPECT_EQ(events["events"].back()["state"], "succeeded");

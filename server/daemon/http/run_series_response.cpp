@@ -1,5 +1,6 @@
 // GET /v1/runs/{id}/series: a run's samples as JSON columns or CSV. A run served from the
 // cache has no samples of its own: the series is the source run's, and says so.
+#include <charconv>
 #include <cstdio>
 #include <sstream>
 
@@ -62,11 +63,16 @@ HttpResponse ApiHandler::run_series(std::int64_t id, const RequestTarget& t) {
     std::string out;
     for (std::size_t i = 0; i < table.columns.size(); ++i) out += (i ? "," : "") + table.columns[i];
     out += '\n';
-    char buf[32];
+    // The shortest text that reads back to the same double (std::to_chars): the values of the
+    // JSON reply, bit for bit, in ~2/3 the bytes and a fraction of printf's time.
+    out.reserve(out.size() + table.rows.size() * table.columns.size() * 20);
+    char buf[40];
     for (const auto& row : table.rows) {
       for (std::size_t i = 0; i < row.size(); ++i) {
-        std::snprintf(buf, sizeof buf, i ? ",%.17g" : "%.17g", row[i]);
-        out += buf;
+        char* p = buf;
+        if (i) *p++ = ',';
+        p = std::to_chars(p, buf + sizeof buf, row[i]).ptr;
+        out.append(buf, p);
       }
       out += '\n';
     }
