@@ -170,12 +170,13 @@ std::vector<Row> verdict_rows(const json& r) {
   // Like with like: the paper's own fig. 4a points through the same rule as ours.
   if (col.contains("gamma_c_omega2") && col.contains("paper_points")) {
     const Ours theirs = ours(col["paper_points"]["gamma_c_omega2"]);
-    t.row("Γ'_c where E_kin/A0 crosses zero, the paper's fig. 4a points (3, 7 cm) and ours both "
-          "read by granlab's rule (0 < ε ≤ 1)",
-          with_sigma(theirs) + " (" + std::to_string(col["paper_points"]["points"].get<int>()) +
-              " points)",
-          with_sigma(ours(col["gamma_c_omega2"])),
-          verdict(ours(col["gamma_c_omega2"]), theirs.value, theirs.sigma));
+    t.row(
+        "Γ'_c where E_kin/A0 crosses zero, the paper's fig. 4a points (3, 7 cm) and ours both "
+        "read by granlab's rule (0 < ε ≤ 1)",
+        with_sigma(theirs) + " (" + std::to_string(col["paper_points"]["points"].get<int>()) +
+            " points)",
+        with_sigma(ours(col["gamma_c_omega2"])),
+        verdict(ours(col["gamma_c_omega2"]), theirs.value, theirs.sigma));
   }
   const Ours le = ours(r["exponent_means"]["e_kin"]), lt = ours(r["exponent_means"]["t_gran"]);
   t.row("λ(E_kin), mean over amplitudes", "1.25 ± 0.15", mean_text(le, figures, "lambda_e_error"),
