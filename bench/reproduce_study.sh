@@ -55,6 +55,12 @@ case $action in
     if [ "$open" = 0 ]; then
       sqlite3 "$seed.tmp" "DELETE FROM samples; DELETE FROM run_checkpoints; VACUUM"
       echo "study finished: seed without the time series" >&2
+    else
+      # An ended run's series is in its result already; an open one resumes from its checkpoint
+      # and needs the samples up to it.
+      sqlite3 "$seed.tmp" "DELETE FROM samples WHERE run_id IN (SELECT id FROM runs WHERE state
+        NOT IN ('queued', 'running')); VACUUM"
+      echo "study open ($open runs): seed with the open runs' samples and checkpoints" >&2
     fi
     sqlite3 "$seed.tmp" "PRAGMA journal_mode = DELETE" >/dev/null && mv "$seed.tmp" "$seed"
     cp "$state" "$seed.state.json"
