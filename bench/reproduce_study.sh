@@ -21,7 +21,8 @@ dir=$top/var/study-$accuracy
 seed=$top/bench/data/study_$accuracy.sqlite
 db=$dir/db.sqlite
 state=$dir/state.json
-if [ "$accuracy" = quick ]; then report=${REPORT_DIR:-$top/docs}; else report=${REPORT_DIR:-$top/docs/reproduction/$accuracy}; fi
+# Relative to the checkout (the report prints the command that wrote it).
+if [ "$accuracy" = quick ]; then report=${REPORT_DIR:-docs}; else report=${REPORT_DIR:-docs/reproduction/$accuracy}; fi
 
 case $action in
   run)
