@@ -26,19 +26,15 @@ struct SceneArgs {
 nlohmann::json derived_json(const Scene& scene) {
   const RunParameters p = derive_run_parameters(scene);
   nlohmann::json d = {
-      {"dt", p.dt},
-      {"dt_stable", p.dt_stable},
-      {"t_contact", p.t_contact},
       {"t_contact_bottom", p.t_contact_bottom},
-      {"steps_per_contact", p.steps_per_contact},
       {"damping_ratio", p.damping_ratio},
       {"gamma_n_mean_pair", p.gamma_n_mean},
-      {"gamma_s", {{"value", p.gamma_s}, {"cap", p.gamma_s_cap}, {"capped", p.gamma_s_capped}}},
       {"bottom_spheres", p.bottom_spheres},
       {"drive_steps", p.drive_steps},
       {"settle_max_steps", p.settle_max_steps},
       {"sample_interval", p.sample_interval},
       {"effects", to_json(effects_for(scene))}};
+  d.update(time_step_json(p));
   if (p.spring) d["tangential_spring"] = spring_json(p);
   return d;
 }

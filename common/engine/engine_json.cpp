@@ -42,6 +42,14 @@ nlohmann::json to_json(const WatchdogDiagnostic& d) {
           {"quantity", d.quantity}, {"value", d.value}, {"limit", d.limit}, {"message", d.message}};
 }
 
+nlohmann::json time_step_json(const RunParameters& p) {
+  return {{"dt", p.dt},
+          {"dt_stable", p.dt_stable},
+          {"t_contact", p.t_contact},
+          {"steps_per_contact", p.steps_per_contact},
+          {"gamma_s", {{"value", p.gamma_s}, {"cap", p.gamma_s_cap}, {"capped", p.gamma_s_capped}}}};
+}
+
 nlohmann::json spring_json(const RunParameters& p) {
   if (!p.spring) return nullptr;
   return {{"kt_over_kn", p.kt_over_kn},
@@ -65,11 +73,6 @@ nlohmann::json to_json(const RunResult& r) {
       {"steps", r.settle_steps + r.drive_steps},
       {"settle_steps", r.settle_steps},
       {"drive_steps", r.drive_steps},
-      {"dt", p.dt},
-      {"t_contact", p.t_contact},
-      {"steps_per_contact", p.steps_per_contact},
-      {"dt_stable", p.dt_stable},
-      {"gamma_s", {{"value", p.gamma_s}, {"cap", p.gamma_s_cap}, {"capped", p.gamma_s_capped}}},
       {"wall_seconds", r.wall_seconds},
       {"cpu_seconds", r.cpu_seconds},
       {"steps_per_second",
@@ -78,6 +81,7 @@ nlohmann::json to_json(const RunResult& r) {
       {"two_step_sweeps", r.two_step_sweeps},
       {"effects", to_json(r.effects)},
       {"cycles", cycles}};
+  j.update(time_step_json(p));
   if (p.spring) j["tangential_spring"] = spring_json(p);
   j["settle_reused"] = r.settle_reused;
   j["settle_key"] = r.settle_key.empty() ? nlohmann::json() : nlohmann::json(r.settle_key);

@@ -21,6 +21,9 @@ nlohmann::json to_json(const Estimate& e);
 nlohmann::json to_json(const EffectSet& effects);
 nlohmann::json to_json(const WatchdogDiagnostic& d);
 nlohmann::json to_json(const RunResult& r);
+// The time step and what bounds it (dt, its stable bound, t_c, steps per contact, γ_s with its
+// cap), for a run's summary and `granlab scene check`: one spelling of each key.
+nlohmann::json time_step_json(const RunParameters& p);
 // The tangential spring's derived constants (docs/model.md#tangential-spring), for a run's
 // summary and `granlab scene check`; null without a spring.
 nlohmann::json spring_json(const RunParameters& p);
