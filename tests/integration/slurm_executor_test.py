@@ -6,6 +6,8 @@ ctest entry (label slurm):
 - a cancellation through the API cancels the Slurm job;
 - granlabd killed mid-sweep re-attaches at its restart: no run lost, none submitted twice;
 - a job stopped by its time limit is submitted again and continues from its checkpoint;
+- a run the local pool checkpointed continues on Slurm from that checkpoint when the database
+  is opened by a Slurm-backed granlabd, and ends as the uninterrupted run ends;
 - a job that squeue and sacct report late is neither lost nor submitted twice, and a cluster
   without sacct is followed through squeue and the spool.
     python3 -m pytest -c tests/pytest.ini tests/integration/slurm_executor_test.py --build-dir B"""
@@ -266,6 +268,38 @@ class TestTimeLimit:
         status, body, _ = d.request("POST", f"/v1/jobs/{job}/cancel")
         assert status == 200, body
         d.stop()
+
+
+class TestPoolCheckpointToSlurm:
+    def test_a_run_checkpointed_by_the_pool_continues_on_slurm(self, build_dir, slurm_env):
+        body = sweep([2.0], measured_cycles=400)
+        whole = Daemon(build_dir, workers=1).start()
+        whole_job = submit(whole, body)
+        assert whole.wait_job(whole_job, timeout=300)["state"] == "succeeded"
+        whole.stop()
+        local = Daemon(build_dir, workers=1, extra_args=["--checkpoint-interval", "1"]).start()
+        job = submit(local, body)
+        wait_for("a checkpoint of the local run", lambda: rows(
+            local.database, "SELECT count(*) FROM run_checkpoints WHERE step > 0") == [(1,)])
+        local.stop()  # its last checkpoint, and the run back in the queue
+        ((step, samples, state),) = rows(
+            local.database, "SELECT c.step, c.samples, r.state FROM run_checkpoints c "
+                            "JOIN runs r ON r.id = c.run_id")
+        assert state == "queued" and step > 0 and samples > 0
+        d = slurm_daemon(build_dir, slurm_env)
+        d.database = local.database
+        d.start()
+        assert d.wait_job(job, timeout=300)["state"] == "succeeded", d.log_text()
+        log = d.log_text()
+        d.stop()
+        assert f"continues on Slurm from the local checkpoint at drive step {step} " \
+               f"({samples} samples)" in log, log
+        assert rows(d.database, "SELECT json_extract(summary, '$.resumed_at_step') FROM runs "
+                                "WHERE job_id = ?", job) == [(step,)]
+        a, b = stored_runs(whole.database, whole_job), stored_runs(d.database, job)
+        assert a[2.0]["row"] == b[2.0]["row"]
+        assert a[2.0]["cycles"] == b[2.0]["cycles"]
+        assert len(a[2.0]["samples"]) > samples and a[2.0]["samples"] == b[2.0]["samples"]
 
 
 FAKE = """#!/bin/sh

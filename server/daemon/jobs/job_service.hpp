@@ -139,6 +139,9 @@ class JobService : private SlurmRunHost {
     std::string created;
   };
   std::optional<ResumePoint> usable_checkpoint(const RunRecord& run);
+  // Into a Slurm run's spool: the pool's checkpoint of it, its samples and frames up to it.
+  void hand_over_checkpoint(const RunRecord& run, const DriveCheckpoint& c,
+                            const spool::RunSpool& sp);
   mutable std::mutex live_mutex_;
   std::unordered_map<std::int64_t, LiveRun> live_;  // running engines, by run id
   // Scenes being simulated now, by hash, with the runs of the same scene waiting for them:

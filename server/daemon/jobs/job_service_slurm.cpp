@@ -4,6 +4,7 @@
 // same bit for bit whichever executor ran it (tests/integration/slurm_executor_test.py).
 #include <spdlog/spdlog.h>
 
+#include "engine/drive_checkpoint.hpp"
 #include "engine/engine_version.hpp"
 #include "engine/feasible_scene.hpp"
 #include "engine/settle_key.hpp"
@@ -18,6 +19,10 @@ bool JobService::prepare_run(const RunTask& task, const spool::RunSpool& sp) {
   if (reuse_stored(*run)) return false;
   try {
     spool::write_file_atomic(sp.scene(), run->scene);
+    // A run the local pool checkpointed (this database ran it before granlabd was switched
+    // to Slurm) continues from there, not from its first step.
+    if (const auto point = usable_checkpoint(*run))
+      hand_over_checkpoint(*run, point->checkpoint, sp);
     if (run->chained) {
       if (const auto start = chain_start_of(*run))
         spool::write_file_atomic(sp.initial_state(), spool::grains_json(*start).dump());
@@ -47,6 +52,36 @@ bool JobService::prepare_run(const RunTask& task, const spool::RunSpool& sp) {
   l.started = std::chrono::steady_clock::now();
   l.frequency = run->frequency;
   return true;
+}
+
+void JobService::hand_over_checkpoint(const RunRecord& run, const DriveCheckpoint& c,
+                                      const spool::RunSpool& sp) {
+  // The worker resumes from checkpoint.bin and keeps the samples file's first c.samples
+  // records; at the end, ingesting replaces the run's series and frames with the spool's, so
+  // the stored ones up to the checkpoint go there too.
+  {
+    spool::SpoolSampleWriter out(sp.samples(), 0);
+    for (std::int64_t first = 0; first < c.samples; first += 4096)
+      for (const Sample& s :
+           series_.samples(run.id, first, std::min<std::int64_t>(4096, c.samples - first)))
+        out.on_sample(s);
+    out.flush();
+    if (out.count() != c.samples)
+      throw std::runtime_error("its checkpoint follows " + std::to_string(c.samples) +
+                               " samples, " + std::to_string(out.count()) + " are stored");
+  }
+  spool::fs::create_directories(sp.frames());
+  for (const FrameInfo& i : frames_.list(run.id)) {
+    if (i.step > c.sim.step) continue;  // the resumed run takes it again
+    if (const auto f = frames_.get(run.id, i.k))
+      spool::write_file_atomic(sp.frames() / ("frame-" + std::to_string(f->step) + ".bin"),
+                               snapshot::encode_frame(*f));
+  }
+  spool::write_file_atomic(sp.checkpoint(), encode_checkpoint(c));
+  spdlog::info(
+      "job={} run={}: continues on Slurm from the local checkpoint at drive step {} "
+      "({} samples)",
+      run.job_id, run.id, c.sim.step, c.samples);
 }
 
 void JobService::run_progress(std::int64_t run_id, const spool::RunSpool& sp) {

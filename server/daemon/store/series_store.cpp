@@ -78,6 +78,35 @@ SeriesTable SeriesStore::read(const SeriesQuery& query) {
   return t;
 }
 
+std::vector<Sample> SeriesStore::samples(std::int64_t run_id, std::int64_t first,
+                                         std::int64_t count) {
+  std::vector<Sample> out;
+  if (count <= 0) return out;
+  db_.read([&](Connection& c) {
+    auto& q = c.prepared(
+        "SELECT step, time, cycle, e_kin, t_gran, e_rot, vx_mean, vy_mean, y_mean, contacts "
+        "FROM samples WHERE id BETWEEN ? AND ? ORDER BY id");
+    q.bind(1, sample_id(run_id, first));
+    q.bind(2, sample_id(run_id, first + count - 1));
+    while (q.executeStep()) {
+      Sample s;
+      s.step = q.getColumn(0).getInt64();
+      s.time = q.getColumn(1).getDouble();
+      s.cycle = q.getColumn(2).getInt();
+      s.e_kin = q.getColumn(3).getDouble();
+      s.t_gran = q.getColumn(4).getDouble();
+      s.e_rot = q.getColumn(5).getDouble();
+      s.vx_mean = q.getColumn(6).getDouble();
+      s.vy_mean = q.getColumn(7).getDouble();
+      s.y_mean = q.getColumn(8).getDouble();
+      s.contacts = q.getColumn(9).getInt64();
+      out.push_back(s);
+    }
+    q.reset();
+  });
+  return out;
+}
+
 std::int64_t SeriesStore::count(std::int64_t run_id) {
   return db_.read([&](Connection& c) {
     auto& q = c.prepared("SELECT count(*) FROM samples WHERE id BETWEEN ? AND ?");

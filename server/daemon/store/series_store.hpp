@@ -41,6 +41,9 @@ class SeriesStore {
   void append(std::int64_t run_id, std::int64_t first, std::span<const Sample> samples,
               const std::function<void(Connection&)>& also = {});
   SeriesTable read(const SeriesQuery& q);
+  // Samples first … first + count - 1 of the run, as the engine emitted them (fewer if fewer
+  // are stored).
+  std::vector<Sample> samples(std::int64_t run_id, std::int64_t first, std::int64_t count);
   std::int64_t count(std::int64_t run_id);
   void erase(std::int64_t run_id);  // every sample of the run
 
