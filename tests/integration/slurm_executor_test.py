@@ -7,7 +7,8 @@ ctest entry (label slurm):
 - granlabd killed mid-sweep re-attaches at its restart: no run lost, none submitted twice;
 - a job stopped by its time limit is submitted again and continues from its checkpoint;
 - a run the local pool checkpointed continues on Slurm from that checkpoint when the database
-  is opened by a Slurm-backed granlabd, and ends as the uninterrupted run ends;
+  is opened by a Slurm-backed granlabd, and the other way: a Slurm run's checkpoints reach the
+  database, and a local pool continues from them; both end as the uninterrupted run ends;
 - a job that squeue and sacct report late is neither lost nor submitted twice, and a cluster
   without sacct is followed through squeue and the spool.
     python3 -m pytest -c tests/pytest.ini tests/integration/slurm_executor_test.py --build-dir B"""
@@ -270,13 +271,19 @@ class TestTimeLimit:
         d.stop()
 
 
-class TestPoolCheckpointToSlurm:
+def uninterrupted(build_dir, body):
+    """The sweep's runs as one local pool runs them from start to end."""
+    whole = Daemon(build_dir, workers=1).start()
+    job = submit(whole, body)
+    assert whole.wait_job(job, timeout=300)["state"] == "succeeded"
+    whole.stop()
+    return stored_runs(whole.database, job)
+
+
+class TestCheckpointsBetweenExecutors:
     def test_a_run_checkpointed_by_the_pool_continues_on_slurm(self, build_dir, slurm_env):
         body = sweep([2.0], measured_cycles=400)
-        whole = Daemon(build_dir, workers=1).start()
-        whole_job = submit(whole, body)
-        assert whole.wait_job(whole_job, timeout=300)["state"] == "succeeded"
-        whole.stop()
+        a = uninterrupted(build_dir, body)
         local = Daemon(build_dir, workers=1, extra_args=["--checkpoint-interval", "1"]).start()
         job = submit(local, body)
         wait_for("a checkpoint of the local run", lambda: rows(
@@ -296,7 +303,31 @@ class TestPoolCheckpointToSlurm:
                f"({samples} samples)" in log, log
         assert rows(d.database, "SELECT json_extract(summary, '$.resumed_at_step') FROM runs "
                                 "WHERE job_id = ?", job) == [(step,)]
-        a, b = stored_runs(whole.database, whole_job), stored_runs(d.database, job)
+        b = stored_runs(d.database, job)
+        assert a[2.0]["row"] == b[2.0]["row"]
+        assert a[2.0]["cycles"] == b[2.0]["cycles"]
+        assert len(a[2.0]["samples"]) > samples and a[2.0]["samples"] == b[2.0]["samples"]
+
+    def test_a_slurm_runs_checkpoint_reaches_the_database_and_the_pool_continues(
+            self, build_dir, slurm_env):
+        body = sweep([2.0], measured_cycles=400)
+        a = uninterrupted(build_dir, body)
+        d = slurm_daemon(build_dir, slurm_env).start()
+        job = submit(d, body)
+        wait_for("a Slurm checkpoint stored in the database", lambda: rows(
+            d.database, "SELECT count(*) FROM run_checkpoints WHERE step > 0") == [(1,)])
+        d.stop()
+        # The cluster's job goes too: the database is all the pool gets.
+        for _, slurm_id in submissions(d.log_text()):
+            subprocess.run(["scancel", slurm_id], env=slurm_env, check=True)
+        ((step, samples),) = rows(d.database, "SELECT step, samples FROM run_checkpoints")
+        assert rows(d.database, "SELECT count(*) FROM samples") == [(samples,)]
+        local = Daemon(build_dir, workdir=d.dir, workers=1).start()
+        assert local.wait_job(job, timeout=300)["state"] == "succeeded", local.log_text()
+        local.stop()
+        assert rows(local.database, "SELECT json_extract(summary, '$.resumed_at_step') FROM runs "
+                                    "WHERE job_id = ?", job) == [(step,)]
+        b = stored_runs(local.database, job)
         assert a[2.0]["row"] == b[2.0]["row"]
         assert a[2.0]["cycles"] == b[2.0]["cycles"]
         assert len(a[2.0]["samples"]) > samples and a[2.0]["samples"] == b[2.0]["samples"]

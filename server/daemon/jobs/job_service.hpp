@@ -131,6 +131,8 @@ class JobService : private SlurmRunHost {
     bool checkpoint_resumed = false;    // it is the one this process resumed the run from
     std::int64_t checkpoint_step = -1;  // drive step of it
     double frequency = 0;
+    std::int64_t spool_checkpoint_stamp = 0;  // a Slurm run's checkpoint file last stored
+    std::int64_t spool_frames_stored = -1;    // and the drive step of its last frame stored
   };
   // The run's stored checkpoint if it continues the run (with the UTC it was stored); else
   // none, and a refused one is dropped (logged).
@@ -142,6 +144,9 @@ class JobService : private SlurmRunHost {
   // Into a Slurm run's spool: the pool's checkpoint of it, its samples and frames up to it.
   void hand_over_checkpoint(const RunRecord& run, const DriveCheckpoint& c,
                             const spool::RunSpool& sp);
+  // The other way: a Slurm run's newer spool checkpoint, with the samples and frames up to
+  // it, into the database, as the pool stores its own.
+  void store_spooled_checkpoint(std::int64_t run_id, const spool::RunSpool& sp);
   mutable std::mutex live_mutex_;
   std::unordered_map<std::int64_t, LiveRun> live_;  // running engines, by run id
   // Scenes being simulated now, by hash, with the runs of the same scene waiting for them:

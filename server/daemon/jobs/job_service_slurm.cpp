@@ -84,6 +84,58 @@ void JobService::hand_over_checkpoint(const RunRecord& run, const DriveCheckpoin
       run.job_id, run.id, c.sim.step, c.samples);
 }
 
+void JobService::store_spooled_checkpoint(std::int64_t run_id, const spool::RunSpool& sp) {
+  std::error_code ec;
+  const std::int64_t stamp =
+      spool::fs::last_write_time(sp.checkpoint(), ec).time_since_epoch().count();
+  if (ec) return;  // none yet
+  std::int64_t frames_stored = -1;
+  {
+    std::lock_guard lock(live_mutex_);
+    const auto it = live_.find(run_id);
+    if (it == live_.end() || it->second.spool_checkpoint_stamp == stamp) return;
+    frames_stored = it->second.spool_frames_stored;
+  }
+  const auto bytes = spool::read_file_if_present(sp.checkpoint());
+  if (!bytes) return;
+  const DriveCheckpoint c = decode_checkpoint(*bytes);
+  // The stored samples are a prefix of the spool's (both are the run's, from its step 0),
+  // unless the spool began again (a refused checkpoint): then they go.
+  std::int64_t have = series_.count(run_id);
+  if (have > c.samples) {
+    series_.erase(run_id);
+    have = 0;
+  }
+  std::int64_t first = have;
+  bool last = false;
+  do {
+    const std::int64_t n = std::min<std::int64_t>(4096, c.samples - first);
+    const auto batch = n > 0 ? spool::read_samples(sp.samples(), first, n) : std::vector<Sample>{};
+    last = first + n >= c.samples;
+    // The checkpoint in the transaction of the samples up to it, as StoreSampleSink stores it.
+    series_.append(run_id, first, batch, [&](Connection& conn) {
+      if (last) CheckpointStore::write(conn, run_id, c);
+    });
+    first += n;
+  } while (!last);
+  std::int64_t last_frame = frames_stored;
+  for (const auto& e : spool::fs::directory_iterator(sp.frames(), ec)) {
+    if (e.path().extension() != ".bin") continue;
+    const SnapshotFrame f = snapshot::decode_frame(spool::read_file(e.path()));
+    if (f.step <= frames_stored || f.step > c.sim.step) continue;
+    frames_.put(run_id, f);
+    last_frame = std::max(last_frame, f.step);
+  }
+  std::lock_guard lock(live_mutex_);
+  const auto it = live_.find(run_id);
+  if (it == live_.end()) return;
+  it->second.spool_checkpoint_stamp = stamp;
+  it->second.spool_frames_stored = last_frame;
+  it->second.checkpoint_step = c.sim.step;
+  it->second.checkpoint_time = utc_now();
+  it->second.checkpoint_resumed = false;
+}
+
 void JobService::run_progress(std::int64_t run_id, const spool::RunSpool& sp) {
   try {
     store_spooled_layer(sp);
@@ -94,24 +146,29 @@ void JobService::run_progress(std::int64_t run_id, const spool::RunSpool& sp) {
     {
       std::lock_guard lock(live_mutex_);
       const auto it = live_.find(run_id);
-      if (it != live_.end()) {
+      if (it != live_.end())
         it->second.steps_done = done;
-        return;
-      }
+      else
+        run = jobs_.run(run_id);
     }
-    // Re-attached after a restart: live again, for the job's progress and ETA.
-    run = jobs_.run(run_id);
-    if (!run) return;
-    std::lock_guard lock(live_mutex_);
-    LiveRun& l = live_[run_id];
-    l.job_id = run->job_id;
-    l.steps_planned = run->planned_steps;
-    l.started = std::chrono::steady_clock::now();
-    l.steps_at_start = l.steps_done = done;
-    l.frequency = run->frequency;
+    if (run) {  // re-attached after a restart: live again, for the job's progress and ETA
+      std::lock_guard lock(live_mutex_);
+      LiveRun& l = live_[run_id];
+      l.job_id = run->job_id;
+      l.steps_planned = run->planned_steps;
+      l.started = std::chrono::steady_clock::now();
+      l.steps_at_start = l.steps_done = done;
+      l.frequency = run->frequency;
+    }
   } catch (const std::exception& e) {
     // Progress is advisory; the layer is stored again from the result if it was not now.
     spdlog::debug("run={}: spool not read yet: {}", run_id, e.what());
+  }
+  try {
+    store_spooled_checkpoint(run_id, sp);
+  } catch (const std::exception& e) {
+    // Looked at again at the next poll; the spool keeps it meanwhile.
+    spdlog::warn("run={}: its spool checkpoint not stored yet: {}", run_id, e.what());
   }
 }
 
