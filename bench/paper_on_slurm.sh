@@ -43,10 +43,12 @@ case $action in
       cp "$seed" "$db"
       echo "paper-$amplitude: continuing from $seed" >&2
     fi
-    # The worker as Slurm starts it, at the pool's niceness: the nodes here are this machine.
+    # The worker as Slurm starts it, at the pool's niceness (the nodes here are this machine),
+    # from a copy: a rebuild meanwhile does not change the program of the jobs still to start.
+    cp "$build/server/granlab-sim" "$dir/granlab-sim"
     cat >"$dir/worker.sh" <<EOF
 #!/bin/sh
-exec nice -n ${NICE:-10} "$build/server/granlab-sim" "\$@"
+exec nice -n ${NICE:-10} "$dir/granlab-sim" "\$@"
 EOF
     chmod +x "$dir/worker.sh"
     cat >"$dir/slurm.json" <<EOF
