@@ -17,7 +17,7 @@
 # pool's engine threads) is the workers' niceness.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$top/build}
+build=$(cd "${1:-$top/build}" && pwd)  # absolute: Slurm starts the worker elsewhere
 amplitude=${2:-7cm}
 action=${3:-run}
 case $amplitude in 3cm | 7cm) ;; *) echo "A0: got '$amplitude'; allowed: 3cm or 7cm" >&2; exit 2 ;; esac
