@@ -16,6 +16,7 @@ option(GRANLAB_BUILD_BENCH "Build the benchmarks" ON)
 include(cmake/granlab_warnings.cmake)
 include(cmake/granlab_sanitizers.cmake)
 include(cmake/granlab_unity.cmake)
+include(cmake/granlab_include_root.cmake)
 
 if(GRANLAB_FUZZ)
   # The fuzzers need common/ (the scene, and the engine for feasibility) and granlabd's

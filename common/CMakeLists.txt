@@ -3,16 +3,11 @@
 #   granlab_scene    the scene: a plain value, its JSON, validation, canonical text and hash
 #   granlab_engine   the DEM: derived parameters, kernels, integrators, a run, its results' JSON
 #   granlab_analysis fits of the engine's results: f_c, exponents, scaling
-# No networking, no files, no database in any of them.
+#   granlab_snapshot particle frames as bytes (store, spool) and as ParaView/LAMMPS text
+# No networking, no files, no database in any of them (the snapshot layer writes to streams).
 
-# A layer's include root is a folder in the build tree with links to exactly its own source
-# folder, so `#include "engine/..."` from the scene finds nothing and fails to build.
-function(granlab_layer_root layer)
-  set(root ${CMAKE_CURRENT_BINARY_DIR}/layer_include/${layer})
-  file(MAKE_DIRECTORY ${root})
-  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${layer} ${root}/${layer} SYMBOLIC)
-  target_include_directories(granlab_${layer} PUBLIC ${root})
-endfunction()
+# Each layer's include root links exactly its own source folder (granlab_include_root), so
+# `#include "engine/..."` from the scene finds nothing and fails to build.
 
 # The accuracy presets' measured figures, compiled in (written by bench/accuracy_report.py).
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/scene/accuracy_figures.json GRANLAB_ACCURACY_FIGURES)
@@ -30,7 +25,7 @@ add_library(granlab_scene STATIC
   scene/scene_canonical.cpp
   scene/sha256.cpp
 )
-granlab_layer_root(scene)
+granlab_include_root(granlab_scene scene)
 target_link_libraries(granlab_scene PUBLIC nlohmann_json::nlohmann_json granlab_flags)
 
 add_library(granlab_engine STATIC
@@ -62,7 +57,7 @@ add_library(granlab_engine STATIC
   engine/drive_checkpoint.cpp
   engine/engine_json.cpp
 )
-granlab_layer_root(engine)
+granlab_include_root(granlab_engine engine)
 target_link_libraries(granlab_engine PUBLIC granlab_scene PRIVATE Eigen3::Eigen)
 
 add_library(granlab_analysis STATIC
@@ -79,9 +74,13 @@ add_library(granlab_analysis STATIC
   analysis/csv_table.cpp
   analysis/analysis_json.cpp
 )
-granlab_layer_root(analysis)
+granlab_include_root(granlab_analysis analysis)
 # Boost.Math (header-only) for the quantiles of the t and normal distributions.
 target_link_libraries(granlab_analysis PUBLIC granlab_engine Eigen3::Eigen PRIVATE Boost::headers)
+
+add_library(granlab_snapshot STATIC snapshot/snapshot_files.cpp snapshot/snapshot_codec.cpp)
+granlab_include_root(granlab_snapshot snapshot)
+target_link_libraries(granlab_snapshot PUBLIC granlab_engine PRIVATE granlab_flags)
 granlab_unity_build(granlab_scene granlab_analysis)
 
 # The engine's loops are the product: full optimisation whatever the build type (the other

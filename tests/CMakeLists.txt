@@ -124,10 +124,24 @@ add_test(NAME fc_stiffness_check
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/physics/fc_stiffness_check.py ${CMAKE_BINARY_DIR})
 set_tests_properties(fc_stiffness_check PROPERTIES LABELS slow TIMEOUT 21600)
 
-# The layers of common/ (scene -> engine -> analysis): a wrong-way include must not build.
+# The layers of common/, server/ and client/: a wrong-way include must not build. Each layered
+# target's include directories (its own root and those of what it links) are written at
+# generation time for the check to compile against.
+get_property(granlab_layered GLOBAL PROPERTY GRANLAB_LAYERED_TARGETS)
+set(granlab_layer_dirs "")
+foreach(t ${granlab_layered} granlab)
+  get_target_property(type ${t} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    set(prop INTERFACE_INCLUDE_DIRECTORIES)
+  else()
+    set(prop INCLUDE_DIRECTORIES)
+  endif()
+  string(APPEND granlab_layer_dirs "${t}=$<TARGET_PROPERTY:${t},${prop}>\n")
+endforeach()
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/layering/include_dirs.txt CONTENT "${granlab_layer_dirs}")
 add_test(NAME layering
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py
-          ${CMAKE_CXX_COMPILER} ${CMAKE_BINARY_DIR}/common/layer_include)
+          ${CMAKE_CXX_COMPILER} ${CMAKE_BINARY_DIR}/layering/include_dirs.txt)
 
 # The suites' own code compiles at -O0: the code under test keeps its flags (the engine at
 # -O3), and a test TU builds in 2/3 of the time (api_handler_test.cpp: 15.8 s at -O2 -g1,

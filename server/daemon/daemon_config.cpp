@@ -6,15 +6,22 @@
 #include <cstdlib>
 #include <thread>
 
-#include "config_comment.hpp"
+#include "config/config_comment.hpp"
+#include "pool/run_pool.hpp"
 #include "scene/field_error.hpp"
 #include "scene/json_object_reader.hpp"
+#include "slurm/slurm_executor.hpp"
 
 namespace granlab::daemon {
 
 int DaemonConfig::resolved_workers() const {
   if (workers > 0) return workers;
   return std::max(1, int(std::thread::hardware_concurrency()));
+}
+
+ExecutorFactory DaemonConfig::executor_factory() const {
+  if (executor == "slurm") return slurm_executor(slurm);
+  return pool_executor(resolved_workers());
 }
 
 void apply_config_json(DaemonConfig& c, const nlohmann::json& j, const std::string& source) {

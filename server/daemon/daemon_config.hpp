@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "executor/run_executor.hpp"
 #include "jobs/job_limits.hpp"
 #include "slurm/slurm_options.hpp"
 
@@ -39,6 +40,8 @@ struct DaemonConfig {
   SlurmOptions slurm;
 
   int resolved_workers() const;
+  // Where the job service's runs execute: `executor` local (the pool) or slurm.
+  ExecutorFactory executor_factory() const;
 };
 
 // Applies a config file's JSON object; throws InvalidInput naming unknown or bad fields.

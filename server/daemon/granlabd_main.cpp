@@ -138,9 +138,7 @@ int main(int argc, char** argv) {
     Database db(config.database);
     JobStore jobs(db);
     SeriesStore series(db);
-    std::optional<SlurmOptions> slurm;
-    if (config.executor == "slurm") slurm = config.slurm;
-    JobService service(jobs, series, config.resolved_workers(), config.limits, slurm);
+    JobService service(jobs, series, config.executor_factory(), config.limits);
     service.set_checkpoint_interval(config.checkpoint_interval);
     ApiHandler api(service, jobs, series, db,
                    {GRANLAB_VERSION, config.database, token, config.public_reads});
@@ -158,10 +156,10 @@ int main(int argc, char** argv) {
     spdlog::info("access: {}", token.empty()         ? "no token (loopback only)"
                                : config.public_reads ? "token for submissions and cancellations"
                                                      : "token for every request");
-    if (slurm)
+    if (config.executor == "slurm")
       spdlog::info(
           "Slurm jobs checkpoint into their spool every {} s of wall time, and when "
-          "Slurm stops them",
+          "Slurm stops them (stored in the database as they come)",
           config.slurm.checkpoint_seconds);
     else if (config.checkpoint_interval > 0)
       spdlog::info("running runs are checkpointed every {} s of wall time",

@@ -119,7 +119,8 @@ struct Server {
   JobService service;
   ApiHandler api;
   Server(ApiInfo info, JobLimits limits = {})
-      : service{jobs, series, 1, limits}, api{service, jobs, series, db, std::move(info)} {}
+      : service{jobs, series, pool_executor(1), limits},
+        api{service, jobs, series, db, std::move(info)} {}
 
   HttpResponse call(const std::string& method, const std::string& target,
                     const std::string& token = "", const json& body = nullptr) {

@@ -19,7 +19,7 @@ struct Api {
   Database db{tmp.path()};
   JobStore jobs{db};
   SeriesStore series{db};
-  JobService service{jobs, series, 2};
+  JobService service{jobs, series, pool_executor(2)};
   ApiHandler api;
   explicit Api(std::string token = "")
       : api{service, jobs, series, db, {"test", tmp.path(), std::move(token)}} {

@@ -11,6 +11,7 @@
 #include "engine/engine_run.hpp"
 #include "engine/feasible_scene.hpp"
 #include "jobs/job_service.hpp"
+#include "pool/run_pool.hpp"
 #include "scene/field_error.hpp"
 #include "scene/scene_json.hpp"
 
@@ -37,7 +38,7 @@ struct Recorded final : SampleSink {
 
 struct Service {
   explicit Service(const std::string& path)
-      : db(path), jobs(db), series(db), service(jobs, series, 2) {
+      : db(path), jobs(db), series(db), service(jobs, series, pool_executor(2)) {
     service.start();
   }
   std::vector<RunRecord> finished(std::int64_t job) {

@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pool/run_pool.hpp"
+
 namespace granlab::daemon::test {
 
 class TempDatabase {

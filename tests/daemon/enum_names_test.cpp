@@ -37,7 +37,7 @@ TEST(JobEnumNames, EveryValueRoundTrips) {
 
 TEST(JobEnumNames, BadNamesAreRefusedWithFieldValueAndList) {
   test::StoreStack store;
-  JobService service{store.jobs, store.series, 1};
+  JobService service{store.jobs, store.series, pool_executor(1)};
   ApiHandler api{service, store.jobs, store.series, store.db, {"test", store.tmp.path(), ""}};
 
   HttpRequest post{"POST", "/v1/jobs", "application/json", "",

@@ -4,6 +4,7 @@
 
 #include "daemon_test_support.hpp"
 #include "jobs/job_service.hpp"
+#include "pool/run_pool.hpp"
 #include "store_stack.hpp"
 
 namespace granlab::daemon {
@@ -39,7 +40,7 @@ TEST(JobService, StoredRequestIsParsedOncePerJob) {
                                             {failing_run(20), failing_run(22), failing_run(24),
                                              failing_run(26), failing_run(28), failing_run(30)});
 
-  JobService service{jobs, series, 2};
+  JobService service{jobs, series, pool_executor(2)};
   service.start();
   ASSERT_TRUE(test::eventually([&] { return is_terminal(jobs.job(resumed.id)->state); }, 120));
   const ServiceCounters after_resume = service.counters();
@@ -68,7 +69,7 @@ TEST(JobService, ASweepsFailedPointIsListedAsMissingWithItsError) {
   const JobRecord job =
       jobs.create_job(JobKind::sweep, to_json(req),
                       {plan_run(req, 0.03, 2.0, RunPurpose::point), failing_run(2.5)});
-  JobService service{jobs, series, 2};
+  JobService service{jobs, series, pool_executor(2)};
   service.start();
   ASSERT_TRUE(test::eventually([&] { return is_terminal(jobs.job(job.id)->state); }, 120));
   EXPECT_EQ(jobs.job(job.id)->state, JobState::failed);
@@ -88,7 +89,7 @@ TEST(JobService, AJobOfStoredRunsEndsAtSubmissionWhileWorkersAreBusy) {
   test::StoreStack store;
   JobStore& jobs = store.jobs;
   SeriesStore& series = store.series;
-  JobService service{jobs, series, 1};
+  JobService service{jobs, series, pool_executor(1)};
   service.start();
   const json run = {{"kind", "run"}, {"scene", test::small_scene()}};
   const JobRecord first = service.submit(run);

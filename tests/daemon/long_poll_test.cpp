@@ -25,7 +25,8 @@ struct Served {
   Database db{tmp.path()};
   JobStore jobs{db};
   SeriesStore series{db};
-  JobService service{jobs, series, 1};  // not started: nothing runs unless a test says so
+  JobService service{jobs, series,
+                     pool_executor(1)};  // not started: nothing runs unless a test says so
   ApiHandler api{service, jobs, series, db, {"test", tmp.path(), ""}};
   HttpServer server{HttpServerOptions{"127.0.0.1", 0, 1},
                     [this](const HttpRequest& r) { return api.handle(r); }};

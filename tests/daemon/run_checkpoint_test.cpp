@@ -17,6 +17,7 @@
 #include "engine/engine_version.hpp"
 #include "http/api_handler.hpp"
 #include "jobs/job_service.hpp"
+#include "pool/run_pool.hpp"
 #include "store/checkpoint_store.hpp"
 
 namespace granlab::daemon {
@@ -34,7 +35,7 @@ json long_scene(const char* integrator = "verlet") {
 
 struct Daemon {
   explicit Daemon(const std::string& path, double checkpoint_seconds = 0.1)
-      : db(path), jobs(db), series(db), service(jobs, series, 1) {
+      : db(path), jobs(db), series(db), service(jobs, series, pool_executor(1)) {
     service.set_checkpoint_interval(checkpoint_seconds);
     service.start();
   }

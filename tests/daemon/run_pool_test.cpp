@@ -4,7 +4,7 @@
 #include <set>
 
 #include "daemon_test_support.hpp"
-#include "jobs/run_pool.hpp"
+#include "pool/run_pool.hpp"
 
 namespace granlab::daemon {
 namespace {

@@ -10,6 +10,7 @@
 #include "daemon_test_support.hpp"
 #include "engine/engine_version.hpp"
 #include "jobs/job_service.hpp"
+#include "pool/run_pool.hpp"
 #include "spool/run_spool.hpp"
 #include "store/schema.hpp"
 #include "store/settled_layer_store.hpp"
@@ -33,7 +34,7 @@ struct Daemon {
   SeriesStore series{db};
   SettledLayerStore layers{db};
   JobService service;
-  explicit Daemon(int workers) : service(jobs, series, workers) { service.start(); }
+  explicit Daemon(int workers) : service(jobs, series, pool_executor(workers)) { service.start(); }
 
   std::vector<RunRecord> finished_runs(const json& body) {
     const JobRecord job = service.submit(body);

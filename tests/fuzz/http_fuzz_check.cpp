@@ -23,7 +23,7 @@ struct Server {
   Database db{tmp.path()};
   JobStore jobs{db};
   SeriesStore series{db};
-  JobService service{jobs, series, 1, no_queue()};
+  JobService service{jobs, series, pool_executor(1), no_queue()};
   ApiHandler api{service, jobs, series, db, {"fuzz", tmp.path(), ""}};
   static JobLimits no_queue() {
     JobLimits l;

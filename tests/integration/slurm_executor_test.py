@@ -299,7 +299,7 @@ class TestCheckpointsBetweenExecutors:
         assert d.wait_job(job, timeout=300)["state"] == "succeeded", d.log_text()
         log = d.log_text()
         d.stop()
-        assert f"continues on Slurm from the local checkpoint at drive step {step} " \
+        assert f"continues through its spool from the local checkpoint at drive step {step} " \
                f"({samples} samples)" in log, log
         assert rows(d.database, "SELECT json_extract(summary, '$.resumed_at_step') FROM runs "
                                 "WHERE job_id = ?", job) == [(step,)]

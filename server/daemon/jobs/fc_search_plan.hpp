@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "jobs/job_request.hpp"
-#include "jobs/job_types.hpp"
 #include "scene/scene.hpp"
+#include "store/job_types.hpp"
 
 namespace granlab::daemon {
 

@@ -11,8 +11,8 @@
 
 #include "analysis/critical_exponent.hpp"
 #include "analysis/critical_frequency.hpp"
-#include "jobs/job_types.hpp"
 #include "scene/scene.hpp"
+#include "store/job_types.hpp"
 
 namespace granlab::daemon {
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "config_comment.hpp"
+#include "config/config_comment.hpp"
 #include "scene/json_object_reader.hpp"
 
 namespace granlab::daemon {

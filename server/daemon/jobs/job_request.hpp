@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "jobs/job_limits.hpp"
-#include "jobs/job_types.hpp"
 #include "scene/scene.hpp"
+#include "store/job_types.hpp"
 
 namespace granlab::daemon {
 

@@ -20,8 +20,8 @@ std::string describe_run(const RunRecord& r) {
 
 }  // namespace
 
-JobService::JobService(JobStore& jobs, SeriesStore& series, int workers, JobLimits limits,
-                       std::optional<SlurmOptions> slurm)
+JobService::JobService(JobStore& jobs, SeriesStore& series, const ExecutorFactory& executor,
+                       JobLimits limits)
     : jobs_(jobs),
       series_(series),
       settled_layers_(jobs.database()),
@@ -30,19 +30,10 @@ JobService::JobService(JobStore& jobs, SeriesStore& series, int workers, JobLimi
       limits_(limits),
       storage_watch_(jobs.database(), [this](const RunTask& t) { resume_parked(t); }),
       slurm_runs_(jobs.database()) {
-  if (slurm) {
-    SlurmRunHost& host = *this;  // a private base: this class alone hands itself out
-    auto e = std::make_unique<SlurmExecutor>(std::move(*slurm), slurm_runs_, host);
-    slurm_ = e.get();
-    executor_ = std::move(e);
-  } else {
-    executor_ = std::make_unique<RunPool>(
-        workers, [this](const RunTask& t, const std::atomic<bool>& c) { execute(t, c); });
-  }
-}
-
-std::string JobService::executor_description() const {
-  return slurm_ ? slurm_->describe() : std::to_string(executor_->workers()) + " workers";
+  SpoolRunHost& spool = *this;  // a private base: this class alone hands itself out
+  executor_ = executor(
+      ExecutorHosts{[this](const RunTask& t, const std::atomic<bool>& c) { execute(t, c); }, spool,
+                    jobs.database()});
 }
 
 JobService::~JobService() {
@@ -50,15 +41,16 @@ JobService::~JobService() {
 }
 
 void JobService::start() {
-  if (!slurm_)
+  const bool outlive = executor_->runs_outlive_the_daemon();
+  if (!outlive)
     for (const SlurmRunRow& r : slurm_runs_.all())
       spdlog::warn(
           "job={} run={} was on Slurm as {} (job {}); this granlabd runs it itself: scancel "
           "--name={} if it is still there",
           r.job_id, r.run_id, slurm_runs_.job_name(r), r.slurm_job_id, slurm_runs_.job_name(r));
-  const int requeued = jobs_.requeue_interrupted(slurm_ != nullptr);
+  const int requeued = jobs_.requeue_interrupted(outlive);
   if (requeued) spdlog::info("requeued {} runs a previous granlabd left running", requeued);
-  if (slurm_) slurm_->start();  // follows the runs a previous granlabd left on Slurm
+  executor_->start();  // follows the runs a previous granlabd left with it (Slurm's jobs)
   for (const JobRecord& job : jobs_.unfinished_jobs()) {
     const auto runs = jobs_.runs(job.id);
     std::vector<RunRecord> queued;

@@ -14,11 +14,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "executor/run_executor.hpp"
+#include "executor/spool_run_host.hpp"
 #include "jobs/job_request.hpp"
-#include "jobs/run_pool.hpp"
 #include "jobs/settle_once.hpp"
 #include "jobs/storage_watch.hpp"
-#include "slurm/slurm_executor.hpp"
 #include "store/checkpoint_store.hpp"
 #include "store/frame_store.hpp"
 #include "store/job_store.hpp"
@@ -45,11 +45,12 @@ struct ServiceCounters {
   std::int64_t request_parses = 0;  // stored requests parsed (once per job and process)
 };
 
-class JobService : private SlurmRunHost {
+class JobService : private SpoolRunHost {
  public:
-  // Runs execute on `workers` threads of this process, or with `slurm` on that cluster.
-  JobService(JobStore& jobs, SeriesStore& series, int workers, JobLimits limits = {},
-             std::optional<SlurmOptions> slurm = std::nullopt);
+  // Runs execute where the executor `executor` makes puts them (pool_executor(workers):
+  // threads of this process; slurm_executor(options): a cluster).
+  JobService(JobStore& jobs, SeriesStore& series, const ExecutorFactory& executor,
+             JobLimits limits = {});
   ~JobService();
 
   // Requeues what a previous process left running and resumes every unfinished job.
@@ -73,13 +74,13 @@ class JobService : private SlurmRunHost {
   void set_checkpoint_interval(double seconds) { checkpoint_seconds_ = seconds; }
   bool has_running_engine(std::int64_t job_id) const;  // e.g. still stopping after a cancel
   int workers() const { return executor_->workers(); }
-  // "N worker threads", or the Slurm executor's spool, worker and whether sacct answers.
-  std::string executor_description() const;
-  const char* executor_kind() const { return slurm_ ? "slurm" : "local"; }
+  // "N workers", or the Slurm executor's spool, worker and whether sacct answers.
+  std::string executor_description() const { return executor_->describe(); }
+  const char* executor_kind() const { return executor_->kind(); }
   std::size_t parked_runs() const { return storage_watch_.parked(); }  // waiting for storage
 
  private:
-  // The Slurm executor's questions (job_service_slurm.cpp).
+  // The spool protocol's questions (job_service_spool.cpp).
   bool prepare_run(const RunTask& task, const spool::RunSpool& spool) override;
   void run_ended(const RunTask& task, const spool::RunSpool& spool,
                  const std::string& failure) override;
@@ -158,10 +159,9 @@ class JobService : private SlurmRunHost {
   // Runs whose store failed for want of storage, back to the pool once it works again.
   void resume_parked(const RunTask& task);
   StorageWatch storage_watch_;
-  SlurmRunStore slurm_runs_;
-  // Last: its threads use everything above. The pool, or Slurm (then slurm_ is it too).
+  SlurmRunStore slurm_runs_;  // read at start: runs a Slurm-backed process left there
+  // Last: its threads use everything above.
   std::unique_ptr<RunExecutor> executor_;
-  SlurmExecutor* slurm_ = nullptr;
 };
 
 }  // namespace granlab::daemon

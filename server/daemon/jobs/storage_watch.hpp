@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "jobs/run_pool.hpp"
+#include "executor/run_executor.hpp"
 #include "store/database.hpp"
 
 namespace granlab::daemon {

@@ -6,8 +6,8 @@
 
 #include <spdlog/spdlog.h>
 
-#include "jobs/job_types.hpp"
 #include "slurm/command_runner.hpp"
+#include "store/job_types.hpp"
 
 namespace granlab::daemon {
 
@@ -62,9 +62,15 @@ std::string log_tail(const spool::RunSpool& sp) {
 
 }  // namespace
 
-SlurmExecutor::SlurmExecutor(SlurmOptions options, SlurmRunStore& store, SlurmRunHost& host)
-    : options_(std::move(options)), store_(store), host_(host) {
+SlurmExecutor::SlurmExecutor(SlurmOptions options, Database& database, SpoolRunHost& host)
+    : options_(std::move(options)), store_(database), host_(host) {
   options_.spool_dir = spool::fs::absolute(options_.spool_dir).lexically_normal().string();
+}
+
+ExecutorFactory slurm_executor(SlurmOptions options) {
+  return [options = std::move(options)](const ExecutorHosts& hosts) {
+    return std::make_unique<SlurmExecutor>(options, hosts.database, hosts.spool);
+  };
 }
 
 SlurmExecutor::~SlurmExecutor() {

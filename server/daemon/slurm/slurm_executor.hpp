@@ -20,7 +20,8 @@
 #include <thread>
 #include <vector>
 
-#include "jobs/run_executor.hpp"
+#include "executor/run_executor.hpp"
+#include "executor/spool_run_host.hpp"
 #include "slurm/slurm_options.hpp"
 #include "slurm/slurm_states.hpp"
 #include "spool/run_spool.hpp"
@@ -28,32 +29,16 @@
 
 namespace granlab::daemon {
 
-// What the executor asks of the job service (JobService implements it).
-class SlurmRunHost {
- public:
-  virtual ~SlurmRunHost() = default;
-  // Writes the run's inputs into the spool and marks it running; false: nothing to submit
-  // (cancelled meanwhile, or served from the store).
-  virtual bool prepare_run(const RunTask& task, const spool::RunSpool& spool) = 0;
-  // The Slurm job ended: ingest the spool's result, or without one record `failure`.
-  virtual void run_ended(const RunTask& task, const spool::RunSpool& spool,
-                         const std::string& failure) = 0;
-  // A running job's news: its progress, and the layer it settled (stored at once, so that
-  // runs submitted after it start from it instead of settling again).
-  virtual void run_progress(std::int64_t run_id, const spool::RunSpool& spool) = 0;
-  virtual bool run_still_running(std::int64_t run_id) = 0;  // not cancelled meanwhile
-  // No longer followed (cancelled): its live entry and its spool go.
-  virtual void run_forgotten(std::int64_t run_id, const spool::RunSpool& spool) = 0;
-};
-
 class SlurmExecutor final : public RunExecutor {
  public:
-  SlurmExecutor(SlurmOptions options, SlurmRunStore& store, SlurmRunHost& host);
+  SlurmExecutor(SlurmOptions options, Database& database, SpoolRunHost& host);
   ~SlurmExecutor() override;
   // Follows the jobs a previous granlabd submitted (slurm_runs), then starts the thread.
-  void start();
+  void start() override;
   // A line for the log at start: which commands answer, the spool, the worker.
-  std::string describe() const;
+  std::string describe() const override;
+  const char* kind() const override { return "slurm"; }
+  bool runs_outlive_the_daemon() const override { return true; }
 
   void push(const RunTask& task) override;
   void cancel_job(std::int64_t job_id) override;
@@ -87,8 +72,8 @@ class SlurmExecutor final : public RunExecutor {
                                   double since_seconds);
 
   SlurmOptions options_;
-  SlurmRunStore& store_;
-  SlurmRunHost& host_;
+  SlurmRunStore store_;
+  SpoolRunHost& host_;
   bool has_sacct_ = false;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
@@ -99,5 +84,8 @@ class SlurmExecutor final : public RunExecutor {
   std::atomic<bool> stopping_{false};
   std::thread thread_;
 };
+
+// The factory granlabd's configuration hands the job service for `executor: slurm`.
+ExecutorFactory slurm_executor(SlurmOptions options);
 
 }  // namespace granlab::daemon

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "config_comment.hpp"
+#include "config/config_comment.hpp"
 #include "scene/json_object_reader.hpp"
 
 namespace granlab::daemon {

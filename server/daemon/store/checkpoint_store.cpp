@@ -1,6 +1,6 @@
 #include "store/checkpoint_store.hpp"
 
-#include "jobs/job_types.hpp"
+#include "store/job_types.hpp"
 
 namespace granlab::daemon {
 

@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "jobs/job_types.hpp"
+#include "store/job_types.hpp"
 #include "store/schema.hpp"
 
 namespace granlab::daemon {

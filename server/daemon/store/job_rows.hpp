@@ -6,7 +6,7 @@
 
 #include <SQLiteCpp/Statement.h>
 
-#include "jobs/job_types.hpp"
+#include "store/job_types.hpp"
 
 namespace granlab::daemon::rows {
 

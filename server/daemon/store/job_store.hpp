@@ -8,9 +8,9 @@
 #include <optional>
 #include <vector>
 
-#include "jobs/job_types.hpp"
 #include "store/database.hpp"
 #include "store/job_changes.hpp"
+#include "store/job_types.hpp"
 
 namespace granlab::daemon {
 

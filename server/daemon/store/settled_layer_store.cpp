@@ -3,7 +3,7 @@
 #include <bit>
 #include <cstring>
 
-#include "jobs/job_types.hpp"
+#include "store/job_types.hpp"
 
 namespace granlab::daemon {
 

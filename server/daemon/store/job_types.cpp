@@ -1,4 +1,4 @@
-#include "jobs/job_types.hpp"
+#include "store/job_types.hpp"
 
 #include "engine/engine_json.hpp"
 #include "scene/accuracy_presets.hpp"

@@ -1,5 +1,6 @@
-// JobService's side of the Slurm executor (slurm/slurm_executor.hpp): what goes into a run's
-// spool before sbatch, and what is taken from it when the job has ended. The run's scene, its
+// JobService as the spool protocol's host (executor/spool_run_host.hpp, which the Slurm
+// executor uses): what goes into a run's spool before it is submitted, what is taken from it
+// while it runs (its checkpoints) and when it has ended. The run's scene, its
 // settled layer or chain start and the result are the local pool's, so the stored run is the
 // same bit for bit whichever executor ran it (tests/integration/slurm_executor_test.py).
 #include <spdlog/spdlog.h>
@@ -79,7 +80,7 @@ void JobService::hand_over_checkpoint(const RunRecord& run, const DriveCheckpoin
   }
   spool::write_file_atomic(sp.checkpoint(), encode_checkpoint(c));
   spdlog::info(
-      "job={} run={}: continues on Slurm from the local checkpoint at drive step {} "
+      "job={} run={}: continues through its spool from the local checkpoint at drive step {} "
       "({} samples)",
       run.job_id, run.id, c.sim.step, c.samples);
 }

@@ -15,7 +15,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "jobs/run_executor.hpp"
+#include "executor/run_executor.hpp"
 
 namespace granlab::daemon {
 
@@ -36,6 +36,8 @@ class RunPool final : public RunExecutor {
   void stop() override;
   bool stopping() const override { return stopping_.load(); }
 
+  const char* kind() const override { return "local"; }
+  std::string describe() const override { return std::to_string(workers()) + " workers"; }
   int workers() const override { return int(threads_.size()); }
   std::size_t queued() const override;
   int busy() const override { return busy_.load(); }
@@ -58,5 +60,9 @@ class RunPool final : public RunExecutor {
   std::atomic<std::int64_t> busy_ns_{0};
   std::vector<std::thread> threads_;
 };
+
+// The factory for `executor: local`: `workers` threads of this process run the job service's
+// execute().
+ExecutorFactory pool_executor(int workers);
 
 }  // namespace granlab::daemon

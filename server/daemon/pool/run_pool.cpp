@@ -1,4 +1,4 @@
-#include "jobs/run_pool.hpp"
+#include "pool/run_pool.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -8,6 +8,12 @@
 #include <unistd.h>
 
 namespace granlab::daemon {
+
+ExecutorFactory pool_executor(int workers) {
+  return [workers](const ExecutorHosts& hosts) {
+    return std::make_unique<RunPool>(workers, hosts.execute);
+  };
+}
 
 RunPool::RunPool(int workers, Execute execute) : execute_(std::move(execute)) {
   for (int i = 0; i < std::max(1, workers); ++i) threads_.emplace_back([this] { work(); });
