@@ -29,13 +29,11 @@ FrequencySeries our_points(const StudyJob& job) {
   FrequencySeries s{"T_gran", {}};
   bool all_sigma = true;
   for (const json& r : job.runs) {
-    if (r.value("state", "") != "succeeded" || !r["t_gran"].is_object() ||
-        !r["t_gran"]["value"].is_number())
-      continue;
-    const json& sigma = r["t_gran"]["sigma"];
-    all_sigma = all_sigma && sigma.is_number() && sigma.get<double>() > 0;
-    s.points.push_back(
-        {r["frequency"], r["t_gran"]["value"], sigma.is_number() ? sigma.get<double>() : 0.0});
+    const auto t = estimate_from_json(r["t_gran"]);
+    if (r.value("state", "") != "succeeded" || !t) continue;
+    const bool has_sigma = std::isfinite(t->sigma) && t->sigma > 0;
+    all_sigma = all_sigma && has_sigma;
+    s.points.push_back({r["frequency"], t->value, has_sigma ? t->sigma : 0.0});
   }
   if (!all_sigma)
     for (auto& p : s.points) p.sigma = 0;
@@ -46,7 +44,7 @@ FrequencySeries our_points(const StudyJob& job) {
 
 json paper_window_comparison(const StudyStatus& status) {
   json out = json::object();
-  for (double a0 : {0.03, 0.07}) {
+  for (double a0 : text_amplitudes()) {
     const auto it = status.jobs.find(amplitude_key(a0));
     if (it == status.jobs.end() || !it->second.runs.is_array()) continue;
     FrequencySeries paper{"T_gran", {}};
@@ -62,18 +60,16 @@ json paper_window_comparison(const StudyStatus& status) {
         window.window_low = theirs.series.points[theirs.first_above_onset].f;
         window.window_high = theirs.series.points[theirs.window_end - 1].f;
         entry["ours"] = reading(critical_frequency(ours, window));
-        if (entry["ours"]["value"].is_number() && entry["ours"]["sigma"].is_number())
-          entry["difference"] = value_sigma_json(
-              entry["ours"]["value"].get<double>() - entry["paper"]["value"].get<double>(),
-              std::hypot(entry["ours"]["sigma"].get<double>(),
-                         entry["paper"]["sigma"].get<double>()));
+        const auto o = estimate_from_json(entry["ours"]), p = estimate_from_json(entry["paper"]);
+        if (o && p && std::isfinite(o->sigma))
+          entry["difference"] =
+              value_sigma_json(o->value - p->value, std::hypot(o->sigma, p->sigma));
       }
     } catch (const InvalidInput& e) {
       entry = {{"reason", e.errors().front().message()}};
     }
     char key[32];
-    std::snprintf(key, sizeof key, "A0=%gcm", a0 * 100);
-    out[key] = entry;
+    out[amplitude_name(a0)] = entry;
   }
   return out;
 }

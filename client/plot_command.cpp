@@ -11,6 +11,7 @@
 
 #include "connection_options.hpp"
 #include "daemon_client.hpp"
+#include "engine/engine_json.hpp"
 #include "exit_codes.hpp"
 #include "external_tool.hpp"
 #include "job_commands.hpp"
@@ -32,7 +33,8 @@ std::string num(double v) {
 }
 
 double sigma_or_zero(const nlohmann::json& e) {
-  return e.is_null() || e["sigma"].is_null() ? 0.0 : e["sigma"].get<double>();
+  const auto est = estimate_from_json(e);
+  return est && std::isfinite(est->sigma) ? est->sigma : 0.0;
 }
 
 // Returns the gnuplot script; writes the data files it reads into `dir`.

@@ -6,6 +6,7 @@
 
 #include "connection_options.hpp"
 #include "daemon_client.hpp"
+#include "engine/engine_json.hpp"
 #include "exit_codes.hpp"
 #include "job_commands.hpp"
 #include "paper_values.hpp"
@@ -16,13 +17,13 @@ namespace granlab::client {
 namespace {
 
 std::string pm(const nlohmann::json& v, int digits = 3) {
-  if (v.is_null()) return "not determinable";
+  const auto e = estimate_from_json(v);
+  if (!e) return "not determinable";
   char buf[64];
-  if (v["sigma"].is_null())
-    std::snprintf(buf, sizeof buf, "%.*f", digits, v["value"].get<double>());
+  if (!std::isfinite(e->sigma))
+    std::snprintf(buf, sizeof buf, "%.*f", digits, e->value);
   else
-    std::snprintf(buf, sizeof buf, "%.*f ± %.*f", digits, v["value"].get<double>(), digits,
-                  v["sigma"].get<double>());
+    std::snprintf(buf, sizeof buf, "%.*f ± %.*f", digits, e->value, digits, e->sigma);
   return buf;
 }
 

@@ -15,12 +15,12 @@ using nlohmann::json;
 
 // The part of the study an item belongs to, from its key.
 std::string part_of(const std::string& key) {
-  if (key.rfind("fc/", 0) == 0) return "f_c searches (one per amplitude)";
-  if (key.rfind("sensitivity/", 0) == 0) return "sensitivity searches at 3 cm";
-  if (key.rfind("cause/", 0) == 0) return "candidate-cause searches at 3 cm";
-  if (key.rfind("high_eps/", 0) == 0) return "high-ε sweep at 3 cm";
-  if (key.rfind("hysteresis/slow/", 0) == 0) return "slow up/down chains";
-  if (key.rfind("hysteresis/", 0) == 0) return "fast up/down chains";
+  if (has_prefix(key, kFcSearchPrefix)) return "f_c searches (one per amplitude)";
+  if (has_prefix(key, kSensitivityPrefix)) return "sensitivity searches at 3 cm";
+  if (has_prefix(key, kCausePrefix)) return "candidate-cause searches at 3 cm";
+  if (key == kHighEpsKey) return "high-ε sweep at 3 cm";
+  if (has_prefix(key, kSlowHysteresisPrefix)) return "slow up/down chains";
+  if (has_prefix(key, kHysteresisPrefix)) return "fast up/down chains";
   return "other";
 }
 
@@ -109,7 +109,7 @@ json study_cost(const StudyStatus& status) {
     cpu += item;
     if (job.request.is_object() && job.request.value("chain", false))
       longest_chain = std::max(longest_chain, item);
-    if (key == amplitude_key(0.03)) {
+    if (key == amplitude_key(kBaseAmplitude)) {
       base_cpu = item;
       if (job.result.is_object() && job.result["cost"].is_object())
         base_wall = job.result["cost"].value("wall_seconds", 0.0);

@@ -136,7 +136,7 @@ void StudyDriver::refresh() {
       job.runs = get_json(client_, path + "/runs")["runs"];
       // The slow chains are read cycle by cycle (waiting times, relaxation): each run's
       // per-cycle means from its summary.
-      if (key.rfind("hysteresis/slow/", 0) == 0 && job.runs.is_array())
+      if (has_prefix(key, kSlowHysteresisPrefix) && job.runs.is_array())
         for (auto& run : job.runs) {
           const nlohmann::json one =
               get_json(client_, "/v1/runs/" + std::to_string(run["id"].get<long long>()));

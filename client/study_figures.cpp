@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "analysis/amplitude_scaling.hpp"
+#include "engine/engine_json.hpp"
 #include "paper_figure_4a.hpp"
 #include "paper_values.hpp"
 #include "study_plan.hpp"
@@ -27,8 +28,9 @@ std::string gp_num(double v) {
   return buf;
 }
 
-double sigma_of(const json& e) {
-  return e.is_object() && e["sigma"].is_number() ? e["sigma"].get<double>() : 0.0;
+double sigma_of(const json& e) {  // 0 when there is none: a point without an error bar
+  const auto est = estimate_from_json(e);
+  return est && std::isfinite(est->sigma) ? est->sigma : 0.0;
 }
 
 const json* amplitude_result(const json& results, double a0) {
@@ -128,7 +130,7 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
   for (const Fig4& fig : {Fig4{"fig4a_ekin_vs_f.png", "E_kin", 2, paper_fig4a_ekin},
                           Fig4{"fig4b_tgran_vs_f.png", "T_gran", 4, paper_fig4b_tgran}}) {
     std::string p, marks;
-    for (double a0 : {0.07, 0.03}) {
+    for (double a0 : text_amplitudes()) {
       const std::string file = points_file(status, a0, work);
       const json* a = amplitude_result(results, a0);
       if (file.empty() || !a) continue;
@@ -164,9 +166,9 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
     out.close();
     const fs::path paper = work / "fc_paper.dat";
     std::ofstream pout(paper);
-    for (double a0 : {0.03, 0.07}) {
+    for (double a0 : text_amplitudes()) {
       const json w = results.value("paper_window", json::object());
-      const std::string key = a0 == 0.03 ? "A0=3cm" : "A0=7cm";
+      const std::string key = amplitude_name(a0);
       const double text = paper_fc(a0)->value;
       const bool read = w.contains(key) && w[key]["paper"]["value"].is_number();
       pout << gp_num(a0) << " " << gp_num(text) << " "
@@ -212,14 +214,14 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
         "set y2label 'E_kin/A0 (the paper: its units per cm)'\nset y2tics\nset ytics nomirror\n"
         "set xrange [0:15]\nset yrange [0:*]\nset y2range [0:*]\nset key top left\n";
     std::string q;
-    for (double a0 : {0.01, 0.03, 0.07}) {
+    for (double a0 : collapse_amplitudes()) {
       const std::string file = points_file(status, a0, work);
       if (file.empty()) continue;
       q += std::string(q.empty() ? "plot " : ", ") + "'" + file + "' using (" +
            gp_num(four_pi2 * a0) + "*$1**2/" + gp_num(g_tan) + "):($2/" + gp_num(a0) +
            ") with points pt 7" + colour(a0) + " title 'granlab, " + label(a0) + "'";
     }
-    for (double a0 : {0.03, 0.07}) {
+    for (double a0 : text_amplitudes()) {
       const std::string paper = paper_points_file(paper_fig4a_ekin(a0), work, "collapse", a0);
       q += std::string(q.empty() ? "plot " : ", ") + "'" + paper + "' using (" +
            gp_num(four_pi2 * a0) + "*$1**2/" + gp_num(g_tan) + "):($2/" + gp_num(100 * a0) +
@@ -285,7 +287,7 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
     std::string body = "set logscale xy\nset xlabel 'epsilon = (f - f_c)/f_c'\nset ylabel '" +
                        std::string(quantity) + " (J per grain)'\n";
     std::string q;
-    for (double a0 : {0.01, 0.03, 0.07}) {
+    for (double a0 : collapse_amplitudes()) {
       const std::string file = points_file(status, a0, work);
       const json* a = amplitude_result(results, a0);
       if (file.empty() || !a || !(*a)["fc"].is_object() || !(*a)["fc"]["value"].is_number())

@@ -13,7 +13,6 @@ namespace granlab::client {
 
 namespace {
 
-constexpr double kSensitivityAmplitude = 0.03;  // m: the paper's sensitivity statements
 // ε of the high-ε sweep: above the exponent fits' ε_max = 3, up to the paper's "very high
 // excitation", half a decade for a line of its own.
 const std::vector<double> kHighEpsilon = {3.0, 4.0, 5.0, 6.5, 8.0, 10.0};
@@ -49,7 +48,7 @@ std::function<nlohmann::json(const nlohmann::json&)> chain_through_fc(
     if (!up) std::reverse(f.begin(), f.end());
     return {{"kind", "sweep"},
             {"scene", scene},
-            {"amplitudes", {kSensitivityAmplitude}},
+            {"amplitudes", {kBaseAmplitude}},
             {"frequencies", f},
             {"chain", true}};
   };
@@ -57,10 +56,20 @@ std::function<nlohmann::json(const nlohmann::json&)> chain_through_fc(
 
 }  // namespace
 
-std::string amplitude_key(double a0) {
+std::string amplitude_name(double a0) {
   char text[48];
-  std::snprintf(text, sizeof text, "fc/A0=%gcm", std::round(a0 * 1e6) / 1e4);
+  std::snprintf(text, sizeof text, "A0=%gcm", std::round(a0 * 1e6) / 1e4);
   return text;
+}
+
+std::string amplitude_key(double a0) {
+  return kFcSearchPrefix + amplitude_name(a0);
+}
+
+std::string channel_length_name(double length_m) {
+  char name[48];
+  std::snprintf(name, sizeof name, "L=%gcm", length_m * 100);
+  return name;
 }
 
 const StudyItem* StudyPlan::find(const std::string& key) const {
@@ -97,22 +106,20 @@ StudyPlan study_plan(const std::string& name, const StudyOptions& o) {
     std::vector<std::pair<std::string, nlohmann::json>> fields;
   };
   const double paper_length = preset["channel"]["length"];  // 10.08 cm
-  std::vector<Variant> variants = {{"sensitivity/mu=0",
+  std::vector<Variant> variants = {{kSensitivityPrefix + kMuZeroName,
                                     "μ = 0 lowers f_c by roughly 0.5 Hz",
                                     {{"friction.mu", 0.0}, {"friction.mu_wall", 0.0}}},
-                                   {"sensitivity/mu=1",
+                                   {kSensitivityPrefix + kMuOneName,
                                     "μ = 1 raises f_c by up to 1 Hz",
                                     {{"friction.mu", 1.0}, {"friction.mu_wall", 1.0}}},
-                                   {"sensitivity/e_n=0.9",
+                                   {kSensitivityPrefix + kRestitutionName,
                                     "e_n does not change f_c (it changes E_kin and T_gran)",
                                     {{"contact.restitution", 0.9}}}};
-  for (double paper_l : {0.0756, 0.1512}) {
+  for (double paper_l : size_check_lengths()) {
     // The same depth of layer: grains in proportion to the length.
     const double scale = paper_l / paper_length;
-    char key[48];
-    std::snprintf(key, sizeof key, "sensitivity/L=%gcm", paper_l * 100);
     variants.push_back(
-        {key,
+        {kSensitivityPrefix + channel_length_name(paper_l),
          "the system size changes neither f_c nor E_kin and T_gran",
          {{"channel.length", length * scale}, {"grains.count", int(std::lround(count * scale))}}});
   }
@@ -121,56 +128,52 @@ StudyPlan study_plan(const std::string& name, const StudyOptions& o) {
   // another bottom row, the paper's own check of its shear force (a tangential spring matched
   // to glass collisions), and other seeds (is the spread of f_c larger than its σ?).
   if (o.causes) {
-    variants.push_back({"cause/damping=mean_pair",
+    variants.push_back({kCausePrefix + "damping=mean_pair",
                         "one γ_n for every contact, as eq. (1) writes it",
                         {{"contact.damping", "mean_pair"}}});
-    variants.push_back({"cause/cycles=10",
+    variants.push_back({kCausePrefix + "cycles=10",
                         "10 measured cycles (the paper averages 5 to 10)",
                         {{"run.measured_cycles", 10}}});
-    variants.push_back({"cause/gear5",
+    variants.push_back({kCausePrefix + "gear5",
                         "the paper's integrator, Gear's predictor-corrector",
                         {{"integrator.kind", "gear5"}, {"integrator.steps_per_contact", "auto"}}});
-    variants.push_back({"cause/bottom=0.12mm",
+    variants.push_back({kCausePrefix + "bottom=0.12mm",
                         "a bottom row of 0.12 mm spheres instead of 0.14",
                         {{"bottom.diameter", 0.12e-3}}});
-    variants.push_back({"cause/tangential=spring",
+    variants.push_back({kCausePrefix + "tangential=spring",
                         "a tangential spring matched to glass (β₀ = 0.44, Foerster et al.): "
                         "the paper's check, which \"shifted slightly\" the transition",
                         {{"friction.model", "spring"}}});
     for (int seed = 2; seed <= 5; ++seed)
-      variants.push_back(
-          {"cause/seed=" + std::to_string(seed), "another random packing", {{"seed", seed}}});
+      variants.push_back({kCausePrefix + kSeedCausePrefix + std::to_string(seed),
+                          "another random packing",
+                          {{"seed", seed}}});
   }
   for (const auto& v : variants) {
     nlohmann::json scene = base;
     for (const auto& [k, value] : v.fields) set_field(scene, k, value);
-    plan.items.push_back({v.key, v.claim, fc_search(scene, kSensitivityAmplitude), "", {}});
+    plan.items.push_back({v.key, v.claim, fc_search(scene, kBaseAmplitude), "", {}});
   }
   // The high-ε regime at 3 cm: frequencies from that amplitude's own f_c, once it is known.
-  StudyItem high{"high_eps/A0=3cm",
-                 "another exponent for ε > 3",
-                 nullptr,
-                 amplitude_key(kSensitivityAmplitude),
-                 {}};
+  StudyItem high{
+      kHighEpsKey, "another exponent for ε > 3", nullptr, amplitude_key(kBaseAmplitude), {}};
   high.plan_after = [base](const nlohmann::json& result) -> nlohmann::json {
     const auto& a = result["amplitudes"];
     if (!a.is_array() || a.empty() || !a[0]["fc"].is_object()) return nullptr;
     const double fc = a[0]["fc"]["value"];
     nlohmann::json f = nlohmann::json::array();
     for (double e : kHighEpsilon) f.push_back(fc * (1 + e));
-    return {{"kind", "sweep"},
-            {"scene", base},
-            {"amplitudes", {kSensitivityAmplitude}},
-            {"frequencies", f}};
+    return {
+        {"kind", "sweep"}, {"scene", base}, {"amplitudes", {kBaseAmplitude}}, {"frequencies", f}};
   };
   if (!plan.find(high.after)) return plan;
   plan.items.push_back(std::move(high));
   // Hysteresis at 3 cm: f up and f down through f_c, each run from the previous one's end.
   for (const bool up : {true, false}) {
-    StudyItem h{up ? "hysteresis/up" : "hysteresis/down",
+    StudyItem h{hysteresis_key(up),
                 "no hysteresis: f increasing and decreasing give the same curve",
                 nullptr,
-                amplitude_key(kSensitivityAmplitude),
+                amplitude_key(kBaseAmplitude),
                 {}};
     h.plan_after = chain_through_fc(base, kHysteresisRatios, up);
     plan.items.push_back(std::move(h));
@@ -183,7 +186,7 @@ StudyPlan study_plan(const std::string& name, const StudyOptions& o) {
       StudyItem h{slow_hysteresis_key(up, seed),
                   "no hysteresis at steady state: slow ramps, f up and f down, several packings",
                   nullptr,
-                  amplitude_key(kSensitivityAmplitude),
+                  amplitude_key(kBaseAmplitude),
                   {}};
       nlohmann::json scene = base;
       set_field(scene, "seed", seed);
@@ -192,10 +195,6 @@ StudyPlan study_plan(const std::string& name, const StudyOptions& o) {
       plan.items.push_back(std::move(h));
     }
   return plan;
-}
-
-std::string slow_hysteresis_key(bool up, int seed) {
-  return std::string("hysteresis/slow/") + (up ? "up" : "down") + "/seed=" + std::to_string(seed);
 }
 
 }  // namespace granlab::client

@@ -15,13 +15,9 @@
 
 #include <nlohmann/json.hpp>
 
-namespace granlab::client {
+#include "study_keys.hpp"
 
-inline const std::vector<double>& paper_amplitudes() {  // m
-  static const std::vector<double> a = {0.005, 0.0075, 0.01, 0.0125, 0.015, 0.02, 0.03,
-                                        0.04,  0.045,  0.05, 0.06,   0.07,  0.09};
-  return a;
-}
+namespace granlab::client {
 
 struct StudyItem {
   std::string key;         // stable: the study's state file and results name items by it
@@ -58,10 +54,5 @@ struct StudyPlan {
 
 // Throws InvalidInput for an unknown study or accuracy preset.
 StudyPlan study_plan(const std::string& name, const StudyOptions& options);
-
-// "fc/A0=3cm" for 0.03.
-std::string amplitude_key(double a0);
-// "hysteresis/slow/up/seed=1": the slow chain of one direction and packing.
-std::string slow_hysteresis_key(bool up, int seed);
 
 }  // namespace granlab::client

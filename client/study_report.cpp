@@ -5,6 +5,7 @@
 #include <optional>
 #include <sstream>
 
+#include "engine/engine_json.hpp"
 #include "paper_values.hpp"
 #include "study_cost.hpp"
 #include "study_slow_hysteresis.hpp"
@@ -22,8 +23,7 @@ struct Ours {
 
 Ours ours(const json& j) {
   Ours o;
-  if (j.is_object() && j.contains("value") && j["value"].is_number()) o.value = j["value"];
-  if (j.is_object() && j.contains("sigma") && j["sigma"].is_number()) o.sigma = j["sigma"];
+  if (const auto e = estimate_from_json(j)) o.value = e->value, o.sigma = e->sigma;
   return o;
 }
 
@@ -125,14 +125,14 @@ std::vector<Row> verdict_rows(const json& r) {
   const json& amps = r["amplitudes"];
   auto fc_at = [&](double a0) { return fc_of(amps, a0); };
   const json& figures = r["accuracy"]["figures"];
-  for (double a0 : {0.07, 0.03}) {
+  for (double a0 : text_amplitudes()) {
     const Ours o = fc_at(a0);
     t.row("f_c at A0 = " + num(a0 * 100) + " cm (T_gran extrapolation)",
           num(paper_fc(a0)->value) + " Hz (the text, no σ)", with_sigma(o, " Hz"),
           verdict(o, paper_fc(a0)->value));
     // Like with like: the paper's own points and ours through one estimator, one window.
     const json& w =
-        r.value("paper_window", json::object()).value("A0=" + num(a0 * 100) + "cm", json::object());
+        r.value("paper_window", json::object()).value(amplitude_name(a0), json::object());
     const Ours theirs = ours(w.value("paper", json())), mine = ours(w.value("ours", json()));
     if (theirs.known() && w["paper"].contains("window_hz")) {
       const json& win = w["paper"]["window_hz"];
@@ -204,15 +204,16 @@ std::vector<Row> verdict_rows(const json& r) {
               : "—");
   }
   const json& sens = r["sensitivity"];
-  const struct {
-    const char* key;
+  struct Claim {
+    std::string key;
     const char* paper;
     double expected;
-  } claims[] = {{"mu=0", "lower by roughly 0.5 Hz", -0.5},
-                {"mu=1", "higher by up to 1 Hz", 1.0},
-                {"e_n=0.9", "unchanged", 0.0},
-                {"L=7.56cm", "unchanged", 0.0},
-                {"L=15.12cm", "unchanged", 0.0}};
+  };
+  std::vector<Claim> claims = {{kMuZeroName, "lower by roughly 0.5 Hz", -0.5},
+                               {kMuOneName, "higher by up to 1 Hz", 1.0},
+                               {kRestitutionName, "unchanged", 0.0}};
+  for (double l : size_check_lengths())
+    claims.push_back({channel_length_name(l), "unchanged", 0.0});
   for (const auto& c : claims) {
     if (!sens.contains(c.key)) continue;
     const Ours shift = ours(sens[c.key]["shift"]);
@@ -338,7 +339,8 @@ std::string study_report_markdown(const json& r, const std::string& command,
   if (!causes.empty()) {
     out << "\n## f_c at 3 cm: candidate causes of a difference from the paper\n\n"
         << "Each is an f_c search at 3 cm with one thing changed; the shift is against the\n"
-        << "study's own 3 cm search (" << with_sigma(fc_at(0.03), " Hz") << "), σ of the two\n"
+        << "study's own 3 cm search (" << with_sigma(fc_at(kBaseAmplitude), " Hz")
+        << "), σ of the two\n"
         << "searches combined.\n\n| change | what it tests | f_c (Hz) | shift (Hz) | in σ |\n"
         << "|---|---|---|---|---:|\n";
     for (const auto& [name, c] : causes.items()) {

@@ -8,6 +8,7 @@
 #include "analysis/critical_frequency.hpp"
 #include "analysis/hysteresis.hpp"
 #include "analysis/line_fit.hpp"
+#include "analysis/weighted_mean.hpp"
 #include "engine/engine_json.hpp"
 #include "paper_figure_4a.hpp"
 #include "paper_values.hpp"
@@ -23,11 +24,9 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kBaseAmplitude = 0.03;
-const double kCollapseAmplitudes[] = {0.01, 0.03, 0.07};
-
-bool has_value(const json& j) {
-  return j.is_object() && j.contains("value") && j["value"].is_number();
+// A value's σ, 0 when it has none (a point without an error bar).
+double sigma_or_zero(const Estimate& e) {
+  return std::isfinite(e.sigma) ? e.sigma : 0.0;
 }
 
 // The job's one amplitude entry of its result (fc, exponents, analysis), or null.
@@ -44,30 +43,25 @@ std::vector<Point> points_of(const StudyJob& job) {
   std::vector<Point> p;
   if (!job.runs.is_array()) return p;
   for (const json& r : job.runs)
-    if (r.value("state", "") == "succeeded" && has_value(r["e_kin"]) && has_value(r["t_gran"]))
-      p.push_back({r["frequency"], r["e_kin"]["value"], r["t_gran"]["value"]});
+    if (r.value("state", "") == "succeeded")
+      if (const auto e = estimate_from_json(r["e_kin"]), t = estimate_from_json(r["t_gran"]);
+          e && t)
+        p.push_back({r["frequency"], e->value, t->value});
   std::sort(p.begin(), p.end(), [](const Point& a, const Point& b) { return a.f < b.f; });
   return p;
 }
 
 // Weighted mean over amplitudes of one exponent, with the χ² of "the same at every A0".
 json exponent_mean(const json& amplitudes, const char* name) {
-  double sw = 0, swx = 0;
-  std::vector<std::pair<double, double>> v;
-  for (const json& a : amplitudes) {
-    const json& e = a["exponents"][name];
-    if (!has_value(e) || !e["sigma"].is_number() || !(e["sigma"].get<double>() > 0)) continue;
-    v.emplace_back(e["value"], e["sigma"]);
-  }
-  for (auto [x, s] : v) sw += 1 / (s * s), swx += x / (s * s);
-  if (v.empty()) return nullptr;
-  const double mean = swx / sw;
-  double chi2 = 0;
-  for (auto [x, s] : v) chi2 += (x - mean) * (x - mean) / (s * s);
-  json j = value_sigma_json(mean, std::sqrt(1 / sw));
-  j["chi2"] = chi2;
-  j["dof"] = int(v.size()) - 1;
-  j["amplitudes"] = int(v.size());
+  std::vector<Estimate> v;
+  for (const json& a : amplitudes)
+    if (const auto e = estimate_from_json(a["exponents"][name])) v.push_back(*e);
+  const WeightedMean m = weighted_mean(v);
+  if (m.mean.count == 0) return nullptr;
+  json j = value_sigma_json(m.mean.value, m.mean.sigma);
+  j["chi2"] = m.chi2;
+  j["dof"] = m.dof;
+  j["amplitudes"] = m.mean.count;
   return j;
 }
 
@@ -77,12 +71,13 @@ json collapse(const StudyPlan& plan, const StudyStatus& status, double tan_theta
   std::vector<AmplitudeCurve> curves;
   std::vector<double> x, y;
   json used = json::array();
-  for (double a0 : kCollapseAmplitudes) {
+  for (double a0 : collapse_amplitudes()) {
     const auto it = status.jobs.find(amplitude_key(a0));
     if (!plan.find(amplitude_key(a0)) || it == status.jobs.end()) continue;
     const json a = amplitude_entry(it->second);
-    if (a.is_null() || !has_value(a["fc"])) continue;
-    const double fc = a["fc"]["value"];
+    const auto fc_estimate = a.is_null() ? std::nullopt : estimate_from_json(a["fc"]);
+    if (!fc_estimate) continue;
+    const double fc = fc_estimate->value;
     AmplitudeCurve c{a0, {}, {}};
     for (const Point& p : points_of(it->second)) {
       c.f.push_back(p.f);
@@ -111,7 +106,7 @@ json collapse(const StudyPlan& plan, const StudyStatus& status, double tan_theta
   // The paper's own fig. 4a points (3 and 7 cm) by the same rule at the text's f_c: where its
   // data put the zero, beside the Γ'_c ≈ 1.07 it states (its units of E_kin; Γ' is unitless).
   std::vector<double> px, py;
-  for (double a0 : {0.03, 0.07}) {
+  for (double a0 : text_amplitudes()) {
     const double fc = paper_fc(a0)->value;
     for (const DigitizedPoint& p : paper_fig4a_ekin(a0)) {
       const double eps = (p.f_hz - fc) / fc;
@@ -135,12 +130,13 @@ json collapse(const StudyPlan& plan, const StudyStatus& status, double tan_theta
 
 // λ above ε = 3 at 3 cm, from the high-ε sweep, against the fit below it.
 json high_epsilon(const StudyStatus& status) {
-  const auto sweep = status.jobs.find("high_eps/A0=3cm");
+  const auto sweep = status.jobs.find(kHighEpsKey);
   const auto base = status.jobs.find(amplitude_key(kBaseAmplitude));
   if (sweep == status.jobs.end() || base == status.jobs.end()) return nullptr;
   const json a = amplitude_entry(base->second);
-  if (a.is_null() || !has_value(a["fc"])) return nullptr;
-  const double fc = a["fc"]["value"];
+  const auto fc_estimate = a.is_null() ? std::nullopt : estimate_from_json(a["fc"]);
+  if (!fc_estimate) return nullptr;
+  const double fc = fc_estimate->value;
   json j = {{"fc_used", a["fc"]}, {"below_3", a["exponents"]}};
   for (const char* name : {"e_kin", "t_gran"}) {
     std::vector<double> x, y;
@@ -162,8 +158,8 @@ json high_epsilon(const StudyStatus& status) {
 
 // f up against f down at 3 cm, each point from the previous run's end state.
 json hysteresis_of(const StudyStatus& status) {
-  const auto up = status.jobs.find("hysteresis/up");
-  const auto down = status.jobs.find("hysteresis/down");
+  const auto up = status.jobs.find(hysteresis_key(true));
+  const auto down = status.jobs.find(hysteresis_key(false));
   if (up == status.jobs.end() || down == status.jobs.end() || !up->second.runs.is_array() ||
       !down->second.runs.is_array())
     return {{"computed", false}, {"reason", "the chained sweeps at 3 cm did not run"}};
@@ -173,9 +169,8 @@ json hysteresis_of(const StudyStatus& status) {
       FrequencySeries s;
       s.quantity = std::string(name) == "t_gran" ? "T_gran" : "E_kin";
       for (const json& r : job.runs)
-        if (r.value("state", "") == "succeeded" && has_value(r[name]))
-          s.points.push_back({r["frequency"], r[name]["value"],
-                              r[name]["sigma"].is_number() ? r[name]["sigma"].get<double>() : 0.0});
+        if (const auto e = estimate_from_json(r[name]); e && r.value("state", "") == "succeeded")
+          s.points.push_back({r["frequency"], e->value, sigma_or_zero(*e)});
       return s;
     };
     // The transition point itself, read from each branch alone (T_gran, as the paper reads it).
@@ -191,21 +186,20 @@ json hysteresis_of(const StudyStatus& status) {
           fc_branch[branch] = nullptr;
         }
       }
-      auto sigma = [](const json& e) {
-        return e["sigma"].is_number() ? e["sigma"].get<double>() : NAN;
-      };
-      if (has_value(fc_branch["up"]) && has_value(fc_branch["down"]))
-        fc_branch["difference"] = value_sigma_json(
-            fc_branch["up"]["value"].get<double>() - fc_branch["down"]["value"].get<double>(),
-            std::hypot(sigma(fc_branch["up"]), sigma(fc_branch["down"])));
+      const auto up_fc = estimate_from_json(fc_branch["up"]);
+      const auto down_fc = estimate_from_json(fc_branch["down"]);
+      if (up_fc && down_fc)
+        fc_branch["difference"] = value_sigma_json(up_fc->value - down_fc->value,
+                                                   std::hypot(up_fc->sigma, down_fc->sigma));
       j["fc"] = fc_branch;
     }
     try {
       j[name] = to_json(hysteresis(series(up->second), series(down->second)));
       // Where the branches part: in the fluid above f_c, or in the solid at and below it.
       const json base = amplitude_entry(status.jobs.at(amplitude_key(kBaseAmplitude)));
-      if (j[name].contains("compared") && has_value(base["fc"])) {
-        const double fc = base["fc"]["value"];
+      const auto base_fc = estimate_from_json(base["fc"]);
+      if (j[name].contains("compared") && base_fc) {
+        const double fc = base_fc->value;
         double above = 0, below = 0;
         for (const json& p : j[name]["compared"])
           (p["f"].get<double>() > fc ? above : below) =
@@ -248,9 +242,8 @@ json study_results(const StudyPlan& plan, const StudyStatus& status) {
       if (!a.is_null()) {
         entry["fc"] = a["fc"];
         entry["exponents"] = a["exponents"];
-        if (has_value(a["fc"]))
-          points.push_back({a0, a["fc"]["value"],
-                            a["fc"]["sigma"].is_number() ? a["fc"]["sigma"].get<double>() : 0.0});
+        if (const auto fc = estimate_from_json(a["fc"]))
+          points.push_back({a0, fc->value, sigma_or_zero(*fc)});
       }
     }
     amplitudes.push_back(entry);
@@ -275,42 +268,33 @@ json study_results(const StudyPlan& plan, const StudyStatus& status) {
   const auto base = status.jobs.find(amplitude_key(kBaseAmplitude));
   const json base_fc = base == status.jobs.end() ? json(nullptr) : amplitude_entry(base->second);
   json causes = json::object();
-  std::vector<std::pair<double, double>> seeds;  // f_c and σ of each seed, the base's first
-  if (!base_fc.is_null() && has_value(base_fc["fc"]) && base_fc["fc"]["sigma"].is_number())
-    seeds.emplace_back(base_fc["fc"]["value"], base_fc["fc"]["sigma"]);
+  std::vector<Estimate> seeds;  // f_c of each seed, the base's first
+  const auto base_estimate = base_fc.is_null() ? std::nullopt : estimate_from_json(base_fc["fc"]);
+  if (base_estimate && std::isfinite(base_estimate->sigma)) seeds.push_back(*base_estimate);
   for (const StudyItem& item : plan.items) {
-    const bool cause = item.key.rfind("cause/", 0) == 0;
-    if (!cause && item.key.rfind("sensitivity/", 0) != 0) continue;
+    const bool cause = has_prefix(item.key, kCausePrefix);
+    if (!cause && !has_prefix(item.key, kSensitivityPrefix)) continue;
     const std::string name = item.key.substr(item.key.find('/') + 1);
     json s = {{"claim", item.claim}, {"fc", nullptr}, {"shift", nullptr}};
     const auto it = status.jobs.find(item.key);
     const json a = it == status.jobs.end() ? json(nullptr) : amplitude_entry(it->second);
-    if (!a.is_null() && has_value(a["fc"])) {
+    if (const auto fc = a.is_null() ? std::nullopt : estimate_from_json(a["fc"])) {
       s["fc"] = a["fc"];
-      if (!base_fc.is_null() && has_value(base_fc["fc"])) {
-        const double d = a["fc"]["value"].get<double>() - base_fc["fc"]["value"].get<double>();
-        const double s1 = a["fc"]["sigma"].is_number() ? a["fc"]["sigma"].get<double>() : NAN;
-        const double s0 =
-            base_fc["fc"]["sigma"].is_number() ? base_fc["fc"]["sigma"].get<double>() : NAN;
-        s["shift"] = value_sigma_json(d, std::hypot(s1, s0));
-      }
+      if (base_estimate)
+        s["shift"] = value_sigma_json(fc->value - base_estimate->value,
+                                      std::hypot(fc->sigma, base_estimate->sigma));
       s["exponents"] = a["exponents"];
-      if (name.rfind("seed=", 0) == 0 && a["fc"]["sigma"].is_number())
-        seeds.emplace_back(a["fc"]["value"], a["fc"]["sigma"]);
+      if (has_prefix(name, kSeedCausePrefix) && std::isfinite(fc->sigma)) seeds.push_back(*fc);
     }
     (cause ? causes : sensitivity)[name] = s;
   }
   out["sensitivity"] = sensitivity;
   if (seeds.size() >= 3) {
     // The scatter of f_c over seeds against the σ each search reports.
-    double mean = 0, sigma_mean = 0, ss = 0;
-    for (auto [f, s] : seeds) mean += f, sigma_mean += s;
-    mean /= double(seeds.size());
-    sigma_mean /= double(seeds.size());
-    for (auto [f, s] : seeds) ss += (f - mean) * (f - mean);
-    const double sd = std::sqrt(ss / double(seeds.size() - 1));
+    const SampleSpread spread = sample_spread(seeds);
+    const double mean = spread.mean, sd = spread.standard_deviation, sigma_mean = spread.mean_sigma;
     json values = json::array();
-    for (auto [f, s] : seeds) values.push_back(value_sigma_json(f, s));
+    for (const Estimate& e : seeds) values.push_back(value_sigma_json(e.value, e.sigma));
     causes["seeds"] = {{"fc", values},
                        {"mean", mean},
                        {"standard_deviation", sd},

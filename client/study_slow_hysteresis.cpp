@@ -62,7 +62,7 @@ std::string fmt(const char* format, double a, double b = 0) {
 }  // namespace
 
 json slow_hysteresis(const StudyPlan& plan, const StudyStatus& status) {
-  const auto base = status.jobs.find(amplitude_key(0.03));
+  const auto base = status.jobs.find(amplitude_key(kBaseAmplitude));
   if (base == status.jobs.end() || !base->second.result.is_object())
     return {{"computed", false}, {"reason", "the 3 cm search has not ended"}};
   const json& a = base->second.result["amplitudes"];

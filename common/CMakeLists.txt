@@ -70,6 +70,7 @@ add_library(granlab_analysis STATIC
   analysis/amplitude_scaling.cpp
   analysis/hysteresis.cpp
   analysis/relaxation.cpp
+  analysis/weighted_mean.cpp
   analysis/next_frequency.cpp
   analysis/csv_table.cpp
   analysis/analysis_json.cpp

@@ -33,6 +33,7 @@ add_executable(granlab_tests
   wide_contact_lanes_test.cpp
   tangential_spring_test.cpp
   relaxation_test.cpp
+  weighted_mean_test.cpp
 )
 target_link_libraries(granlab_tests PRIVATE granlab_analysis granlab_snapshot GTest::gtest_main
   granlab_flags)

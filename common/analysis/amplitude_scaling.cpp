@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "analysis/number_text.hpp"
+#include "analysis/weighted_mean.hpp"
 #include "scene/field_error.hpp"
 
 namespace granlab {
@@ -15,29 +16,24 @@ ConstantOverAmplitudes weighted_constant(std::vector<double> v, std::vector<doub
   ConstantOverAmplitudes c;
   c.values = v;
   c.sigmas = s;
-  const bool weighted = std::all_of(s.begin(), s.end(), [](double x) { return x > 0.0; });
-  double sw = 0, swx = 0;
-  for (size_t i = 0; i < v.size(); ++i) {
-    const double w = weighted ? 1.0 / (s[i] * s[i]) : 1.0;
-    sw += w;
-    swx += w * v[i];
-  }
-  c.mean.value = swx / sw;
-  c.mean.count = int(v.size());
   c.dof = int(v.size()) - 1;
-  double chi2 = 0;
-  for (size_t i = 0; i < v.size(); ++i) {
-    const double w = weighted ? 1.0 / (s[i] * s[i]) : 1.0;
-    chi2 += w * (v[i] - c.mean.value) * (v[i] - c.mean.value);
+  if (std::all_of(s.begin(), s.end(), [](double x) { return x > 0.0; })) {
+    std::vector<Estimate> e;
+    for (size_t i = 0; i < v.size(); ++i) e.push_back({v[i], s[i], 1});
+    const WeightedMean m = weighted_mean(e);
+    c.mean = {m.mean.value, m.birge_sigma(), int(v.size())};
+    c.chi2 = m.chi2;
+    return c;
   }
-  if (weighted) {
-    c.chi2 = chi2;
-    // Birge scaling as in fit_line: the spread between amplitudes, if larger, sets the error.
-    c.mean.sigma = std::sqrt(1.0 / sw * (c.dof > 0 ? std::max(1.0, chi2 / c.dof) : 1.0));
-  } else {
-    c.mean.sigma =
-        c.dof > 0 ? std::sqrt(chi2 / c.dof / sw) : std::numeric_limits<double>::quiet_NaN();
-  }
+  // Without every σ: the plain mean, its error from the scatter.
+  double sum = 0;
+  for (const double x : v) sum += x;
+  c.mean.value = sum / double(v.size());
+  c.mean.count = int(v.size());
+  double ss = 0;
+  for (const double x : v) ss += (x - c.mean.value) * (x - c.mean.value);
+  c.mean.sigma = c.dof > 0 ? std::sqrt(ss / c.dof / double(v.size()))
+                           : std::numeric_limits<double>::quiet_NaN();
   return c;
 }
 

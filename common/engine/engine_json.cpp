@@ -1,6 +1,7 @@
 #include "engine/engine_json.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "engine/engine_version.hpp"
 
@@ -20,6 +21,20 @@ nlohmann::json to_json(const Estimate& e) {
   nlohmann::json j = value_sigma_json(e.value, e.sigma);
   j["count"] = e.count;
   return j;
+}
+
+std::optional<Estimate> estimate_from_json(const nlohmann::json& j) {
+  if (!j.is_object()) return std::nullopt;
+  const auto v = j.find("value");
+  if (v == j.end() || !v->is_number()) return std::nullopt;
+  Estimate e;
+  e.value = v->get<double>();
+  const auto s = j.find("sigma");
+  e.sigma =
+      s != j.end() && s->is_number() ? s->get<double>() : std::numeric_limits<double>::quiet_NaN();
+  const auto n = j.find("count");
+  if (n != j.end() && n->is_number_integer()) e.count = n->get<int>();
+  return e;
 }
 
 nlohmann::json to_json(const EffectSet& e) {

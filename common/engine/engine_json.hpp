@@ -3,6 +3,8 @@
 // nlohmann-json (as analysis_json.hpp does for the analysis).
 #pragma once
 
+#include <optional>
+
 #include <nlohmann/json.hpp>
 
 #include "engine/effect_set.hpp"
@@ -17,6 +19,9 @@ namespace granlab {
 nlohmann::json value_sigma_json(double value, double sigma);
 // value_sigma_json plus "count", the independent pieces it was estimated from.
 nlohmann::json to_json(const Estimate& e);
+// The one reader of that rendering: none unless "value" is a number; sigma NaN when null or
+// absent (not determinable), count 0 when absent.
+std::optional<Estimate> estimate_from_json(const nlohmann::json& j);
 
 nlohmann::json to_json(const EffectSet& effects);
 nlohmann::json to_json(const WatchdogDiagnostic& d);
