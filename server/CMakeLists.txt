@@ -55,6 +55,7 @@ granlab_include_root(granlabd_config INTERFACE daemon/config)
 
 add_library(granlabd_store STATIC
   daemon/store/job_types.cpp
+  daemon/store/utc_time.cpp
   daemon/store/database.cpp
   daemon/store/schema.cpp
   daemon/store/job_store.cpp

@@ -12,6 +12,7 @@
 #include "store/job_store.hpp"
 #include "store/schema.hpp"
 #include "store/series_store.hpp"
+#include "store/utc_time.hpp"
 
 namespace granlab::daemon {
 namespace {
@@ -183,15 +184,19 @@ TEST(JobStore, CacheFindsOnlySucceededOriginalRuns) {
 }
 
 // The cost's wall time comes from SQLite's reading of the stored texts, not a parser of ours.
-TEST(JobStore, RunTimesAreReadAsSecondsSinceTheEpoch) {
+TEST(JobStore, RunTimesOfAnOlderSchemaAreFilledOnceByItsMigration) {
   test::TempDatabase tmp;
-  Database db(tmp.path());
-  JobStore store(db);
-  const JobRecord job = store.create_job(JobKind::sweep, nlohmann::json::object(),
-                                         {new_run(1.0), new_run(2.0), new_run(3.0)});
-  const auto runs = store.runs(job.id);
-  EXPECT_TRUE(std::isnan(runs[0].started_seconds));  // not started: no time
+  std::vector<RunRecord> runs;
   {
+    Database db(tmp.path());
+    JobStore store(db);
+    const JobRecord job = store.create_job(JobKind::sweep, nlohmann::json::object(),
+                                           {new_run(1.0), new_run(2.0), new_run(3.0)});
+    runs = store.runs(job.id);
+    EXPECT_TRUE(std::isnan(runs[0].started_seconds));  // not started: no time
+  }
+  {
+    // As schema 7 wrote them: the texts alone.
     SQLite::Database raw(tmp.path(), SQLite::OPEN_READWRITE);
     raw.exec(
         "UPDATE runs SET started = '2026-12-14T19:02:03.123Z', "
@@ -201,7 +206,13 @@ TEST(JobStore, RunTimesAreReadAsSecondsSinceTheEpoch) {
         "UPDATE runs SET started = '2026-12-14T19:02:59.999Z', "
         "finished = '2026-12-14T19:05:00.000Z' WHERE id = " +
         std::to_string(runs[1].id));
+    raw.exec("ALTER TABLE runs DROP COLUMN started_ms");
+    raw.exec("ALTER TABLE runs DROP COLUMN finished_ms");
+    raw.exec("UPDATE schema_version SET version = 7");
   }
+  Database db(tmp.path());  // migrates to the latest schema
+  JobStore store(db);
+  const JobRecord job = *store.job(runs[0].job_id);
   const auto read = store.runs(job.id);
   // date -u -d 2026-12-14T19:02:03Z +%s = 1797274923
   EXPECT_NEAR(read[0].started_seconds, 1797274923.123, 1e-6);
@@ -219,6 +230,20 @@ TEST(JobStore, RunTimesAreReadAsSecondsSinceTheEpoch) {
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   EXPECT_NEAR(now->finished_seconds, clock, 5.0);
   EXPECT_GE(now->finished_seconds, now->started_seconds);
+}
+
+TEST(UtcTime, OneParserForTheStoredTexts) {
+  // date -u -d 2026-12-14T19:02:03Z +%s = 1797274923
+  EXPECT_EQ(parse_utc_ms("2026-12-14T19:02:03.123Z"), 1797274923123);
+  EXPECT_EQ(parse_utc_ms("1970-01-01T00:00:01Z"), 1000);
+  EXPECT_EQ(parse_utc_ms("2024-02-29T00:00:00.000Z"), 1709164800000);  // a leap day
+  for (const char* bad : {"", "2026-12-14 19:02:03Z", "2026-13-01T00:00:00Z",
+                          "2026-02-30T00:00:00Z", "2026-12-14T25:00:00Z", "2026-12-14T19:02:03.1Z",
+                          "2026-12-14T19:02:03.123", "x026-12-14T19:02:03Z"})
+    EXPECT_FALSE(parse_utc_ms(bad)) << bad;
+  const UtcInstant now = utc_instant_now();
+  EXPECT_EQ(parse_utc_ms(now.text), now.ms) << now.text;
+  EXPECT_EQ(now.text.size(), 24u);
 }
 
 TEST(Schema, NewerDatabaseIsRefusedWithItsVersion) {

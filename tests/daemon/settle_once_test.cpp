@@ -224,6 +224,8 @@ TEST(Schema, AVersionOneDatabaseGainsSettledLayersAndKeepsItsJobs) {
     raw.exec("ALTER TABLE runs DROP COLUMN chained");
     raw.exec("DROP TABLE slurm_runs");  // schema 5
     raw.exec("DROP TABLE run_frames");  // schema 6
+    raw.exec("ALTER TABLE runs DROP COLUMN started_ms");  // schema 8
+    raw.exec("ALTER TABLE runs DROP COLUMN finished_ms");
     raw.exec("UPDATE schema_version SET version = 1");
   }
   Database db(tmp.path());

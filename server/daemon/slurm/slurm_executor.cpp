@@ -8,6 +8,7 @@
 
 #include "slurm/command_runner.hpp"
 #include "store/job_types.hpp"
+#include "store/utc_time.hpp"
 
 namespace granlab::daemon {
 
@@ -34,9 +35,8 @@ std::string trimmed(std::string s) {
 
 // Seconds since a stored UTC time ("2026-12-14T19:02:03.123Z"); 0 when unreadable.
 double age_of(const std::string& utc) {
-  std::tm tm{};
-  if (!strptime(utc.c_str(), "%Y-%m-%dT%H:%M:%S", &tm)) return 0;
-  return std::difftime(std::time(nullptr), timegm(&tm));
+  const auto then = parse_utc_ms(utc);
+  return then ? double(utc_instant_now().ms - *then) / 1e3 : 0.0;
 }
 
 // The checkpoint's modification time, none without one (file_clock's epoch is not 1970:

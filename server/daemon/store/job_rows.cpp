@@ -55,8 +55,8 @@ RunRecord read_run(SQLite::Statement& q) {
   r.created = q.getColumn(22).getString();
   r.started = q.getColumn(23).getString();
   r.finished = q.getColumn(24).getString();
-  if (!q.getColumn(25).isNull()) r.started_seconds = q.getColumn(25).getDouble();
-  if (!q.getColumn(26).isNull()) r.finished_seconds = q.getColumn(26).getDouble();
+  if (!q.getColumn(25).isNull()) r.started_seconds = double(q.getColumn(25).getInt64()) / 1e3;
+  if (!q.getColumn(26).isNull()) r.finished_seconds = double(q.getColumn(26).getInt64()) / 1e3;
   r.chained = q.getColumn(27).getInt() != 0;
   return r;
 }

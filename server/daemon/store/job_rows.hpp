@@ -16,10 +16,9 @@ inline const char* const kRunColumns =
     "engine_version, cached_from, e_kin, e_kin_sigma, e_kin_count, t_gran, t_gran_sigma, "
     "t_gran_count, steps, planned_steps, cpu_seconds, wall_seconds, summary, created, started, "
     "finished, "
-    // started and finished ("2026-12-14T19:02:03.123Z") as seconds since the epoch with their
-    // milliseconds, NULL while empty: SQLite does the calendar arithmetic.
-    "unixepoch(started) + (strftime('%f', started) - strftime('%S', started)), "
-    "unixepoch(finished) + (strftime('%f', finished) - strftime('%S', finished)), chained";
+    // started and finished as milliseconds since the epoch, stored when they were (NULL while
+    // empty): no time is parsed on read.
+    "started_ms, finished_ms, chained";
 
 // A state as an SQL literal ('queued') and the ended or open states as an SQL list, spelled by
 // the state's name table (the names hold no quote to escape).

@@ -119,12 +119,14 @@ std::vector<RunRecord> JobStore::add_runs(std::int64_t job_id, const std::vector
 bool JobStore::start_run(std::int64_t run_id, std::int64_t keep_samples) {
   std::int64_t job_id = 0;
   const bool started = db_.write([&](Connection& c) {
-    const std::string now = utc_now();
+    const UtcInstant at = utc_instant_now();
+    const std::string& now = at.text;
     auto& q = c.prepared("UPDATE runs SET state = " + sql(RunState::running) +
-                         ", started = ? WHERE id = ? AND state = " + sql(RunState::queued) +
-                         " RETURNING job_id");
+                         ", started = ?, started_ms = ? WHERE id = ? AND state = " +
+                         sql(RunState::queued) + " RETURNING job_id");
     q.bind(1, now);
-    q.bind(2, run_id);
+    q.bind(2, at.ms);
+    q.bind(3, run_id);
     if (!q.executeStep()) return false;
     job_id = q.getColumn(0).getInt64();
     while (q.executeStep()) {
@@ -161,7 +163,7 @@ bool JobStore::finish_run(std::int64_t run_id, const RunOutcome& o, bool only_if
     auto& q = c.prepared(
         "UPDATE runs SET state = ?, error = ?, e_kin = ?, e_kin_sigma = ?, e_kin_count = ?, "
         "t_gran = ?, t_gran_sigma = ?, t_gran_count = ?, steps = ?, cpu_seconds = ?, "
-        "wall_seconds = ?, summary = ?, finished = ? WHERE id = ? " +
+        "wall_seconds = ?, summary = ?, finished = ?, finished_ms = ? WHERE id = ? " +
         std::string(only_if_running ? "AND state = " + sql(RunState::running) + " " : "") +
         "RETURNING job_id, frequency");
     q.bind(1, to_string(o.state));
@@ -175,8 +177,10 @@ bool JobStore::finish_run(std::int64_t run_id, const RunOutcome& o, bool only_if
       q.bind(12);
     else
       q.bind(12, o.summary.dump());
-    q.bind(13, utc_now());
-    q.bind(14, run_id);
+    const UtcInstant now = utc_instant_now();
+    q.bind(13, now.text);
+    q.bind(14, now.ms);
+    q.bind(15, run_id);
     if (!q.executeStep()) {
       if (only_if_running) return false;  // cancelled meanwhile: the cancel stands
       throw std::runtime_error("no run " + std::to_string(run_id));
@@ -221,20 +225,23 @@ bool JobStore::reuse_run(std::int64_t run_id, const RunRecord& src) {
   o.t_gran = src.t_gran;
   o.summary = src.summary;
   return db_.write([&](Connection& c) {
-    const std::string now = utc_now();
+    const UtcInstant now = utc_instant_now();
     auto& q =
         c.prepared("UPDATE runs SET state = " + sql(RunState::succeeded) +
                    ", cached_from = ?, e_kin = ?, e_kin_sigma = ?, "
                    "e_kin_count = ?, t_gran = ?, t_gran_sigma = ?, t_gran_count = ?, summary = ?, "
-                   "started = ?, finished = ? WHERE id = ? AND state = " +
+                   "started = ?, finished = ?, started_ms = ?, finished_ms = ? WHERE id = ? AND "
+                   "state = " +
                    sql(RunState::queued));
     q.bind(1, src.cached_from.value_or(src.id));
     rows::bind_estimate(q, 2, o.e_kin);
     rows::bind_estimate(q, 5, o.t_gran);
     q.bind(8, o.summary.dump());
-    q.bind(9, now);
-    q.bind(10, now);
-    q.bind(11, run_id);
+    q.bind(9, now.text);
+    q.bind(10, now.text);
+    q.bind(11, now.ms);
+    q.bind(12, now.ms);
+    q.bind(13, run_id);
     return q.exec() == 1;
   });
 }
@@ -242,10 +249,9 @@ bool JobStore::reuse_run(std::int64_t run_id, const RunRecord& src) {
 bool JobStore::requeue_run(std::int64_t run_id, const std::string& why) {
   std::int64_t job_id = 0;
   db_.write([&](Connection& c) {
-    auto& q =
-        c.prepared("UPDATE runs SET state = " + sql(RunState::queued) +
-                   ", started = '', error = '' WHERE id = ? AND state = " + sql(RunState::running) +
-                   " RETURNING job_id");
+    auto& q = c.prepared("UPDATE runs SET state = " + sql(RunState::queued) +
+                         ", started = '', started_ms = NULL, error = '' WHERE id = ? AND state = " +
+                         sql(RunState::running) + " RETURNING job_id");
     q.bind(1, run_id);
     if (!q.executeStep()) return;
     job_id = q.getColumn(0).getInt64();
@@ -290,10 +296,11 @@ bool JobStore::cancel_job(std::int64_t job_id, const std::string& message) {
   const bool cancelled = db_.write([&](Connection& c) {
     const auto state = job_state_of(c, job_id);
     if (!state || is_terminal(*state)) return false;
-    const std::string now = utc_now();
+    const UtcInstant at = utc_instant_now();
+    const std::string& now = at.text;
     c.execute("UPDATE runs SET state = " + sql(RunState::cancelled) +
-                  ", finished = ? WHERE job_id = ? AND state IN " + sql_open(),
-              now, job_id);
+                  ", finished = ?, finished_ms = ? WHERE job_id = ? AND state IN " + sql_open(),
+              now, at.ms, job_id);
     auto& drop = c.prepared(
         "DELETE FROM run_checkpoints WHERE run_id IN (SELECT id FROM runs WHERE job_id = ?)");
     drop.bind(1, job_id);
@@ -313,9 +320,10 @@ int JobStore::requeue_interrupted(bool keep_slurm_runs) {
     // Runs on Slurm go on without this process: the executor re-attaches to them. Without
     // it (granlabd now runs its engines itself) they are simulated here again.
     if (!keep_slurm_runs) c.prepared("DELETE FROM slurm_runs").exec();
-    auto& runs = c.prepared("UPDATE runs SET state = " + sql(RunState::queued) +
-                            ", started = '' WHERE state = " + sql(RunState::running) +
-                            " AND id NOT IN (SELECT run_id FROM slurm_runs)");
+    auto& runs =
+        c.prepared("UPDATE runs SET state = " + sql(RunState::queued) +
+                   ", started = '', started_ms = NULL WHERE state = " + sql(RunState::running) +
+                   " AND id NOT IN (SELECT run_id FROM slurm_runs)");
     const int requeued = runs.exec();
     auto& find = c.prepared(
         "SELECT id FROM jobs WHERE state = " + sql(JobState::running) +

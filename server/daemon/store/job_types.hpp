@@ -15,6 +15,7 @@
 #include "engine/cycle_averages.hpp"
 #include "engine/initial_packing.hpp"
 #include "scene/enum_names.hpp"
+#include "store/utc_time.hpp"
 
 namespace granlab::daemon {
 
@@ -103,8 +104,8 @@ struct RunRecord {
   double cpu_seconds = 0, wall_seconds = 0;
   nlohmann::json summary;  // the engine's RunResult as JSON (null until finished)
   std::string created, started, finished;
-  // started and finished as seconds since the epoch, computed by SQLite from the texts
-  // (NaN while empty): the cost's wall time is their difference.
+  // started and finished as seconds since the epoch, stored with the texts (store/utc_time.hpp;
+  // NaN while empty): the cost's wall time is their difference.
   double started_seconds = std::numeric_limits<double>::quiet_NaN();
   double finished_seconds = std::numeric_limits<double>::quiet_NaN();
 };
@@ -131,7 +132,5 @@ struct RunOutcome {
 nlohmann::json to_json(const RunRecord& r);   // the API's run body
 nlohmann::json run_cost(const RunRecord& r);  // steps, grain-steps, CPU, wall, shortcuts
 nlohmann::json to_json(const JobEvent& e);
-
-std::string utc_now();  // "2026-12-14T19:02:03.123Z"
 
 }  // namespace granlab::daemon

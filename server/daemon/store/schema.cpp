@@ -165,6 +165,16 @@ CREATE TABLE run_frames (
     R"sql(
 ALTER TABLE settled_layers ADD COLUMN springs BLOB;
 )sql",
+    // 8: a run's start and end as milliseconds since the epoch beside their texts
+    // (store/utc_time.hpp), so that no row read parses a time; filled once here from the texts.
+    R"sql(
+ALTER TABLE runs ADD COLUMN started_ms INTEGER;
+ALTER TABLE runs ADD COLUMN finished_ms INTEGER;
+UPDATE runs SET started_ms = CAST(round(1000 * (unixepoch(started) +
+    (strftime('%f', started) - strftime('%S', started)))) AS INTEGER) WHERE started != '';
+UPDATE runs SET finished_ms = CAST(round(1000 * (unixepoch(finished) +
+    (strftime('%f', finished) - strftime('%S', finished)))) AS INTEGER) WHERE finished != '';
+)sql",
 };
 
 constexpr int kLatest = int(sizeof kMigrations / sizeof kMigrations[0]);
