@@ -91,6 +91,7 @@ add_executable(granlabd_tests
   daemon/job_service_test.cpp
   daemon/fc_search_plan_test.cpp
   daemon/long_poll_test.cpp
+  daemon/http_server_test.cpp
   daemon/settle_once_test.cpp
   daemon/run_checkpoint_test.cpp
   daemon/chained_sweep_test.cpp

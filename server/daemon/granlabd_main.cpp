@@ -44,7 +44,8 @@ int main(int argc, char** argv) {
   app.add_option("--port", flags.port, "TCP port, 0 for any free one (default 8765)");
   app.add_option("--database", flags.database, "SQLite file (default ./var/granlab.db)");
   app.add_option("--workers", flags.workers, "engine threads, 0 = one per core (default)");
-  app.add_option("--http-threads", flags.http_threads, "HTTP I/O threads (default 2)");
+  app.add_option("--http-threads", flags.http_threads,
+                 "HTTP I/O threads, and as many for the API handler (default 2)");
   app.add_option("--max-connections", flags.max_connections,
                  "connections served at once; more are answered 429 (default 512)");
   app.add_option("--port-file", flags.port_file, "write the bound port to this file");
@@ -146,6 +147,7 @@ int main(int argc, char** argv) {
     http.bind = config.bind;
     http.port = std::uint16_t(config.port);
     http.threads = config.http_threads;
+    http.handler_threads = config.http_threads;  // as many for the handler (SQLite, planning)
     http.body_limit = config.body_limit;
     http.max_connections = config.max_connections;
     HttpServer server(http, [&api](const HttpRequest& r) { return api.handle(r); });

@@ -2,17 +2,21 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
+#include <mutex>
 #include <thread>
 #include <utility>
 #include <vector>
 
 #include <spdlog/spdlog.h>
 #include <boost/asio/dispatch.hpp>
+#include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <boost/asio/strand.hpp>
+#include <boost/asio/thread_pool.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 
@@ -28,30 +32,65 @@ using tcp = asio::ip::tcp;
 
 namespace {
 
-// One connection: read, handle, write, repeat while keep-alive. All on one strand.
+// The open sessions, counted, so that stop() waits for them to end instead of guessing.
+struct SessionCount {
+  std::atomic<int> n{0};
+  std::mutex m;
+  std::condition_variable ended;
+  void leave() {
+    std::lock_guard lock(m);
+    n.fetch_sub(1);
+    ended.notify_all();
+  }
+};
+
+// One connection: read, handle (on the handler threads), write, repeat while keep-alive. Its
+// I/O on one strand.
 class Session : public std::enable_shared_from_this<Session> {
  public:
-  // `live` counts the sessions; a session opened over opt.max_connections only says 429.
-  Session(tcp::socket socket, const HttpServer::Handler& handler, const HttpServerOptions& opt,
-          std::atomic<int>& live)
+  // A session opened over opt.max_connections only says 429.
+  Session(tcp::socket socket, const HttpServer::Handler& handler, asio::thread_pool& handlers,
+          const HttpServerOptions& opt, SessionCount& live, const std::atomic<bool>& draining)
       : stream_(std::move(socket)),
         timer_(stream_.get_executor()),
         handler_(handler),
+        handlers_(handlers),
         opt_(opt),
         live_(live),
-        over_limit_(live.fetch_add(1) >= opt.max_connections) {}
+        draining_(draining),
+        over_limit_(live.n.fetch_add(1) >= opt.max_connections) {}
   // A session still waiting when the server stops: its wake must not outlive it.
   ~Session() {
     stop_waiting();
-    live_.fetch_sub(1);
+    live_.leave();
   }
 
   void run() {
     asio::dispatch(stream_.get_executor(), [self = shared_from_this()] { self->read(); });
   }
 
+  // The server stops: an idle connection closes now, a long poll answers with what it has, a
+  // request being handled is answered and its connection then closed.
+  void drain() {
+    asio::dispatch(stream_.get_executor(), [self = shared_from_this()] {
+      self->keep_alive_ = false;
+      if (self->phase_ == Phase::reading) {
+        beast::error_code ec;
+        self->stream_.socket().shutdown(tcp::socket::shutdown_both, ec);
+        self->stream_.cancel();
+      } else if (self->phase_ == Phase::waiting) {
+        self->deadline_ = std::chrono::steady_clock::now();
+        self->timer_.cancel();
+      }
+    });
+  }
+
  private:
+  enum class Phase { reading, handling, waiting, writing };
+
   void read() {
+    phase_ = Phase::reading;
+    if (draining_.load()) return close();
     parser_.emplace();
     parser_->body_limit(opt_.body_limit);
     stream_.expires_after(std::chrono::seconds(over_limit_ ? 2 : opt_.read_timeout_seconds));
@@ -85,23 +124,34 @@ class Session : public std::enable_shared_from_this<Session> {
     respond();
   }
 
+  // The handler on its own threads; its answer back on this session's strand. The request is
+  // the session's alone meanwhile (nothing on the strand touches it until the answer).
   void respond() {
-    HttpResponse r;
-    try {
-      r = handler_(request_);
-    } catch (const std::exception& e) {
-      // The handler answers every error itself; this is the last line, so an I/O thread
-      // never dies of one.
-      spdlog::error("request {} {}: {}", request_.method, request_.target, e.what());
-      r = handler_failure();
-    }
-    if (r.retry_until) return wait(r);
-    write(r);
+    phase_ = Phase::handling;
+    // The guard is work of the I/O context: without it, once the acceptor has closed, run()
+    // could return while the answer is still being made.
+    asio::post(handlers_, [self = shared_from_this(),
+                           work = asio::make_work_guard(stream_.get_executor())] {
+      auto r = std::make_shared<HttpResponse>();
+      try {
+        *r = self->handler_(self->request_);
+      } catch (const std::exception& e) {
+        // The handler answers every error itself; this is the last line, so a handler
+        // thread never dies of one.
+        spdlog::error("request {} {}: {}", self->request_.method, self->request_.target, e.what());
+        *r = handler_failure();
+      }
+      asio::post(self->stream_.get_executor(), [self, r] {
+        if (r->retry_until && !self->draining_.load()) return self->wait(*r);
+        self->write(*r);
+      });
+    });
   }
 
   // A long poll with nothing to say yet: asked again when its job changes (the wake cancels
   // the timer) and once at the first answer's deadline, never on a timer of its own.
   void wait(const HttpResponse& r) {
+    phase_ = Phase::waiting;
     if (!deadline_) deadline_ = r.retry_until;
     timer_.expires_at(*deadline_);
     const std::uint64_t generation = ++wait_generation_;
@@ -131,6 +181,8 @@ class Session : public std::enable_shared_from_this<Session> {
   }
 
   void write(const HttpResponse& r) {
+    phase_ = Phase::writing;
+    if (draining_.load()) keep_alive_ = false;
     auto res = std::make_shared<http::response<http::string_body>>();
     res->version(version_);
     res->result(static_cast<http::status>(r.status));
@@ -159,9 +211,12 @@ class Session : public std::enable_shared_from_this<Session> {
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
   const HttpServer::Handler& handler_;
+  asio::thread_pool& handlers_;
   const HttpServerOptions& opt_;
-  std::atomic<int>& live_;
+  SessionCount& live_;
+  const std::atomic<bool>& draining_;
   const bool over_limit_;
+  Phase phase_ = Phase::reading;
   HttpRequest request_;
   bool keep_alive_ = true;
   unsigned version_ = 11;
@@ -175,12 +230,23 @@ class Session : public std::enable_shared_from_this<Session> {
 struct HttpServer::Impl {
   HttpServerOptions opt;
   Handler handler;
+  // Before the io_context: sessions its queue still holds when it is destroyed use them.
+  SessionCount sessions;
+  std::atomic<bool> draining{false};
+  std::unique_ptr<asio::thread_pool> handlers;
   asio::io_context ioc;
   tcp::acceptor acceptor{asio::make_strand(ioc)};
   asio::steady_timer accept_backoff{acceptor.get_executor()};
   std::vector<std::thread> threads;
-  std::atomic<int> sessions{0};
+  std::mutex open_mutex;
+  std::vector<std::weak_ptr<Session>> open;  // for stop() to drain; pruned as they end
   bool stopped = false;
+
+  void track(const std::shared_ptr<Session>& s) {
+    std::lock_guard lock(open_mutex);
+    std::erase_if(open, [](const std::weak_ptr<Session>& w) { return w.expired(); });
+    open.push_back(s);
+  }
 
   void accept() {
     acceptor.async_accept(asio::make_strand(ioc), [this](beast::error_code ec, tcp::socket s) {
@@ -195,7 +261,10 @@ struct HttpServer::Impl {
         });
         return;
       }
-      std::make_shared<Session>(std::move(s), handler, opt, sessions)->run();
+      auto session =
+          std::make_shared<Session>(std::move(s), handler, *handlers, opt, sessions, draining);
+      track(session);
+      session->run();
       accept();
     });
   }
@@ -205,6 +274,7 @@ HttpServer::HttpServer(const HttpServerOptions& options, Handler handler)
     : impl_(std::make_unique<Impl>()) {
   impl_->opt = options;
   impl_->handler = std::move(handler);
+  impl_->handlers = std::make_unique<asio::thread_pool>(std::max(1, options.handler_threads));
   beast::error_code ec;
   const auto address = asio::ip::make_address(options.bind, ec);
   if (ec) throw std::runtime_error("bind address '" + options.bind + "': " + ec.message());
@@ -240,11 +310,29 @@ void HttpServer::stop() {
     beast::error_code ec;
     impl_->acceptor.close(ec);
   });
-  // Replies being written get a moment; then the I/O threads end.
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  impl_->draining = true;
+  std::vector<std::shared_ptr<Session>> open;
+  {
+    std::lock_guard lock(impl_->open_mutex);
+    for (const auto& w : impl_->open)
+      if (auto s = w.lock()) open.push_back(std::move(s));
+    impl_->open.clear();
+  }
+  for (const auto& s : open) s->drain();
+  open.clear();  // the sessions' own handlers hold them now
+  // Every connection answered and closed, or the drain's deadline (a client that does not
+  // read its answer); the I/O threads have not started when start() was never called.
+  if (!impl_->threads.empty()) {
+    std::unique_lock lock(impl_->sessions.m);
+    if (!impl_->sessions.ended.wait_for(lock, std::chrono::seconds(impl_->opt.drain_seconds),
+                                        [this] { return impl_->sessions.n.load() == 0; }))
+      spdlog::warn("stopping with {} connections not yet closed after {} s",
+                   impl_->sessions.n.load(), impl_->opt.drain_seconds);
+  }
   impl_->ioc.stop();
   for (auto& t : impl_->threads)
     if (t.joinable()) t.join();
+  impl_->handlers->join();
 }
 
 }  // namespace granlab::daemon

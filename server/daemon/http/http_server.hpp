@@ -1,6 +1,8 @@
 // The HTTP/1.1 server: a listener that accepts connections and a session per connection that
 // reads a request, asks the API handler, and writes the reply (keep-alive, body limit, read
-// and write timeouts). Beast lives only in http_server.cpp; this header is Beast-free.
+// and write timeouts). The I/O threads only read and write: the handler (SQLite, planning a
+// job) runs on threads of its own, so a slow answer never holds up another connection's bytes.
+// Beast lives only in http_server.cpp; this header is Beast-free.
 #pragma once
 
 #include <cstdint>
@@ -15,7 +17,10 @@ namespace granlab::daemon {
 struct HttpServerOptions {
   std::string bind = "127.0.0.1";
   std::uint16_t port = 8765;  // 0: an ephemeral port (see HttpServer::port)
-  int threads = 2;
+  int threads = 2;            // I/O threads
+  int handler_threads = 2;    // the API handler's threads (SQLite reads and writes, planning)
+  // stop(): how long requests in flight may take to be answered before the server goes.
+  int drain_seconds = 10;
   std::size_t body_limit = 1 << 20;  // bytes
   int read_timeout_seconds = 30;
   // Connections served at once; one more is read, answered 429 with Retry-After and closed
@@ -31,7 +36,9 @@ class HttpServer {
   ~HttpServer();
   std::uint16_t port() const;  // the bound port
   void start();                // the I/O threads
-  void stop();                 // stop accepting; replies in flight get a moment to finish
+  // Stops accepting, closes idle connections, answers waiting long polls now, lets requests
+  // in flight be answered (drain_seconds at most), then stops the threads.
+  void stop();
 
  private:
   struct Impl;
