@@ -280,6 +280,14 @@ def uninterrupted(build_dir, body):
     return stored_runs(whole.database, job)
 
 
+def assert_ends_as(whole, resumed, samples_before):
+    """The resumed 2 Hz run stored as the uninterrupted one: its row, cycle means and samples."""
+    assert whole[2.0]["row"] == resumed[2.0]["row"]
+    assert whole[2.0]["cycles"] == resumed[2.0]["cycles"]
+    assert len(whole[2.0]["samples"]) > samples_before
+    assert whole[2.0]["samples"] == resumed[2.0]["samples"]
+
+
 class TestCheckpointsBetweenExecutors:
     def test_a_run_checkpointed_by_the_pool_continues_on_slurm(self, build_dir, slurm_env):
         body = sweep([2.0], measured_cycles=400)
@@ -303,10 +311,7 @@ class TestCheckpointsBetweenExecutors:
                f"({samples} samples)" in log, log
         assert rows(d.database, "SELECT json_extract(summary, '$.resumed_at_step') FROM runs "
                                 "WHERE job_id = ?", job) == [(step,)]
-        b = stored_runs(d.database, job)
-        assert a[2.0]["row"] == b[2.0]["row"]
-        assert a[2.0]["cycles"] == b[2.0]["cycles"]
-        assert len(a[2.0]["samples"]) > samples and a[2.0]["samples"] == b[2.0]["samples"]
+        assert_ends_as(a, stored_runs(d.database, job), samples)
 
     def test_a_slurm_runs_checkpoint_reaches_the_database_and_the_pool_continues(
             self, build_dir, slurm_env):
@@ -327,10 +332,7 @@ class TestCheckpointsBetweenExecutors:
         local.stop()
         assert rows(local.database, "SELECT json_extract(summary, '$.resumed_at_step') FROM runs "
                                     "WHERE job_id = ?", job) == [(step,)]
-        b = stored_runs(local.database, job)
-        assert a[2.0]["row"] == b[2.0]["row"]
-        assert a[2.0]["cycles"] == b[2.0]["cycles"]
-        assert len(a[2.0]["samples"]) > samples and a[2.0]["samples"] == b[2.0]["samples"]
+        assert_ends_as(a, stored_runs(local.database, job), samples)
 
 
 FAKE = """#!/bin/sh
