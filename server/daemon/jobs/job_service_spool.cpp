@@ -3,6 +3,8 @@
 // while it runs (its checkpoints) and when it has ended. The run's scene, its
 // settled layer or chain start and the result are the local pool's, so the stored run is the
 // same bit for bit whichever executor ran it (tests/integration/slurm_executor_test.py).
+#include <charconv>
+
 #include <spdlog/spdlog.h>
 
 #include "engine/drive_checkpoint.hpp"
@@ -119,13 +121,17 @@ void JobService::store_spooled_checkpoint(std::int64_t run_id, const spool::RunS
     });
     first += n;
   } while (!last);
+  // New frames up to the checkpoint, told by their names (frame-STEP.bin): each read once.
   std::int64_t last_frame = frames_stored;
   for (const auto& e : spool::fs::directory_iterator(sp.frames(), ec)) {
-    if (e.path().extension() != ".bin") continue;
-    const SnapshotFrame f = snapshot::decode_frame(spool::read_file(e.path()));
-    if (f.step <= frames_stored || f.step > c.sim.step) continue;
-    frames_.put(run_id, f);
-    last_frame = std::max(last_frame, f.step);
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() != ".bin" || name.rfind("frame-", 0) != 0) continue;
+    std::int64_t step = -1;
+    const char* digits = name.data() + 6;
+    std::from_chars(digits, name.data() + name.size() - 4, step);
+    if (step <= frames_stored || step > c.sim.step) continue;
+    frames_.put(run_id, snapshot::decode_frame(spool::read_file(e.path())));
+    last_frame = std::max(last_frame, step);
   }
   std::lock_guard lock(live_mutex_);
   const auto it = live_.find(run_id);
