@@ -130,7 +130,7 @@ std::vector<std::string> write_study_figures(const StudyStatus& status, const js
   for (const Fig4& fig : {Fig4{"fig4a_ekin_vs_f.png", "E_kin", 2, paper_fig4a_ekin},
                           Fig4{"fig4b_tgran_vs_f.png", "T_gran", 4, paper_fig4b_tgran}}) {
     std::string p, marks;
-    for (double a0 : text_amplitudes()) {
+    for (double a0 : {text_amplitudes()[1], text_amplitudes()[0]}) {  // 7 cm first, as before
       const std::string file = points_file(status, a0, work);
       const json* a = amplitude_result(results, a0);
       if (file.empty() || !a) continue;

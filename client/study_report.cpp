@@ -125,7 +125,7 @@ std::vector<Row> verdict_rows(const json& r) {
   const json& amps = r["amplitudes"];
   auto fc_at = [&](double a0) { return fc_of(amps, a0); };
   const json& figures = r["accuracy"]["figures"];
-  for (double a0 : text_amplitudes()) {
+  for (double a0 : {text_amplitudes()[1], text_amplitudes()[0]}) {  // 7 cm first, as before
     const Ours o = fc_at(a0);
     t.row("f_c at A0 = " + num(a0 * 100) + " cm (T_gran extrapolation)",
           num(paper_fc(a0)->value) + " Hz (the text, no σ)", with_sigma(o, " Hz"),

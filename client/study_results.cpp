@@ -168,9 +168,11 @@ json hysteresis_of(const StudyStatus& status) {
     auto series = [&](const StudyJob& job) {
       FrequencySeries s;
       s.quantity = std::string(name) == "t_gran" ? "T_gran" : "E_kin";
-      for (const json& r : job.runs)
-        if (const auto e = estimate_from_json(r[name]); e && r.value("state", "") == "succeeded")
+      for (const json& r : job.runs) {
+        if (r.value("state", "") != "succeeded" || !r.contains(name)) continue;
+        if (const auto e = estimate_from_json(r[name]))
           s.points.push_back({r["frequency"], e->value, sigma_or_zero(*e)});
+      }
       return s;
     };
     // The transition point itself, read from each branch alone (T_gran, as the paper reads it).
@@ -197,7 +199,8 @@ json hysteresis_of(const StudyStatus& status) {
       j[name] = to_json(hysteresis(series(up->second), series(down->second)));
       // Where the branches part: in the fluid above f_c, or in the solid at and below it.
       const json base = amplitude_entry(status.jobs.at(amplitude_key(kBaseAmplitude)));
-      const auto base_fc = estimate_from_json(base["fc"]);
+      const auto base_fc =
+          base.is_object() && base.contains("fc") ? estimate_from_json(base["fc"]) : std::nullopt;
       if (j[name].contains("compared") && base_fc) {
         const double fc = base_fc->value;
         double above = 0, below = 0;

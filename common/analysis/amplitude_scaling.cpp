@@ -23,6 +23,7 @@ ConstantOverAmplitudes weighted_constant(std::vector<double> v, std::vector<doub
     const WeightedMean m = weighted_mean(e);
     c.mean = {m.mean.value, m.birge_sigma(), int(v.size())};
     c.chi2 = m.chi2;
+    c.dof = m.dof;  // an infinite σ carries no weight
     return c;
   }
   // Without every σ: the plain mean, its error from the scatter.

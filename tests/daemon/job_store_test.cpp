@@ -237,9 +237,10 @@ TEST(UtcTime, OneParserForTheStoredTexts) {
   EXPECT_EQ(parse_utc_ms("2026-12-14T19:02:03.123Z"), 1797274923123);
   EXPECT_EQ(parse_utc_ms("1970-01-01T00:00:01Z"), 1000);
   EXPECT_EQ(parse_utc_ms("2024-02-29T00:00:00.000Z"), 1709164800000);  // a leap day
-  for (const char* bad : {"", "2026-12-14 19:02:03Z", "2026-13-01T00:00:00Z",
-                          "2026-02-30T00:00:00Z", "2026-12-14T25:00:00Z", "2026-12-14T19:02:03.1Z",
-                          "2026-12-14T19:02:03.123", "x026-12-14T19:02:03Z"})
+  for (const char* bad :
+       {"", "2026-12-14 19:02:03Z", "2026-13-01T00:00:00Z", "2026-02-30T00:00:00Z",
+        "2026-12-14T25:00:00Z", "2026-12-14T19:02:03.1Z", "2026-12-14T19:02:03.123",
+        "x026-12-14T19:02:03Z", "2026-01-01T-1:00:00Z", "-026-01-01T00:00:00Z"})
     EXPECT_FALSE(parse_utc_ms(bad)) << bad;
   const UtcInstant now = utc_instant_now();
   EXPECT_EQ(parse_utc_ms(now.text), now.ms) << now.text;

@@ -75,6 +75,7 @@ class Session : public std::enable_shared_from_this<Session> {
     asio::dispatch(stream_.get_executor(), [self = shared_from_this()] {
       self->keep_alive_ = false;
       if (self->phase_ == Phase::reading) {
+        self->drained_ = true;
         beast::error_code ec;
         self->stream_.socket().shutdown(tcp::socket::shutdown_both, ec);
         self->stream_.cancel();
@@ -100,6 +101,7 @@ class Session : public std::enable_shared_from_this<Session> {
   }
 
   void on_read(beast::error_code ec) {
+    if (drained_) return;  // closed by drain() while this read's end was queued
     if (ec == http::error::end_of_stream) return close();
     if (ec == beast::error::timeout || ec == asio::error::connection_reset ||
         ec == asio::error::eof || ec == asio::error::operation_aborted)
@@ -142,7 +144,12 @@ class Session : public std::enable_shared_from_this<Session> {
         *r = handler_failure();
       }
       asio::post(self->stream_.get_executor(), [self, r] {
-        if (r->retry_until && !self->draining_.load()) return self->wait(*r);
+        if (r->retry_until) {
+          if (!self->draining_.load()) return self->wait(*r);
+          // Stopping: a long poll is asked once more as expired, for its final answer.
+          self->request_.wait_expired = true;
+          return self->respond();
+        }
         self->write(*r);
       });
     });
@@ -217,6 +224,7 @@ class Session : public std::enable_shared_from_this<Session> {
   const std::atomic<bool>& draining_;
   const bool over_limit_;
   Phase phase_ = Phase::reading;
+  bool drained_ = false;  // drain() closed it while it read
   HttpRequest request_;
   bool keep_alive_ = true;
   unsigned version_ = 11;
@@ -311,6 +319,8 @@ void HttpServer::stop() {
     impl_->acceptor.close(ec);
   });
   impl_->draining = true;
+  // The I/O threads stay until the sessions have drained, even with nothing left to do.
+  auto work = asio::make_work_guard(impl_->ioc);
   std::vector<std::shared_ptr<Session>> open;
   {
     std::lock_guard lock(impl_->open_mutex);
@@ -329,6 +339,7 @@ void HttpServer::stop() {
       spdlog::warn("stopping with {} connections not yet closed after {} s",
                    impl_->sessions.n.load(), impl_->opt.drain_seconds);
   }
+  work.reset();
   impl_->ioc.stop();
   for (auto& t : impl_->threads)
     if (t.joinable()) t.join();

@@ -20,12 +20,15 @@ bool JobService::prepare_run(const RunTask& task, const spool::RunSpool& sp) {
   const auto run = jobs_.run(task.run_id);
   if (!run || run->state != RunState::queued) return false;  // cancelled while it waited
   if (reuse_stored(*run)) return false;
+  std::int64_t kept_samples = 0;  // the stored ones a handed-over checkpoint follows
   try {
     spool::write_file_atomic(sp.scene(), run->scene);
     // A run the local pool checkpointed (this database ran it before granlabd was switched
     // to Slurm) continues from there, not from its first step.
-    if (const auto point = usable_checkpoint(*run))
+    if (const auto point = usable_checkpoint(*run)) {
       hand_over_checkpoint(*run, point->checkpoint, sp);
+      kept_samples = point->checkpoint.samples;
+    }
     if (run->chained) {
       if (const auto start = chain_start_of(*run))
         spool::write_file_atomic(sp.initial_state(), spool::grains_json(*start).dump());
@@ -46,7 +49,9 @@ bool JobService::prepare_run(const RunTask& task, const spool::RunSpool& sp) {
     after_run(run->job_id);
     return false;
   }
-  if (!jobs_.start_run(run->id)) return false;  // cancelled meanwhile
+  // Its stored samples and checkpoint stay: the database keeps the run's progress until the
+  // spool's next checkpoint replaces it.
+  if (!jobs_.start_run(run->id, kept_samples)) return false;  // cancelled meanwhile
   std::lock_guard lock(live_mutex_);
   LiveRun& l = live_[run->id];
   l = LiveRun{};
@@ -107,6 +112,8 @@ void JobService::store_spooled_checkpoint(std::int64_t run_id, const spool::RunS
   std::int64_t have = series_.count(run_id);
   if (have > c.samples) {
     series_.erase(run_id);
+    frames_.erase(run_id);
+    frames_stored = -1;
     have = 0;
   }
   std::int64_t first = have;
@@ -116,8 +123,9 @@ void JobService::store_spooled_checkpoint(std::int64_t run_id, const spool::RunS
     const auto batch = n > 0 ? spool::read_samples(sp.samples(), first, n) : std::vector<Sample>{};
     last = first + n >= c.samples;
     // The checkpoint in the transaction of the samples up to it, as StoreSampleSink stores it.
+    // Not for a run cancelled meanwhile: its checkpoint went with the cancel.
     series_.append(run_id, first, batch, [&](Connection& conn) {
-      if (last) CheckpointStore::write(conn, run_id, c);
+      if (last && jobs_.run_is_running(conn, run_id)) CheckpointStore::write(conn, run_id, c);
     });
     first += n;
   } while (!last);

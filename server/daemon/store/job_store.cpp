@@ -116,6 +116,14 @@ std::vector<RunRecord> JobStore::add_runs(std::int64_t job_id, const std::vector
   return out;
 }
 
+bool JobStore::run_is_running(Connection& c, std::int64_t run_id) {
+  auto& q = c.prepared("SELECT state = " + sql(RunState::running) + " FROM runs WHERE id = ?");
+  q.bind(1, run_id);
+  const bool running = q.executeStep() && q.getColumn(0).getInt() != 0;
+  q.reset();
+  return running;
+}
+
 bool JobStore::start_run(std::int64_t run_id, std::int64_t keep_samples) {
   std::int64_t job_id = 0;
   const bool started = db_.write([&](Connection& c) {

@@ -42,6 +42,8 @@ class JobStore {
   // a previous, interrupted attempt left from index `keep_samples` on; with 0 (a run from its
   // first step) its checkpoint too. false when the run is no longer queued (cancelled).
   bool start_run(std::int64_t run_id, std::int64_t keep_samples = 0);
+  // Inside the caller's transaction: whether the run is running now (not cancelled meanwhile).
+  static bool run_is_running(Connection& c, std::int64_t run_id);
   // only_if_running: not over a run that was cancelled meanwhile (returns false then).
   bool finish_run(std::int64_t run_id, const RunOutcome& outcome, bool only_if_running = false);
   // The queued run takes the stored result of `source` (same scene hash and engine

@@ -11,6 +11,8 @@ namespace {
 // Digits [pos, pos + n) of s as a number; none unless they are all digits.
 std::optional<int> digits(std::string_view s, std::size_t pos, std::size_t n) {
   if (pos + n > s.size()) return std::nullopt;
+  for (std::size_t i = pos; i < pos + n; ++i)
+    if (s[i] < '0' || s[i] > '9') return std::nullopt;  // from_chars would take a sign
   int v = 0;
   const auto [end, ec] = std::from_chars(s.data() + pos, s.data() + pos + n, v);
   if (ec != std::errc() || end != s.data() + pos + n) return std::nullopt;
