@@ -111,12 +111,24 @@ json study_cost(const StudyStatus& status) {
       longest_chain = std::max(longest_chain, item);
     if (key == amplitude_key(kBaseAmplitude)) {
       base_cpu = item;
-      if (job.result.is_object() && job.result["cost"].is_object())
-        base_wall = job.result["cost"].value("wall_seconds", 0.0);
+      // Its critical path: the runs one decision planned (the same creation time) run side by
+      // side, each batch as long as its longest run, one batch after another. Not its measured
+      // wall, which holds the pauses of a search resumed across sittings.
+      std::map<std::string, double> batches;
+      for (const json& r : job.runs) {
+        double c = run_cpu(r);
+        if (r.value("cached", false)) {
+          const json& from = r.contains("cached_from") ? r["cached_from"] : json();
+          const auto it = from.is_number() ? computed.find(from.get<long long>()) : computed.end();
+          c = it != computed.end() ? it->second : 0.0;
+        }
+        double& longest = batches[r.value("created", std::string())];
+        longest = std::max(longest, c);
+      }
+      for (const auto& [created, longest] : batches) base_wall += longest;
     }
   }
-  // The 3 cm search's wall as measured (2 workers; an upper bound with more), then its longest
-  // chain, run for run.
+  // The 3 cm search's critical path, then its longest chain, run for run.
   const double serial = base_wall + longest_chain;
   json wall = json::object();
   for (int cores : {2, 64}) wall[std::to_string(cores)] = std::max(cpu / cores, serial);
@@ -169,9 +181,10 @@ void study_cost_markdown(std::ostream& out, const json& r, const json& beside) {
       << "| wall on 64 cores, Slurm (estimate) | " << wall(c, "64")
       << (two ? " | " + wall(beside["cost"], "64") : "") << " |\n"
       << paper_estimate(r, two ? beside : json())
-      << "\nWall estimates: the larger of CPU / cores and the serial part, the 3 cm search's own "
-         "wall time as measured (with the daemon's workers; an upper bound on more cores) plus "
-         "the longest chained sweep, whose runs follow one another ("
+      << "\nWall estimates: the larger of CPU / cores and the serial part: the 3 cm search's "
+         "critical path (each batch of runs it planned together as long as its longest run, the "
+         "batches one after another) plus the longest chained sweep, whose runs follow one "
+         "another ("
       << hours(c["serial_seconds"]) << " here).\n";
 }
 
