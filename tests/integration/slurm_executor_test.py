@@ -288,10 +288,18 @@ def assert_ends_as(whole, resumed, samples_before):
     assert whole[2.0]["samples"] == resumed[2.0]["samples"]
 
 
+@pytest.fixture(scope="module")
+def whole_run(build_dir):
+    """The hand-over tests' sweep (one 2 Hz run, long enough to be checkpointed mid-way) and
+    its uninterrupted result, computed once for both."""
+    body = sweep([2.0], measured_cycles=100)  # ~15 s of engine time; checkpoints every 1 s
+    return body, uninterrupted(build_dir, body)
+
+
 class TestCheckpointsBetweenExecutors:
-    def test_a_run_checkpointed_by_the_pool_continues_on_slurm(self, build_dir, slurm_env):
-        body = sweep([2.0], measured_cycles=400)
-        a = uninterrupted(build_dir, body)
+    def test_a_run_checkpointed_by_the_pool_continues_on_slurm(self, build_dir, slurm_env,
+                                                               whole_run):
+        body, a = whole_run
         local = Daemon(build_dir, workers=1, extra_args=["--checkpoint-interval", "1"]).start()
         job = submit(local, body)
         wait_for("a checkpoint of the local run", lambda: rows(
@@ -314,9 +322,8 @@ class TestCheckpointsBetweenExecutors:
         assert_ends_as(a, stored_runs(d.database, job), samples)
 
     def test_a_slurm_runs_checkpoint_reaches_the_database_and_the_pool_continues(
-            self, build_dir, slurm_env):
-        body = sweep([2.0], measured_cycles=400)
-        a = uninterrupted(build_dir, body)
+            self, build_dir, slurm_env, whole_run):
+        body, a = whole_run
         d = slurm_daemon(build_dir, slurm_env).start()
         job = submit(d, body)
         wait_for("a Slurm checkpoint stored in the database", lambda: rows(
