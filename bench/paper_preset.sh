@@ -17,10 +17,7 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$top/build}
 amplitude=${2:-3cm}
 action=${3:-run}
-case $amplitude in 3cm | 7cm) ;; *) echo "A0: got '$amplitude'; allowed: 3cm or 7cm" >&2; exit 2 ;; esac
-dir=$top/var/paper-$amplitude
-seed=$top/bench/data/paper_preset_$amplitude.sqlite
-db=$dir/db.sqlite
+source "$top/bench/paper_preset_paths.sh"  # $dir, $db, $seed
 
 start_daemon() {
   mkdir -p "$dir"
