@@ -15,6 +15,7 @@
 #include "engine/drive_checkpoint.hpp"
 #include "engine/engine_run.hpp"
 #include "engine/engine_version.hpp"
+#include "engine/settle_key.hpp"
 #include "engine_test_support.hpp"
 
 namespace granlab {
@@ -193,6 +194,55 @@ TEST(DriveCheckpoint, ASpringLayerResumesBitForBitWithItsSprings) {
     const Outcome other = run(s, std::nullopt, &bytes);
     EXPECT_FALSE(same_bits(other.final_state.x, straight.final_state.x)) << kind;
   }
+}
+
+// A chain's run starts from its predecessor's end state, without settling: its checkpoint
+// resumes it bit for bit (the study's slow up/down chains are such runs, hours long), also one
+// written before its checkpoints named the scene (an empty settle key).
+TEST(DriveCheckpoint, AChainedRunFromAGivenStateResumesBitForBit) {
+  const Scene s = shaken(nullptr);
+  const Outcome before = run(s);
+  ASSERT_EQ(before.result.status, RunStatus::completed);
+  const std::vector<GrainInit> start = grains_of(before.final_state);
+  auto chained = [&](std::optional<std::int64_t> at, const std::string* from) {
+    Outcome o;
+    Recorded sink;
+    RunControl ctl;
+    if (from)
+      ctl.resume_from = decode_checkpoint(*from);
+    else {
+      ctl.initial_state = start;
+      ctl.settle_initial_state = false;
+    }
+    ctl.on_finished = [&](const GrainState& g) { o.final_state = g; };
+    if (at) {
+      ctl.checkpoint_due = [&](std::int64_t step) { return !o.checkpoint && step >= *at; };
+      ctl.on_checkpoint = [&](const DriveCheckpoint& c) { o.checkpoint = encode_checkpoint(c); };
+    }
+    o.result = run_scene(s, sink, ctl);
+    o.samples = std::move(sink.samples);
+    return o;
+  };
+  const Outcome straight = chained(std::nullopt, nullptr);
+  EXPECT_TRUE(straight.result.settle_key.empty());
+  const Outcome first = chained(straight.result.drive_steps / 2, nullptr);
+  ASSERT_TRUE(first.checkpoint);
+  EXPECT_EQ(decode_checkpoint(*first.checkpoint).settle_key, "state:" + settle_key(s));
+  DriveCheckpoint old = decode_checkpoint(*first.checkpoint);
+  old.settle_key.clear();
+  const std::string old_bytes = encode_checkpoint(old);
+  for (const std::string* bytes : {&*first.checkpoint, &old_bytes}) {
+    const Outcome resumed = chained(std::nullopt, bytes);
+    EXPECT_TRUE(resumed.result.settle_key.empty()) << "reported as the run that took it";
+    Outcome as_straight = resumed;
+    as_straight.result.resumed_at_step = -1;
+    expect_same_run(straight, joined(first, *bytes, resumed.samples), as_straight);
+  }
+  // Still a checkpoint of this scene only.
+  Recorded sink;
+  RunControl ctl;
+  ctl.resume_from = decode_checkpoint(*first.checkpoint);
+  EXPECT_THROW(run_scene(shaken({{"contact", {{"kn", 1.2e4}}}}), sink, ctl), CheckpointRefused);
 }
 
 TEST(DriveCheckpoint, TwoInterruptionsInARowStillGiveTheUninterruptedRun) {

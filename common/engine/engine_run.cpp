@@ -31,6 +31,14 @@ double cpu_now() {
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
+// A run started from a given state (a chain's) has no settle key; its checkpoints still name
+// the scene they serve, marked so that a resume reports the run as it started.
+const std::string kFromStateKeyPrefix = "state:";
+
+std::string checkpoint_key(const std::string& run_key, const Scene& scene, const RunParameters& p) {
+  return run_key.empty() ? kFromStateKeyPrefix + settle_key(scene, p) : run_key;
+}
+
 // x as Simulation::restart() wraps it into [0, L).
 double wrapped(double x, double length) {
   x = std::fmod(x, length);
@@ -206,7 +214,7 @@ class PhaseRunner {
     auto checkpoint = [&] {
       DriveCheckpoint c;
       c.engine_version = kEngineVersion;
-      c.settle_key = r_.settle_key;
+      c.settle_key = checkpoint_key(r_.settle_key, sim_.scene(), r_.params);
       c.total_drive_steps = total;
       c.sim = sim_.checkpoint();
       c.samples = samples;
@@ -360,15 +368,19 @@ std::vector<GrainInit> settled_layer(const Scene& scene) {
 namespace {
 
 // A checkpoint continues only the run that took it: the same scene (as far as the grain
-// count, the settle key and the drive's length tell), started no other way.
-void check_resumable(const DriveCheckpoint& c, const RunResult& r, std::int64_t total) {
-  if (c.settle_key != r.settle_key)
+// count, the settle key and the drive's length tell), started no other way. Returns whether
+// that run started from a given state (a chain's), which has no settle key of its own.
+bool check_resumable(const DriveCheckpoint& c, const std::string& scene_key, std::int64_t total) {
+  const bool from_state = c.settle_key == kFromStateKeyPrefix + scene_key ||
+                          c.settle_key.empty();  // so written by engines before 2026-12-25
+  if (c.settle_key != scene_key && !from_state)
     throw CheckpointRefused("checkpoint of settle key " + c.settle_key + ", this scene's is " +
-                            r.settle_key);
+                            scene_key);
   if (c.total_drive_steps != total || c.sim.step < 0 || c.sim.step >= total)
     throw CheckpointRefused("checkpoint at drive step " + std::to_string(c.sim.step) + " of " +
                             std::to_string(c.total_drive_steps) + ", this drive has " +
                             std::to_string(total));
+  return from_state;
 }
 
 // The run before the checkpoint, as the run that took it counted it.
@@ -418,12 +430,15 @@ RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl)
                                                              : packing;
   Simulation sim(scene, r.effects, grains, ctl.tuning);
   r.params = sim.parameters();
-  if (!ctl.initial_state) r.settle_key = settle_key(scene, r.params);
+  const std::string scene_key = settle_key(scene, r.params);
+  if (!ctl.initial_state) r.settle_key = scene_key;
   if (layer && layer->key != r.settle_key)
     throw std::invalid_argument("run_scene: the settled layer's key " + layer->key +
                                 " is not this scene's " + r.settle_key);
   if (from) {
-    check_resumable(*from, r, ctl.drive_steps ? *ctl.drive_steps : r.params.drive_steps);
+    if (check_resumable(*from, scene_key,
+                        ctl.drive_steps ? *ctl.drive_steps : r.params.drive_steps))
+      r.settle_key.clear();  // as the run that took it reports itself
     restore_progress(r, *from);
   }
   PhaseRunner runner(sim, ctl, r, cpu0, wall0);

@@ -2,8 +2,8 @@
 // a crash continues from its last checkpoint, and its stored series and result are bit for bit
 // those of a run that was never interrupted. A crash is the database as it was at one moment
 // of the run (an online backup: every committed transaction up to then, nothing after). A
-// checkpoint of another engine version, or one whose samples are missing, is refused: the run
-// starts again from its first step, and still ends with the same series. A run whose store
+// checkpoint of another engine version or scene, or one whose samples are missing, is refused:
+// the run starts again from its first step, and still ends with the same series. A run whose store
 // fails (a read-only database, injected at every write) waits, the API refuses new work and
 // says why, and once writes succeed the run goes on from its checkpoint: no restart.
 #include <gtest/gtest.h>
@@ -151,7 +151,7 @@ TEST(RunCheckpoint, AfterACrashTheRunContinuesFromTheCheckpointTheDatabaseHad) {
 
 TEST(RunCheckpoint, ACheckpointOfAnotherEngineOrWithoutItsSamplesIsRefusedAndTheRunStartsAgain) {
   const Finished straight = uninterrupted(long_scene());
-  for (const char* damage : {"engine", "samples"}) {
+  for (const char* damage : {"engine", "samples", "scene"}) {
     test::TempDatabase tmp;
     std::int64_t job = 0, run = 0;
     {
@@ -167,9 +167,13 @@ TEST(RunCheckpoint, ACheckpointOfAnotherEngineOrWithoutItsSamplesIsRefusedAndThe
       ASSERT_TRUE(stored);
       DriveCheckpoint c = decode_checkpoint(stored->bytes);
       db.write([&](Connection& conn) {
-        if (std::string(damage) == "engine") {
-          // As an older granlabd would have written it: its bytes say another version.
-          c.engine_version = kEngineVersion - 1;
+        if (std::string(damage) != "samples") {
+          // "engine": as an older granlabd would have written it, its bytes say another
+          // version (refused as it is read); "scene": of another scene (refused by the engine).
+          if (std::string(damage) == "engine")
+            c.engine_version = kEngineVersion - 1;
+          else
+            c.settle_key = std::string(64, '0');
           std::string bytes = encode_checkpoint(c);
           auto& q = conn.prepared("UPDATE run_checkpoints SET state = ? WHERE run_id = ?");
           q.bind(1, bytes.data(), int(bytes.size()));

@@ -167,6 +167,7 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
                  run->id, run->amplitude, run->frequency, run->planned_steps);
   RunOutcome out;
   std::int64_t counted = resumed_steps;
+  std::optional<std::string> refused;  // why the engine would not continue the checkpoint
   try {
     const Scene scene = parse_scene_text(run->scene);
     StoreSampleSink sink(series_, run->id, 4096, resume ? resume->samples : 0);
@@ -263,12 +264,28 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
     }
   } catch (const SQLite::Exception&) {
     throw;  // the store's, not the engine's: execute() decides (a full disk parks the run)
+  } catch (const CheckpointRefused& e) {
+    if (point) refused = e.what();
+    out.state = RunState::failed;
+    out.error = std::string("engine error: ") + e.what();
   } catch (const RunWallLimit& e) {
     out.state = RunState::failed;
     out.error = e.what();
   } catch (const std::exception& e) {
     out.state = RunState::failed;
     out.error = std::string("engine error: ") + e.what();
+  }
+  if (refused) {
+    // Not this scene's, as the engine checks it: like a checkpoint refused as it is read, it
+    // goes and the run starts again from its first step (not failed: no work of it is lost).
+    spdlog::warn(
+        "job={} run={}: its checkpoint of {} is refused by the engine ({}); the run "
+        "starts again from its first step",
+        run->job_id, run->id, point->created, *refused);
+    checkpoints_.drop(run->id);
+    if (jobs_.requeue_run(run->id, "its checkpoint was refused: " + *refused))
+      executor_->push(task);
+    return;
   }
   if (out.state == RunState::cancelled && executor_->stopping()) {
     jobs_.requeue_run(run->id, "granlabd stopped while it ran");
