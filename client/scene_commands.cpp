@@ -5,8 +5,7 @@
 #include "engine/effect_set.hpp"
 #include "engine/engine_json.hpp"
 #include "engine/engine_version.hpp"
-#include "engine/feasible_scene.hpp"
-#include "engine/run_parameters.hpp"
+#include "engine/resolved_scene.hpp"
 #include "engine/scene_hash.hpp"
 #include "input_text.hpp"
 #include "refusal_output.hpp"
@@ -23,17 +22,13 @@ struct SceneArgs {
   bool json = false;
 };
 
-nlohmann::json derived_json(const Scene& scene) {
-  const RunParameters p = derive_run_parameters(scene);
+nlohmann::json derived_json(const ResolvedScene& scene) {
+  const RunParameters& p = scene.params;
   nlohmann::json d = {
-      {"t_contact_bottom", p.t_contact_bottom},
-      {"damping_ratio", p.damping_ratio},
-      {"gamma_n_mean_pair", p.gamma_n_mean},
-      {"bottom_spheres", p.bottom_spheres},
-      {"drive_steps", p.drive_steps},
-      {"settle_max_steps", p.settle_max_steps},
-      {"sample_interval", p.sample_interval},
-      {"effects", to_json(effects_for(scene))}};
+      {"t_contact_bottom", p.t_contact_bottom}, {"damping_ratio", p.damping_ratio},
+      {"gamma_n_mean_pair", p.gamma_n_mean},    {"bottom_spheres", p.bottom_spheres},
+      {"drive_steps", p.drive_steps},           {"settle_max_steps", p.settle_max_steps},
+      {"sample_interval", p.sample_interval},   {"effects", to_json(scene.effects)}};
   d.update(time_step_json(p));
   if (p.spring) d["tangential_spring"] = spring_json(p);
   return d;
@@ -41,12 +36,13 @@ nlohmann::json derived_json(const Scene& scene) {
 
 int check(const SceneArgs& a) {
   try {
-    const Scene scene = parse_scene_text(read_input_text(a.path));
+    const ResolvedScene resolved = resolve_scene_text(read_input_text(a.path));
+    const Scene& scene = resolved.scene;
     nlohmann::json out = {{"valid", true},
                           {"scene_hash", scene_hash(scene)},
                           {"engine_version", kEngineVersion},
                           {"scene", nlohmann::json::parse(canonical_text(scene))},
-                          {"derived", derived_json(scene)}};
+                          {"derived", derived_json(resolved)}};
     if (a.json) {
       std::cout << out.dump(2) << "\n";
     } else {

@@ -54,6 +54,7 @@ add_library(granlab_engine STATIC
   engine/cycle_averages.cpp
   engine/watchdog.cpp
   engine/engine_run.cpp
+  engine/resolved_scene.cpp
   engine/drive_checkpoint.cpp
   engine/engine_json.cpp
 )

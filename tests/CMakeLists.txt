@@ -34,6 +34,7 @@ add_executable(granlab_tests
   tangential_spring_test.cpp
   relaxation_test.cpp
   weighted_mean_test.cpp
+  resolved_scene_test.cpp
 )
 target_link_libraries(granlab_tests PRIVATE granlab_analysis granlab_snapshot GTest::gtest_main
   granlab_flags)
@@ -41,7 +42,7 @@ target_compile_definitions(granlab_tests PRIVATE GRANLAB_TEST_DATA="${CMAKE_CURR
 # These define file-local helpers under the same names as a neighbour's (Outcome, Daemon, ...):
 # compiled on their own in a unity build.
 set_source_files_properties(converged_stop_test.cpp hard_cases/dissipation_test.cpp
-  drive_checkpoint_test.cpp daemon/run_checkpoint_test.cpp
+  drive_checkpoint_test.cpp daemon/run_checkpoint_test.cpp resolved_scene_test.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 granlab_unity_build(granlab_tests)
 gtest_discover_tests(granlab_tests DISCOVERY_TIMEOUT 60)

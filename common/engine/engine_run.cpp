@@ -396,10 +396,15 @@ void restore_progress(RunResult& r, const DriveCheckpoint& c) {
 }  // namespace
 
 RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl) {
+  return run_scene(resolve_unchecked(scene), sink, ctl);
+}
+
+RunResult run_scene(const ResolvedScene& resolved, SampleSink& sink, const RunControl& ctl) {
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_now();
+  const Scene& scene = resolved.scene;
   RunResult r;
-  r.effects = ctl.effects ? *ctl.effects : effects_for(scene);
+  r.effects = ctl.effects ? *ctl.effects : resolved.effects;
   const DriveCheckpoint* from = ctl.resume_from ? &*ctl.resume_from : nullptr;
   if (from && (ctl.initial_state || ctl.settled_layer))
     throw CheckpointRefused("run_scene: resume_from excludes initial_state and settled_layer");
@@ -428,9 +433,9 @@ RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& ctl)
   const std::vector<GrainInit>& grains = reuse               ? layer->grains
                                          : ctl.initial_state ? *ctl.initial_state
                                                              : packing;
-  Simulation sim(scene, r.effects, grains, ctl.tuning);
+  Simulation sim(scene, resolved.params, r.effects, grains, ctl.tuning);
   r.params = sim.parameters();
-  const std::string scene_key = settle_key(scene, r.params);
+  const std::string& scene_key = resolved.settle_key;
   if (!ctl.initial_state) r.settle_key = scene_key;
   if (layer && layer->key != r.settle_key)
     throw std::invalid_argument("run_scene: the settled layer's key " + layer->key +

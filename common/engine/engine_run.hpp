@@ -16,6 +16,7 @@
 #include "engine/drive_checkpoint.hpp"
 #include "engine/effect_set.hpp"
 #include "engine/initial_packing.hpp"
+#include "engine/resolved_scene.hpp"
 #include "engine/run_parameters.hpp"
 #include "engine/sample.hpp"
 #include "engine/settled_layer.hpp"
@@ -111,6 +112,10 @@ struct RunResult {
   std::int64_t resumed_at_step = -1;
 };
 
+// Runs a scene resolved when its run was planned (resolved_scene.hpp): its parameters as they
+// were derived then, nothing derived or calibrated again.
+RunResult run_scene(const ResolvedScene& scene, SampleSink& sink, const RunControl& control = {});
+// Resolves the scene first (resolve_unchecked), for tools and tests.
 RunResult run_scene(const Scene& scene, SampleSink& sink, const RunControl& control = {});
 
 class Simulation;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -96,6 +97,10 @@ double damping_ratio_for(double e) {
 }
 
 RunParameters derive_run_parameters(const Scene& s) {
+  return derive_run_parameters(s, std::nullopt);
+}
+
+RunParameters derive_run_parameters(const Scene& s, std::optional<double> calibrated_steps) {
   RunParameters p;
   const double d_min = s.grains.diameter - s.grains.diameter_spread;
   const double d_max = s.grains.diameter + s.grains.diameter_spread;
@@ -142,7 +147,8 @@ RunParameters derive_run_parameters(const Scene& s) {
   } else if (s.integrator.steps_per_contact) {
     p.dt = t_rule / *s.integrator.steps_per_contact;
   } else {
-    p.dt = t_rule / calibrated_steps_per_contact(s);  // NaN when nothing qualifies
+    // NaN when nothing qualifies.
+    p.dt = t_rule / (calibrated_steps ? *calibrated_steps : calibrated_steps_per_contact(s));
     p.dt_calibrated = true;
   }
   p.steps_per_contact = t_rule / p.dt;
@@ -207,7 +213,10 @@ RunParameters derive_run_parameters(const Scene& s) {
 }
 
 void check_feasible(const Scene& s) {
-  const RunParameters p = derive_run_parameters(s);
+  check_feasible(s, derive_run_parameters(s));
+}
+
+void check_feasible(const Scene& s, const RunParameters& p) {
   std::vector<FieldError> errors;
   const char* dt_field = s.integrator.dt ? "integrator.dt" : "integrator.steps_per_contact";
   const std::string dt_value = s.integrator.dt                  ? num(*s.integrator.dt)

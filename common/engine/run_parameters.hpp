@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include "scene/scene.hpp"
 
@@ -62,11 +63,19 @@ struct RunParameters {
   double planned_steps = 0;          // settle_max_steps + drive_steps
 };
 
+// For "steps_per_contact": "auto" this measures dt by simulated collisions (dt_calibration.hpp,
+// about 0.1 s): a run derives its parameters once, in resolve_scene (resolved_scene.hpp).
 RunParameters derive_run_parameters(const Scene& scene);
+// The same with "auto" taken as `calibrated_steps_per_contact`, as a calibration chose it
+// (NaN: none qualified): the same bits, without calibrating again; nullopt calibrates. Ignored
+// for a scene that gives dt or its steps.
+RunParameters derive_run_parameters(const Scene& scene,
+                                    std::optional<double> calibrated_steps_per_contact);
 
 // Refuses (InvalidInput) a scene the engine cannot run faithfully: dt above the stability
 // bound, springs so soft the layer sinks into the bottom, more steps than run.max_steps.
 void check_feasible(const Scene& scene);
+void check_feasible(const Scene& scene, const RunParameters& derived);
 
 // Duration of a contact of effective mass m_eff: pi / sqrt(w0^2 - eta^2), pi / w0 when e_n = 0.
 double contact_time(double kn, double damping_ratio, double m_eff);

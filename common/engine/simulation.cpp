@@ -10,8 +10,12 @@ namespace granlab {
 
 Simulation::Simulation(const Scene& scene, const EffectSet& effects,
                        const std::vector<GrainInit>& grains, const EngineTuning& tuning)
+    : Simulation(scene, derive_run_parameters(scene), effects, grains, tuning) {}
+
+Simulation::Simulation(const Scene& scene, const RunParameters& params, const EffectSet& effects,
+                       const std::vector<GrainInit>& grains, const EngineTuning& tuning)
     : scene_(scene),
-      params_(derive_run_parameters(scene)),
+      params_(params),
       effects_(effects),
       grain_range_(std::max<std::size_t>(1, tuning.grain_range)) {
   force_params_ = force_params_for(scene, params_);

@@ -66,6 +66,9 @@ class Simulation {
   // `effects` is normally effects_for(scene); tests may ask for more (e.g. friction with mu = 0).
   Simulation(const Scene& scene, const EffectSet& effects, const std::vector<GrainInit>& grains,
              const EngineTuning& tuning = {});
+  // With the scene's parameters derived already (resolved_scene.hpp): no dt calibration here.
+  Simulation(const Scene& scene, const RunParameters& params, const EffectSet& effects,
+             const std::vector<GrainInit>& grains, const EngineTuning& tuning = {});
 
   const Scene& scene() const { return scene_; }
   const RunParameters& parameters() const { return params_; }

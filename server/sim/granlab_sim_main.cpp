@@ -16,7 +16,7 @@
 #include "engine/engine_json.hpp"
 #include "engine/engine_run.hpp"
 #include "engine/engine_version.hpp"
-#include "engine/feasible_scene.hpp"
+#include "engine/resolved_scene.hpp"
 #include "engine/scene_hash.hpp"
 #include "scene/field_error.hpp"
 #include "scene/scene_canonical.hpp"
@@ -84,9 +84,9 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  Scene scene;
+  ResolvedScene resolved;
   try {
-    scene = parse_scene_text(read_all(scene_path));
+    resolved = resolve_scene_text(read_all(scene_path));
   } catch (const InvalidInput& e) {
     std::cerr << "granlab-sim: scene refused:\n";
     for (const auto& fe : e.errors()) std::cerr << "  " << fe.message() << "\n";
@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
     std::cerr << "granlab-sim: " << e.what() << "\n";
     return 1;
   }
+  const Scene& scene = resolved.scene;
   if (canonical_only) {
     std::cout << nlohmann::json{{"scene", nlohmann::json::parse(canonical_text(scene))},
                                 {"scene_hash", scene_hash(scene)},
@@ -154,7 +155,7 @@ int main(int argc, char** argv) {
     if (!series_path.empty()) csv = std::make_unique<CsvSeriesSink>(series_path);
     SampleSink& sink = csv ? static_cast<SampleSink&>(*csv) : null_sink;
 
-    const RunResult result = run_scene(scene, sink, control);
+    const RunResult result = run_scene(resolved, sink, control);
     if (csv) csv->close();
     nlohmann::json summary = to_json(result);
     summary["scene_hash"] = scene_hash(scene);

@@ -11,7 +11,7 @@
 #include "engine/drive_checkpoint.hpp"
 #include "engine/engine_json.hpp"
 #include "engine/engine_run.hpp"
-#include "engine/feasible_scene.hpp"
+#include "engine/resolved_scene.hpp"
 #include "snapshot/snapshot_codec.hpp"
 #include "spool/run_spool.hpp"
 
@@ -47,7 +47,10 @@ int run_spool_worker(const std::filesystem::path& dir, double checkpoint_seconds
                      const std::atomic<bool>& cancel) {
   const spool::RunSpool sp{dir};
   try {
-    const Scene scene = parse_scene_text(spool::read_file(sp.scene()));
+    // As the daemon resolved it when it planned the run (an older daemon's spool has none).
+    const auto resolution = spool::read_file_if_present(sp.resolution());
+    const ResolvedScene scene =
+        resolved_from_texts(spool::read_file(sp.scene()), resolution ? *resolution : "{}");
     RunControl control;
     control.cancel = &cancel;
     std::int64_t keep = 0;

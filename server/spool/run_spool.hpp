@@ -28,6 +28,7 @@ namespace fs = std::filesystem;
 struct RunSpool {
   fs::path dir;
   fs::path scene() const { return dir / "scene.json"; }
+  fs::path resolution() const { return dir / "resolution.json"; }        // in: resolved_scene.hpp
   fs::path settled_layer() const { return dir / "settled_layer.json"; }  // in: start from it
   fs::path initial_state() const { return dir / "initial_state.json"; }  // in: a chain's start
   fs::path samples() const { return dir / "samples.bin"; }

@@ -56,6 +56,34 @@ TEST(JobService, StoredRequestIsParsedOncePerJob) {
   EXPECT_EQ(service.counters().request_parses, 1);
 }
 
+// A run's scene is resolved once, when it is planned ("auto" calibrated into a number kept
+// with the run), and the executor runs that resolution: given another number, the run takes
+// that one, not a calibration of its own.
+TEST(JobService, ARunExecutesTheResolutionPlannedWithIt) {
+  test::StoreStack store;
+  JobStore& jobs = store.jobs;
+  SeriesStore& series = store.series;
+  const JobRequest req = parse_job_request({{"kind", "sweep"},
+                                            {"scene", test::small_scene()},
+                                            {"amplitudes", {0.03}},
+                                            {"frequencies", {2.0, 2.5}}});
+  ASSERT_EQ(req.runs.size(), 2u);
+  const double calibrated = json::parse(req.runs[0].resolution).at("steps_per_contact");
+  EXPECT_GE(calibrated, 20.0);
+  NewRun other = req.runs[1];
+  other.resolution = json{{"steps_per_contact", calibrated + 7.0}}.dump();
+  const JobRecord job = jobs.create_job(JobKind::sweep, to_json(req), {req.runs[0], other});
+  JobService service{jobs, series, pool_executor(2)};
+  service.start();
+  ASSERT_TRUE(test::eventually([&] { return is_terminal(jobs.job(job.id)->state); }, 120));
+  const auto runs = jobs.runs(job.id);
+  ASSERT_EQ(runs.at(0).state, RunState::succeeded) << runs[0].error;
+  ASSERT_EQ(runs.at(1).state, RunState::succeeded) << runs[1].error;
+  EXPECT_NEAR(runs[0].summary["steps_per_contact"].get<double>(), calibrated, 1e-9 * calibrated);
+  EXPECT_NEAR(runs[1].summary["steps_per_contact"].get<double>(), calibrated + 7.0,
+              1e-9 * calibrated);
+}
+
 // A sweep with one failing point ends failed, with a result for the points it has and the
 // failed one listed under `missing` with its error.
 TEST(JobService, ASweepsFailedPointIsListedAsMissingWithItsError) {

@@ -208,6 +208,7 @@ TEST(JobStore, RunTimesOfAnOlderSchemaAreFilledOnceByItsMigration) {
         std::to_string(runs[1].id));
     raw.exec("ALTER TABLE runs DROP COLUMN started_ms");
     raw.exec("ALTER TABLE runs DROP COLUMN finished_ms");
+    raw.exec("ALTER TABLE runs DROP COLUMN resolution");  // schema 9's
     raw.exec("UPDATE schema_version SET version = 7");
   }
   Database db(tmp.path());  // migrates to the latest schema
@@ -230,6 +231,35 @@ TEST(JobStore, RunTimesOfAnOlderSchemaAreFilledOnceByItsMigration) {
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   EXPECT_NEAR(now->finished_seconds, clock, 5.0);
   EXPECT_GE(now->finished_seconds, now->started_seconds);
+}
+
+// Schema 9 keeps a run's resolution (resolved_scene.hpp); an earlier run has none ('{}'), and
+// every row of it stays.
+TEST(JobStore, RunsOfSchema8KeepEveryRowAndHaveAnEmptyResolution) {
+  test::TempDatabase tmp;
+  std::int64_t job_id = 0;
+  {
+    Database db(tmp.path());
+    JobStore store(db);
+    NewRun resolved = new_run(2.0);
+    resolved.resolution = R"({"steps_per_contact":25.0})";
+    job_id =
+        store.create_job(JobKind::sweep, nlohmann::json::object(), {new_run(1.0), resolved}).id;
+    EXPECT_EQ(store.runs(job_id).at(1).resolution, resolved.resolution);
+  }
+  {
+    SQLite::Database raw(tmp.path(), SQLite::OPEN_READWRITE);
+    raw.exec("ALTER TABLE runs DROP COLUMN resolution");
+    raw.exec("UPDATE schema_version SET version = 8");
+  }
+  Database db(tmp.path());
+  JobStore store(db);
+  const auto runs = store.runs(job_id);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0].resolution, "{}");
+  EXPECT_EQ(runs[1].resolution, "{}");
+  EXPECT_EQ(runs[1].frequency, 2.0);
+  EXPECT_EQ(runs[1].scene_hash, "hash-2.000000");
 }
 
 TEST(UtcTime, OneParserForTheStoredTexts) {

@@ -226,6 +226,7 @@ TEST(Schema, AVersionOneDatabaseGainsSettledLayersAndKeepsItsJobs) {
     raw.exec("DROP TABLE run_frames");  // schema 6
     raw.exec("ALTER TABLE runs DROP COLUMN started_ms");  // schema 8
     raw.exec("ALTER TABLE runs DROP COLUMN finished_ms");
+    raw.exec("ALTER TABLE runs DROP COLUMN resolution");  // schema 9
     raw.exec("UPDATE schema_version SET version = 1");
   }
   Database db(tmp.path());

@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/feasible_scene.hpp"
-#include "engine/run_parameters.hpp"
+#include "engine/resolved_scene.hpp"
 #include "engine/scene_hash.hpp"
 #include "scene/accuracy_presets.hpp"
 #include "scene/field_error.hpp"
@@ -59,7 +58,8 @@ std::vector<double> positive_list(const nlohmann::json& body, const char* key, c
 
 }  // namespace
 
-JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits) {
+JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits,
+                             RequestRuns runs) {
   std::vector<FieldError> errors;
   JobRequest r;
   if (!body.is_object())
@@ -90,7 +90,8 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
         if (!drive.contains("amplitude")) drive["amplitude"] = 0.03;
         if (!drive.contains("frequency")) drive["frequency"] = 1.0;
       }
-      const Scene parsed = parse_scene(scene);
+      // Fields only: plan_run checks each planned run's feasibility with its own drive.
+      const Scene parsed = parse_scene_fields(scene);
       r.scene = scene_to_json(parsed);
       r.preset = parsed.preset;
       // An accuracy preset sets the search's default tolerance too (an explicit one wins).
@@ -171,14 +172,17 @@ JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits
   if (!errors.empty()) throw InvalidInput(errors);
 
   // Every run the request implies must be feasible: refuse now, not hours later.
-  if (r.kind == JobKind::run) {
-    plan_run(r, r.scene["drive"]["amplitude"], r.scene["drive"]["frequency"], RunPurpose::point,
-             limits);
+  if (runs == RequestRuns::stored) {
+    // Accepted and planned when it was submitted.
+  } else if (r.kind == JobKind::run) {
+    r.runs.push_back(plan_run(r, r.scene["drive"]["amplitude"], r.scene["drive"]["frequency"],
+                              RunPurpose::point, limits));
   } else if (r.kind == JobKind::sweep) {
     for (std::size_t a = 0; a < r.amplitudes.size(); ++a)
       for (std::size_t f = 0; f < r.frequencies.size(); ++f) {
         try {
-          plan_run(r, r.amplitudes[a], r.frequencies[f], RunPurpose::point, limits);
+          r.runs.push_back(
+              plan_run(r, r.amplitudes[a], r.frequencies[f], RunPurpose::point, limits));
         } catch (const InvalidInput& e) {
           for (auto& fe : prefixed(e, "",
                                    "at amplitudes[" + std::to_string(a) +
@@ -214,19 +218,23 @@ NewRun plan_run(const JobRequest& r, double amplitude, double frequency, RunPurp
   nlohmann::json user = r.scene;
   user["drive"]["amplitude"] = amplitude;
   user["drive"]["frequency"] = frequency;
-  Scene scene;
+  ResolvedScene resolved;
   try {
-    scene = parse_scene(user);  // fields, then feasibility: once per planned point
+    // Fields, then feasibility, and the run parameters derived ("auto" dt calibrated): once
+    // per planned run, kept with it for whichever executor runs it.
+    resolved = resolve_scene(parse_scene_fields(user));
   } catch (const InvalidInput& e) {
     throw InvalidInput(prefixed(e, prefix, ""));
   }
+  const Scene& scene = resolved.scene;
   NewRun n;
   n.amplitude = amplitude;
   n.frequency = frequency;
   n.purpose = purpose;
   n.scene = canonical_text(scene);
   n.scene_hash = scene_hash(scene);
-  const RunParameters p = derive_run_parameters(scene);
+  n.resolution = resolution_json(resolved).dump();
+  const RunParameters& p = resolved.params;
   n.planned_steps = p.planned_steps;
   const double samples =
       p.sample_interval > 0 ? double(p.drive_steps / p.sample_interval + 1) : 0.0;

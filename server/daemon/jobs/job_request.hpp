@@ -1,6 +1,6 @@
 // The body of POST /v1/jobs, read strictly: every problem is a FieldError with its path
 // ("scene.drive.frequency", "frequencies[2]"), and the scene is checked by the engine's own
-// validator and feasibility rules (parse_scene, check_feasible), not by a second copy here.
+// validator and feasibility rules (resolve_scene, check_feasible), not by a second copy here.
 #pragma once
 
 #include <vector>
@@ -27,9 +27,15 @@ struct JobRequest {
   double tolerance = 0.02;  // relative σ(f_c)/f_c to reach
   int max_runs = 40;
   int exponent_points = 6;  // runs added above f_c for the exponent fit
+  // run and sweep: every run the request implies, planned (its scene resolved) as the request
+  // was read; a sweep's by amplitude, then frequency. Not part of the stored request.
+  std::vector<NewRun> runs;
 };
 
-JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits = {});
+// A request read again from the store needs no runs planned: they are stored already.
+enum class RequestRuns { planned, stored };
+JobRequest parse_job_request(const nlohmann::json& body, const JobLimits& limits = {},
+                             RequestRuns runs = RequestRuns::planned);
 nlohmann::json to_json(const JobRequest& r);  // the stored, canonical form of the request
 
 // The scene of one run: the job's scene driven at (amplitude, frequency), checked for

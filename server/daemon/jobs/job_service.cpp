@@ -2,7 +2,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include "engine/feasible_scene.hpp"
 #include "jobs/fc_search_plan.hpp"
 #include "jobs/job_analysis.hpp"
 #include "scene/field_error.hpp"
@@ -73,14 +72,13 @@ JobRecord JobService::submit(const nlohmann::json& body) {
   std::vector<NewRun> runs;
   switch (req.kind) {
     case JobKind::run:
-      runs.push_back(plan_run(req, req.scene["drive"]["amplitude"], req.scene["drive"]["frequency"],
-                              RunPurpose::point, limits_));
+      runs = req.runs;  // planned as the request was read
       break;
     case JobKind::sweep:
-      for (double a : req.amplitudes) {
+      for (std::size_t a = 0, k = 0; a < req.amplitudes.size(); ++a) {
         std::string chain = "chain";
-        for (double f : req.frequencies) {
-          NewRun n = plan_run(req, a, f, RunPurpose::point, limits_);
+        for (std::size_t f = 0; f < req.frequencies.size(); ++f, ++k) {
+          NewRun n = req.runs.at(k);
           if (req.chain) {
             // Its identity is its scene after every scene of the chain before it: the same
             // chain again is served from the store run by run, and never an unchained run.
@@ -194,7 +192,8 @@ const JobService::ParsedJob& JobService::parsed(const JobRecord& job) {
   // The stored request was accepted once; reading it again cannot fail unless the scene
   // rules changed, and then the job fails with that reason.
   ++request_parses_;
-  JobRequest req = parse_job_request(nlohmann::json::parse(job.request), JobLimits::none());
+  JobRequest req =
+      parse_job_request(nlohmann::json::parse(job.request), JobLimits::none(), RequestRuns::stored);
   Scene scene = parse_scene_fields(req.scene);  // as submit() does
   return parsed_.emplace(job.id, ParsedJob{std::move(req), std::move(scene)}).first->second;
 }

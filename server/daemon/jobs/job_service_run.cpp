@@ -6,8 +6,7 @@
 
 #include "engine/engine_json.hpp"
 #include "engine/engine_run.hpp"
-#include "engine/feasible_scene.hpp"
-#include "engine/settle_key.hpp"
+#include "engine/resolved_scene.hpp"
 #include "jobs/job_service.hpp"
 #include "scene/scene_json.hpp"
 
@@ -169,7 +168,8 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
   std::int64_t counted = resumed_steps;
   std::optional<std::string> refused;  // why the engine would not continue the checkpoint
   try {
-    const Scene scene = parse_scene_text(run->scene);
+    const ResolvedScene resolved = resolved_from_texts(run->scene, run->resolution);
+    const Scene& scene = resolved.scene;
     StoreSampleSink sink(series_, run->id, 4096, resume ? resume->samples : 0);
     RunControl control;
     control.cancel = &cancel;
@@ -217,7 +217,7 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
     // The layer settles once per settle key: from the store, or settled here and stored. A
     // resumed run settled before its checkpoint.
     SettleOnce::Turn turn = scene.gravity.g > 0.0 && !resume && !chain_start
-                                ? settle_once_.take_turn(settle_key(scene), cancel)
+                                ? settle_once_.take_turn(resolved.settle_key, cancel)
                                 : SettleOnce::Turn{};
     if (resume) {
       control.resume_from = std::move(resume);
@@ -230,7 +230,7 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
         settle_once_.publish(l, turn.claim);
       };
     }
-    const RunResult res = run_scene(scene, sink, control);
+    const RunResult res = run_scene(resolved, sink, control);
     if (res.settle_reused)
       spdlog::info(
           "job={} run={} started from the stored settled layer {} ({} steps not settled again)",

@@ -9,8 +9,7 @@
 
 #include "engine/drive_checkpoint.hpp"
 #include "engine/engine_version.hpp"
-#include "engine/feasible_scene.hpp"
-#include "engine/settle_key.hpp"
+#include "engine/resolved_scene.hpp"
 #include "jobs/job_service.hpp"
 #include "snapshot/snapshot_codec.hpp"
 
@@ -23,6 +22,7 @@ bool JobService::prepare_run(const RunTask& task, const spool::RunSpool& sp) {
   std::int64_t kept_samples = 0;  // the stored ones a handed-over checkpoint follows
   try {
     spool::write_file_atomic(sp.scene(), run->scene);
+    spool::write_file_atomic(sp.resolution(), run->resolution);
     // A run the local pool checkpointed (this database ran it before granlabd was switched
     // to Slurm) continues from there, not from its first step.
     if (const auto point = usable_checkpoint(*run)) {
@@ -33,9 +33,9 @@ bool JobService::prepare_run(const RunTask& task, const spool::RunSpool& sp) {
       if (const auto start = chain_start_of(*run))
         spool::write_file_atomic(sp.initial_state(), spool::grains_json(*start).dump());
     } else {
-      const Scene scene = parse_scene_text(run->scene);
-      if (scene.gravity.g > 0.0) {
-        const SettledLayerLookup found = settled_layers_.find(settle_key(scene), kEngineVersion);
+      const ResolvedScene scene = resolved_from_texts(run->scene, run->resolution);
+      if (scene.scene.gravity.g > 0.0) {
+        const SettledLayerLookup found = settled_layers_.find(scene.settle_key, kEngineVersion);
         if (found.layer)
           spool::write_file_atomic(sp.settled_layer(),
                                    spool::settled_layer_json(*found.layer).dump());

@@ -39,8 +39,8 @@ std::vector<RunRecord> insert_runs(Connection& c, std::int64_t job_id,
   for (const NewRun& n : runs) {
     auto& q = c.prepared(
         "INSERT INTO runs (job_id, amplitude, frequency, purpose, state, scene, scene_hash, "
-        "engine_version, planned_steps, created, chained) VALUES (?, ?, ?, ?, " +
-        sql(RunState::queued) + ", ?, ?, ?, ?, ?, ?)");
+        "engine_version, planned_steps, created, chained, resolution) VALUES (?, ?, ?, ?, " +
+        sql(RunState::queued) + ", ?, ?, ?, ?, ?, ?, ?)");
     q.bind(1, job_id);
     q.bind(2, n.amplitude);
     q.bind(3, n.frequency);
@@ -51,6 +51,7 @@ std::vector<RunRecord> insert_runs(Connection& c, std::int64_t job_id,
     q.bind(8, n.planned_steps);
     q.bind(9, now);
     q.bind(10, n.chained ? 1 : 0);
+    q.bind(11, n.resolution);
     q.exec();
     RunRecord r;
     r.id = c.db().getLastInsertRowid();
@@ -64,6 +65,7 @@ std::vector<RunRecord> insert_runs(Connection& c, std::int64_t job_id,
     r.planned_steps = n.planned_steps;
     r.created = now;
     r.chained = n.chained;
+    r.resolution = n.resolution;
     out.push_back(std::move(r));
   }
   return out;

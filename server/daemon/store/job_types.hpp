@@ -86,6 +86,7 @@ struct NewRun {
   std::string scene_hash;
   double planned_steps = 0;
   bool chained = false;  // starts from the end state of the job's previous run at its amplitude
+  std::string resolution = "{}";  // resolution_json() of its ResolvedScene (resolved_scene.hpp)
 };
 
 struct RunRecord {
@@ -98,6 +99,7 @@ struct RunRecord {
   int engine_version = 0;
   std::optional<std::int64_t> cached_from;  // the run whose stored result this one reuses
   bool chained = false;                     // of a chained sweep (NewRun::chained)
+  std::string resolution = "{}";            // NewRun::resolution
   Estimate e_kin, t_gran;                   // valid when succeeded
   std::int64_t steps = 0;
   double planned_steps = 0;

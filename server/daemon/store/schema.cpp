@@ -175,6 +175,12 @@ UPDATE runs SET started_ms = CAST(round(1000 * (unixepoch(started) +
 UPDATE runs SET finished_ms = CAST(round(1000 * (unixepoch(finished) +
     (strftime('%f', finished) - strftime('%S', finished)))) AS INTEGER) WHERE finished != '';
 )sql",
+    // 9: a run's resolution (engine/resolved_scene.hpp: the steps per contact "auto" was
+    // calibrated to when the run was planned), so that no executor calibrates it again. '{}'
+    // for earlier runs: an "auto" one of them is resolved afresh when it runs.
+    R"sql(
+ALTER TABLE runs ADD COLUMN resolution TEXT NOT NULL DEFAULT '{}';
+)sql",
 };
 
 constexpr int kLatest = int(sizeof kMigrations / sizeof kMigrations[0]);
