@@ -68,7 +68,6 @@ json paper_window_comparison(const StudyStatus& status) {
     } catch (const InvalidInput& e) {
       entry = {{"reason", e.errors().front().message()}};
     }
-    char key[32];
     out[amplitude_name(a0)] = entry;
   }
   return out;

@@ -55,6 +55,7 @@ add_library(granlab_engine STATIC
   engine/watchdog.cpp
   engine/engine_run.cpp
   engine/resolved_scene.cpp
+  engine/run_driver.cpp
   engine/drive_checkpoint.cpp
   engine/engine_json.cpp
 )

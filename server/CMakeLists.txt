@@ -97,6 +97,7 @@ add_library(granlabd_jobs STATIC
   daemon/jobs/storage_watch.cpp
   daemon/jobs/job_service.cpp
   daemon/jobs/job_service_run.cpp
+  daemon/jobs/run_outcome.cpp
   daemon/jobs/job_service_spool.cpp)
 granlab_include_root(granlabd_jobs daemon/jobs)
 target_link_libraries(granlabd_jobs PUBLIC granlabd_store granlabd_executor granlabd_config

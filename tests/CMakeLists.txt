@@ -35,6 +35,7 @@ add_executable(granlab_tests
   relaxation_test.cpp
   weighted_mean_test.cpp
   resolved_scene_test.cpp
+  run_driver_test.cpp
 )
 target_link_libraries(granlab_tests PRIVATE granlab_analysis granlab_snapshot GTest::gtest_main
   granlab_flags)
@@ -43,6 +44,7 @@ target_compile_definitions(granlab_tests PRIVATE GRANLAB_TEST_DATA="${CMAKE_CURR
 # compiled on their own in a unity build.
 set_source_files_properties(converged_stop_test.cpp hard_cases/dissipation_test.cpp
   drive_checkpoint_test.cpp daemon/run_checkpoint_test.cpp resolved_scene_test.cpp
+  run_driver_test.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 granlab_unity_build(granlab_tests)
 gtest_discover_tests(granlab_tests DISCOVERY_TIMEOUT 60)
@@ -90,6 +92,7 @@ add_executable(granlabd_tests
   daemon/enum_names_test.cpp
   daemon/problem_response_test.cpp
   daemon/job_service_test.cpp
+  daemon/run_outcome_test.cpp
   daemon/fc_search_plan_test.cpp
   daemon/long_poll_test.cpp
   daemon/http_server_test.cpp

@@ -74,12 +74,16 @@ struct RunControl {
   EngineTuning tuning;               // speed only
 };
 
-enum class RunStatus { completed, cancelled, watchdog };
+// How a run ended, from the engine to the store: run_scene returns the first three; `failed`
+// (no engine result: the scene or its start refused, the engine threw) is a RunEnd's
+// (run_driver.hpp), through the spool and into the daemon.
+enum class RunStatus { completed, cancelled, watchdog, failed };
 template <>
 struct EnumNames<RunStatus> {
   static constexpr std::array table{std::pair{RunStatus::completed, "completed"},
                                     std::pair{RunStatus::cancelled, "cancelled"},
-                                    std::pair{RunStatus::watchdog, "stopped_by_watchdog"}};
+                                    std::pair{RunStatus::watchdog, "stopped_by_watchdog"},
+                                    std::pair{RunStatus::failed, "failed"}};
 };
 
 struct RunResult {

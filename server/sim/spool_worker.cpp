@@ -1,6 +1,6 @@
-// granlab-sim --spool DIR: one run of granlabd's Slurm executor, on a cluster node. It runs the
-// engine as the daemon's own workers do (from a checkpoint, a chain's start state, a stored
-// settled layer, or settling itself) and leaves everything in the spool (run_spool.hpp). A
+// granlab-sim --spool DIR: one run of granlabd's Slurm executor, on a cluster node. It drives
+// the run as the daemon's own workers do (drive_run: from a checkpoint, a chain's start state,
+// a stored settled layer, or settling itself) and leaves everything in the spool (run_spool.hpp). A
 // job that Slurm stops (time limit, preemption, requeue: SIGTERM) takes a last checkpoint and
 // exits without a result, so that the next job of the same spool continues from it.
 #include "sim/spool_worker.hpp"
@@ -9,9 +9,8 @@
 #include <cstdio>
 
 #include "engine/drive_checkpoint.hpp"
-#include "engine/engine_json.hpp"
-#include "engine/engine_run.hpp"
 #include "engine/resolved_scene.hpp"
+#include "engine/run_driver.hpp"
 #include "snapshot/snapshot_codec.hpp"
 #include "spool/run_spool.hpp"
 
@@ -24,21 +23,24 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-spool::SpoolResult result_of(const RunResult& res, std::int64_t samples,
-                             std::vector<GrainInit> final_state) {
-  spool::SpoolResult r;
-  r.status = to_string(res.status);
-  if (res.watchdog) r.error = res.watchdog->message;
-  r.steps = res.settle_steps + res.drive_steps;
-  r.samples = samples;
-  r.cpu_seconds = res.cpu_seconds;
-  r.wall_seconds = res.wall_seconds;
-  r.summary = to_json(res);
-  r.cycles = res.cycles;
-  r.e_kin = res.e_kin;
-  r.t_gran = res.t_gran;
-  r.final_state = std::move(final_state);
-  return r;
+// What the daemon left in the spool says how the run starts.
+RunStart start_of(const spool::RunSpool& sp) {
+  if (const auto bytes = spool::read_file_if_present(sp.checkpoint())) {
+    DriveCheckpoint c = decode_checkpoint(*bytes);  // a refused one fails the job: its reason
+    std::fprintf(stderr, "granlab-sim: resuming from the checkpoint at drive step %lld\n",
+                 static_cast<long long>(c.sim.step));
+    return ResumeFromCheckpoint{std::move(c)};
+  }
+  std::filesystem::remove_all(sp.frames());  // from step 0: an earlier attempt's frames go
+  if (const auto start = spool::read_file_if_present(sp.initial_state()))
+    return ContinueFromState{spool::grains_from_json(nlohmann::json::parse(*start))};
+  SettleFirst settle;
+  if (const auto layer = spool::read_file_if_present(sp.settled_layer()))
+    settle.stored = spool::settled_layer_from_json(nlohmann::json::parse(*layer));
+  settle.on_settled = [out = sp.layer_out()](const SettledLayer& l) {
+    spool::write_file_atomic(out, spool::settled_layer_json(l).dump());
+  };
+  return settle;
 }
 
 }  // namespace
@@ -51,28 +53,11 @@ int run_spool_worker(const std::filesystem::path& dir, double checkpoint_seconds
     const auto resolution = spool::read_file_if_present(sp.resolution());
     const ResolvedScene scene =
         resolved_from_texts(spool::read_file(sp.scene()), resolution ? *resolution : "{}");
+    RunStart start = start_of(sp);
+    const auto* resume = std::get_if<ResumeFromCheckpoint>(&start);
+    const std::int64_t keep = resume ? resume->checkpoint.samples : 0;
     RunControl control;
     control.cancel = &cancel;
-    std::int64_t keep = 0;
-    if (const auto bytes = spool::read_file_if_present(sp.checkpoint())) {
-      DriveCheckpoint c = decode_checkpoint(*bytes);  // a refused one fails the job: its reason
-      keep = c.samples;
-      control.resume_from = std::move(c);
-      std::fprintf(stderr, "granlab-sim: resuming from the checkpoint at drive step %lld\n",
-                   static_cast<long long>(control.resume_from->sim.step));
-    } else {
-      std::filesystem::remove_all(sp.frames());  // from step 0: an earlier attempt's frames go
-      if (const auto start = spool::read_file_if_present(sp.initial_state())) {
-        control.initial_state = spool::grains_from_json(nlohmann::json::parse(*start));
-        control.settle_initial_state = false;  // a chain goes on from where the last run ended
-      } else if (const auto layer = spool::read_file_if_present(sp.settled_layer())) {
-        control.settled_layer = spool::settled_layer_from_json(nlohmann::json::parse(*layer));
-      } else {
-        control.on_layer_settled = [&](const SettledLayer& l) {
-          spool::write_file_atomic(sp.layer_out(), spool::settled_layer_json(l).dump());
-        };
-      }
-    }
     spool::SpoolSampleWriter samples(sp.samples(), keep);
     auto last_checkpoint = Clock::now(), last_progress = Clock::now();
     control.checkpoint_due = [&](std::int64_t) {
@@ -96,25 +81,20 @@ int run_spool_worker(const std::filesystem::path& dir, double checkpoint_seconds
       spool::write_file_atomic(sp.frames() / ("frame-" + std::to_string(f.step) + ".bin"),
                                snapshot::encode_frame(f));
     };
-    std::vector<GrainInit> final_state;
-    control.on_finished = [&](const GrainState& g) { final_state = grains_of(g); };
-    const RunResult res = run_scene(scene, samples, control);
+    RunEnd end = drive_run(scene, std::move(start), samples, std::move(control));
     samples.flush();
-    if (res.status == RunStatus::cancelled) {
+    if (end.status == RunStatus::cancelled) {
       std::fprintf(stderr,
                    "granlab-sim: stopped by a signal; the checkpoint stays for the next job\n");
       return 4;
     }
-    spool::write_file_atomic(
-        sp.result(),
-        spool::spool_result_json(result_of(res, samples.count(), std::move(final_state))).dump());
+    spool::write_file_atomic(sp.result(),
+                             spool::spool_result_json({std::move(end), samples.count()}).dump());
     return 0;
   } catch (const std::exception& e) {
     // No engine result: the daemon records the run as failed with this reason.
     std::fprintf(stderr, "granlab-sim: %s\n", e.what());
-    spool::SpoolResult r;
-    r.status = "failed";
-    r.error = std::string("engine error: ") + e.what();
+    const spool::SpoolResult r{failed_run(std::string("engine error: ") + e.what()), 0};
     try {
       spool::write_file_atomic(sp.result(), spool::spool_result_json(r).dump());
     } catch (const std::exception& again) {

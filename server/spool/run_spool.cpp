@@ -212,37 +212,39 @@ SettledLayer settled_layer_from_json(const nlohmann::json& j) {
 }
 
 nlohmann::json spool_result_json(const SpoolResult& r) {
+  const RunEnd& e = r.end;
   nlohmann::json cycles = nlohmann::json::array();
-  for (const auto& c : r.cycles)
+  for (const auto& c : e.cycles)
     cycles.push_back({c.cycle, c.samples, number(c.e_kin), number(c.t_gran)});
-  return {{"status", r.status},
-          {"error", r.error},
-          {"steps", r.steps},
+  return {{"status", to_string(e.status)},
+          {"error", e.error},
+          {"steps", e.steps},
           {"samples", r.samples},
-          {"cpu_seconds", r.cpu_seconds},
-          {"wall_seconds", r.wall_seconds},
-          {"summary", r.summary},
+          {"cpu_seconds", e.cpu_seconds},
+          {"wall_seconds", e.wall_seconds},
+          {"summary", e.summary},
           {"cycles", cycles},
-          {"e_kin", estimate_json(r.e_kin)},
-          {"t_gran", estimate_json(r.t_gran)},
-          {"final_state", grains_json(r.final_state)}};
+          {"e_kin", estimate_json(e.e_kin)},
+          {"t_gran", estimate_json(e.t_gran)},
+          {"final_state", grains_json(e.final_state)}};
 }
 
 SpoolResult spool_result_from_json(const nlohmann::json& j) {
   SpoolResult r;
-  r.status = j.at("status").get<std::string>();
-  r.error = j.at("error").get<std::string>();
-  r.steps = j.at("steps").get<std::int64_t>();
+  RunEnd& e = r.end;
+  e.status = enum_from_stored<RunStatus>(j.at("status").get<std::string>(), "result.json status");
+  e.error = j.at("error").get<std::string>();
+  e.steps = j.at("steps").get<std::int64_t>();
   r.samples = j.at("samples").get<std::int64_t>();
-  r.cpu_seconds = j.at("cpu_seconds").get<double>();
-  r.wall_seconds = j.at("wall_seconds").get<double>();
-  r.summary = j.at("summary");
+  e.cpu_seconds = j.at("cpu_seconds").get<double>();
+  e.wall_seconds = j.at("wall_seconds").get<double>();
+  e.summary = j.at("summary");
   for (const auto& c : j.at("cycles"))
-    r.cycles.push_back(
+    e.cycles.push_back(
         {c.at(0).get<int>(), c.at(1).get<int>(), number_of(c.at(2)), number_of(c.at(3))});
-  r.e_kin = estimate_of(j.at("e_kin"));
-  r.t_gran = estimate_of(j.at("t_gran"));
-  r.final_state = grains_from_json(j.at("final_state"));
+  e.e_kin = estimate_of(j.at("e_kin"));
+  e.t_gran = estimate_of(j.at("t_gran"));
+  e.final_state = grains_from_json(j.at("final_state"));
   return r;
 }
 

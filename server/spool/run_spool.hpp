@@ -18,6 +18,7 @@
 #include "engine/cycle_averages.hpp"
 #include "engine/estimate.hpp"
 #include "engine/initial_packing.hpp"
+#include "engine/run_driver.hpp"
 #include "engine/sample.hpp"
 #include "engine/settled_layer.hpp"
 
@@ -74,16 +75,11 @@ std::vector<GrainInit> grains_from_json(const nlohmann::json& j);
 nlohmann::json settled_layer_json(const SettledLayer& layer);
 SettledLayer settled_layer_from_json(const nlohmann::json& j);
 
-// What a finished worker reports: the engine's end, or why it could not run.
+// What a finished worker reports: the run's end (run_driver.hpp; status "completed",
+// "stopped_by_watchdog" or "failed", the RunStatus names) and how many samples it wrote.
 struct SpoolResult {
-  std::string status;  // "completed", "stopped_by_watchdog" or "failed" (no engine result)
-  std::string error;   // the watchdog's message, or the failure
-  std::int64_t steps = 0, samples = 0;
-  double cpu_seconds = 0, wall_seconds = 0;
-  nlohmann::json summary;  // to_json(RunResult)
-  std::vector<CycleMean> cycles;
-  Estimate e_kin, t_gran;
-  std::vector<GrainInit> final_state;  // the grains when the drive ended, in the lab frame
+  RunEnd end;
+  std::int64_t samples = 0;
 };
 nlohmann::json spool_result_json(const SpoolResult& r);
 SpoolResult spool_result_from_json(const nlohmann::json& j);

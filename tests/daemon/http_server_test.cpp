@@ -15,7 +15,7 @@ namespace granlab::daemon {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) {
+double seconds_elapsed_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
@@ -47,7 +47,7 @@ TEST(HttpServer, ASlowHandlerDoesNotHoldTheIoThread) {
   std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the slow one is being handled
   const auto t0 = Clock::now();
   const auto fast = test::http_get(server.port(), "/fast");
-  const double fast_seconds = seconds_since(t0);
+  const double fast_seconds = seconds_elapsed_since(t0);
   EXPECT_EQ(fast.status, 200);
   EXPECT_EQ(fast.body, "{\"target\":\"/fast\"}");
   // Handled on the I/O thread it would wait for the slow one's remaining 0.5 s.
@@ -67,7 +67,7 @@ TEST(HttpServer, StopAnswersWhatIsInFlightAndClosesIdleConnections) {
   std::this_thread::sleep_for(std::chrono::milliseconds(150));
   const auto t0 = Clock::now();
   server.stop();
-  const double stop_seconds = seconds_since(t0);
+  const double stop_seconds = seconds_elapsed_since(t0);
   const auto reply = slow.get();
   EXPECT_EQ(reply.status, 200);  // answered, not cut off
   EXPECT_EQ(reply.body, "{\"target\":\"/slow\"}");

@@ -4,10 +4,10 @@
 // when the store fails for want of storage, let it wait (storage_watch.hpp) instead of failing.
 #include <spdlog/spdlog.h>
 
-#include "engine/engine_json.hpp"
-#include "engine/engine_run.hpp"
 #include "engine/resolved_scene.hpp"
+#include "engine/run_driver.hpp"
 #include "jobs/job_service.hpp"
+#include "jobs/run_outcome.hpp"
 #include "scene/scene_json.hpp"
 
 namespace granlab::daemon {
@@ -207,61 +207,35 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
         l.checkpoint_resumed = false;
       };
     }
-    // A chained run after the first starts from its predecessor's end state (a resumed one
-    // from its checkpoint, which has it).
+    control.on_snapshot = [&](const SnapshotFrame& f) { frames_.put(run->id, f); };
+    // A resumed run from its checkpoint (which has whatever it started from); a chained run
+    // after the first from its predecessor's end state; else from the settled layer, which
+    // settles once per settle key: from the store, or settled here and stored.
     std::optional<std::vector<GrainInit>> chain_start;
     if (run->chained && !resume) chain_start = chain_start_of(*run);
-    if (run->chained)
-      control.on_finished = [&](const GrainState& g) { out.final_state = grains_of(g); };
-    control.on_snapshot = [&](const SnapshotFrame& f) { frames_.put(run->id, f); };
-    // The layer settles once per settle key: from the store, or settled here and stored. A
-    // resumed run settled before its checkpoint.
     SettleOnce::Turn turn = scene.gravity.g > 0.0 && !resume && !chain_start
                                 ? settle_once_.take_turn(resolved.settle_key, cancel)
                                 : SettleOnce::Turn{};
-    if (resume) {
-      control.resume_from = std::move(resume);
-    } else if (chain_start) {
-      control.initial_state = std::move(chain_start);
-      control.settle_initial_state = false;  // the drive goes on from where the last one ended
-    } else {
-      if (turn.layer) control.settled_layer = std::move(turn.layer);
-      control.on_layer_settled = [&](const SettledLayer& l) {
-        settle_once_.publish(l, turn.claim);
-      };
-    }
-    const RunResult res = run_scene(resolved, sink, control);
-    if (res.settle_reused)
-      spdlog::info(
-          "job={} run={} started from the stored settled layer {} ({} steps not settled again)",
-          run->job_id, run->id, res.settle_key, res.reused_settle_steps);
-    else if (control.settled_layer)
+    const bool stored_layer = turn.layer.has_value();
+    RunStart start = resume ? RunStart(ResumeFromCheckpoint{std::move(*resume)})
+                     : chain_start
+                         ? RunStart(ContinueFromState{std::move(*chain_start)})
+                         : RunStart(SettleFirst{std::move(turn.layer), [&](const SettledLayer& l) {
+                                                  settle_once_.publish(l, turn.claim);
+                                                }});
+    RunEnd end = drive_run(resolved, std::move(start), sink, std::move(control));
+    if (end.settle_reused)
+      spdlog::info("job={} run={} started from the stored settled layer {}", run->job_id, run->id,
+                   end.settle_key);
+    else if (stored_layer)
       spdlog::info(
           "job={} run={} settled itself: the stored layer {} was faster than its settle watchdog "
           "allows",
-          run->job_id, run->id, res.settle_key);
+          run->job_id, run->id, end.settle_key);
     sink.flush();
-    out.steps = res.settle_steps + res.drive_steps;
-    steps_total_ += std::max<std::int64_t>(0, out.steps - counted);
-    out.cpu_seconds = res.cpu_seconds;
-    out.wall_seconds = res.wall_seconds;
-    out.summary = to_json(res);
-    out.cycles = res.cycles;
-    out.e_kin = res.e_kin;
-    out.t_gran = res.t_gran;
-    if (res.wall_seconds > 0) measured_rate_ = double(out.steps) / res.wall_seconds;
-    switch (res.status) {
-      case RunStatus::completed:
-        out.state = RunState::succeeded;
-        break;
-      case RunStatus::cancelled:
-        out.state = RunState::cancelled;
-        break;
-      case RunStatus::watchdog:
-        out.state = RunState::failed;
-        out.error = "stopped by the watchdog: " + res.watchdog->message;
-        break;
-    }
+    steps_total_ += std::max<std::int64_t>(0, end.steps - counted);
+    if (end.wall_seconds > 0) measured_rate_ = double(end.steps) / end.wall_seconds;
+    out = outcome_of(std::move(end), run->chained);
   } catch (const SQLite::Exception&) {
     throw;  // the store's, not the engine's: execute() decides (a full disk parks the run)
   } catch (const CheckpointRefused& e) {

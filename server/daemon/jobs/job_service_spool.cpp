@@ -11,6 +11,7 @@
 #include "engine/engine_version.hpp"
 #include "engine/resolved_scene.hpp"
 #include "jobs/job_service.hpp"
+#include "jobs/run_outcome.hpp"
 #include "snapshot/snapshot_codec.hpp"
 
 namespace granlab::daemon {
@@ -214,16 +215,9 @@ void JobService::run_ended(const RunTask& task, const spool::RunSpool& sp,
   try {
     const auto text = sp.dir.empty() ? std::nullopt : spool::read_file_if_present(sp.result());
     if (!text) throw std::runtime_error(failure);
-    const spool::SpoolResult r = spool::spool_result_from_json(nlohmann::json::parse(*text));
+    spool::SpoolResult r = spool::spool_result_from_json(nlohmann::json::parse(*text));
     const auto run = jobs_.run(task.run_id);
-    if (r.status == "completed") {
-      out.state = RunState::succeeded;
-    } else {
-      out.state = RunState::failed;
-      out.error =
-          r.status == "stopped_by_watchdog" ? "stopped by the watchdog: " + r.error : r.error;
-    }
-    if (r.status != "failed") {
+    if (r.end.status != RunStatus::failed) {
       // Whatever an interrupted ingest of this run stored goes first: ingesting is repeatable.
       series_.erase(task.run_id);
       // The samples in batches, one transaction each, as a local run stores them.
@@ -244,16 +238,9 @@ void JobService::run_ended(const RunTask& task, const spool::RunSpool& sp,
           }
         }
     }
-    out.steps = r.steps;
-    out.cpu_seconds = r.cpu_seconds;
-    out.wall_seconds = r.wall_seconds;
-    out.summary = r.summary;
-    out.cycles = r.cycles;
-    out.e_kin = r.e_kin;
-    out.t_gran = r.t_gran;
-    if (run && run->chained) out.final_state = r.final_state;
-    steps_total_ += r.steps;
-    if (r.wall_seconds > 0) measured_rate_ = double(r.steps) / r.wall_seconds;
+    steps_total_ += r.end.steps;
+    if (r.end.wall_seconds > 0) measured_rate_ = double(r.end.steps) / r.end.wall_seconds;
+    out = outcome_of(std::move(r.end), run && run->chained);
   } catch (const std::exception& e) {
     out = RunOutcome{};
     out.state = RunState::failed;
