@@ -28,12 +28,12 @@ json reading(const CriticalFrequency& c) {
 FrequencySeries our_points(const StudyJob& job) {
   FrequencySeries s{"T_gran", {}};
   bool all_sigma = true;
-  for (const json& r : job.runs) {
-    const auto t = estimate_from_json(r["t_gran"]);
-    if (r.value("state", "") != "succeeded" || !t) continue;
+  for (const api::RunReply& r : job.runs) {
+    const std::optional<Estimate>& t = r.t_gran;
+    if (!r.succeeded() || !t) continue;
     const bool has_sigma = std::isfinite(t->sigma) && t->sigma > 0;
     all_sigma = all_sigma && has_sigma;
-    s.points.push_back({r["frequency"], t->value, has_sigma ? t->sigma : 0.0});
+    s.points.push_back({r.frequency, t->value, has_sigma ? t->sigma : 0.0});
   }
   if (!all_sigma)
     for (auto& p : s.points) p.sigma = 0;
@@ -46,7 +46,7 @@ json paper_window_comparison(const StudyStatus& status) {
   json out = json::object();
   for (double a0 : text_amplitudes()) {
     const auto it = status.jobs.find(amplitude_key(a0));
-    if (it == status.jobs.end() || !it->second.runs.is_array()) continue;
+    if (it == status.jobs.end() || !it->second.ended_read) continue;
     FrequencySeries paper{"T_gran", {}};
     for (const DigitizedPoint& p : paper_fig4b_tgran(a0))
       paper.points.push_back({p.f_hz, p.value, 0});

@@ -9,6 +9,8 @@
 #include <iostream>
 #include <memory>
 
+#include "api/job_result.hpp"
+#include "api/run_reply.hpp"
 #include "connection_options.hpp"
 #include "daemon_client.hpp"
 #include "engine/engine_json.hpp"
@@ -32,42 +34,36 @@ std::string num(double v) {
   return buf;
 }
 
-double sigma_or_zero(const nlohmann::json& e) {
-  const auto est = estimate_from_json(e);
-  return est && std::isfinite(est->sigma) ? est->sigma : 0.0;
-}
-
 // Returns the gnuplot script; writes the data files it reads into `dir`.
-std::string plot_script(const nlohmann::json& result, const nlohmann::json& runs,
+std::string plot_script(const api::JobResult& result, const std::vector<api::RunReply>& runs,
                         const fs::path& dir, const std::string& out) {
   const bool svg = out.size() > 4 && out.substr(out.size() - 4) == ".svg";
-  const auto& amps = result["amplitudes"];
+  const std::vector<api::AmplitudeResult>& amps = result.amplitudes;
   const bool scaling = amps.size() >= 2;
   std::string s;
   s += svg ? "set terminal svg size 1400,500 dynamic font 'sans,11'\n"
            : "set terminal pngcairo size 1400,500 font 'sans,10'\n";
   s += "set output " + gnuplot_quoted(out) + "\n";
   s += "set multiplot layout 1," + std::to_string(scaling ? 3 : 2) + " title 'granlab job " +
-       std::to_string(result["job_id"].get<long long>()) + "'\n";
+       std::to_string(result.job_id) + "'\n";
   s += "set termoption noenhanced\nset key top left\nset grid\n";
   std::string p1, p2;
   int k = 0;
-  for (const auto& a : amps) {
-    const double a0 = a["amplitude"];
+  for (const api::AmplitudeResult& a : amps) {
+    const double a0 = a.amplitude;
     const std::string tag = std::to_string(k++);
     const std::string label = std::to_string(int(std::lround(a0 * 1000))) + " mm";
     std::ofstream pts(dir / ("points" + tag + ".dat"));
-    for (const auto& r : runs)
-      if (r["state"] == "succeeded" && r["amplitude"].get<double>() == a0 &&
-          !r["e_kin"].is_null() && !r["t_gran"].is_null())
-        pts << r["frequency"].get<double>() << " " << r["e_kin"]["value"].get<double>() << " "
-            << sigma_or_zero(r["e_kin"]) << " " << r["t_gran"]["value"].get<double>() << " "
-            << sigma_or_zero(r["t_gran"]) << "\n";
+    for (const api::RunReply& r : runs)
+      if (r.succeeded() && r.amplitude == a0 && r.e_kin && r.t_gran)
+        pts << r.frequency << " " << r.e_kin->value << " " << sigma_or_zero(*r.e_kin) << " "
+            << r.t_gran->value << " " << sigma_or_zero(*r.t_gran) << "\n";
     p1 += std::string(p1.empty() ? "plot " : ", ") +
           gnuplot_quoted((dir / ("points" + tag + ".dat")).string()) +
           " using 1:4:5 with yerrorbars pt 7 title 'T_gran, A0 = " + label + "'";
     p1 += ", '' using 1:2:3 axes x1y2 with yerrorbars pt 6 title 'E_kin (right axis)'";
-    const auto& fc = a["analysis"]["fc"];
+    const nlohmann::json& analysis = a.analysis;  // the fits, shown as they are
+    const auto& fc = analysis["fc"];
     if (fc.value("determinable", false)) {
       const double b = fc["line"]["slope"]["value"], c = fc["line"]["intercept"]["value"];
       const double f0 = fc["fc"]["value"];
@@ -82,9 +78,8 @@ std::string plot_script(const nlohmann::json& result, const nlohmann::json& runs
     }
     for (const auto& [key, name] :
          {std::pair{"exponent_e_kin", "E_kin"}, std::pair{"exponent_t_gran", "T_gran"}}) {
-      if (!a["analysis"].contains(key) || !a["analysis"][key].value("determinable", false))
-        continue;
-      const auto& e = a["analysis"][key];
+      if (!analysis.contains(key) || !analysis[key].value("determinable", false)) continue;
+      const auto& e = analysis[key];
       const std::string file = (dir / (std::string(key) + tag + ".dat")).string();
       std::ofstream ex(file);
       for (const auto& u : e["used"])
@@ -106,10 +101,8 @@ std::string plot_script(const nlohmann::json& result, const nlohmann::json& runs
        "\n";
   if (scaling) {
     std::ofstream sc(dir / "scaling.dat");
-    for (const auto& a : amps)
-      if (!a["fc"].is_null())
-        sc << a["amplitude"].get<double>() << " " << a["fc"]["value"].get<double>() << " "
-           << sigma_or_zero(a["fc"]) << "\n";
+    for (const api::AmplitudeResult& a : amps)
+      if (a.fc) sc << a.amplitude << " " << a.fc->value << " " << sigma_or_zero(*a.fc) << "\n";
     s += "set xlabel 'A0 (m)'\nset ylabel 'f_c (Hz)'\n";
     s += "plot " + gnuplot_quoted((dir / "scaling.dat").string()) +
          " using 1:2:3 with yerrorbars pt 7 title 'f_c', 0.24 * x**-0.5 dt 2 title 'slope −1/2 "
@@ -188,12 +181,13 @@ void add_plot_command(CLI::App& app, int& exit_code) {
           exit_code = report_server_refusal(r, "no result to plot");
           return;
         }
-        const auto result = r.json();
-        if (result.contains("amplitudes")) {
-          const auto runs = client.get("/v1/jobs/" + std::to_string(*id) + "/runs").json()["runs"];
+        const api::JobResult result = api::job_result_from_json(r.json());
+        if (result.kind != "run") {
+          const auto runs = api::run_list_from_json(
+              client.get("/v1/jobs/" + std::to_string(*id) + "/runs").json());
           text = plot_script(result, runs, dir, absolute_out);
         } else {
-          plotted_run = result.at("run").at("id").get<long long>();  // a job of one run
+          plotted_run = result.body.at("run").at("id").get<long long>();  // a job of one run
         }
       }
       if (plotted_run > 0) text = one_run_script(client, plotted_run, dir, absolute_out, exit_code);

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "api/job_result.hpp"
 #include "connection_options.hpp"
 #include "daemon_client.hpp"
 #include "engine/engine_json.hpp"
@@ -16,8 +17,7 @@ namespace granlab::client {
 
 namespace {
 
-std::string pm(const nlohmann::json& v, int digits = 3) {
-  const auto e = estimate_from_json(v);
+std::string pm(const std::optional<Estimate>& e, int digits = 3) {
   if (!e) return "not determinable";
   char buf[64];
   if (!std::isfinite(e->sigma))
@@ -37,32 +37,29 @@ std::string paper(const std::optional<PaperValue>& p) {
   return buf;
 }
 
-void print_result(const nlohmann::json& r, const nlohmann::json& job) {
+void print_result(const api::JobResult& result, const nlohmann::json& job) {
+  const nlohmann::json& r = result.body;  // what is shown as the reply has it
   const bool ristow = job["request"].value("preset", "").rfind("ristow1997", 0) == 0;
-  std::cout << "job " << r["job_id"] << " (" << r["kind"].get<std::string>()
-            << "): " << r["state"].get<std::string>() << "\n";
-  if (r.contains("run")) {
-    const auto& run = r["run"];
-    std::cout << "  E_kin  " << pm(run["e_kin"], 6) << " J\n  T_gran " << pm(run["t_gran"], 6)
-              << " J\n";
-  }
-  if (r.contains("amplitudes")) {
+  std::cout << "job " << result.job_id << " (" << result.kind << "): " << result.state << "\n";
+  if (result.kind == "run")
+    std::cout << "  E_kin  " << pm(result.run_e_kin, 6) << " J\n  T_gran "
+              << pm(result.run_t_gran, 6) << " J\n";
+  if (result.kind != "run") {
     // λ is two bytes in UTF-8: one more column of printf width keeps the header aligned.
     std::printf("\n  %-8s %6s  %-22s %-23s %-23s\n", "A0", "points", "f_c (Hz)", "λ(E_kin)",
                 "λ(T_gran)");
-    for (const auto& a : r["amplitudes"]) {
-      const double a0 = a["amplitude"];
+    for (const api::AmplitudeResult& a : result.amplitudes) {
+      const double a0 = a.amplitude;
       char amp[32];
       std::snprintf(amp, sizeof amp, "%.3g cm", a0 * 100);
-      std::printf("  %-8s %6d  %-22s %-22s %-22s\n", amp, a["points"].get<int>(),
-                  pm(a["fc"]).c_str(), pm(a["exponents"]["e_kin"]).c_str(),
-                  pm(a["exponents"]["t_gran"]).c_str());
+      std::printf("  %-8s %6d  %-22s %-22s %-22s\n", amp, a.points, pm(a.fc).c_str(),
+                  pm(a.lambda_e_kin).c_str(), pm(a.lambda_t_gran).c_str());
       if (ristow)
         std::printf("  %-8s %6s  %-22s %-22s %-22s\n", "paper", "", paper(paper_fc(a0)).c_str(),
                     paper(kPaperLambdaEkin).c_str(), paper(kPaperLambdaTgran).c_str());
-      if (a["fc"].is_null())
-        std::cout << "           f_c: " << a["analysis"]["fc"].value("reason", "") << "\n";
-      else if (const auto& fc = a["analysis"]["fc"]; fc.contains("window"))
+      if (!a.fc)
+        std::cout << "           f_c: " << a.analysis["fc"].value("reason", "") << "\n";
+      else if (const auto& fc = a.analysis["fc"]; fc.contains("window"))
         // Which points the line went through moves f_c (docs/analysis.md): always shown.
         std::printf("           f_c's line: %d T_gran points, %.4g to %.4g Hz (%s rule)\n",
                     fc["window"]["points"].get<int>(), fc["window"]["from"].get<double>(),
@@ -73,7 +70,7 @@ void print_result(const nlohmann::json& r, const nlohmann::json& job) {
   if (r.contains("scaling") && !r["scaling"].is_null()) {
     const auto& s = r["scaling"];
     std::cout << "\n  scaling: d ln f_c / d ln A0 = "
-              << (s.contains("slope") ? pm(s["slope"]) : "?");
+              << (s.contains("slope") ? pm(estimate_from_json(s["slope"])) : "?");
     if (ristow)
       std::cout << "   (paper: " << kPaperScalingSlope << ", Γ'_c ≈ " << kPaperGammaC << ")";
     std::cout << "\n";
@@ -82,20 +79,22 @@ void print_result(const nlohmann::json& r, const nlohmann::json& job) {
     const auto& s = r["search"];
     std::cout << "\n  search: " << s["message"].get<std::string>() << " (tolerance "
               << 100 * s["tolerance"].get<double>() << " %, force-balance estimate "
-              << pm({{"value", s["force_balance_estimate"]}, {"sigma", nullptr}}) << " Hz)\n";
+              << pm(estimate_from_json(
+                     {{"value", s["force_balance_estimate"]}, {"sigma", nullptr}}))
+              << " Hz)\n";
   }
-  const auto& c = r["cost"];
-  std::printf("\n  cost: %d runs (%d from the cache), %.3g steps (%.3g grain-steps), %.1f s CPU, "
-              "%.1f s wall\n",
-              c["runs"].get<int>(), c["cached_runs"].get<int>(), c["steps"].get<double>(),
-              c.value("grain_steps", 0.0), c["cpu_seconds"].get<double>(),
-              c["wall_seconds"].get<double>());
-  if (c.value("solid_stops", 0) > 0)
-    std::printf("        %d solid runs ended early (run.stop_when_solid)\n",
-                c["solid_stops"].get<int>());
-  if (c.value("converged_stops", 0) > 0)
+  const api::JobCost& cost = result.cost;
+  std::printf(
+      "\n  cost: %d runs (%d from the cache), %.3g steps (%.3g grain-steps), %.1f s CPU, "
+      "%.1f s wall\n",
+      int(cost.runs), int(cost.cached_runs), cost.steps, cost.grain_steps, cost.cpu_seconds,
+      cost.wall_seconds);
+  if (cost.solid_stops > 0)
+    std::printf("        %d solid runs ended early (run.stop_when_solid)\n", int(cost.solid_stops));
+  if (cost.converged_stops > 0)
     std::printf("        %d runs ended their measurement once converged (run.target_sigma)\n",
-                c["converged_stops"].get<int>());
+                int(cost.converged_stops));
+  const auto& c = r["cost"];
   if (c.contains("shortcuts") && !c["shortcuts"].empty()) {
     std::string list;
     for (const auto& sc : c["shortcuts"])
@@ -132,7 +131,7 @@ void add_result_commands(CLI::App& app, int& exit_code) {
           std::cout << result.dump(2) << "\n";
         } else {
           const auto job = client.get("/v1/jobs/" + std::to_string(*id)).json();
-          print_result(result, job);
+          print_result(api::job_result_from_json(result), job);
         }
         exit_code = result["state"] == "succeeded" ? kExitOk : kExitJobFailed;
       } catch (const std::exception& e) {

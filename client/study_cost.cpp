@@ -30,8 +30,8 @@ json paper_preset_figures() {
   return json::object();
 }
 
-double run_cpu(const json& r) {
-  return r["cost"].is_object() ? r["cost"].value("cpu_seconds", 0.0) : 0.0;
+double run_cpu(const api::RunReply& r) {
+  return r.cpu_seconds;
 }
 
 std::string hours(double s) {
@@ -81,22 +81,19 @@ json study_cost(const StudyStatus& status) {
   // is one of the study's runs (else it is counted as unpriced).
   std::map<long long, double> computed;
   for (const auto& [key, job] : status.jobs)
-    if (job.runs.is_array())
-      for (const json& r : job.runs)
-        if (!r.value("cached", false) && r["id"].is_number())
-          computed[r["id"].get<long long>()] = run_cpu(r);
+    for (const api::RunReply& r : job.runs)
+      if (!r.cached) computed[r.id] = run_cpu(r);
   for (const auto& [key, job] : status.jobs) {
-    if (!job.runs.is_array()) continue;
+    if (!job.ended_read) continue;
     double item = 0;
-    for (const json& r : job.runs) {
+    for (const api::RunReply& r : job.runs) {
       ++runs;
-      if (!r.value("cached", false)) {
+      if (!r.cached) {
         item += run_cpu(r);
         continue;
       }
       ++cached;
-      const json& from = r.contains("cached_from") ? r["cached_from"] : json();
-      const auto it = from.is_number() ? computed.find(from.get<long long>()) : computed.end();
+      const auto it = r.cached_from ? computed.find(*r.cached_from) : computed.end();
       if (it != computed.end())
         item += it->second;
       else
@@ -115,14 +112,13 @@ json study_cost(const StudyStatus& status) {
       // side, each batch as long as its longest run, one batch after another. Not its measured
       // wall, which holds the pauses of a search resumed across sittings.
       std::map<std::string, double> batches;
-      for (const json& r : job.runs) {
+      for (const api::RunReply& r : job.runs) {
         double c = run_cpu(r);
-        if (r.value("cached", false)) {
-          const json& from = r.contains("cached_from") ? r["cached_from"] : json();
-          const auto it = from.is_number() ? computed.find(from.get<long long>()) : computed.end();
+        if (r.cached) {
+          const auto it = r.cached_from ? computed.find(*r.cached_from) : computed.end();
           c = it != computed.end() ? it->second : 0.0;
         }
-        double& longest = batches[r.value("created", std::string())];
+        double& longest = batches[r.created];
         longest = std::max(longest, c);
       }
       for (const auto& [created, longest] : batches) base_wall += longest;

@@ -91,7 +91,8 @@ void StudyDriver::submit_ready() {
     if (request.is_null()) {
       const auto before = status_.jobs.find(item.after);
       if (before == status_.jobs.end() || !terminal(before->second.state)) continue;
-      if (before->second.state == "succeeded") request = item.plan_after(before->second.result);
+      if (before->second.state == "succeeded" && before->second.result)
+        request = item.plan_after(*before->second.result);
       if (request.is_null()) {
         job.note = "not planned: " + item.after + " ended " + before->second.state +
                    " without an f_c to plan from";
@@ -129,26 +130,17 @@ void StudyDriver::refresh() {
         continue;
       }
     }
-    if (job.id > 0 && terminal(job.state) && job.result.is_null()) {
+    if (job.id > 0 && terminal(job.state) && !job.ended_read) {
       const std::string path = "/v1/jobs/" + std::to_string(job.id);
       const ApiReply res = client_.get(path + "/result");
-      job.result = res.ok() ? res.json() : nlohmann::json::object();
-      job.runs = get_json(client_, path + "/runs")["runs"];
+      if (res.ok()) job.result = api::job_result_from_json(res.json());
+      job.runs = api::run_list_from_json(get_json(client_, path + "/runs"));
       // The slow chains are read cycle by cycle (waiting times, relaxation): each run's
       // per-cycle means from its summary.
-      if (has_prefix(key, kSlowHysteresisPrefix) && job.runs.is_array())
-        for (auto& run : job.runs) {
-          const nlohmann::json one =
-              get_json(client_, "/v1/runs/" + std::to_string(run["id"].get<long long>()));
-          nlohmann::json e = nlohmann::json::array(), t = nlohmann::json::array();
-          if (one["summary"].is_object() && one["summary"]["cycles"].is_array())
-            for (const auto& c : one["summary"]["cycles"]) {
-              e.push_back(c["e_kin"]);
-              t.push_back(c["t_gran"]);
-            }
-          run["cycle_e_kin"] = std::move(e);
-          run["cycle_t_gran"] = std::move(t);
-        }
+      if (has_prefix(key, kSlowHysteresisPrefix))
+        for (api::RunReply& run : job.runs)
+          api::read_run_cycles(run, get_json(client_, "/v1/runs/" + std::to_string(run.id)));
+      job.ended_read = true;
     }
     if ((job.id > 0 && terminal(job.state)) || !job.note.empty()) ++status_.ended;
   }

@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "api/job_result.hpp"
+#include "api/run_reply.hpp"
 #include "daemon_client.hpp"
 #include "job_follow.hpp"
 #include "study_plan.hpp"
@@ -21,8 +23,11 @@ struct StudyJob {
   nlohmann::json request;   // as submitted
   std::string state;        // the job's last known state
   nlohmann::json progress;  // its last known progress (null before the first look)
-  nlohmann::json result;    // GET /v1/jobs/{id}/result once it ended (null before)
-  nlohmann::json runs;      // GET /v1/jobs/{id}/runs once it ended
+  // GET /v1/jobs/{id}/result and /runs once it ended (none before; a job that ended without a
+  // result has none after); the slow chains' runs with their per-cycle means.
+  std::optional<api::JobResult> result;
+  std::vector<api::RunReply> runs;
+  bool ended_read = false;
   std::string note;         // why an item has no job (its prerequisite gave no f_c)
 };
 

@@ -30,7 +30,7 @@ std::string gp_num(double v) {
 
 double sigma_of(const json& e) {  // 0 when there is none: a point without an error bar
   const auto est = estimate_from_json(e);
-  return est && std::isfinite(est->sigma) ? est->sigma : 0.0;
+  return est ? sigma_or_zero(*est) : 0.0;
 }
 
 const json* amplitude_result(const json& results, double a0) {
@@ -42,15 +42,14 @@ const json* amplitude_result(const json& results, double a0) {
 // One data file per amplitude: f, E_kin, σ, T_gran, σ of its succeeded runs.
 std::string points_file(const StudyStatus& status, double a0, const fs::path& dir) {
   const auto it = status.jobs.find(amplitude_key(a0));
-  if (it == status.jobs.end() || !it->second.runs.is_array()) return "";
+  if (it == status.jobs.end() || !it->second.ended_read) return "";
   const fs::path file = dir / ("points_" + std::to_string(int(std::lround(a0 * 1e4))) + ".dat");
   std::ofstream out(file);
-  for (const json& r : it->second.runs)
-    if (r.value("state", "") == "succeeded" && r["e_kin"].is_object() && r["t_gran"].is_object() &&
-        r["e_kin"]["value"].is_number() && r["t_gran"]["value"].is_number())
-      out << gp_num(r["frequency"]) << " " << gp_num(r["e_kin"]["value"]) << " "
-          << gp_num(sigma_of(r["e_kin"])) << " " << gp_num(r["t_gran"]["value"]) << " "
-          << gp_num(sigma_of(r["t_gran"])) << "\n";
+  for (const api::RunReply& r : it->second.runs)
+    if (r.succeeded() && r.e_kin && r.t_gran)
+      out << gp_num(r.frequency) << " " << gp_num(r.e_kin->value) << " "
+          << gp_num(sigma_or_zero(*r.e_kin)) << " " << gp_num(r.t_gran->value) << " "
+          << gp_num(sigma_or_zero(*r.t_gran)) << "\n";
   return file.string();
 }
 

@@ -37,12 +37,12 @@ const nlohmann::json& field(const nlohmann::json& scene, const std::string& dott
 
 // A chained sweep at 3 cm through the 3 cm search's f_c, f up (or down) over f/f_c = ratios,
 // each run from the previous one's end state; null until that search has an f_c.
-std::function<nlohmann::json(const nlohmann::json&)> chain_through_fc(
+std::function<nlohmann::json(const api::JobResult&)> chain_through_fc(
     nlohmann::json scene, const std::vector<double>& ratios, bool up) {
-  return [scene = std::move(scene), ratios, up](const nlohmann::json& result) -> nlohmann::json {
-    const auto& a = result["amplitudes"];
-    if (!a.is_array() || a.empty() || !a[0]["fc"].is_object()) return nullptr;
-    const double fc = a[0]["fc"]["value"];
+  return [scene = std::move(scene), ratios, up](const api::JobResult& result) -> nlohmann::json {
+    const api::AmplitudeResult* a = result.first_amplitude();
+    if (!a || !a->fc) return nullptr;
+    const double fc = a->fc->value;
     nlohmann::json f = nlohmann::json::array();
     for (double r : ratios) f.push_back(fc * r);
     if (!up) std::reverse(f.begin(), f.end());
@@ -157,10 +157,10 @@ StudyPlan study_plan(const std::string& name, const StudyOptions& o) {
   // The high-ε regime at 3 cm: frequencies from that amplitude's own f_c, once it is known.
   StudyItem high{
       kHighEpsKey, "another exponent for ε > 3", nullptr, amplitude_key(kBaseAmplitude), {}};
-  high.plan_after = [base](const nlohmann::json& result) -> nlohmann::json {
-    const auto& a = result["amplitudes"];
-    if (!a.is_array() || a.empty() || !a[0]["fc"].is_object()) return nullptr;
-    const double fc = a[0]["fc"]["value"];
+  high.plan_after = [base](const api::JobResult& result) -> nlohmann::json {
+    const api::AmplitudeResult* a = result.first_amplitude();
+    if (!a || !a->fc) return nullptr;
+    const double fc = a->fc->value;
     nlohmann::json f = nlohmann::json::array();
     for (double e : kHighEpsilon) f.push_back(fc * (1 + e));
     return {

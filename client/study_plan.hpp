@@ -15,6 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "api/job_result.hpp"
+
 #include "study_keys.hpp"
 
 namespace granlab::client {
@@ -26,7 +28,7 @@ struct StudyItem {
   // For an item planned from another's result: that item's key, and the request from its
   // job's result.
   std::string after;
-  std::function<nlohmann::json(const nlohmann::json& result)> plan_after;
+  std::function<nlohmann::json(const api::JobResult& result)> plan_after;
 };
 
 struct StudyOptions {

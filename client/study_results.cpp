@@ -24,16 +24,15 @@ namespace {
 
 using nlohmann::json;
 
-// A value's σ, 0 when it has none (a point without an error bar).
-double sigma_or_zero(const Estimate& e) {
-  return std::isfinite(e.sigma) ? e.sigma : 0.0;
+// The job's one amplitude entry of its result (fc, exponents, analysis), or none.
+const api::AmplitudeResult* amplitude_entry(const StudyJob& job) {
+  return job.result ? job.result->first_amplitude() : nullptr;
 }
 
-// The job's one amplitude entry of its result (fc, exponents, analysis), or null.
-json amplitude_entry(const StudyJob& job) {
-  if (!job.result.is_object() || !job.result.contains("amplitudes")) return nullptr;
-  const json& a = job.result["amplitudes"];
-  return a.is_array() && !a.empty() ? a[0] : json(nullptr);
+// f_c of the job's amplitude, when it has one.
+std::optional<Estimate> fc_of(const StudyJob& job) {
+  const api::AmplitudeResult* a = amplitude_entry(job);
+  return a ? a->fc : std::nullopt;
 }
 
 struct Point {
@@ -41,12 +40,9 @@ struct Point {
 };
 std::vector<Point> points_of(const StudyJob& job) {
   std::vector<Point> p;
-  if (!job.runs.is_array()) return p;
-  for (const json& r : job.runs)
-    if (r.value("state", "") == "succeeded")
-      if (const auto e = estimate_from_json(r["e_kin"]), t = estimate_from_json(r["t_gran"]);
-          e && t)
-        p.push_back({r["frequency"], e->value, t->value});
+  for (const api::RunReply& r : job.runs)
+    if (r.succeeded() && r.e_kin && r.t_gran)
+      p.push_back({r.frequency, r.e_kin->value, r.t_gran->value});
   std::sort(p.begin(), p.end(), [](const Point& a, const Point& b) { return a.f < b.f; });
   return p;
 }
@@ -74,8 +70,7 @@ json collapse(const StudyPlan& plan, const StudyStatus& status, double tan_theta
   for (double a0 : collapse_amplitudes()) {
     const auto it = status.jobs.find(amplitude_key(a0));
     if (!plan.find(amplitude_key(a0)) || it == status.jobs.end()) continue;
-    const json a = amplitude_entry(it->second);
-    const auto fc_estimate = a.is_null() ? std::nullopt : estimate_from_json(a["fc"]);
+    const auto fc_estimate = fc_of(it->second);
     if (!fc_estimate) continue;
     const double fc = fc_estimate->value;
     AmplitudeCurve c{a0, {}, {}};
@@ -133,11 +128,10 @@ json high_epsilon(const StudyStatus& status) {
   const auto sweep = status.jobs.find(kHighEpsKey);
   const auto base = status.jobs.find(amplitude_key(kBaseAmplitude));
   if (sweep == status.jobs.end() || base == status.jobs.end()) return nullptr;
-  const json a = amplitude_entry(base->second);
-  const auto fc_estimate = a.is_null() ? std::nullopt : estimate_from_json(a["fc"]);
-  if (!fc_estimate) return nullptr;
-  const double fc = fc_estimate->value;
-  json j = {{"fc_used", a["fc"]}, {"below_3", a["exponents"]}};
+  const api::AmplitudeResult* a = amplitude_entry(base->second);
+  if (!a || !a->fc) return nullptr;
+  const double fc = a->fc->value;
+  json j = {{"fc_used", value_sigma_json(fc, a->fc->sigma)}, {"below_3", a->exponents}};
   for (const char* name : {"e_kin", "t_gran"}) {
     std::vector<double> x, y;
     for (const Point& p : points_of(sweep->second)) {
@@ -160,18 +154,17 @@ json high_epsilon(const StudyStatus& status) {
 json hysteresis_of(const StudyStatus& status) {
   const auto up = status.jobs.find(hysteresis_key(true));
   const auto down = status.jobs.find(hysteresis_key(false));
-  if (up == status.jobs.end() || down == status.jobs.end() || !up->second.runs.is_array() ||
-      !down->second.runs.is_array())
+  if (up == status.jobs.end() || down == status.jobs.end() || !up->second.ended_read ||
+      !down->second.ended_read)
     return {{"computed", false}, {"reason", "the chained sweeps at 3 cm did not run"}};
   json j = {{"computed", true}, {"jobs", {up->second.id, down->second.id}}};
   for (const char* name : {"t_gran", "e_kin"}) {
     auto series = [&](const StudyJob& job) {
       FrequencySeries s;
       s.quantity = std::string(name) == "t_gran" ? "T_gran" : "E_kin";
-      for (const json& r : job.runs) {
-        if (r.value("state", "") != "succeeded" || !r.contains(name)) continue;
-        if (const auto e = estimate_from_json(r[name]))
-          s.points.push_back({r["frequency"], e->value, sigma_or_zero(*e)});
+      for (const api::RunReply& r : job.runs) {
+        const std::optional<Estimate>& e = std::string(name) == "t_gran" ? r.t_gran : r.e_kin;
+        if (r.succeeded() && e) s.points.push_back({r.frequency, e->value, sigma_or_zero(*e)});
       }
       return s;
     };
@@ -198,9 +191,7 @@ json hysteresis_of(const StudyStatus& status) {
     try {
       j[name] = to_json(hysteresis(series(up->second), series(down->second)));
       // Where the branches part: in the fluid above f_c, or in the solid at and below it.
-      const json base = amplitude_entry(status.jobs.at(amplitude_key(kBaseAmplitude)));
-      const auto base_fc =
-          base.is_object() && base.contains("fc") ? estimate_from_json(base["fc"]) : std::nullopt;
+      const auto base_fc = fc_of(status.jobs.at(amplitude_key(kBaseAmplitude)));
       if (j[name].contains("compared") && base_fc) {
         const double fc = base_fc->value;
         double above = 0, below = 0;
@@ -229,10 +220,10 @@ json study_results(const StudyPlan& plan, const StudyStatus& status) {
   double cpu = 0;
   long long runs = 0, cached = 0;
   for (const auto& [key, job] : status.jobs) {
-    if (!job.result.is_object() || !job.result.contains("cost")) continue;
-    cpu += job.result["cost"].value("cpu_seconds", 0.0);
-    runs += job.result["cost"].value("runs", 0);
-    cached += job.result["cost"].value("cached_runs", 0);
+    if (!job.result) continue;
+    cpu += job.result->cost.cpu_seconds;
+    runs += job.result->cost.runs;
+    cached += job.result->cost.cached_runs;
   }
   for (double a0 : plan.options.amplitudes) {
     const auto it = status.jobs.find(amplitude_key(a0));
@@ -241,12 +232,10 @@ json study_results(const StudyPlan& plan, const StudyStatus& status) {
     if (it != status.jobs.end()) {
       entry["job"] = it->second.id;
       entry["state"] = it->second.state;
-      const json a = amplitude_entry(it->second);
-      if (!a.is_null()) {
-        entry["fc"] = a["fc"];
-        entry["exponents"] = a["exponents"];
-        if (const auto fc = estimate_from_json(a["fc"]))
-          points.push_back({a0, fc->value, sigma_or_zero(*fc)});
+      if (const api::AmplitudeResult* a = amplitude_entry(it->second)) {
+        entry["fc"] = a->fc ? value_sigma_json(a->fc->value, a->fc->sigma) : json(nullptr);
+        entry["exponents"] = a->exponents;
+        if (a->fc) points.push_back({a0, a->fc->value, sigma_or_zero(*a->fc)});
       }
     }
     amplitudes.push_back(entry);
@@ -269,10 +258,9 @@ json study_results(const StudyPlan& plan, const StudyStatus& status) {
   out["high_epsilon"] = high_epsilon(status);
   json sensitivity = json::object();
   const auto base = status.jobs.find(amplitude_key(kBaseAmplitude));
-  const json base_fc = base == status.jobs.end() ? json(nullptr) : amplitude_entry(base->second);
   json causes = json::object();
   std::vector<Estimate> seeds;  // f_c of each seed, the base's first
-  const auto base_estimate = base_fc.is_null() ? std::nullopt : estimate_from_json(base_fc["fc"]);
+  const auto base_estimate = base == status.jobs.end() ? std::nullopt : fc_of(base->second);
   if (base_estimate && std::isfinite(base_estimate->sigma)) seeds.push_back(*base_estimate);
   for (const StudyItem& item : plan.items) {
     const bool cause = has_prefix(item.key, kCausePrefix);
@@ -280,13 +268,13 @@ json study_results(const StudyPlan& plan, const StudyStatus& status) {
     const std::string name = item.key.substr(item.key.find('/') + 1);
     json s = {{"claim", item.claim}, {"fc", nullptr}, {"shift", nullptr}};
     const auto it = status.jobs.find(item.key);
-    const json a = it == status.jobs.end() ? json(nullptr) : amplitude_entry(it->second);
-    if (const auto fc = a.is_null() ? std::nullopt : estimate_from_json(a["fc"])) {
-      s["fc"] = a["fc"];
+    const api::AmplitudeResult* a = it == status.jobs.end() ? nullptr : amplitude_entry(it->second);
+    if (const auto fc = a ? a->fc : std::nullopt) {
+      s["fc"] = value_sigma_json(fc->value, fc->sigma);
       if (base_estimate)
         s["shift"] = value_sigma_json(fc->value - base_estimate->value,
                                       std::hypot(fc->sigma, base_estimate->sigma));
-      s["exponents"] = a["exponents"];
+      s["exponents"] = a->exponents;
       if (has_prefix(name, kSeedCausePrefix) && std::isfinite(fc->sigma)) seeds.push_back(*fc);
     }
     (cause ? causes : sensitivity)[name] = s;

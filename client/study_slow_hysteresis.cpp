@@ -25,13 +25,9 @@ struct Step {
 
 std::vector<Step> steps_of(const StudyJob& job) {
   std::vector<Step> out;
-  if (!job.runs.is_array()) return out;
-  for (const json& r : job.runs) {
-    if (r.value("state", "") != "succeeded" || !r["cycle_t_gran"].is_array()) continue;
-    Step s{r["frequency"], r["cycle_t_gran"].get<std::vector<double>>(), -1};
-    const json cost = r.value("cost", json());
-    const json stop = cost.is_object() ? cost.value("solid_stop", json()) : json();
-    if (stop.is_object() && stop["cycle"].is_number()) s.solid_at = stop["cycle"];
+  for (const api::RunReply& r : job.runs) {
+    if (!r.succeeded()) continue;
+    Step s{r.frequency, r.cycle_t_gran, r.solid_stop_cycle.value_or(-1)};
     if (!s.t_gran.empty()) out.push_back(std::move(s));
   }
   return out;
@@ -63,12 +59,11 @@ std::string fmt(const char* format, double a, double b = 0) {
 
 json slow_hysteresis(const StudyPlan& plan, const StudyStatus& status) {
   const auto base = status.jobs.find(amplitude_key(kBaseAmplitude));
-  if (base == status.jobs.end() || !base->second.result.is_object())
+  if (base == status.jobs.end() || !base->second.result)
     return {{"computed", false}, {"reason", "the 3 cm search has not ended"}};
-  const json& a = base->second.result["amplitudes"];
-  if (!a.is_array() || a.empty() || !a[0]["fc"]["value"].is_number())
-    return {{"computed", false}, {"reason", "the 3 cm search gave no f_c"}};
-  const double fc = a[0]["fc"]["value"];
+  const api::AmplitudeResult* a = base->second.result->first_amplitude();
+  if (!a || !a->fc) return {{"computed", false}, {"reason", "the 3 cm search gave no f_c"}};
+  const double fc = a->fc->value;
   // The waiting times the chains' steps reach: the standard ones up to the plan's, and it.
   std::vector<int> waits;
   for (int w : slow_hysteresis_waits())
@@ -193,12 +188,12 @@ json slow_hysteresis(const StudyPlan& plan, const StudyStatus& status) {
                  {"search_points", json::array()}};
   if (eps_lo <= eps_hi) {
     slower["epsilon_range"] = {eps_lo, eps_hi};
-    for (const json& r : base->second.runs)
-      if (r.value("state", "") == "succeeded") {
-        const double eps = r["frequency"].get<double>() / fc - 1;
+    for (const api::RunReply& r : base->second.runs)
+      if (r.succeeded()) {
+        const double eps = r.frequency / fc - 1;
         if (eps >= eps_lo - 1e-9 && eps <= eps_hi + 1e-9)
           slower["search_points"].push_back(
-              {{"f", r["frequency"]}, {"epsilon", eps}, {"purpose", r.value("purpose", "")}});
+              {{"f", r.frequency}, {"epsilon", eps}, {"purpose", r.purpose}});
       }
   }
   out["slower_than_preset"] = slower;

@@ -4,6 +4,7 @@
 #   granlab_engine   the DEM: derived parameters, kernels, integrators, a run, its results' JSON
 #   granlab_analysis fits of the engine's results: f_c, exponents, scaling
 #   granlab_snapshot particle frames as bytes (store, spool) and as ParaView/LAMMPS text
+#   granlab_api      the API's replies as types, for the client
 # No networking, no files, no database in any of them (the snapshot layer writes to streams).
 
 # Each layer's include root links exactly its own source folder (granlab_include_root), so
@@ -80,6 +81,11 @@ add_library(granlab_analysis STATIC
 granlab_include_root(granlab_analysis analysis)
 # Boost.Math (header-only) for the quantiles of the t and normal distributions.
 target_link_libraries(granlab_analysis PUBLIC granlab_engine Eigen3::Eigen PRIVATE Boost::headers)
+
+# The API's replies read into types (the client's side; docs/api.md is the contract).
+add_library(granlab_api STATIC api/api_reply.cpp)
+granlab_include_root(granlab_api api)
+target_link_libraries(granlab_api PUBLIC granlab_engine PRIVATE granlab_flags)
 
 add_library(granlab_snapshot STATIC snapshot/snapshot_files.cpp snapshot/snapshot_codec.cpp)
 granlab_include_root(granlab_snapshot snapshot)

@@ -93,6 +93,7 @@ add_executable(granlabd_tests
   daemon/problem_response_test.cpp
   daemon/job_service_test.cpp
   daemon/run_outcome_test.cpp
+  daemon/api_reply_test.cpp
   daemon/fc_search_plan_test.cpp
   daemon/long_poll_test.cpp
   daemon/http_server_test.cpp
@@ -101,7 +102,7 @@ add_executable(granlabd_tests
   daemon/chained_sweep_test.cpp
   daemon/access_control_test.cpp
   daemon/slurm_states_test.cpp)
-target_link_libraries(granlabd_tests PRIVATE granlabd_http GTest::gtest_main granlab_flags)
+target_link_libraries(granlabd_tests PRIVATE granlabd_http granlab_api GTest::gtest_main granlab_flags)
 granlab_unity_build(granlabd_tests)
 gtest_discover_tests(granlabd_tests DISCOVERY_TIMEOUT 60)
 granlab_python_checks(granlab_daemon_cli cli/granlab_daemon_cli_test.py TIMEOUT 600)

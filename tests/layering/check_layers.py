@@ -20,7 +20,7 @@ for line in open(dirs_file):
 # (target, header, may include it). Every layer: one header of its own, one below it that it
 # uses, and the ones above or beside it that it must not see.
 cases = [
-    # common/: scene -> engine -> analysis, engine -> snapshot
+    # common/: scene -> engine -> analysis, engine -> snapshot, engine -> api
     ("granlab_scene", "scene/scene.hpp", True),
     ("granlab_scene", "engine/run_parameters.hpp", False),
     ("granlab_scene", "analysis/line_fit.hpp", False),
@@ -31,6 +31,12 @@ cases = [
     ("granlab_analysis", "snapshot/snapshot_codec.hpp", False),
     ("granlab_snapshot", "snapshot/snapshot_files.hpp", True),
     ("granlab_snapshot", "analysis/line_fit.hpp", False),
+    # the API's replies as types: above the engine, beside analysis and snapshot
+    ("granlab_api", "api/job_result.hpp", True),
+    ("granlab_api", "engine/estimate.hpp", True),
+    ("granlab_api", "analysis/line_fit.hpp", False),
+    ("granlab_api", "snapshot/snapshot_codec.hpp", False),
+    ("granlab_engine", "api/run_reply.hpp", False),
     # server/: the spool and granlab-sim know nothing of the daemon
     ("granlab_spool", "spool/run_spool.hpp", True),
     ("granlab_spool", "store/database.hpp", False),
@@ -65,6 +71,7 @@ cases = [
     ("granlabd_api", "daemon_config.hpp", False),
     # client/: common/ only
     ("granlab", "analysis/line_fit.hpp", True),
+    ("granlab", "api/run_reply.hpp", True),
     ("granlab", "snapshot/snapshot_files.hpp", True),
     ("granlab", "store/database.hpp", False),
     ("granlab", "spool/run_spool.hpp", False),
