@@ -1,6 +1,7 @@
 #include "daemon_client.hpp"
 
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -125,35 +126,50 @@ ApiReply DaemonClient::post(const std::string& target, const nlohmann::json& bod
   return send("POST", target, body.dump());
 }
 
-ApiReply DaemonClient::send(const std::string& method, const std::string& target,
-                            const std::string& body) {
-  asio::io_context ioc;
-  beast::tcp_stream stream(ioc);
+namespace {
+
+// Connects and sends one request; throws DaemonUnreachable with the address.
+void send_request(beast::tcp_stream& stream, asio::io_context& ioc, const ServerAddress& address,
+                  const std::string& method, const std::string& target, const std::string& body,
+                  int timeout_seconds) {
   beast::error_code ec;
   asio::ip::tcp::resolver resolver(ioc);
-  const auto endpoints = resolver.resolve(address_.host, address_.port, ec);
-  if (ec) throw DaemonUnreachable("cannot resolve " + address_.url() + ": " + ec.message());
+  const auto endpoints = resolver.resolve(address.host, address.port, ec);
+  if (ec) throw DaemonUnreachable("cannot resolve " + address.url() + ": " + ec.message());
   stream.expires_after(std::chrono::seconds(5));
   stream.connect(endpoints, ec);
   if (ec)
-    throw DaemonUnreachable("no granlabd at " + address_.url() + " (" + ec.message() +
+    throw DaemonUnreachable("no granlabd at " + address.url() + " (" + ec.message() +
                             "): start one with `granlabd` (or ./deploy/quickstart.sh), or point "
                             "--server / GRANLAB_SERVER at a running one");
   http::request<http::string_body> req{http::string_to_verb(method), target, 11};
-  req.set(http::field::host, address_.host);
+  req.set(http::field::host, address.host);
   req.set(http::field::user_agent, "granlab");
-  if (!address_.token.empty()) req.set(http::field::authorization, "Bearer " + address_.token);
+  if (!address.token.empty()) req.set(http::field::authorization, "Bearer " + address.token);
   if (!body.empty()) {
     req.set(http::field::content_type, "application/json");
     req.body() = body;
   }
   req.prepare_payload();
-  stream.expires_after(std::chrono::seconds(timeout_seconds_));
+  stream.expires_after(std::chrono::seconds(timeout_seconds));
   http::write(stream, req, ec);
+  if (ec)
+    throw DaemonUnreachable("granlabd at " + address.url() + " did not take " + method + " " +
+                            target + ": " + ec.message());
+}
+
+}  // namespace
+
+ApiReply DaemonClient::send(const std::string& method, const std::string& target,
+                            const std::string& body) {
+  asio::io_context ioc;
+  beast::tcp_stream stream(ioc);
+  send_request(stream, ioc, address_, method, target, body, timeout_seconds_);
+  beast::error_code ec;
   beast::flat_buffer buffer;
   http::response_parser<http::string_body> parser;
   parser.body_limit(std::uint64_t(1) << 32);
-  if (!ec) http::read(stream, buffer, parser, ec);
+  http::read(stream, buffer, parser, ec);
   if (ec)
     throw DaemonUnreachable("granlabd at " + address_.url() + " did not answer " + method + " " +
                             target + ": " + ec.message());
@@ -162,6 +178,36 @@ ApiReply DaemonClient::send(const std::string& method, const std::string& target
   r.status = int(res.result_int());
   r.content_type = std::string(res[http::field::content_type]);
   r.body = res.body();
+  stream.socket().shutdown(asio::ip::tcp::socket::shutdown_both, ec);
+  return r;
+}
+
+ApiReply DaemonClient::post_to_file(const std::string& target, const std::string& path) {
+  asio::io_context ioc;
+  beast::tcp_stream stream(ioc);
+  send_request(stream, ioc, address_, "POST", target, "", timeout_seconds_);
+  beast::error_code ec;
+  beast::flat_buffer buffer;
+  http::response_parser<http::file_body> parser;
+  parser.body_limit(boost::none);  // a database: as large as it is
+  parser.get().body().open(path.c_str(), beast::file_mode::write_new, ec);
+  if (ec) throw std::runtime_error("cannot create " + path + ": " + ec.message());
+  stream.expires_never();  // as long as the copy takes; the server bounds its own side
+  http::read(stream, buffer, parser, ec);
+  parser.get().body().close();
+  if (ec) {
+    std::remove(path.c_str());
+    throw DaemonUnreachable("granlabd at " + address_.url() + " did not answer POST " + target +
+                            ": " + ec.message());
+  }
+  ApiReply r;
+  r.status = int(parser.get().result_int());
+  r.content_type = std::string(parser.get()[http::field::content_type]);
+  if (!r.ok()) {  // a refusal's problem text went to the file: read back, and no file stays
+    std::ifstream in(path);
+    r.body.assign(std::istreambuf_iterator<char>(in), {});
+    std::remove(path.c_str());
+  }
   stream.socket().shutdown(asio::ip::tcp::socket::shutdown_both, ec);
   return r;
 }

@@ -55,6 +55,9 @@ class DaemonClient {
   explicit DaemonClient(ServerAddress address, int timeout_seconds = 90);
   ApiReply get(const std::string& target);
   ApiReply post(const std::string& target, const nlohmann::json& body);
+  // POST without a body, the reply's body streamed into `path` (created: it must not exist).
+  // A refusal's body is returned in the reply instead, and no file is left.
+  ApiReply post_to_file(const std::string& target, const std::string& path);
   const ServerAddress& address() const { return address_; }
 
  private:

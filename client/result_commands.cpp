@@ -1,6 +1,7 @@
-// granlab result, series, server status, help exit-codes.
+// granlab result, series, server status, server backup, help exit-codes.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -105,6 +106,50 @@ void print_result(const api::JobResult& result, const nlohmann::json& job) {
   }
   if (r.contains("accuracy"))
     std::cout << "  accuracy preset " << r["accuracy"]["summary"].get<std::string>() << "\n";
+}
+
+// granlab server backup FILE: the daemon's consistent copy of its database, into FILE
+// (written as FILE.partial and renamed when whole: a FILE that exists is always a backup).
+void add_backup_command(CLI::App& server_cmd, int& exit_code) {
+  auto* cmd = server_cmd.add_subcommand(
+      "backup",
+      "a consistent copy of the server's database, taken while it runs (restore: "
+      "granlabd --restore FILE)");
+  auto server = std::make_shared<ConnectionOptions>();
+  auto file = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  cmd->add_option("file", *file, "where to write it (must not exist)")->required();
+  cmd->add_flag("--json", *json, "print {\"file\", \"bytes\"} on stdout");
+  server->add_to(cmd);
+  cmd->callback([&exit_code, server, file, json] {
+    try {
+      namespace fs = std::filesystem;
+      if (fs::exists(*file)) {
+        std::cerr << "granlab: " << *file << " exists; a backup never replaces a file\n";
+        exit_code = kExitError;
+        return;
+      }
+      const std::string partial = *file + ".partial";
+      fs::remove(partial);
+      DaemonClient client(server->resolve());
+      const ApiReply r = client.post_to_file("/v1/admin/backup", partial);
+      if (!r.ok()) {
+        exit_code = report_server_refusal(r, "no backup");
+        return;
+      }
+      fs::rename(partial, *file);
+      const auto bytes = fs::file_size(*file);
+      if (*json)
+        std::cout << nlohmann::json{{"file", fs::absolute(*file).string()}, {"bytes", bytes}}.dump()
+                  << "\n";
+      else
+        std::cerr << "wrote " << *file << " (" << bytes << " bytes)\n";
+      exit_code = kExitOk;
+    } catch (const std::exception& e) {
+      std::cerr << "granlab: " << e.what() << "\n";
+      exit_code = kExitError;
+    }
+  });
 }
 
 }  // namespace
@@ -217,6 +262,7 @@ void add_result_commands(CLI::App& app, int& exit_code) {
         exit_code = kExitError;
       }
     });
+    add_backup_command(*server_cmd, exit_code);
   }
   {
     auto* help = app.add_subcommand("help", "help on a topic: exit-codes");

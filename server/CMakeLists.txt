@@ -58,6 +58,7 @@ add_library(granlabd_store STATIC
   daemon/store/utc_time.cpp
   daemon/store/database.cpp
   daemon/store/schema.cpp
+  daemon/store/database_backup.cpp
   daemon/store/job_store.cpp
   daemon/store/job_store_queries.cpp
   daemon/store/job_rows.cpp
@@ -110,6 +111,7 @@ add_library(granlabd_api STATIC
   daemon/http/api_routes.cpp
   daemon/http/run_series_response.cpp
   daemon/http/run_frames_response.cpp
+  daemon/http/backup_response.cpp
   daemon/http/metrics_text.cpp
   daemon/http/web_assets.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp

@@ -94,6 +94,7 @@ add_executable(granlabd_tests
   daemon/job_service_test.cpp
   daemon/run_outcome_test.cpp
   daemon/api_reply_test.cpp
+  daemon/backup_restore_test.cpp
   daemon/fc_search_plan_test.cpp
   daemon/long_poll_test.cpp
   daemon/http_server_test.cpp

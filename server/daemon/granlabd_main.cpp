@@ -1,7 +1,8 @@
 // granlabd: the lab's simulation server. Takes jobs over JSON/HTTP, runs them on a pool of
 // engine threads, keeps everything in one SQLite file. SIGTERM/SIGINT: stop accepting, stop
 // the running engines at their next check, requeue their runs, exit 0.
-// Exit status: 0 clean stop, 1 could not start, 2 bad configuration.
+// --restore FILE starts from a backup (granlab server backup). Exit status: 0 clean stop, 1
+// could not start (or restore), 2 bad configuration.
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -20,6 +21,7 @@
 #include "scene/field_error.hpp"
 #include "scene/json_bounded_parse.hpp"
 #include "store/database.hpp"
+#include "store/database_backup.hpp"
 #include "token_file.hpp"
 
 using namespace granlab;
@@ -37,8 +39,11 @@ int refuse_config(const InvalidInput& e) {
 
 int main(int argc, char** argv) {
   CLI::App app{"granlabd: the granlab simulation server (JSON/HTTP API, see docs/api.md)"};
-  std::string config_path;
+  std::string config_path, restore_from;
   DaemonConfig flags;
+  app.add_option("--restore", restore_from,
+                 "start from this backup (granlab server backup): copied to --database, which "
+                 "must not exist yet; running runs continue from their checkpoints");
   app.add_option("--config", config_path, "JSON file with bind, port, database, workers, ...");
   app.add_option("--bind", flags.bind, "address to listen on (default 127.0.0.1)");
   app.add_option("--port", flags.port, "TCP port, 0 for any free one (default 8765)");
@@ -135,6 +140,15 @@ int main(int argc, char** argv) {
   sigaddset(&stop_signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
+  if (!restore_from.empty()) {
+    try {
+      restore_database(restore_from, config.database);
+      spdlog::info("restored {} from the backup {}", config.database, restore_from);
+    } catch (const std::exception& e) {
+      std::cerr << "granlabd: " << e.what() << "\n";
+      return 1;
+    }
+  }
   try {
     Database db(config.database);
     JobStore jobs(db);

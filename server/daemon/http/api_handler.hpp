@@ -68,6 +68,7 @@ class ApiHandler {
   HttpResponse run_series(std::int64_t id, const RequestTarget& t);
   HttpResponse run_frames(std::int64_t id);
   HttpResponse run_frame(std::int64_t id, std::int64_t k, const RequestTarget& t);
+  HttpResponse backup();
 
   JobService& service_;
   JobStore& jobs_;

@@ -24,6 +24,9 @@ struct HttpResponse {
   int status = 200;
   std::string content_type = "application/json";
   std::string body;
+  // Instead of `body`: a file's bytes (a backup, larger than memory should hold). The server
+  // opens it, removes its name and streams it; the bytes go with the last handle.
+  std::string body_file;
   std::vector<std::pair<std::string, std::string>> headers;
   // A long poll with nothing to say yet: ask again (same request) when woken, and once more
   // at this time with wait_expired set.

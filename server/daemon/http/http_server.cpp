@@ -4,6 +4,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <cstdio>
 #include <mutex>
 #include <thread>
 #include <utility>
@@ -19,6 +20,7 @@
 #include <boost/asio/thread_pool.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
+#include <nlohmann/json.hpp>
 
 #include "http/beast_request.hpp"
 #include "http/problem_response.hpp"
@@ -190,6 +192,7 @@ class Session : public std::enable_shared_from_this<Session> {
   void write(const HttpResponse& r) {
     phase_ = Phase::writing;
     if (draining_.load()) keep_alive_ = false;
+    if (!r.body_file.empty()) return write_file(r);
     auto res = std::make_shared<http::response<http::string_body>>();
     res->version(version_);
     res->result(static_cast<http::status>(r.status));
@@ -203,6 +206,41 @@ class Session : public std::enable_shared_from_this<Session> {
     http::async_write(stream_, *res,
                       [self = shared_from_this(), res](beast::error_code ec, std::size_t) {
                         if (ec) return;
+                        if (!self->keep_alive_) return self->close();
+                        self->read();
+                      });
+  }
+
+  // A body from a file: opened, its name removed (nothing is left behind whatever becomes of
+  // the connection), streamed by Beast.
+  void write_file(const HttpResponse& r) {
+    auto res = std::make_shared<http::response<http::file_body>>();
+    beast::error_code ec;
+    res->body().open(r.body_file.c_str(), beast::file_mode::scan, ec);
+    std::remove(r.body_file.c_str());
+    if (ec) {
+      HttpResponse failed;
+      failed.status = 500;
+      failed.content_type = "application/problem+json";
+      failed.body = nlohmann::json{{"title", "internal error"},
+                                   {"status", 500},
+                                   {"detail", "cannot read " + r.body_file + ": " + ec.message()}}
+                        .dump();
+      return write(failed);
+    }
+    res->version(version_);
+    res->result(static_cast<http::status>(r.status));
+    res->set(http::field::server, "granlabd");
+    res->set(http::field::content_type, r.content_type);
+    for (const auto& [k, v] : r.headers) res->set(k, v);
+    res->keep_alive(keep_alive_);
+    res->prepare_payload();
+    // One deadline covers the whole write, and a backup of a few GB takes longer than a JSON
+    // reply: twenty read timeouts (10 min by default).
+    stream_.expires_after(std::chrono::seconds(opt_.read_timeout_seconds * 20));
+    http::async_write(stream_, *res,
+                      [self = shared_from_this(), res](beast::error_code e, std::size_t) {
+                        if (e) return;
                         if (!self->keep_alive_) return self->close();
                         self->read();
                       });
