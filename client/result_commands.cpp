@@ -1,9 +1,11 @@
-// granlab result, series, server status, server backup, help exit-codes.
+// granlab result, series, server status, server backup, prune, help exit-codes.
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "api/job_result.hpp"
 #include "connection_options.hpp"
@@ -152,6 +154,72 @@ void add_backup_command(CLI::App& server_cmd, int& exit_code) {
   });
 }
 
+// "90d", "12h", "30m", "45s" or plain seconds, to seconds; nullopt for anything else.
+std::optional<double> age_seconds(const std::string& text) {
+  double v = 0;
+  std::size_t used = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  const std::string unit = text.substr(used);
+  const double scale = unit.empty() || unit == "s" ? 1
+                       : unit == "m"               ? 60
+                       : unit == "h"               ? 3600
+                       : unit == "d"               ? 86400
+                                                   : -1;
+  if (scale < 0 || !(v >= 0) || !std::isfinite(v)) return std::nullopt;
+  return v * scale;
+}
+
+// granlab prune --samples-older-than 90d: the server drops the samples of runs that ended
+// before then and keeps everything else of them.
+void add_prune_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand(
+      "prune",
+      "drop the samples of runs that ended long ago; their results, cycle means, cost "
+      "and frames stay (needs the token)");
+  auto server = std::make_shared<ConnectionOptions>();
+  auto age = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  cmd->add_option("--samples-older-than", *age, "age of a run's end: 90d, 12h, 30m or seconds")
+      ->required();
+  cmd->add_flag("--json", *json, "print the API's JSON");
+  server->add_to(cmd);
+  cmd->callback([&exit_code, server, age, json] {
+    try {
+      const auto seconds = age_seconds(*age);
+      if (!seconds) {
+        std::cerr << "granlab: --samples-older-than: got \"" << *age
+                  << "\"; allowed: a number >= 0 with d, h, m or s (90d), or seconds\n";
+        exit_code = kExitError;
+        return;
+      }
+      DaemonClient client(server->resolve(), 3600);
+      const ApiReply r = client.post("/v1/admin/prune", {{"samples_older_than_seconds", *seconds}});
+      if (!r.ok()) {
+        exit_code = report_server_refusal(r, "nothing pruned");
+        return;
+      }
+      const nlohmann::json j = r.json();
+      if (*json)
+        std::cout << j.dump(2) << "\n";
+      else
+        std::printf(
+            "pruned the samples of %lld runs (%lld samples): %.1f MB -> %.1f MB in %.1f s "
+            "(the writer held at most %.3f s at a time)\n",
+            j["runs"].get<long long>(), j["samples"].get<long long>(),
+            j["bytes_before"].get<double>() / 1e6, j["bytes_after"].get<double>() / 1e6,
+            j["seconds"].get<double>(), j["longest_step_seconds"].get<double>());
+      exit_code = kExitOk;
+    } catch (const std::exception& e) {
+      std::cerr << "granlab: " << e.what() << "\n";
+      exit_code = kExitError;
+    }
+  });
+}
+
 }  // namespace
 
 void add_result_commands(CLI::App& app, int& exit_code) {
@@ -264,6 +332,7 @@ void add_result_commands(CLI::App& app, int& exit_code) {
     });
     add_backup_command(*server_cmd, exit_code);
   }
+  add_prune_command(app, exit_code);
   {
     auto* help = app.add_subcommand("help", "help on a topic: exit-codes");
     auto topic = std::make_shared<std::string>();

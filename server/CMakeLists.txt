@@ -59,6 +59,7 @@ add_library(granlabd_store STATIC
   daemon/store/database.cpp
   daemon/store/schema.cpp
   daemon/store/database_backup.cpp
+  daemon/store/sample_pruning.cpp
   daemon/store/job_store.cpp
   daemon/store/job_store_queries.cpp
   daemon/store/job_rows.cpp

@@ -227,6 +227,7 @@ TEST(Schema, AVersionOneDatabaseGainsSettledLayersAndKeepsItsJobs) {
     raw.exec("ALTER TABLE runs DROP COLUMN started_ms");  // schema 8
     raw.exec("ALTER TABLE runs DROP COLUMN finished_ms");
     raw.exec("ALTER TABLE runs DROP COLUMN resolution");  // schema 9
+    raw.exec("ALTER TABLE runs DROP COLUMN samples_pruned");  // schema 10
     raw.exec("UPDATE schema_version SET version = 1");
   }
   Database db(tmp.path());

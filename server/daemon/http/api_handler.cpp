@@ -1,5 +1,7 @@
 #include "http/api_handler.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <charconv>
 #include <chrono>
@@ -9,7 +11,9 @@
 #include "http/problem_response.hpp"
 #include "scene/accuracy_presets.hpp"
 #include "scene/json_bounded_parse.hpp"
+#include "store/sample_pruning.hpp"
 #include "store/schema.hpp"
+#include "store/utc_time.hpp"
 
 namespace granlab::daemon {
 
@@ -287,6 +291,40 @@ HttpResponse ApiHandler::get_run(std::int64_t id) {
   j["scene"] = nlohmann::json::parse(run->scene);
   j["summary"] = run->summary;
   return json_response(200, j);
+}
+
+// POST /v1/admin/prune {"samples_older_than_seconds": N}: the samples of runs that ended more
+// than N seconds ago go (store/sample_pruning.hpp); their results, cycle means, cost and
+// frames stay, and their series answers 410 from then on. Like every POST it needs the token.
+HttpResponse ApiHandler::prune(const HttpRequest& req) {
+  if (auto refused = storage_refusal(db_, "prune")) return *refused;
+  nlohmann::json body;
+  try {
+    body = parse_json_bounded(req.body);
+  } catch (const std::exception& e) {
+    return problem(400, "bad request", std::string("the body is not JSON: ") + e.what());
+  }
+  const nlohmann::json age = body.is_object()
+                                 ? body.value("samples_older_than_seconds", nlohmann::json())
+                                 : nlohmann::json();
+  if (!age.is_number() || !(age.get<double>() >= 0) || !std::isfinite(age.get<double>()) ||
+      (body.is_object() && body.size() != 1))
+    return validation_problem(
+        422, "invalid input",
+        {{"samples_older_than_seconds", age.is_null() ? "missing" : age.dump(),
+          "a number of seconds >= 0 (granlab prune --samples-older-than 90d), the only field"}});
+  PruneOptions o;
+  o.finished_before_ms = utc_instant_now().ms - std::int64_t(std::llround(1e3 * age.get<double>()));
+  const PruneReport r = prune_samples(db_, o);
+  spdlog::info("prune: {} runs, {} samples, {} -> {} bytes in {:.2f} s (longest step {:.3f} s)",
+               r.runs, r.samples, r.bytes_before, r.bytes_after, r.seconds, r.longest_step_seconds);
+  return json_response(200, {{"runs", r.runs},
+                             {"samples", r.samples},
+                             {"bytes_before", r.bytes_before},
+                             {"bytes_after", r.bytes_after},
+                             {"seconds", r.seconds},
+                             {"steps", r.steps},
+                             {"longest_step_seconds", r.longest_step_seconds}});
 }
 
 }  // namespace granlab::daemon

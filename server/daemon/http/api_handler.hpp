@@ -69,6 +69,7 @@ class ApiHandler {
   HttpResponse run_frames(std::int64_t id);
   HttpResponse run_frame(std::int64_t id, std::int64_t k, const RequestTarget& t);
   HttpResponse backup();
+  HttpResponse prune(const HttpRequest& req);
 
   JobService& service_;
   JobStore& jobs_;

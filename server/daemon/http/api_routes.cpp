@@ -49,6 +49,7 @@ const std::vector<ApiHandler::Route>& ApiHandler::routes() {
       {"GET", "/v1/runs/{id}/frames/{k}",
        [](A& a, const Call& c) { return a.run_frame(c.id, c.k, c.target); }},
       {"POST", "/v1/admin/backup", [](A& a, const Call&) { return a.backup(); }},
+      {"POST", "/v1/admin/prune", [](A& a, const Call& c) { return a.prune(c.request); }},
   };
   return r;
 }

@@ -55,6 +55,12 @@ HttpResponse ApiHandler::run_series(std::int64_t id, const RequestTarget& t) {
   const auto run = jobs_.run(id);
   if (!run) return problem(404, "no such run", "there is no run " + std::to_string(id));
   q.run_id = run->cached_from.value_or(run->id);
+  const auto source = q.run_id == run->id ? run : jobs_.run(q.run_id);
+  if (source && !source->samples_pruned.empty())
+    return problem(410, "samples pruned",
+                   "the samples of run " + std::to_string(source->id) + " were pruned at " +
+                       source->samples_pruned +
+                       " (granlab prune); its results, cycle means, cost and frames are kept");
   const SeriesTable table = series_.read(q);
 
   HttpResponse r;

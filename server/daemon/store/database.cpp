@@ -1,5 +1,7 @@
 #include "store/database.hpp"
 
+#include <chrono>
+
 #include <sys/statvfs.h>
 #include <unistd.h>
 
@@ -25,6 +27,9 @@ Connection::Connection(const std::string& path, bool writer)
     // 16 KiB pages: faster sample appends than 4 KiB, without reading 64 KiB for every small job
     // lookup (docs/PERFORMANCE.md, series ingest). Takes effect only when the file is created.
     db_.exec("PRAGMA page_size = 16384");
+    // Pruned samples give their pages back (store/sample_pruning.hpp). Like the page size it
+    // takes effect only as the file is created; an older file is switched by Database.
+    db_.exec("PRAGMA auto_vacuum = INCREMENTAL");
     db_.exec("PRAGMA journal_mode = WAL");
     // In WAL mode NORMAL is durable against process crashes (a power loss can drop the last
     // commits, never corrupt the file): the trade every service on SQLite makes.
@@ -107,7 +112,17 @@ Database::Database(std::string path) : path_(std::move(path)) {
     throw std::runtime_error("cannot open database " + path_ + ": " + e.what() +
                              unwritable_reason(path_));
   }
-  migrate(writer_->db(), path_);
+  SQLite::Database& w = writer_->db();
+  migrate(w, path_);
+  // A file created before incremental auto-vacuum (Connection) is switched once, by a VACUUM.
+  if (w.execAndGet("PRAGMA auto_vacuum").getInt() != 2) {
+    const auto t0 = std::chrono::steady_clock::now();
+    w.exec("PRAGMA auto_vacuum = INCREMENTAL");
+    w.exec("VACUUM");
+    spdlog::info("database {}: incremental auto-vacuum switched on (a VACUUM, once): {:.1f} s",
+                 path_,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
 }
 
 std::string unwritable_reason(const std::string& path) {

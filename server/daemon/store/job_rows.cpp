@@ -59,6 +59,7 @@ RunRecord read_run(SQLite::Statement& q) {
   if (!q.getColumn(26).isNull()) r.finished_seconds = double(q.getColumn(26).getInt64()) / 1e3;
   r.chained = q.getColumn(27).getInt() != 0;
   r.resolution = q.getColumn(28).getString();
+  r.samples_pruned = q.getColumn(29).getString();
   return r;
 }
 

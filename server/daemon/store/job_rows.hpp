@@ -18,7 +18,7 @@ inline const char* const kRunColumns =
     "finished, "
     // started and finished as milliseconds since the epoch, stored when they were (NULL while
     // empty): no time is parsed on read.
-    "started_ms, finished_ms, chained, resolution";
+    "started_ms, finished_ms, chained, resolution, samples_pruned";
 
 // A state as an SQL literal ('queued') and the ended or open states as an SQL list, spelled by
 // the state's name table (the names hold no quote to escape).

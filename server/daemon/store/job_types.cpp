@@ -59,6 +59,8 @@ nlohmann::json to_json(const RunRecord& r) {
       {"started", r.started.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.started)},
       {"finished", r.finished.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.finished)}};
   if (!r.error.empty()) j["error"] = r.error;
+  j["samples_pruned"] =
+      r.samples_pruned.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.samples_pruned);
   return j;
 }
 

@@ -100,6 +100,7 @@ struct RunRecord {
   std::optional<std::int64_t> cached_from;  // the run whose stored result this one reuses
   bool chained = false;                     // of a chained sweep (NewRun::chained)
   std::string resolution = "{}";            // NewRun::resolution
+  std::string samples_pruned;  // when its samples were pruned (UTC); empty: they are kept
   Estimate e_kin, t_gran;                   // valid when succeeded
   std::int64_t steps = 0;
   double planned_steps = 0;

@@ -181,6 +181,11 @@ UPDATE runs SET finished_ms = CAST(round(1000 * (unixepoch(finished) +
     R"sql(
 ALTER TABLE runs ADD COLUMN resolution TEXT NOT NULL DEFAULT '{}';
 )sql",
+    // 10: when an ended run's samples were pruned (store/sample_pruning.hpp: its results,
+    // cycle means, cost and frames stay); '' while they are kept.
+    R"sql(
+ALTER TABLE runs ADD COLUMN samples_pruned TEXT NOT NULL DEFAULT '';
+)sql",
 };
 
 constexpr int kLatest = int(sizeof kMigrations / sizeof kMigrations[0]);

@@ -56,7 +56,8 @@ export function jobView(root, id, signal) {
     const { runs } = await get(`/v1/jobs/${id}/runs`, "json", signal);
     root.querySelector("#runs").replaceChildren(table(
       ["run", "purpose", "A0 (m)", "f (Hz)", "state", "T_gran (J)", "E_kin (J)", "CPU", "cached from"],
-      runs.map((r) => [runLink(r), r.purpose, r.amplitude, formatNumber(r.frequency), r.state,
+      runs.map((r) => [runLink(r), r.purpose, r.amplitude, formatNumber(r.frequency),
+        r.samples_pruned ? `${r.state} (samples pruned)` : r.state,
                        value(r.t_gran), value(r.e_kin), formatDuration(r.cost?.cpu_seconds),
                        r.cached_from ?? ""])));
     return runs;

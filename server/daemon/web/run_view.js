@@ -48,6 +48,13 @@ export async function runView(root, id, signal) {
   Object.assign(head.querySelector("#run-state"), { className: `state ${run.state}`, textContent: run.state });
   head.querySelector(".hash").textContent = `scene ${run.scene_hash}`;
   const figures = root.querySelector("#run-figures");
+  if (run.samples_pruned) {
+    // Pruned (granlab prune): the series is gone, its results and cycle means are not.
+    figures.textContent = `Samples pruned on ${run.samples_pruned}: the run's results, cycle means and cost are kept.`;
+    figures.className = "figures samples-pruned";
+    await snapshotViewer(root.querySelector("#viewer"), id, signal);
+    return;
+  }
   const planned = (spec.samples_per_cycle ?? 100) * ((spec.transient_cycles ?? 0) + (spec.measured_cycles ?? 1));
   const every = Math.max(1, Math.ceil(planned / MAX_SAMPLES));
   const series = await get(`/v1/runs/${id}/series?quantity=time,cycle,e_kin&every=${every}`, "json", signal);
