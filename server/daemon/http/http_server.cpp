@@ -194,21 +194,8 @@ class Session : public std::enable_shared_from_this<Session> {
     if (draining_.load()) keep_alive_ = false;
     if (!r.body_file.empty()) return write_file(r);
     auto res = std::make_shared<http::response<http::string_body>>();
-    res->version(version_);
-    res->result(static_cast<http::status>(r.status));
-    res->set(http::field::server, "granlabd");
-    res->set(http::field::content_type, r.content_type);
-    for (const auto& [k, v] : r.headers) res->set(k, v);
-    res->keep_alive(keep_alive_);
     res->body() = r.body;
-    res->prepare_payload();
-    stream_.expires_after(std::chrono::seconds(opt_.read_timeout_seconds));
-    http::async_write(stream_, *res,
-                      [self = shared_from_this(), res](beast::error_code ec, std::size_t) {
-                        if (ec) return;
-                        if (!self->keep_alive_) return self->close();
-                        self->read();
-                      });
+    send(std::move(res), r, std::chrono::seconds(opt_.read_timeout_seconds));
   }
 
   // A body from a file: opened, its name removed (nothing is left behind whatever becomes of
@@ -228,6 +215,16 @@ class Session : public std::enable_shared_from_this<Session> {
                         .dump();
       return write(failed);
     }
+    // One deadline covers the whole write, and a backup of a few GB takes longer than a JSON
+    // reply: twenty read timeouts (10 min by default).
+    send(std::move(res), r, std::chrono::seconds(20 * opt_.read_timeout_seconds));
+  }
+
+  // The status and headers of `r` on `res` (its body set), then written; the next request is
+  // read after it unless the connection closes.
+  template <class Body>
+  void send(std::shared_ptr<http::response<Body>> res, const HttpResponse& r,
+            std::chrono::seconds deadline) {
     res->version(version_);
     res->result(static_cast<http::status>(r.status));
     res->set(http::field::server, "granlabd");
@@ -235,12 +232,10 @@ class Session : public std::enable_shared_from_this<Session> {
     for (const auto& [k, v] : r.headers) res->set(k, v);
     res->keep_alive(keep_alive_);
     res->prepare_payload();
-    // One deadline covers the whole write, and a backup of a few GB takes longer than a JSON
-    // reply: twenty read timeouts (10 min by default).
-    stream_.expires_after(std::chrono::seconds(opt_.read_timeout_seconds * 20));
+    stream_.expires_after(deadline);
     http::async_write(stream_, *res,
-                      [self = shared_from_this(), res](beast::error_code e, std::size_t) {
-                        if (e) return;
+                      [self = shared_from_this(), res](beast::error_code ec, std::size_t) {
+                        if (ec) return;
                         if (!self->keep_alive_) return self->close();
                         self->read();
                       });
