@@ -188,6 +188,16 @@ TEST(RunCheckpoint, ACheckpointOfAnotherEngineOrWithoutItsSamplesIsRefusedAndThe
     const Finished restarted = finished(again, job);
     expect_same(straight, restarted);
     EXPECT_FALSE(restarted.run.summary.contains("resumed_at_step")) << damage;
+    // The job's events say why its run started over: another engine version never continues
+    // a run of this one.
+    std::string said;
+    for (const JobEvent& e : again.jobs.events(job)) said += e.message + "\n";
+    EXPECT_NE(said.find("checkpoint"), std::string::npos) << said;
+    EXPECT_NE(said.find("starts again from its first step"), std::string::npos) << said;
+    if (std::string(damage) == "engine")
+      EXPECT_NE(said.find("engine version " + std::to_string(kEngineVersion - 1)),
+                std::string::npos)
+          << said;
   }
 }
 

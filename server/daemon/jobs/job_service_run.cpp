@@ -66,6 +66,9 @@ std::optional<JobService::ResumePoint> JobService::usable_checkpoint(const RunRe
         "its first step",
         run.job_id, run.id, stored->created, e.what());
     checkpoints_.drop(run.id);
+    jobs_.note(run.job_id, "run " + std::to_string(run.id) + ": its checkpoint of " +
+                               stored->created + " is refused (" + e.what() +
+                               "); it starts again from its first step");
     return std::nullopt;
   }
 }
@@ -257,7 +260,8 @@ void JobService::run_task(const RunTask& task, const std::atomic<bool>& cancel) 
         "starts again from its first step",
         run->job_id, run->id, point->created, *refused);
     checkpoints_.drop(run->id);
-    if (jobs_.requeue_run(run->id, "its checkpoint was refused: " + *refused))
+    if (jobs_.requeue_run(run->id, "its checkpoint was refused (" + *refused +
+                                       "); it starts again from its first step"))
       executor_->push(task);
     return;
   }

@@ -283,6 +283,15 @@ void JobStore::set_job_state(std::int64_t job_id, JobState state, const std::str
   changes_.notify(job_id);
 }
 
+void JobStore::note(std::int64_t job_id, const std::string& message) {
+  const bool written = db_.write([&](Connection& c) {
+    const auto state = job_state_of(c, job_id);
+    if (state) add_event(c, job_id, *state, message, utc_now());
+    return state.has_value();
+  });
+  if (written) changes_.notify(job_id);
+}
+
 void JobStore::finish_job(std::int64_t job_id, JobState state, const std::string& error,
                           const std::optional<nlohmann::json>& result, const std::string& message) {
   db_.write([&](Connection& c) {

@@ -53,6 +53,9 @@ class JobStore {
   bool requeue_run(std::int64_t run_id, const std::string& why);  // false: it was not running
 
   void set_job_state(std::int64_t job_id, JobState state, const std::string& message);
+  // An event in the job's present state: something its owner should read (a checkpoint
+  // refused, the run started again).
+  void note(std::int64_t job_id, const std::string& message);
   // Final state, error, result and event in one transaction. The event says `message`, or
   // the error, or the state.
   void finish_job(std::int64_t job_id, JobState state, const std::string& error,
