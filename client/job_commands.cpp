@@ -169,15 +169,22 @@ void add_job_commands(CLI::App& app, int& exit_code) {
     auto c = std::make_shared<Common>();
     auto state = std::make_shared<std::string>();
     auto limit = std::make_shared<int>(20);
+    auto mine = std::make_shared<bool>(false);
+    auto owner = std::make_shared<std::string>();
     add_common(cmd, *c);
     cmd->add_option("--state", *state,
                     "only jobs in this state (queued, running, succeeded, failed, cancelled)");
     cmd->add_option("--limit", *limit, "at most this many (default 20)");
-    cmd->callback([&exit_code, c, state, limit] {
+    cmd->add_flag("--mine", *mine, "only the jobs submitted with this token");
+    cmd->add_option("--owner", *owner, "only the jobs of this user (a name in the token file)")
+        ->excludes(cmd->get_option("--mine"));
+    cmd->callback([&exit_code, c, state, limit, mine, owner] {
       exit_code = guarded([&] {
         DaemonClient client(c->connection.resolve());
         std::string target = "/v1/jobs?limit=" + std::to_string(*limit);
         if (!state->empty()) target += "&state=" + url_encode(*state);
+        if (*mine) target += "&mine=true";
+        if (!owner->empty()) target += "&owner=" + url_encode(*owner);
         const auto r = client.get(target);
         if (!r.ok()) return report_server_refusal(r, "cannot list jobs");
         const auto body = r.json();
@@ -185,14 +192,17 @@ void add_job_commands(CLI::App& app, int& exit_code) {
           std::cout << body.dump(2) << "\n";
           return kExitOk;
         }
-        std::printf("%6s  %-9s  %-9s  %9s  %s\n", "ID", "KIND", "STATE", "RUNS", "CREATED");
+        std::printf("%6s  %-9s  %-9s  %9s  %-24s  %s\n", "ID", "KIND", "STATE", "RUNS", "CREATED",
+                    "OWNER");
         for (const auto& j : body["jobs"]) {
           const auto& p = j["progress"];
           const std::string runs = std::to_string(p["runs_done"].get<int>()) + "/" +
                                    std::to_string(p["runs_planned"].get<int>());
-          std::printf("%6lld  %-9s  %-9s  %9s  %s\n", j["id"].get<long long>(),
+          const std::string who = j.value("owner", "");
+          std::printf("%6lld  %-9s  %-9s  %9s  %-24s  %s\n", j["id"].get<long long>(),
                       j["kind"].get<std::string>().c_str(), j["state"].get<std::string>().c_str(),
-                      runs.c_str(), j["created"].get<std::string>().c_str());
+                      runs.c_str(), j["created"].get<std::string>().c_str(),
+                      who.empty() ? "-" : who.c_str());
         }
         return kExitOk;
       });

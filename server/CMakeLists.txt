@@ -113,6 +113,8 @@ add_library(granlabd_api STATIC
   daemon/http/run_series_response.cpp
   daemon/http/run_frames_response.cpp
   daemon/http/backup_response.cpp
+  daemon/http/token_file.cpp
+  daemon/http/access_list.cpp
   daemon/http/metrics_text.cpp
   daemon/http/web_assets.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
@@ -121,7 +123,7 @@ granlab_include_root(granlabd_api daemon/http)
 target_link_libraries(granlabd_api PUBLIC granlabd_jobs PRIVATE granlab_flags)
 
 # The top: which executor (daemon_config), the token file; what granlabd and its tests link.
-add_library(granlabd_core STATIC daemon/daemon_config.cpp daemon/token_file.cpp)
+add_library(granlabd_core STATIC daemon/daemon_config.cpp)
 target_include_directories(granlabd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/daemon)
 target_link_libraries(granlabd_core PUBLIC granlabd_api granlabd_pool granlabd_slurm
   PRIVATE granlab_flags)

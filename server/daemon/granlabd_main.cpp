@@ -17,17 +17,60 @@
 #include "daemon_config.hpp"
 #include "http/api_handler.hpp"
 #include "http/http_server.hpp"
+#include "http/token_file.hpp"
 #include "jobs/job_service.hpp"
 #include "scene/field_error.hpp"
 #include "scene/json_bounded_parse.hpp"
 #include "store/database.hpp"
 #include "store/database_backup.hpp"
-#include "token_file.hpp"
 
 using namespace granlab;
 using namespace granlab::daemon;
 
 namespace {
+
+// --add-token NAME ROLE: a new line in the token file (docs/security.md), the token printed
+// once on stdout (the file keeps its hash only). The running daemon reads the file again.
+int append_token(const std::string& path, const std::string& name, const std::string& role) {
+  if (path.empty()) {
+    std::cerr << "granlabd: --add-token needs --token-file (or token_file in --config)\n";
+    return 2;
+  }
+  const auto r = enum_from_name<Role>(role);
+  if (!r) {
+    std::cerr << "granlabd: --add-token: the role \"" << role << "\" is not "
+              << enum_choices<Role>() << "\n";
+    return 2;
+  }
+  try {
+    std::vector<NamedToken> have;
+    if (std::filesystem::exists(path)) have = parse_token_list(read_private_file(path), path);
+    for (const NamedToken& t : have)
+      if (t.name == name) {
+        std::cerr << "granlabd: " << path << " has a token named " << name
+                  << " already; remove its line to revoke it first\n";
+        return 2;
+      }
+    const auto [line, new_token] = new_token_line(name, *r);
+    const bool fresh = !std::filesystem::exists(path);
+    {
+      std::ofstream out(path, std::ios::app);
+      if (!out) throw std::runtime_error("cannot write " + path);
+      if (fresh)
+        out << "# NAME ROLE sha256:HEX (granlabd --add-token); roles: read, submit, admin\n";
+      out << line << "\n";
+    }
+    std::filesystem::permissions(
+        path, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+    std::cout << new_token << "\n";
+    std::cerr << "granlabd: added " << name << " (" << role << ") to " << path
+              << "; the token above is shown once\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "granlabd: --add-token: " << e.what() << "\n";
+    return 2;
+  }
+}
 
 int refuse_config(const InvalidInput& e) {
   std::cerr << "granlabd: configuration refused:\n";
@@ -40,7 +83,12 @@ int refuse_config(const InvalidInput& e) {
 int main(int argc, char** argv) {
   CLI::App app{"granlabd: the granlab simulation server (JSON/HTTP API, see docs/api.md)"};
   std::string config_path, restore_from;
+  std::vector<std::string> add_token;
   DaemonConfig flags;
+  app.add_option("--add-token", add_token,
+                 "NAME ROLE (read, submit or admin): append a new named token to --token-file "
+                 "(created mode 600 if missing), print the token once, and exit")
+      ->expected(2);
   app.add_option("--restore", restore_from,
                  "start from this backup (granlab server backup): copied to --database, which "
                  "must not exist yet; running runs continue from their checkpoints");
@@ -80,7 +128,8 @@ int main(int argc, char** argv) {
   }
 
   DaemonConfig config;
-  std::string token;
+  std::string token;  // none: the access list holds the tokens
+  std::optional<AccessList> access;
   try {
     if (!config_path.empty()) {
       std::ifstream in(config_path);
@@ -119,8 +168,9 @@ int main(int argc, char** argv) {
     if (config.slurm.worker_program.empty())  // granlab-sim is installed beside granlabd
       config.slurm.worker_program =
           (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "granlab-sim").string();
+    if (!add_token.empty()) return append_token(config.token_file, add_token[0], add_token[1]);
     check_config(config);
-    if (!config.token_file.empty()) token = read_token_file(config.token_file);
+    if (!config.token_file.empty()) access = AccessList::from_file(config.token_file);
   } catch (const InvalidInput& e) {
     return refuse_config(e);
   } catch (const std::runtime_error& e) {  // the token file's reason
@@ -156,7 +206,7 @@ int main(int argc, char** argv) {
     JobService service(jobs, series, config.executor_factory(), config.limits);
     service.set_checkpoint_interval(config.checkpoint_interval);
     ApiHandler api(service, jobs, series, db,
-                   {GRANLAB_VERSION, config.database, token, config.public_reads});
+                   {GRANLAB_VERSION, config.database, token, config.public_reads, access});
     HttpServerOptions http;
     http.bind = config.bind;
     http.port = std::uint16_t(config.port);
@@ -169,7 +219,7 @@ int main(int argc, char** argv) {
     server.start();
     spdlog::info("granlabd {} listening on {}:{}, database {}, {}", GRANLAB_VERSION, config.bind,
                  server.port(), config.database, service.executor_description());
-    spdlog::info("access: {}", token.empty()         ? "no token (loopback only)"
+    spdlog::info("access: {}", !access               ? "no token (loopback only)"
                                : config.public_reads ? "token for submissions and cancellations"
                                                      : "token for every request");
     if (config.executor == "slurm")

@@ -9,9 +9,9 @@
 #include "daemon_config.hpp"
 #include "daemon_test_support.hpp"
 #include "http/api_handler.hpp"
+#include "http/token_file.hpp"
 #include "http/web_assets.hpp"
 #include "scene/field_error.hpp"
-#include "token_file.hpp"
 
 namespace granlab::daemon {
 namespace {

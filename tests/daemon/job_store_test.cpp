@@ -210,6 +210,8 @@ TEST(JobStore, RunTimesOfAnOlderSchemaAreFilledOnceByItsMigration) {
     raw.exec("ALTER TABLE runs DROP COLUMN finished_ms");
     raw.exec("ALTER TABLE runs DROP COLUMN resolution");  // schema 9's
     raw.exec("ALTER TABLE runs DROP COLUMN samples_pruned");  // schema 10's
+    raw.exec("DROP INDEX jobs_by_owner");                     // schema 11's
+    raw.exec("ALTER TABLE jobs DROP COLUMN owner");
     raw.exec("UPDATE schema_version SET version = 7");
   }
   Database db(tmp.path());  // migrates to the latest schema
@@ -252,6 +254,8 @@ TEST(JobStore, RunsOfSchema8KeepEveryRowAndHaveAnEmptyResolution) {
     SQLite::Database raw(tmp.path(), SQLite::OPEN_READWRITE);
     raw.exec("ALTER TABLE runs DROP COLUMN resolution");
     raw.exec("ALTER TABLE runs DROP COLUMN samples_pruned");  // schema 10's
+    raw.exec("DROP INDEX jobs_by_owner");                     // schema 11's
+    raw.exec("ALTER TABLE jobs DROP COLUMN owner");
     raw.exec("UPDATE schema_version SET version = 8");
   }
   Database db(tmp.path());

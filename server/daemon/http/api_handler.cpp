@@ -77,7 +77,14 @@ HttpResponse no_such(const char* what, std::int64_t id) {
 
 ApiHandler::ApiHandler(JobService& service, JobStore& jobs, SeriesStore& series, Database& db,
                        ApiInfo info)
-    : service_(service), jobs_(jobs), series_(series), db_(db), info_(std::move(info)) {}
+    : service_(service),
+      jobs_(jobs),
+      series_(series),
+      db_(db),
+      info_(std::move(info)),
+      access_(info_.access          ? *info_.access
+              : info_.token.empty() ? AccessList()
+                                    : AccessList::single(info_.token)) {}
 
 std::array<std::int64_t, 6> ApiHandler::responses_by_class() const {
   std::array<std::int64_t, 6> out{};
@@ -139,7 +146,7 @@ HttpResponse ApiHandler::presets() {
   return json_response(200, {{"presets", list}, {"study", "docs/ACCURACY.md"}});
 }
 
-HttpResponse ApiHandler::submit(const HttpRequest& req) {
+HttpResponse ApiHandler::submit(const HttpRequest& req, const Caller& caller) {
   if (!req.content_type.empty() && !is_json_media_type(req.content_type))
     return problem(415, "unsupported media type",
                    "Content-Type is '" + req.content_type + "'; allowed: application/json");
@@ -157,7 +164,7 @@ HttpResponse ApiHandler::submit(const HttpRequest& req) {
   }
   JobRecord job;
   try {
-    job = service_.submit(body);
+    job = service_.submit(body, access_.open() ? "" : caller.name);
   } catch (const QueueFull& e) {
     // The queue drains by itself, so a script may retry; a minute keeps it from spinning.
     HttpResponse busy = problem(429, "queue full", e.what());
@@ -169,9 +176,15 @@ HttpResponse ApiHandler::submit(const HttpRequest& req) {
   return r;
 }
 
-HttpResponse ApiHandler::list_jobs(const RequestTarget& t) {
+HttpResponse ApiHandler::list_jobs(const RequestTarget& t, const Caller& caller) {
   std::vector<FieldError> errors;
   JobFilter f;
+  if (auto it = t.query.find("owner"); it != t.query.end()) f.owner = it->second;
+  if (auto it = t.query.find("mine"); it != t.query.end()) {
+    if (it->second != "true" && it->second != "1")
+      errors.push_back({"mine", "\"" + it->second + "\"", "true (the caller's own jobs)"});
+    f.owner = access_.open() ? "" : caller.name;
+  }
   if (auto it = t.query.find("state"); it != t.query.end()) {
     f.state = enum_from_name<JobState>(it->second);
     if (!f.state) errors.push_back({"state", "\"" + it->second + "\"", enum_choices<JobState>()});
@@ -179,8 +192,9 @@ HttpResponse ApiHandler::list_jobs(const RequestTarget& t) {
   const auto limit = int_param(t, "limit", 1, 500, 50, errors);
   const auto before = int_param(t, "before", 1, INT64_MAX, 0, errors);
   for (const auto& [key, v] : t.query)
-    if (key != "state" && key != "limit" && key != "before")
-      errors.push_back({key, "\"" + v + "\"", "not a parameter here (state, limit, before)"});
+    if (key != "state" && key != "limit" && key != "before" && key != "owner" && key != "mine")
+      errors.push_back(
+          {key, "\"" + v + "\"", "not a parameter here (state, limit, before, owner, mine)"});
   if (!errors.empty()) return validation_problem(400, "bad query parameter", errors);
   f.limit = int(*limit);
   f.before_id = *before;
@@ -192,6 +206,7 @@ HttpResponse ApiHandler::list_jobs(const RequestTarget& t) {
     std::string next =
         "/v1/jobs?limit=" + std::to_string(f.limit) + "&before=" + std::to_string(jobs.back().id);
     if (f.state) next += std::string("&state=") + to_string(*f.state);
+    if (f.owner) next += "&owner=" + *f.owner;
     body["next"] = next;
   } else {
     body["next"] = nullptr;
@@ -220,8 +235,19 @@ HttpResponse ApiHandler::get_job(std::int64_t id) {
   return r;
 }
 
-HttpResponse ApiHandler::cancel_job(std::int64_t id) {
+HttpResponse ApiHandler::cancel_job(std::int64_t id, const Caller& caller) {
   if (auto refused = storage_refusal(db_, "cancel")) return *refused;
+  // One's own jobs with submit; anyone's with admin.
+  if (!caller.may(Role::admin)) {
+    const auto mine = jobs_.job(id);
+    if (mine && mine->owner != caller.name)
+      return problem(403, "forbidden",
+                     "job " + std::to_string(id) + " is " +
+                         (mine->owner.empty() ? std::string("nobody's (submitted without a token)")
+                                              : mine->owner + "'s") +
+                         "; cancelling another's job needs the admin role, and " + caller.name +
+                         " has " + to_string(caller.role));
+  }
   const auto [job, cancelled_now] = service_.cancel(id);
   if (!job) return no_such("job", id);
   if (!cancelled_now)

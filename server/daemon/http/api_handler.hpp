@@ -10,6 +10,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include <optional>
+
+#include "http/access_list.hpp"
 #include "http/http_message.hpp"
 #include "http/request_target.hpp"
 #include "jobs/job_service.hpp"
@@ -23,6 +26,8 @@ struct ApiInfo {
   // "Authorization: Bearer <token>".
   std::string token;
   bool public_reads = false;  // with a token: GETs are served without it
+  // Named tokens with roles (the token file); when unset, `token` alone is one admin.
+  std::optional<AccessList> access;
 };
 
 class ApiHandler {
@@ -35,6 +40,7 @@ class ApiHandler {
   struct Call {
     const HttpRequest& request;
     const RequestTarget& target;
+    const Caller& caller;  // who asks (http/access_list.hpp)
     std::int64_t id = 0;
     std::int64_t k = 0;  // a {k} segment: an index from 0
   };
@@ -44,6 +50,9 @@ class ApiHandler {
     const char* pattern;  // "/v1/jobs/{id}": {id} takes a positive integer, {k} one from 0
     HttpResponse (*handler)(ApiHandler&, const Call&);
     bool open = false;  // served without the bearer token (health checks, the API description)
+    // The role it needs (with a token configured): read for GETs, submit for POSTs; admin for
+    // what touches every user's data.
+    std::optional<Role> needs = std::nullopt;
   };
   static const std::vector<Route>& routes();
 
@@ -57,10 +66,10 @@ class ApiHandler {
   HttpResponse metrics();
   HttpResponse openapi();
   HttpResponse presets();
-  HttpResponse submit(const HttpRequest& req);
-  HttpResponse list_jobs(const RequestTarget& t);
+  HttpResponse submit(const HttpRequest& req, const Caller& caller);
+  HttpResponse list_jobs(const RequestTarget& t, const Caller& caller);
   HttpResponse get_job(std::int64_t id);
-  HttpResponse cancel_job(std::int64_t id);
+  HttpResponse cancel_job(std::int64_t id, const Caller& caller);
   HttpResponse job_result(std::int64_t id);
   HttpResponse job_runs(std::int64_t id);
   HttpResponse job_events(std::int64_t id, const RequestTarget& t, bool wait_expired);
@@ -76,6 +85,7 @@ class ApiHandler {
   SeriesStore& series_;
   Database& db_;
   ApiInfo info_;
+  AccessList access_;
   std::array<std::atomic<std::int64_t>, 6> responses_{};
   static constexpr std::size_t kEndedJobsKept = 4096;
   std::mutex ended_mutex_;

@@ -13,14 +13,6 @@ namespace {
 
 using Call = ApiHandler::Call;
 
-// Compares in a time that does not depend on where the texts differ (only on the length).
-bool same_secret(const std::string& given, const std::string& token) {
-  if (given.size() != token.size()) return false;
-  unsigned char diff = 0;
-  for (std::size_t i = 0; i < token.size(); ++i) diff |= (unsigned char)(given[i] ^ token[i]);
-  return diff == 0;
-}
-
 bool parse_id(const std::string& s, std::int64_t& out) {
   return parse_integer(s, out) && out > 0;
 }
@@ -34,10 +26,11 @@ const std::vector<ApiHandler::Route>& ApiHandler::routes() {
       {"GET", "/metrics", [](A& a, const Call&) { return a.metrics(); }},
       {"GET", "/v1/openapi.json", [](A& a, const Call&) { return a.openapi(); }, true},
       {"GET", "/v1/presets", [](A& a, const Call&) { return a.presets(); }},
-      {"POST", "/v1/jobs", [](A& a, const Call& c) { return a.submit(c.request); }},
-      {"GET", "/v1/jobs", [](A& a, const Call& c) { return a.list_jobs(c.target); }},
+      {"POST", "/v1/jobs", [](A& a, const Call& c) { return a.submit(c.request, c.caller); }},
+      {"GET", "/v1/jobs", [](A& a, const Call& c) { return a.list_jobs(c.target, c.caller); }},
       {"GET", "/v1/jobs/{id}", [](A& a, const Call& c) { return a.get_job(c.id); }},
-      {"POST", "/v1/jobs/{id}/cancel", [](A& a, const Call& c) { return a.cancel_job(c.id); }},
+      {"POST", "/v1/jobs/{id}/cancel",
+       [](A& a, const Call& c) { return a.cancel_job(c.id, c.caller); }},
       {"GET", "/v1/jobs/{id}/result", [](A& a, const Call& c) { return a.job_result(c.id); }},
       {"GET", "/v1/jobs/{id}/runs", [](A& a, const Call& c) { return a.job_runs(c.id); }},
       {"GET", "/v1/jobs/{id}/events",
@@ -48,8 +41,10 @@ const std::vector<ApiHandler::Route>& ApiHandler::routes() {
       {"GET", "/v1/runs/{id}/frames", [](A& a, const Call& c) { return a.run_frames(c.id); }},
       {"GET", "/v1/runs/{id}/frames/{k}",
        [](A& a, const Call& c) { return a.run_frame(c.id, c.k, c.target); }},
-      {"POST", "/v1/admin/backup", [](A& a, const Call&) { return a.backup(); }},
-      {"POST", "/v1/admin/prune", [](A& a, const Call& c) { return a.prune(c.request); }},
+      {"POST", "/v1/admin/backup", [](A& a, const Call&) { return a.backup(); }, false,
+       Role::admin},
+      {"POST", "/v1/admin/prune", [](A& a, const Call& c) { return a.prune(c.request); }, false,
+       Role::admin},
   };
   return r;
 }
@@ -61,11 +56,18 @@ HttpResponse ApiHandler::dispatch(const HttpRequest& req, const RequestTarget& t
   const auto& table = routes();
   const bool open = std::any_of(table.begin(), table.end(),
                                 [&](const Route& r) { return r.open && t.path == r.pattern; });
-  // Reads may be public; what changes the server (submit, cancel) always needs the token.
-  if (!info_.token.empty() && !open && !(info_.public_reads && req.method == "GET")) {
+  // Who asks: without tokens everyone is the local admin; with them, the bearer's name and
+  // role. Reads may be public; what changes the server (submit, cancel) always needs a token.
+  Caller caller{"local", Role::admin};
+  if (!access_.open() && !open) {
     const std::string prefix = "Bearer ";
     const bool given = req.authorization.rfind(prefix, 0) == 0;
-    if (!given || !same_secret(req.authorization.substr(prefix.size()), info_.token)) {
+    const auto found = given ? access_.find(req.authorization.substr(prefix.size())) : std::nullopt;
+    if (found) {
+      caller = *found;
+    } else if (!given && info_.public_reads && req.method == "GET") {
+      caller = Caller{"anonymous", Role::read};
+    } else {
       HttpResponse r = problem(401, "unauthorized",
                                given ? "the bearer token is not this server's"
                                      : "this server needs \"Authorization: Bearer <token>\" "
@@ -100,7 +102,14 @@ HttpResponse ApiHandler::dispatch(const HttpRequest& req, const RequestTarget& t
       allowed.push_back(route.method);
       continue;
     }
-    return route.handler(*this, Call{req, t, id, k});
+    const Role needs = route.needs                          ? *route.needs
+                       : std::string(route.method) == "GET" ? Role::read
+                                                            : Role::submit;
+    if (!route.open && !caller.may(needs))
+      return problem(403, "forbidden",
+                     req.method + " " + t.path + " needs the " + to_string(needs) + " role; " +
+                         caller.name + " has " + to_string(caller.role));
+    return route.handler(*this, Call{req, t, caller, id, k});
   }
   if (!allowed.empty()) {
     std::string list;

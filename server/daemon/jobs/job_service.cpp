@@ -64,7 +64,7 @@ void JobService::start() {
   }
 }
 
-JobRecord JobService::submit(const nlohmann::json& body) {
+JobRecord JobService::submit(const nlohmann::json& body, const std::string& owner) {
   const JobRequest req = parse_job_request(body, limits_);
   // Fields only: the force balance and the decisions need no dt, and each planned point's
   // feasibility (which may calibrate dt by simulated collisions) is checked by plan_run.
@@ -111,7 +111,7 @@ JobRecord JobService::submit(const nlohmann::json& body) {
   {
     // Kept before anyone can cancel or decide on the job, so its entry never outlives it.
     std::lock_guard plan(plan_mutex_);
-    job = jobs_.create_job(req.kind, to_json(req), runs);
+    job = jobs_.create_job(req.kind, to_json(req), runs, owner);
     parsed_.emplace(job.id, ParsedJob{req, std::move(scene)});
   }
   spdlog::info("job={} accepted: {} with {} runs", job.id, to_string(job.kind), runs.size());
@@ -304,6 +304,7 @@ nlohmann::json JobService::job_json(const JobRecord& job) {
   nlohmann::json j = {{"id", job.id},
                       {"kind", to_string(job.kind)},
                       {"state", to_string(job.state)},
+                      {"owner", job.owner},
                       {"created", job.created},
                       {"updated", job.updated},
                       {"progress",

@@ -56,7 +56,8 @@ class JobService : private SpoolRunHost {
   // Requeues what a previous process left running and resumes every unfinished job.
   void start();
   // Validates and stores the job, queues its runs. Throws InvalidInput.
-  JobRecord submit(const nlohmann::json& body);
+  // `owner`: who submits it (a token's name), kept with the job.
+  JobRecord submit(const nlohmann::json& body, const std::string& owner = "");
   struct CancelOutcome {
     std::optional<JobRecord> job;  // none: no such job
     bool cancelled_now = false;    // false: it had already ended

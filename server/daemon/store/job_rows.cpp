@@ -29,6 +29,7 @@ JobRecord read_job(SQLite::Statement& q) {
   j.error = q.getColumn(4).getString();
   j.created = q.getColumn(5).getString();
   j.updated = q.getColumn(6).getString();
+  j.owner = q.getColumn(7).getString();
   return j;
 }
 

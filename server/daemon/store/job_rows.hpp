@@ -10,7 +10,7 @@
 
 namespace granlab::daemon::rows {
 
-inline const char* const kJobColumns = "id, kind, state, request, error, created, updated";
+inline const char* const kJobColumns = "id, kind, state, request, error, created, updated, owner";
 inline const char* const kRunColumns =
     "id, job_id, amplitude, frequency, purpose, state, error, scene, scene_hash, "
     "engine_version, cached_from, e_kin, e_kin_sigma, e_kin_count, t_gran, t_gran_sigma, "

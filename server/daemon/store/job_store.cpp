@@ -81,18 +81,21 @@ std::optional<JobState> job_state_of(Connection& c, std::int64_t job_id) {
 }  // namespace
 
 JobRecord JobStore::create_job(JobKind kind, const nlohmann::json& request,
-                               const std::vector<NewRun>& runs) {
+                               const std::vector<NewRun>& runs, const std::string& owner) {
   JobRecord job = db_.write([&](Connection& c) {
     JobRecord j;
     j.kind = kind;
     j.request = request.dump();
     j.created = j.updated = utc_now();
-    auto& q = c.prepared("INSERT INTO jobs (kind, state, request, created, updated) VALUES (?, " +
-                         sql(JobState::queued) + ", ?, ?, ?)");
+    j.owner = owner;
+    auto& q =
+        c.prepared("INSERT INTO jobs (kind, state, request, created, updated, owner) VALUES (?, " +
+                   sql(JobState::queued) + ", ?, ?, ?, ?)");
     q.bind(1, to_string(kind));
     q.bind(2, j.request);
     q.bind(3, j.created);
     q.bind(4, j.updated);
+    q.bind(5, owner);
     q.exec();
     j.id = c.db().getLastInsertRowid();
     db_.fault_point("create_job:inserted");

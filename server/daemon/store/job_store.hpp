@@ -16,6 +16,7 @@ namespace granlab::daemon {
 
 struct JobFilter {
   std::optional<JobState> state;
+  std::optional<std::string> owner;
   std::int64_t before_id = 0;  // only jobs with id < this (0: no bound): newest first
   int limit = 50;
 };
@@ -32,8 +33,8 @@ class JobStore {
   explicit JobStore(Database& db) : db_(db) {}
 
   // A new queued job with its first runs.
-  JobRecord create_job(JobKind kind, const nlohmann::json& request,
-                       const std::vector<NewRun>& runs);
+  JobRecord create_job(JobKind kind, const nlohmann::json& request, const std::vector<NewRun>& runs,
+                       const std::string& owner = "");
   // More runs for a job that is under way; `why` goes into the job's events.
   std::vector<RunRecord> add_runs(std::int64_t job_id, const std::vector<NewRun>& runs,
                                   const std::string& why);

@@ -25,11 +25,13 @@ std::vector<JobRecord> JobStore::jobs(const JobFilter& f) {
   return db_.read([&](Connection& c) {
     std::string sql = std::string("SELECT ") + kJobColumns + " FROM jobs WHERE id < ?";
     if (f.state) sql += " AND state = ?";
+    if (f.owner) sql += " AND owner = ?";
     sql += " ORDER BY id DESC LIMIT ?";
     auto& q = c.prepared(sql);
     int k = 1;
     q.bind(k++, f.before_id > 0 ? f.before_id : std::numeric_limits<std::int64_t>::max());
     if (f.state) q.bind(k++, to_string(*f.state));
+    if (f.owner) q.bind(k++, *f.owner);
     q.bind(k, f.limit);
     std::vector<JobRecord> out;
     while (q.executeStep()) out.push_back(read_job(q));

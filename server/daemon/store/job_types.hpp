@@ -76,6 +76,7 @@ struct JobRecord {
   std::string request;
   std::string error;             // why it failed ("" unless failed)
   std::string created, updated;  // ISO 8601 UTC
+  std::string owner;             // who submitted it (a token's name; "" without tokens)
 };
 
 // A run to be created: one engine execution of one canonical scene.

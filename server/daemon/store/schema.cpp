@@ -186,6 +186,12 @@ ALTER TABLE runs ADD COLUMN resolution TEXT NOT NULL DEFAULT '{}';
     R"sql(
 ALTER TABLE runs ADD COLUMN samples_pruned TEXT NOT NULL DEFAULT '';
 )sql",
+    // 11: who submitted a job (the token file's name; http/access_list.hpp). '' for the jobs of
+    // earlier versions and of a server without tokens.
+    R"sql(
+ALTER TABLE jobs ADD COLUMN owner TEXT NOT NULL DEFAULT '';
+CREATE INDEX jobs_by_owner ON jobs (owner, id);
+)sql",
 };
 
 constexpr int kLatest = int(sizeof kMigrations / sizeof kMigrations[0]);

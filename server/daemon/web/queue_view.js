@@ -26,7 +26,8 @@ function row(job) {
   tr.dataset.state = job.state;
   const cells = [
     Object.assign(document.createElement("a"), { href: `#/jobs/${job.id}`, textContent: job.id }),
-    job.kind, describe(job), job.state, progressCell(job), job.created.replace("T", " ").slice(0, 19)];
+    job.kind, describe(job), job.state, progressCell(job), job.created.replace("T", " ").slice(0, 19),
+    job.owner || "–"];
   for (const c of cells) {
     const td = document.createElement("td");
     if (c instanceof Node) td.appendChild(c); else td.textContent = c;
@@ -39,7 +40,7 @@ function row(job) {
 export function queueView(root, signal) {
   root.innerHTML = `<h1>Jobs</h1><p id="jobs-problem" class="error" hidden></p>
     <table id="jobs"><thead><tr><th>id</th><th>kind</th>
-    <th>what</th><th>state</th><th>progress</th><th>submitted (UTC)</th></tr></thead>
+    <th>what</th><th>state</th><th>progress</th><th>submitted (UTC)</th><th>by</th></tr></thead>
     <tbody></tbody></table><p id="jobs-empty" hidden>No jobs yet: submit one with
     <code>granlab submit</code> or <code>granlab fc</code>.</p>`;
   const body = root.querySelector("tbody"), problem = root.querySelector("#jobs-problem");

@@ -6,6 +6,10 @@
 
 namespace granlab::daemon {
 
+// The file's text, after the checks below (a file of the admin's alone). Throws
+// std::runtime_error naming the file and the reason, never its content.
+std::string read_private_file(const std::string& path);
+
 // The token: the file's first line without trailing spaces or CR. Throws
 // std::runtime_error naming the file and the reason (missing, not a regular file, readable
 // by group or others with its mode, empty). The token itself never appears in the message.

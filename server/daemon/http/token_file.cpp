@@ -1,4 +1,4 @@
-#include "token_file.hpp"
+#include "http/token_file.hpp"
 
 #include <sys/stat.h>
 
@@ -6,11 +6,13 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 #include <stdexcept>
 
 namespace granlab::daemon {
 
-std::string read_token_file(const std::string& path) {
+std::string read_private_file(const std::string& path) {
   const std::string name = "token_file " + path;
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) throw std::runtime_error(name + ": " + std::strerror(errno));
@@ -23,6 +25,12 @@ std::string read_token_file(const std::string& path) {
   }
   std::ifstream in(path);
   if (!in) throw std::runtime_error(name + ": cannot be read");
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::string read_token_file(const std::string& path) {
+  const std::string name = "token_file " + path;
+  std::istringstream in(read_private_file(path));
   std::string token;
   std::getline(in, token);
   while (!token.empty() && (token.back() == ' ' || token.back() == '\r' || token.back() == '\t'))
