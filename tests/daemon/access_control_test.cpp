@@ -6,6 +6,7 @@
 
 #include <fstream>
 
+#include "api_call.hpp"
 #include "daemon_config.hpp"
 #include "daemon_test_support.hpp"
 #include "http/api_handler.hpp"
@@ -124,13 +125,7 @@ struct Server {
 
   HttpResponse call(const std::string& method, const std::string& target,
                     const std::string& token = "", const json& body = nullptr) {
-    HttpRequest r;
-    r.method = method;
-    r.target = target;
-    if (!token.empty()) r.authorization = "Bearer " + token;
-    if (!body.is_null()) r.body = body.dump();
-    r.wait_expired = true;
-    return api.handle(r);
+    return test::api_call(api, method, target, token, body);
   }
 };
 

@@ -11,8 +11,21 @@
 #include <nlohmann/json.hpp>
 
 #include "pool/run_pool.hpp"
+#include "store/job_types.hpp"
 
 namespace granlab::daemon::test {
+
+// A planned run at 3 cm and `f` for store tests: its scene text and hash as given.
+inline NewRun planned_run(double f, const std::string& hash_prefix = "hash-",
+                          const std::string& scene = "{}", double planned_steps = 1000) {
+  NewRun n;
+  n.amplitude = 0.03;
+  n.frequency = f;
+  n.scene = scene;
+  n.scene_hash = hash_prefix + std::to_string(f);
+  n.planned_steps = planned_steps;
+  return n;
+}
 
 class TempDatabase {
  public:

@@ -14,13 +14,8 @@ using nlohmann::json;
 
 // A run that fails at once: its scene is not JSON.
 NewRun failing_run(double f) {
-  NewRun n;
-  n.amplitude = 0.03;
-  n.frequency = f;
+  NewRun n = test::planned_run(f, "not-a-scene-", "not a scene", 1);
   n.purpose = RunPurpose::search;
-  n.scene = "not a scene";
-  n.scene_hash = "not-a-scene-" + std::to_string(f);
-  n.planned_steps = 1;
   return n;
 }
 

@@ -18,13 +18,7 @@ namespace granlab::daemon {
 namespace {
 
 NewRun new_run(double f) {
-  NewRun n;
-  n.amplitude = 0.03;
-  n.frequency = f;
-  n.scene = "{}";
-  n.scene_hash = "hash-" + std::to_string(f);
-  n.planned_steps = 1000;
-  return n;
+  return test::planned_run(f);
 }
 
 // Invariant: a job's state is the state of its newest event, and results exist exactly for

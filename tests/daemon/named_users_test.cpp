@@ -10,6 +10,7 @@
 #include <fstream>
 #include <thread>
 
+#include "api_call.hpp"
 #include "daemon_test_support.hpp"
 #include "http/access_list.hpp"
 #include "http/api_handler.hpp"
@@ -42,13 +43,7 @@ struct UsersServer {
   }
   HttpResponse call(const std::string& method, const std::string& target, const std::string& token,
                     const json& body = nullptr) {
-    HttpRequest r;
-    r.method = method;
-    r.target = target;
-    if (!token.empty()) r.authorization = "Bearer " + token;
-    if (!body.is_null()) r.body = body.dump();
-    r.wait_expired = true;
-    return api->handle(r);
+    return test::api_call(*api, method, target, token, body);
   }
 };
 

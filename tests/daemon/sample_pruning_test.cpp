@@ -19,13 +19,7 @@ namespace {
 using nlohmann::json;
 
 NewRun planned(double f) {
-  NewRun n;
-  n.amplitude = 0.03;
-  n.frequency = f;
-  n.scene = "{}";
-  n.scene_hash = "prune-" + std::to_string(f);
-  n.planned_steps = 1000;
-  return n;
+  return test::planned_run(f, "prune-");
 }
 
 std::vector<Sample> samples(int n, double scale) {
