@@ -9,6 +9,7 @@ namespace granlab::client {
 
 void add_job_commands(CLI::App& app, int& exit_code);
 void add_result_commands(CLI::App& app, int& exit_code);
+void add_server_commands(CLI::App& app, int& exit_code);  // server_commands.cpp
 void add_plot_command(CLI::App& app, int& exit_code);
 void add_reproduce_command(CLI::App& app, int& exit_code);
 void add_frames_command(CLI::App& app, int& exit_code);  // frames_command.cpp

@@ -60,6 +60,7 @@ add_library(granlabd_store STATIC
   daemon/store/schema.cpp
   daemon/store/database_backup.cpp
   daemon/store/sample_pruning.cpp
+  daemon/store/audit_log.cpp
   daemon/store/job_store.cpp
   daemon/store/job_store_queries.cpp
   daemon/store/job_rows.cpp
@@ -110,6 +111,8 @@ add_library(granlabd_api STATIC
   daemon/http/problem_response.cpp
   daemon/http/api_handler.cpp
   daemon/http/api_routes.cpp
+  daemon/http/api_audit.cpp
+  daemon/http/json_response.cpp
   daemon/http/run_series_response.cpp
   daemon/http/run_frames_response.cpp
   daemon/http/backup_response.cpp

@@ -97,6 +97,7 @@ add_executable(granlabd_tests
   daemon/backup_restore_test.cpp
   daemon/sample_pruning_test.cpp
   daemon/named_users_test.cpp
+  daemon/audit_log_test.cpp
   daemon/fc_search_plan_test.cpp
   daemon/long_poll_test.cpp
   daemon/http_server_test.cpp

@@ -8,7 +8,7 @@ build, page = sys.argv[1], sys.argv[2]
 write = "--write" in sys.argv
 granlab = f"{build}/client/granlab"
 commands = [[], ["submit"], ["fc"], ["jobs"], ["show"], ["watch"], ["wait"], ["cancel"], ["result"],
-            ["series"], ["frames"], ["movie"], ["plot"], ["reproduce"], ["server", "status"], ["help"], ["analyze", "fc"], ["analyze", "exponent"],
+            ["series"], ["frames"], ["movie"], ["plot"], ["reproduce"], ["server", "status"], ["server", "backup"], ["server", "audit"], ["prune"], ["help"], ["analyze", "fc"], ["analyze", "exponent"],
             ["analyze", "scaling"], ["analyze", "hysteresis"], ["scene", "check"], ["presets"], ["version"]]
 
 

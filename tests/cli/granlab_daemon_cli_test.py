@@ -267,3 +267,40 @@ def test_stopped_daemon_is_one_line(granlab, build_dir):
     d.stop()
     rc, _, err = granlab("jobs", "--server", f"http://127.0.0.1:{d.port}")
     assert rc == 1 and "no granlabd at" in err and err.count("\n") == 1, (rc, err)
+
+
+def test_server_audit_shows_who_did_what_to_an_admin_only(granlab, build_dir, workdir, scene_file):
+    """Named tokens made by granlabd --add-token; alice submits, bob (read) tries to; the admin
+    reads both in `granlab server audit`, alice may not read it."""
+    granlabd = os.path.join(build_dir, "server", "granlabd")
+    tokens = workdir / "named-tokens"
+    mine = {}
+    for name, role in (("alice", "submit"), ("bob", "read"), ("root", "admin")):
+        p = subprocess.run([granlabd, "--token-file", str(tokens), "--add-token", name, role],
+                           capture_output=True, text=True, timeout=30)
+        assert p.returncode == 0, p.stderr
+        mine[name] = workdir / f"{name}.token"
+        mine[name].write_text(p.stdout.strip() + "\n")
+        mine[name].chmod(0o600)
+    d = Daemon(build_dir, extra_args=["--token-file", str(tokens)]).start()
+    try:
+        server = ["--server", f"http://127.0.0.1:{d.port}"]
+        rc, out, err = granlab("submit", scene_file, "--token-file", str(mine["alice"]), *server)
+        assert rc == 0, (rc, err)
+        job = int(out.strip())
+        rc, _, err = granlab("submit", scene_file, "--token-file", str(mine["bob"]), *server)
+        assert rc == 4 and "403" in err, (rc, err)
+        rc, _, err = granlab("server", "audit", "--token-file", str(mine["alice"]), *server)
+        assert rc == 4 and "admin role" in err, (rc, err)
+        rc, out, err = granlab("server", "audit", "--json", "--token-file", str(mine["root"]), *server)
+        assert rc == 0, (rc, err)
+        entries = json.loads(out)["entries"]
+        assert [(e["user"], e["action"], e["status"]) for e in entries] == [
+            ("bob", "submit", 403), ("alice", "submit", 202)], entries
+        assert entries[1]["target"] == f"job {job}"
+        rc, out, err = granlab("server", "audit", "--user", "alice", "--token-file", str(mine["root"]), *server)
+        assert rc == 0 and f"job {job}" in out and "bob" not in out, (rc, out, err)
+        for t in mine.values():
+            assert t.read_text().strip() not in out
+    finally:
+        d.stop()

@@ -206,6 +206,7 @@ TEST(JobStore, RunTimesOfAnOlderSchemaAreFilledOnceByItsMigration) {
     raw.exec("ALTER TABLE runs DROP COLUMN samples_pruned");  // schema 10's
     raw.exec("DROP INDEX jobs_by_owner");                     // schema 11's
     raw.exec("ALTER TABLE jobs DROP COLUMN owner");
+    raw.exec("DROP TABLE audit_log");  // schema 12
     raw.exec("UPDATE schema_version SET version = 7");
   }
   Database db(tmp.path());  // migrates to the latest schema
@@ -250,6 +251,7 @@ TEST(JobStore, RunsOfSchema8KeepEveryRowAndHaveAnEmptyResolution) {
     raw.exec("ALTER TABLE runs DROP COLUMN samples_pruned");  // schema 10's
     raw.exec("DROP INDEX jobs_by_owner");                     // schema 11's
     raw.exec("ALTER TABLE jobs DROP COLUMN owner");
+    raw.exec("DROP TABLE audit_log");  // schema 12
     raw.exec("UPDATE schema_version SET version = 8");
   }
   Database db(tmp.path());

@@ -230,6 +230,7 @@ TEST(Schema, AVersionOneDatabaseGainsSettledLayersAndKeepsItsJobs) {
     raw.exec("ALTER TABLE runs DROP COLUMN samples_pruned");  // schema 10
     raw.exec("DROP INDEX jobs_by_owner");                     // schema 11
     raw.exec("ALTER TABLE jobs DROP COLUMN owner");
+    raw.exec("DROP TABLE audit_log");  // schema 12
     raw.exec("UPDATE schema_version SET version = 1");
   }
   Database db(tmp.path());

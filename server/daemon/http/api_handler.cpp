@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "engine/engine_version.hpp"
+#include "http/json_response.hpp"
 #include "http/openapi_document.hpp"
 #include "http/problem_response.hpp"
 #include "scene/accuracy_presets.hpp"
@@ -18,30 +19,6 @@
 namespace granlab::daemon {
 
 namespace {
-
-HttpResponse json_response(int status, const nlohmann::json& body) {
-  HttpResponse r;
-  r.status = status;
-  // Request text echoed in a body may not be valid UTF-8: replaced, never a 500.
-  r.body = body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  return r;
-}
-
-// A query parameter as an integer in [lo, hi]; `fallback` when absent.
-std::optional<std::int64_t> int_param(const RequestTarget& t, const char* name, std::int64_t lo,
-                                      std::int64_t hi, std::int64_t fallback,
-                                      std::vector<FieldError>& errors) {
-  const auto it = t.query.find(name);
-  if (it == t.query.end()) return fallback;
-  std::int64_t v = 0;
-  const auto& s = it->second;
-  if (!parse_integer(s, v) || v < lo || v > hi) {
-    errors.push_back({name, "\"" + s + "\"",
-                      "an integer from " + std::to_string(lo) + " to " + std::to_string(hi)});
-    return std::nullopt;
-  }
-  return v;
-}
 
 // "application/json" with any parameters ("; charset=utf-8"), in any case; not
 // "application/jsonp" or "text/json".
@@ -84,7 +61,8 @@ ApiHandler::ApiHandler(JobService& service, JobStore& jobs, SeriesStore& series,
       info_(std::move(info)),
       access_(info_.access          ? *info_.access
               : info_.token.empty() ? AccessList()
-                                    : AccessList::single(info_.token)) {}
+                                    : AccessList::single(info_.token)),
+      audit_(db) {}
 
 std::array<std::int64_t, 6> ApiHandler::responses_by_class() const {
   std::array<std::int64_t, 6> out{};
@@ -96,10 +74,8 @@ HttpResponse ApiHandler::handle(const HttpRequest& req) {
   HttpResponse r;
   try {
     r = dispatch(req, parse_target(req.target));
-  } catch (const InvalidInput& e) {
-    r = validation_problem(422, "invalid input", e.errors());
-  } catch (const std::exception& e) {
-    r = problem(500, "internal error", e.what());
+  } catch (...) {
+    r = problem_for_exception(std::current_exception());
   }
   if (!r.retry_until) responses_[std::clamp(r.status / 100, 0, 5)]++;
   return r;

@@ -16,6 +16,7 @@
 #include "http/http_message.hpp"
 #include "http/request_target.hpp"
 #include "jobs/job_service.hpp"
+#include "store/audit_log.hpp"
 
 namespace granlab::daemon {
 
@@ -53,6 +54,8 @@ class ApiHandler {
     // The role it needs (with a token configured): read for GETs, submit for POSTs; admin for
     // what touches every user's data.
     std::optional<Role> needs = std::nullopt;
+    // Recorded in the audit log under this action, refusals included (store/audit_log.hpp).
+    const char* audit = nullptr;
   };
   static const std::vector<Route>& routes();
 
@@ -79,6 +82,9 @@ class ApiHandler {
   HttpResponse run_frame(std::int64_t id, std::int64_t k, const RequestTarget& t);
   HttpResponse backup();
   HttpResponse prune(const HttpRequest& req);
+  HttpResponse audit_entries(const RequestTarget& t);
+  // The answer of an audited route, as its audit entry (http/api_audit.cpp).
+  void record(const char* action, const Call& call, const HttpResponse& r);
 
   JobService& service_;
   JobStore& jobs_;
@@ -86,6 +92,7 @@ class ApiHandler {
   Database& db_;
   ApiInfo info_;
   AccessList access_;
+  AuditLog audit_;
   std::array<std::atomic<std::int64_t>, 6> responses_{};
   static constexpr std::size_t kEndedJobsKept = 4096;
   std::mutex ended_mutex_;

@@ -17,6 +17,16 @@ bool parse_id(const std::string& s, std::int64_t& out) {
   return parse_integer(s, out) && out > 0;
 }
 
+// A route's answer with the exceptions handle() would turn into problems turned here, so that
+// an audited route's refusal is recorded as the caller sees it.
+HttpResponse answer(const ApiHandler::Route& route, ApiHandler& a, const Call& call) {
+  try {
+    return route.handler(a, call);
+  } catch (...) {
+    return problem_for_exception(std::current_exception());
+  }
+}
+
 }  // namespace
 
 const std::vector<ApiHandler::Route>& ApiHandler::routes() {
@@ -26,11 +36,13 @@ const std::vector<ApiHandler::Route>& ApiHandler::routes() {
       {"GET", "/metrics", [](A& a, const Call&) { return a.metrics(); }},
       {"GET", "/v1/openapi.json", [](A& a, const Call&) { return a.openapi(); }, true},
       {"GET", "/v1/presets", [](A& a, const Call&) { return a.presets(); }},
-      {"POST", "/v1/jobs", [](A& a, const Call& c) { return a.submit(c.request, c.caller); }},
+      {"POST", "/v1/jobs", [](A& a, const Call& c) { return a.submit(c.request, c.caller); }, false,
+       std::nullopt, "submit"},
       {"GET", "/v1/jobs", [](A& a, const Call& c) { return a.list_jobs(c.target, c.caller); }},
       {"GET", "/v1/jobs/{id}", [](A& a, const Call& c) { return a.get_job(c.id); }},
       {"POST", "/v1/jobs/{id}/cancel",
-       [](A& a, const Call& c) { return a.cancel_job(c.id, c.caller); }},
+       [](A& a, const Call& c) { return a.cancel_job(c.id, c.caller); }, false, std::nullopt,
+       "cancel"},
       {"GET", "/v1/jobs/{id}/result", [](A& a, const Call& c) { return a.job_result(c.id); }},
       {"GET", "/v1/jobs/{id}/runs", [](A& a, const Call& c) { return a.job_runs(c.id); }},
       {"GET", "/v1/jobs/{id}/events",
@@ -41,10 +53,12 @@ const std::vector<ApiHandler::Route>& ApiHandler::routes() {
       {"GET", "/v1/runs/{id}/frames", [](A& a, const Call& c) { return a.run_frames(c.id); }},
       {"GET", "/v1/runs/{id}/frames/{k}",
        [](A& a, const Call& c) { return a.run_frame(c.id, c.k, c.target); }},
-      {"POST", "/v1/admin/backup", [](A& a, const Call&) { return a.backup(); }, false,
-       Role::admin},
+      {"POST", "/v1/admin/backup", [](A& a, const Call&) { return a.backup(); }, false, Role::admin,
+       "backup"},
       {"POST", "/v1/admin/prune", [](A& a, const Call& c) { return a.prune(c.request); }, false,
-       Role::admin},
+       Role::admin, "prune"},
+      {"GET", "/v1/admin/audit", [](A& a, const Call& c) { return a.audit_entries(c.target); },
+       false, Role::admin},
   };
   return r;
 }
@@ -105,11 +119,18 @@ HttpResponse ApiHandler::dispatch(const HttpRequest& req, const RequestTarget& t
     const Role needs = route.needs                          ? *route.needs
                        : std::string(route.method) == "GET" ? Role::read
                                                             : Role::submit;
-    if (!route.open && !caller.may(needs))
-      return problem(403, "forbidden",
-                     req.method + " " + t.path + " needs the " + to_string(needs) + " role; " +
-                         caller.name + " has " + to_string(caller.role));
-    return route.handler(*this, Call{req, t, caller, id, k});
+    const Call call{req, t, caller, id, k};
+    if (!route.open && !caller.may(needs)) {
+      HttpResponse r = problem(403, "forbidden",
+                               req.method + " " + t.path + " needs the " + to_string(needs) +
+                                   " role; " + caller.name + " has " + to_string(caller.role));
+      if (route.audit) record(route.audit, call, r);
+      return r;
+    }
+    if (!route.audit) return route.handler(*this, call);
+    HttpResponse r = answer(route, *this, call);
+    record(route.audit, call, r);
+    return r;
   }
   if (!allowed.empty()) {
     std::string list;

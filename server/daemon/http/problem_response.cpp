@@ -49,6 +49,16 @@ HttpResponse problem(int status, const std::string& title, const std::string& de
   return problem_body(status, title, detail, nullptr);
 }
 
+HttpResponse problem_for_exception(std::exception_ptr e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const InvalidInput& ex) {
+    return validation_problem(422, "invalid input", ex.errors());
+  } catch (const std::exception& ex) {
+    return problem(500, "internal error", ex.what());
+  }
+}
+
 HttpResponse validation_problem(int status, const std::string& title,
                                 const std::vector<FieldError>& errors) {
   nlohmann::json list = nlohmann::json::array();
