@@ -5,6 +5,7 @@ said. Small scenes (60 grains): seconds per job.
 import json
 import math
 import os
+import subprocess
 import sys
 import threading
 import time
@@ -218,3 +219,41 @@ def test_presets_one_run_and_a_plain_submit(client):
     assert run["summary"]["steps"] > 0
     with pytest.raises(granlab.InvalidArgument, match="request.kind"):
         client.submit({"kind": "walk"})
+
+
+def test_admin_backup_prune_and_audit_with_named_users(build_dir, tmp_path):
+    """An admin backs up, prunes and reads the audit log; a submit-role user may not."""
+    granlabd = os.path.join(build_dir, "server", "granlabd")
+    tokens = tmp_path / "tokens"
+    mine = {}
+    for name, role in (("ada", "submit"), ("root", "admin")):
+        p = subprocess.run([granlabd, "--token-file", str(tokens), "--add-token", name, role],
+                           capture_output=True, text=True, timeout=30, check=True)
+        mine[name] = p.stdout.strip()
+    d = Daemon(build_dir, extra_args=["--token-file", str(tokens)]).start()
+    url = f"http://127.0.0.1:{d.port}"
+    try:
+        with granlab.Client(url, token=mine["ada"]) as ada, granlab.Client(url, token=mine["root"]) as root:
+            job = ada.submit({"kind": "run", "scene": SMALL | {"drive": {"amplitude": 0.03, "frequency": 2.0}}})
+            job.wait(timeout=300)
+            with pytest.raises(granlab.Forbidden) as e:
+                ada.audit()
+            assert "admin role" in e.value.detail
+            with pytest.raises(granlab.Forbidden):
+                ada.prune("0s")
+            copy = tmp_path / "copy.sqlite"
+            assert root.backup(copy) == copy.stat().st_size > 0
+            with pytest.raises(granlab.InvalidArgument):
+                root.backup(copy)  # never replaces a file
+            pruned = root.prune("0s")
+            assert pruned["runs"] == 1 and pruned["samples"] > 0
+            with pytest.raises(granlab.InvalidArgument):
+                root.prune("ninety days")
+            log = root.audit()
+            assert list(zip(log["user"], log["action"], log["status"])) == [
+                ("ada", "submit", 202), ("ada", "prune", 403), ("root", "backup", 200),
+                ("root", "prune", 200)], log
+            assert log["detail"][0]["owner"] == "ada"
+            assert list(root.audit(user="root", action="prune")["status"]) == [200]
+    finally:
+        d.kill()

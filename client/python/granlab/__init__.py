@@ -7,7 +7,7 @@
         print(job.result().to_dataframe())
 """
 from .client import Client, Frame
-from .errors import (ApiError, BadRequest, Conflict, ConnectionFailed, FieldProblem,
+from .errors import (ApiError, BadRequest, Conflict, ConnectionFailed, FieldProblem, Forbidden,
                      GranlabError, InvalidArgument, NotFound, Refused, TooManyRequests,
                      Unauthorized, Unavailable)
 from .jobs import Job, WaitTimeout, as_completed
@@ -15,6 +15,6 @@ from .results import AmplitudeResult, Cost, Estimate, JobResult, Scaling, Shortc
 
 __all__ = ["Client", "Frame", "Job", "as_completed", "WaitTimeout", "Estimate", "JobResult",
            "AmplitudeResult", "Scaling", "Cost", "Shortcut", "GranlabError", "ApiError",
-           "BadRequest", "Unauthorized", "NotFound", "Conflict", "Refused", "TooManyRequests",
+           "BadRequest", "Unauthorized", "Forbidden", "NotFound", "Conflict", "Refused", "TooManyRequests",
            "Unavailable", "ConnectionFailed", "InvalidArgument", "FieldProblem"]
 __version__ = "0.1.0"

@@ -100,3 +100,22 @@ def fraction(value: Any, name: str) -> float:
     if not 0 < x < 0.5:
         raise InvalidArgument(name, value, "between 0 and 50 %")
     return x
+
+
+_SECONDS = {"s": 1.0, "m": 60.0, "h": 3600.0, "d": 86400.0}
+
+
+def duration(value: Any, name: str) -> float:
+    """ "90d", "12h", "30m", "45s" or seconds -> seconds >= 0, as the CLI reads them."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        seconds = float(value)
+    elif isinstance(value, str):
+        m = re.fullmatch(r"\s*([0-9]*\.?[0-9]+)\s*(s|m|h|d)?\s*", value)
+        if not m:
+            raise InvalidArgument(name, value, "a duration such as 90d, 12h, 30m, 45s or seconds")
+        seconds = float(m.group(1)) * _SECONDS[m.group(2) or "s"]
+    else:
+        raise InvalidArgument(name, value, "a duration such as 90d, 12h, 30m, 45s or seconds")
+    if not seconds >= 0 or seconds == float("inf"):
+        raise InvalidArgument(name, value, "a duration >= 0")
+    return seconds

@@ -3,6 +3,7 @@ results as values, series and runs as pandas DataFrames, frames as NumPy arrays.
 from __future__ import annotations
 
 import io
+import os
 from dataclasses import dataclass
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 
@@ -20,6 +21,7 @@ Length = Union[str, float]
 _QUANTITIES = ("time", "cycle", "e_kin", "t_gran", "e_rot", "vx_mean", "vy_mean", "y_mean",
                "contacts")
 _STATES = ("queued", "running", "succeeded", "failed", "cancelled")
+_AUDIT_ACTIONS = ("submit", "cancel", "prune", "backup")
 
 
 @dataclass(frozen=True)
@@ -214,3 +216,49 @@ class Client:
                              str(f["phase"]),
                              {n: data[:, i] for i, n in enumerate(names)}))
         return out
+
+    # --- the server's admin (role admin when the server has named tokens) ---------------------
+    def backup(self, path: Union[str, "os.PathLike[str]"]) -> int:
+        """A consistent copy of the server's database, taken while it runs, written to `path`
+        (as path + ".partial", renamed when whole; an existing file is never replaced). Its
+        bytes. Restore with granlabd --restore FILE."""
+        target = os.fspath(path)
+        if os.path.exists(target):
+            raise InvalidArgument("path", target, "a file that does not exist yet")
+        partial = target + ".partial"
+        r = self._request("POST", "/v1/admin/backup", body={}, timeout=3600, stream=True)
+        try:
+            with open(partial, "wb") as f:
+                for chunk in r.iter_content(1 << 20):
+                    f.write(chunk)
+        finally:
+            r.close()
+        os.replace(partial, target)
+        return os.path.getsize(target)
+
+    def prune(self, samples_older_than: Union[str, float]) -> Dict[str, Any]:
+        """Drops the samples of runs that ended longer ago than this ("90d", "12h", "30m",
+        "45s" or seconds); their results, cycle means, cost and frames stay. What went."""
+        seconds = _address.duration(samples_older_than, "samples_older_than")
+        return dict(self._request("POST", "/v1/admin/prune",
+                                  body={"samples_older_than_seconds": seconds},
+                                  timeout=3600).json())
+
+    def audit(self, user: Optional[str] = None, action: Optional[str] = None,
+              limit: int = 100) -> pd.DataFrame:
+        """The audit log's newest `limit` entries, oldest first: time, user, role, action,
+        target, status and detail (a dict) per row."""
+        if action is not None and action not in _AUDIT_ACTIONS:
+            raise InvalidArgument("action", action, ", ".join(_AUDIT_ACTIONS))
+        if not isinstance(limit, int) or not 1 <= limit <= 1000:
+            raise InvalidArgument("limit", limit, "1 to 1000 (the server's page)")
+        params: Dict[str, Any] = {"limit": limit}
+        if user is not None:
+            params["user"] = user
+        if action is not None:
+            params["action"] = action
+        entries = list(reversed(self._get("/v1/admin/audit", params)["entries"]))
+        columns = ["id", "time", "user", "role", "action", "target", "status", "detail"]
+        frame = pd.DataFrame(entries, columns=columns)
+        frame["time"] = pd.to_datetime(frame["time"], utc=True)
+        return frame

@@ -59,6 +59,7 @@ class ApiError(GranlabError):
 
 class BadRequest(ApiError): pass  # noqa: E701  400
 class Unauthorized(ApiError): pass  # noqa: E701  401: no token, or the wrong one
+class Forbidden(ApiError): pass  # noqa: E701  403: the token's role does not allow it
 class NotFound(ApiError): pass  # noqa: E701  404: no such job or run
 class Conflict(ApiError): pass  # noqa: E701  409: no result yet, or cancel of an ended job
 class Refused(ApiError): pass  # noqa: E701  422: not a valid job; `errors` names the fields
@@ -66,7 +67,8 @@ class TooManyRequests(ApiError): pass  # noqa: E701  429: the queue is full
 class Unavailable(ApiError): pass  # noqa: E701  503: storage degraded
 
 
-_BY_STATUS: Dict[int, Type[ApiError]] = {400: BadRequest, 401: Unauthorized, 404: NotFound,
+_BY_STATUS: Dict[int, Type[ApiError]] = {400: BadRequest, 401: Unauthorized, 403: Forbidden,
+                                         404: NotFound,
                                          409: Conflict, 422: Refused, 429: TooManyRequests,
                                          503: Unavailable}
 
