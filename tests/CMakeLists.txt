@@ -98,6 +98,7 @@ add_executable(granlabd_tests
   daemon/sample_pruning_test.cpp
   daemon/named_users_test.cpp
   daemon/audit_log_test.cpp
+  daemon/schema_fixtures_test.cpp
   daemon/fc_search_plan_test.cpp
   daemon/long_poll_test.cpp
   daemon/http_server_test.cpp
@@ -107,6 +108,8 @@ add_executable(granlabd_tests
   daemon/access_control_test.cpp
   daemon/slurm_states_test.cpp)
 target_link_libraries(granlabd_tests PRIVATE granlabd_http granlab_api GTest::gtest_main granlab_flags)
+target_compile_definitions(granlabd_tests
+  PRIVATE GRANLAB_SCHEMA_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/daemon/schema_fixtures")
 granlab_unity_build(granlabd_tests)
 gtest_discover_tests(granlabd_tests DISCOVERY_TIMEOUT 60)
 granlab_python_checks(granlab_daemon_cli cli/granlab_daemon_cli_test.py TIMEOUT 600)
