@@ -43,10 +43,8 @@ add_library(granlab_engine STATIC
   engine/initial_packing.cpp
   engine/initial_state_check.cpp
   engine/neighbor_list.cpp
+  engine/simd_path.cpp
   engine/force_kernel_dispatch.cpp
-  engine/force_kernel_bottom_glued_row.cpp
-  engine/force_kernel_bottom_flat.cpp
-  engine/force_kernel_bottom_none.cpp
   engine/integrator_dispatch.cpp
   engine/simulation.cpp
   engine/simulation_sweep.cpp
@@ -62,6 +60,32 @@ add_library(granlab_engine STATIC
 )
 granlab_include_root(granlab_engine engine)
 target_link_libraries(granlab_engine PUBLIC granlab_scene PRIVATE Eigen3::Eigen)
+
+# The force kernels and integrators once per instruction set, each copy in its own namespace
+# (engine/simd_target.hpp); the engine picks one at run time (engine/simd_path.hpp). scalar is
+# always compiled: every x86-64 runs it.
+set(GRANLAB_SIMD_TARGETS "avx2;avx512" CACHE STRING
+    "Vector copies of the engine's kernels besides scalar (avx2, avx512)")
+foreach(target scalar ${GRANLAB_SIMD_TARGETS})
+  if(NOT target MATCHES "^(scalar|avx2|avx512)$")
+    message(FATAL_ERROR "GRANLAB_SIMD_TARGETS: ${target} is not avx2 or avx512")
+  endif()
+  add_library(granlab_kernels_${target} OBJECT
+    engine/force_kernel_bottom_glued_row.cpp
+    engine/force_kernel_bottom_flat.cpp
+    engine/force_kernel_bottom_none.cpp
+    engine/integrator_instances.cpp)
+  target_compile_definitions(granlab_kernels_${target} PRIVATE GRANLAB_SIMD_TARGET_${target})
+  target_include_directories(granlab_kernels_${target} PRIVATE
+    $<TARGET_PROPERTY:granlab_engine,INCLUDE_DIRECTORIES>)
+  target_link_libraries(granlab_kernels_${target} PRIVATE granlab_scene granlab_flags)
+  target_compile_options(granlab_kernels_${target} PRIVATE -fno-math-errno
+    -O3 -fopenmp-simd)
+  target_sources(granlab_engine PRIVATE $<TARGET_OBJECTS:granlab_kernels_${target}>)
+  if(NOT target STREQUAL "scalar")
+    target_compile_definitions(granlab_engine PUBLIC GRANLAB_SIMD_HAVE_${target})
+  endif()
+endforeach()
 
 add_library(granlab_analysis STATIC
   analysis/line_fit.cpp

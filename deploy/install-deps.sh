@@ -26,6 +26,7 @@ build_pkgs=(
   chromium chromium-driver  # tests/integration/dashboard_browser_test.py (headless)
   help2man                # man pages from --help (cmake/granlab_package.cmake)
   nodejs                  # tests/openapi: openapi.json through an external OpenAPI validator
+  qemu-user               # tests/simd: granlab-sim on a CPU without AVX-512, and one without AVX2
 )
 bench_pkgs=(lammps valgrind hyperfine linux-perf)
 fuzz_pkgs=(clang libclang-rt-14-dev)

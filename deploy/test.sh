@@ -44,7 +44,8 @@ san=$build-sanitize
 # -O1 with line tables: a 10.5 min build on 2 cores instead of ~12.5 min at -O2 -g, line numbers
 # still in reports; the engine stays at -O3 whatever the build type, scene and analysis at -O1.
 cmake -S "$top" -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-  -DGRANLAB_SANITIZE=ON -DGRANLAB_BUILD_BENCH=OFF -DGRANLAB_UNITY=ON
+  -DGRANLAB_SANITIZE=ON -DGRANLAB_BUILD_BENCH=OFF -DGRANLAB_UNITY=ON \
+  -DGRANLAB_SIMD_TARGETS=avx512  # the kernels twice, not three times: scalar and the widest
 cmake --build "$san" --parallel "$(nproc)" \
   --target granlab_tests granlab_hard_case_tests granlabd_tests scene_fuzz_replay http_fuzz_replay
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1

@@ -31,6 +31,7 @@ add_executable(granlab_tests
   enum_names_test.cpp
   snapshot_files_test.cpp
   wide_contact_lanes_test.cpp
+  simd/wide_lanes_avx512.cpp
   tangential_spring_test.cpp
   relaxation_test.cpp
   weighted_mean_test.cpp
@@ -40,6 +41,10 @@ add_executable(granlab_tests
 target_link_libraries(granlab_tests PRIVATE granlab_analysis granlab_snapshot GTest::gtest_main
   granlab_flags)
 target_compile_definitions(granlab_tests PRIVATE GRANLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_include_directories(granlab_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The avx512 copy of the wide passes, for the lane tests on any build (tests/simd/wide_lanes.hpp).
+set_source_files_properties(simd/wide_lanes_avx512.cpp PROPERTIES
+  COMPILE_DEFINITIONS GRANLAB_SIMD_TARGET_avx512 SKIP_UNITY_BUILD_INCLUSION ON)
 # These define file-local helpers under the same names as a neighbour's (Outcome, Daemon, ...):
 # compiled on their own in a unity build.
 set_source_files_properties(converged_stop_test.cpp hard_cases/dissipation_test.cpp
@@ -153,6 +158,20 @@ foreach(t ${granlab_layered} granlab)
   string(APPEND granlab_layer_dirs "${t}=$<TARGET_PROPERTY:${t},${prop}>\n")
 endforeach()
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/layering/include_dirs.txt CONTENT "${granlab_layer_dirs}")
+# One binary, the best path at run time (engine/simd_target.hpp): each vector copy keeps its
+# instructions in its own namespace, and granlab-sim takes the right path, with the native
+# run's bits, on CPUs without AVX-512 and without AVX2 (QEMU).
+set(granlab_simd_objects)
+foreach(target scalar ${GRANLAB_SIMD_TARGETS})
+  list(APPEND granlab_simd_objects $<TARGET_OBJECTS:granlab_kernels_${target}>)
+endforeach()
+add_test(NAME simd_objects
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/simd/simd_objects_check.py
+          ${CMAKE_OBJDUMP} ${granlab_simd_objects})
+add_test(NAME simd_qemu
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/simd/qemu_cpu_test.py ${CMAKE_BINARY_DIR})
+set_tests_properties(simd_objects simd_qemu PROPERTIES LABELS process)
+
 add_test(NAME layering
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py
           ${CMAKE_CXX_COMPILER} ${CMAKE_BINARY_DIR}/layering/include_dirs.txt)

@@ -115,11 +115,12 @@ TEST(Determinism, NearCandidatesAndFreeFlightsChangeNothing) {
 }
 
 // Whole force calls eight contacts at a time (the linear law with friction and rotation, on
-// AVX-512: wide_linear_contacts.hpp) are a speed knob. For both damping models, each bottom,
-// no bottom friction, clipping and Gear; in one force call per step and in calls by ranges of
-// 16 grains (pairs reaching past their range), with two-step sweeps too: a hot shaken layer and
-// one settling into a pile have the same contacts and overlap excess at every check, and the
-// same bits of state, torques and `pushed` flags, as with the scalar loop; with the tangential
+// AVX-512: wide_linear_contacts.hpp) are a speed knob, and so is the compiled copy of the
+// kernels (simd_path.hpp: scalar, avx2, avx512, each one this CPU runs). For both damping models,
+// each bottom, no bottom friction, clipping and Gear; in one force call per step and in calls by
+// ranges of 16 grains (pairs reaching past their range), with two-step sweeps too: a hot shaken
+// layer and one settling into a pile have the same contacts and overlap excess at every check, and
+// the same bits of state, torques and `pushed` flags, as with the scalar loop; with the tangential
 // spring too (every case again), and then the same springs.
 TEST(Determinism, WideContactsChangeNothing) {
   struct Case {
@@ -147,70 +148,79 @@ TEST(Determinism, WideContactsChangeNothing) {
     cases.back().spring = true;
   }
   const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
-  for (const Case& c : cases) {
-    const std::string what = std::string(c.patch) + " range " + std::to_string(c.range) +
-                             (c.hot ? " hot" : " settling") + (c.sweeps ? " sweeps" : "") +
-                             (c.spring ? " spring" : "");
-    SCOPED_TRACE(what);
-    nlohmann::json patch = nlohmann::json::parse(c.patch);
-    if (c.spring) patch.merge_patch({{"friction", {{"model", "spring"}}}});
-    // Gear's "auto" dt with the springs' dashpot is twice as fine or finer (its damping bound):
-    // three times the steps, for at least the same time.
-    const bool fine = c.spring && patch.contains("integrator") &&
-                      patch["integrator"].value("kind", "") == "gear5";
-    const Scene s = test::small_layer(patch);
-    EngineTuning on, off;
-    on.grain_range = off.grain_range = c.range;
-    if (c.sweeps) on.long_layer_grains = off.long_layer_grains = 0;
-    off.wide_contacts = false;
-    Simulation wide(s, effects_for(s), initial_packing(s), on);
-    Simulation scalar(s, effects_for(s), initial_packing(s), off);
-    for (auto* sim : {&wide, &scalar}) {
-      if (c.hot) {
-        test::heat_and_shake(*sim, 11);
+  // Every compiled copy of the kernels this CPU runs (simd_path.hpp) against the scalar copy
+  // with the wide passes off.
+  std::vector<SimdPath> paths;
+  for (SimdPath p : compiled_simd_paths())
+    if (cpu_runs(p)) paths.push_back(p);
+  for (SimdPath path : paths)
+    for (const Case& c : cases) {
+      const std::string what = std::string(to_string(path)) + " " + c.patch + " range " +
+                               std::to_string(c.range) + (c.hot ? " hot" : " settling") +
+                               (c.sweeps ? " sweeps" : "") + (c.spring ? " spring" : "");
+      SCOPED_TRACE(what);
+      nlohmann::json patch = nlohmann::json::parse(c.patch);
+      if (c.spring) patch.merge_patch({{"friction", {{"model", "spring"}}}});
+      // Gear's "auto" dt with the springs' dashpot is twice as fine or finer (its damping bound):
+      // three times the steps, for at least the same time.
+      const bool fine = c.spring && patch.contains("integrator") &&
+                        patch["integrator"].value("kind", "") == "gear5";
+      const Scene s = test::small_layer(patch);
+      EngineTuning on, off;
+      on.grain_range = off.grain_range = c.range;
+      if (c.sweeps) on.long_layer_grains = off.long_layer_grains = 0;
+      off.wide_contacts = false;
+      on.simd = path;
+      off.simd = SimdPath::scalar;
+      Simulation wide(s, effects_for(s), initial_packing(s), on);
+      Simulation scalar(s, effects_for(s), initial_packing(s), off);
+      for (auto* sim : {&wide, &scalar}) {
+        if (c.hot) {
+          test::heat_and_shake(*sim, 11);
+        } else {
+          sim->set_body_force({0.0, -981.0, 0.0, 0.0, 0.0});  // 100 g: a pile in 20,000 steps
+          sim->restart();
+        }
+      }
+      std::int64_t seen = 0;
+      const std::int64_t steps = (c.hot ? 50 : 500) * (fine ? 3 : 1);
+      for (int k = 0; k < 40; ++k) {
+        wide.advance(steps);
+        scalar.advance(steps);
+        ASSERT_EQ(wide.contacts(), scalar.contacts()) << what;
+        ASSERT_EQ(bits(wide.take_overlap_excess()), bits(scalar.take_overlap_excess())) << what;
+        seen += wide.contacts();
+      }
+      EXPECT_GT(seen, c.hot ? 20 : 400) << what;
+      test::expect_same_bits(wide.state(), scalar.state());
+      const std::size_t n = s.grains.count;
+      EXPECT_EQ(0, std::memcmp(wide.state().torque.data(), scalar.state().torque.data(),
+                               n * sizeof(double)))
+          << what;
+      EXPECT_EQ(wide.state().pushed, scalar.state().pushed) << what;
+      EXPECT_EQ(wide.contact_history(), scalar.contact_history()) << what;
+      if (c.spring && !c.hot) {  // a pile holds many springs (a hot gas may hold none)
+        EXPECT_GT(wide.contact_history().size(), 50u) << what;
+      }
+      if (c.sweeps) {
+        EXPECT_GT(wide.two_step_sweeps(), 0) << what;
+      }
+      EXPECT_EQ(scalar.wide_calls(), 0) << what;
+      EXPECT_EQ(wide.simd_path(), path);
+      if (path == SimdPath::avx512) {
+        // A pile is dense: many calls take the vectors (ranges whose pairs reach far read many
+        // grains, and some stay scalar).
+        const std::int64_t calls = 40 * steps * std::int64_t((n + c.range - 1) / c.range);
+        if (!c.hot && !c.sweeps) {
+          EXPECT_GT(wide.wide_calls(), calls / 8) << what;
+        }
+        if (!c.hot && c.sweeps) {
+          EXPECT_GT(wide.wide_calls(), 0) << what;  // the sweep's whole-range calls
+        }
       } else {
-        sim->set_body_force({0.0, -981.0, 0.0, 0.0, 0.0});  // 100 g: a pile in 20,000 steps
-        sim->restart();
+        EXPECT_EQ(wide.wide_calls(), 0) << what;  // no wide passes in this copy: the scalar loop
       }
     }
-    std::int64_t seen = 0;
-    const std::int64_t steps = (c.hot ? 50 : 500) * (fine ? 3 : 1);
-    for (int k = 0; k < 40; ++k) {
-      wide.advance(steps);
-      scalar.advance(steps);
-      ASSERT_EQ(wide.contacts(), scalar.contacts()) << what;
-      ASSERT_EQ(bits(wide.take_overlap_excess()), bits(scalar.take_overlap_excess())) << what;
-      seen += wide.contacts();
-    }
-    EXPECT_GT(seen, c.hot ? 20 : 400) << what;
-    test::expect_same_bits(wide.state(), scalar.state());
-    const std::size_t n = s.grains.count;
-    EXPECT_EQ(0, std::memcmp(wide.state().torque.data(), scalar.state().torque.data(),
-                             n * sizeof(double)))
-        << what;
-    EXPECT_EQ(wide.state().pushed, scalar.state().pushed) << what;
-    EXPECT_EQ(wide.contact_history(), scalar.contact_history()) << what;
-    if (c.spring && !c.hot) {  // a pile holds many springs (a hot gas may hold none)
-      EXPECT_GT(wide.contact_history().size(), 50u) << what;
-    }
-    if (c.sweeps) {
-      EXPECT_GT(wide.two_step_sweeps(), 0) << what;
-    }
-    EXPECT_EQ(scalar.wide_calls(), 0) << what;
-#ifdef __AVX512F__
-    // A pile is dense: many calls take the vectors (ranges whose pairs reach far read many
-    // grains, and some stay scalar).
-    const std::int64_t calls = 40 * steps * std::int64_t((n + c.range - 1) / c.range);
-    if (!c.hot && !c.sweeps) {
-      EXPECT_GT(wide.wide_calls(), calls / 8) << what;
-    }
-    if (!c.hot && c.sweeps) {
-      EXPECT_GT(wide.wide_calls(), 0) << what;  // the sweep's whole-range calls
-    }
-#else
-    EXPECT_EQ(wide.wide_calls(), 0) << what;  // built without AVX-512: the scalar loop only
-#endif
-  }
 }
 
 // In a shaken layer the near candidates are taken again many times per list build, and every

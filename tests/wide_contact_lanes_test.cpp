@@ -1,8 +1,10 @@
-// linear_pairs_avx512.hpp's passes lane by lane against the scalar contact's operations
+// linear_pairs_avx512.hpp's passes, as the engine's avx512 copy compiles them
+// (tests/simd/wide_lanes.hpp), lane by lane against the scalar contact's operations
 // (ContactForceKernel::grain_contact and ::wall_contact with the linear law's own functions, in
 // their order), bit for bit: forces, torques and overlap excess, on values chosen to reach each
 // branch (the Coulomb cap on either side and at a cap of +0, F_n < 0 with and without clipping,
-// +0 and -0, infinities, NaN of either sign) and on 1 to 13 contacts (the masked tail).
+// +0 and -0, infinities, NaN of either sign: a NaN where the scalar has one) and on 1 to 13
+// contacts (the masked tail). On a CPU without AVX-512 there is nothing to check (skipped).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,16 +16,16 @@
 #include <vector>
 
 #include "engine/contact_law_linear.hpp"
-#include "engine/linear_pairs_avx512.hpp"
+#include "engine/linear_pairs_records.hpp"
+#include "engine/simd_path.hpp"
+#include "engine/tangential_viscous.hpp"
+#include "simd/wide_lanes.hpp"
 
 namespace granlab {
 namespace {
 
-#ifndef __AVX512F__
-TEST(WideContactLanes, NeedAvx512) {
-  GTEST_SKIP() << "built without AVX-512: no wide path";
-}
-#else
+namespace wide = lanes;  // the records; the passes are lanes_avx512's
+namespace pass = lanes_avx512;
 
 using Law = LinearSpringDashpot<PerPairDamping>;
 
@@ -81,12 +83,18 @@ std::vector<wide::SumRecord> start_sums(std::mt19937_64& rng, std::size_t n) {
   return s;
 }
 
+// The same bits, but for a NaN: where two NaNs meet in an addition or a product, which one's
+// sign the result keeps is the compiler's choice of operand order (the first source's, on
+// x86), and that differs between the baseline reference here and the passes. A NaN stops a run
+// at once (the watchdog), so only "a NaN where the scalar loop has one" matters.
 bool same_bits(const std::vector<wide::SumRecord>& a, const std::vector<wide::SumRecord>& b) {
   for (std::size_t k = 0; k < a.size(); ++k)
     for (double wide::SumRecord::*f :
-         {&wide::SumRecord::fx, &wide::SumRecord::fy, &wide::SumRecord::torque})
+         {&wide::SumRecord::fx, &wide::SumRecord::fy, &wide::SumRecord::torque}) {
+      if (std::isnan(a[k].*f) && std::isnan(b[k].*f)) continue;
       if (std::bit_cast<std::uint64_t>(a[k].*f) != std::bit_cast<std::uint64_t>(b[k].*f))
         return false;
+    }
   return true;
 }
 
@@ -133,8 +141,8 @@ void check_pairs(unsigned seed) {
     const wide::PairInputs in{l.i.data(),  l.j.data(),  l.gamma.data(),
                               l.dx.data(), l.dy.data(), l.d2.data()};
     const double excess_got =
-        wide::linear_pair_terms<Clip, false>(l.g.data(), in, m, padded, -1.0, k, terms.data());
-    wide::add_pair_terms(terms.data(), l.i.data(), l.j.data(), m, got.data(), pushed.data());
+        pass::pair_terms(Clip, l.g.data(), in, m, padded, -1.0, k, terms.data());
+    pass::add_pair_terms(terms.data(), l.i.data(), l.j.data(), m, got.data(), pushed.data());
     EXPECT_TRUE(same_bits(want, got)) << "seed " << seed << ", " << m << " contacts";
     // The excess: the same value; a NaN excess is ignored by both (std::max keeps the first).
     EXPECT_EQ(excess_want, excess_got) << "seed " << seed << ", " << m << " contacts";
@@ -143,6 +151,7 @@ void check_pairs(unsigned seed) {
 }
 
 TEST(WideContactLanes, PairsMatchTheScalarContactBitForBit) {
+  if (!cpu_runs(SimdPath::avx512)) GTEST_SKIP() << "this CPU has no AVX-512: no wide path to check";
   for (unsigned seed = 1; seed <= 40; ++seed) {
     check_pairs<false>(seed);
     check_pairs<true>(seed);
@@ -186,23 +195,22 @@ void check_walls(unsigned seed) {
     }
     std::vector<wide::PairTerms> terms(padded);
     std::vector<std::uint8_t> pushed(l.g.size(), 0);
-    const double excess_got = wide::linear_wall_terms<Clip, false>(
-        l.g.data(), l.i.data(), wall_gamma.data(), l.dx.data(), l.dy.data(), l.d2.data(), m, padded,
-        -1.0, k, terms.data());
-    wide::add_wall_terms(terms.data(), l.i.data(), m, got.data(), pushed.data());
+    const double excess_got =
+        pass::wall_terms(Clip, l.g.data(), l.i.data(), wall_gamma.data(), l.dx.data(), l.dy.data(),
+                         l.d2.data(), m, padded, -1.0, k, terms.data());
+    pass::add_wall_terms(terms.data(), l.i.data(), m, got.data(), pushed.data());
     EXPECT_TRUE(same_bits(want, got)) << "seed " << seed << ", " << m << " contacts";
     EXPECT_EQ(excess_want, excess_got) << "seed " << seed << ", " << m << " contacts";
   }
 }
 
 TEST(WideContactLanes, WallsMatchTheScalarContactBitForBit) {
+  if (!cpu_runs(SimdPath::avx512)) GTEST_SKIP() << "this CPU has no AVX-512: no wide path to check";
   for (unsigned seed = 1; seed <= 40; ++seed) {
     check_walls<false>(seed);
     check_walls<true>(seed);
   }
 }
-
-#endif
 
 }  // namespace
 }  // namespace granlab

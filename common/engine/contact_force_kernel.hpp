@@ -5,6 +5,8 @@
 // files, compiled with -fopenmp-simd, see its vectorised loops.
 #pragma once
 
+#include "engine/simd_target.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -20,6 +22,7 @@
 #include "engine/wide_linear_contacts.hpp"
 
 namespace granlab {
+GRANLAB_SIMD_NAMESPACE_BEGIN
 
 template <class Law>
 struct IsLinearLaw : std::false_type {};
@@ -157,7 +160,7 @@ class ContactForceKernel final : public ForceKernel {
       return 0;
     };
     bool done = false;
-#ifdef __AVX512F__
+#if GRANLAB_SIMD_WIDE
     if constexpr (kWide && Part == Split::none)
       done = wide_call(s, view, begin, end, contacts, excess, bottom);
 #endif
@@ -169,7 +172,7 @@ class ContactForceKernel final : public ForceKernel {
     tally.overlap_excess = excess;
   }
 
-#ifdef __AVX512F__
+#if GRANLAB_SIMD_WIDE
   // The linear law with friction and rotation: whole calls eight contacts at a time
   // (wide_linear_contacts.hpp) where the range was dense the last time; a range that was
   // sparse (a fluid layer) takes the scalar loop at once. Either way the call is done: true.
@@ -445,7 +448,7 @@ class ContactForceKernel final : public ForceKernel {
   mutable Touching touching_;
   bool wide_on_ = true;
   mutable std::int64_t wide_calls_ = 0;
-#ifdef __AVX512F__
+#if GRANLAB_SIMD_WIDE
   // By a call's first grain: whether it was dense, and the grains it read (0: not measured).
   mutable std::vector<std::uint8_t> dense_;
   mutable std::vector<std::uint32_t> span_;
@@ -453,4 +456,5 @@ class ContactForceKernel final : public ForceKernel {
 #endif
 };
 
+GRANLAB_SIMD_NAMESPACE_END
 }  // namespace granlab

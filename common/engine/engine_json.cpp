@@ -94,6 +94,7 @@ nlohmann::json to_json(const RunResult& r) {
        r.drive_wall_seconds > 0 ? double(r.drive_steps) / r.drive_wall_seconds : 0.0},
       {"neighbor_builds", r.neighbor_builds},
       {"two_step_sweeps", r.two_step_sweeps},
+      {"simd", to_string(r.simd)},
       {"effects", to_json(r.effects)},
       {"cycles", cycles}};
   j.update(time_step_json(p));

@@ -472,6 +472,7 @@ RunResult run_scene(const ResolvedScene& resolved, SampleSink& sink, const RunCo
   // Added to a resumed run's counts before the checkpoint (zero for a run from its start).
   r.neighbor_builds += sim.neighbors().builds();
   r.two_step_sweeps += sim.two_step_sweeps();
+  r.simd = sim.simd_path();
   r.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   r.cpu_seconds += cpu_now() - cpu0;
   return r;

@@ -20,6 +20,7 @@
 #include "engine/run_parameters.hpp"
 #include "engine/sample.hpp"
 #include "engine/settled_layer.hpp"
+#include "engine/simd_path.hpp"
 #include "engine/simulation.hpp"
 #include "engine/snapshot.hpp"
 #include "engine/solid_watch.hpp"
@@ -93,6 +94,7 @@ struct RunResult {
   std::int64_t settle_steps = 0, drive_steps = 0;
   std::int64_t neighbor_builds = 0;
   std::int64_t two_step_sweeps = 0;  // pairs of steps advanced in one pass (simulation_sweep.cpp)
+  SimdPath simd = SimdPath::scalar;  // the kernels' compiled copy that ran (simd_path.hpp)
   Estimate e_kin, t_gran;  // over the measured cycles (count 0 when none completed)
   std::vector<CycleMean> cycles;
   double wall_seconds = 0, cpu_seconds = 0;

@@ -2,6 +2,8 @@
 // in contact_force_kernel.hpp and compiled for each effect set there.
 #pragma once
 
+#include "engine/simd_path.hpp"
+
 #include <cstdint>
 #include <memory>
 
@@ -83,7 +85,9 @@ class ForceKernel {
 };
 
 // The law is effects.law; its constants come from the scene (the law's Params::from_scene).
+// `path`: which compiled copy (simd_path.hpp); every one gives the same bits.
 std::unique_ptr<ForceKernel> make_force_kernel(const EffectSet& effects, const Scene& scene,
-                                               const RunParameters& run);
+                                               const RunParameters& run,
+                                               SimdPath path = default_simd_path());
 
 }  // namespace granlab

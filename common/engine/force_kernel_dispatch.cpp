@@ -1,6 +1,6 @@
 #include <stdexcept>
 
-#include "engine/force_kernel_instances.hpp"
+#include "engine/simd_factories.hpp"
 
 namespace granlab {
 
@@ -14,18 +14,49 @@ ForceParams force_params_for(const Scene& scene, const RunParameters& run) {
   return p;
 }
 
-std::unique_ptr<ForceKernel> make_force_kernel(const EffectSet& e, const Scene& scene,
-                                               const RunParameters& run) {
-  std::unique_ptr<ForceKernel> k;
+namespace {
+
+// One target's kernel for the scene's bottom.
+template <
+    std::unique_ptr<ForceKernel> (*Glued)(const EffectSet&, const Scene&, const RunParameters&),
+    std::unique_ptr<ForceKernel> (*Flat)(const EffectSet&, const Scene&, const RunParameters&),
+    std::unique_ptr<ForceKernel> (*None)(const EffectSet&, const Scene&, const RunParameters&)>
+std::unique_ptr<ForceKernel> for_bottom(const EffectSet& e, const Scene& scene,
+                                        const RunParameters& run) {
   switch (e.bottom) {
     case BottomKind::glued_row:
-      k = make_force_kernel_for<BottomKind::glued_row>(e, scene, run);
-      break;
+      return Glued(e, scene, run);
     case BottomKind::flat:
-      k = make_force_kernel_for<BottomKind::flat>(e, scene, run);
-      break;
+      return Flat(e, scene, run);
     case BottomKind::none:
-      k = make_force_kernel_for<BottomKind::none>(e, scene, run);
+      return None(e, scene, run);
+  }
+  return nullptr;
+}
+
+#define GRANLAB_TARGET_KERNELS(NS)                             \
+  for_bottom<NS::make_force_kernel_for<BottomKind::glued_row>, \
+             NS::make_force_kernel_for<BottomKind::flat>,      \
+             NS::make_force_kernel_for<BottomKind::none>>
+
+}  // namespace
+
+std::unique_ptr<ForceKernel> make_force_kernel(const EffectSet& e, const Scene& scene,
+                                               const RunParameters& run, SimdPath path) {
+  std::unique_ptr<ForceKernel> k;
+  switch (path) {
+#ifdef GRANLAB_SIMD_HAVE_avx512
+    case SimdPath::avx512:
+      k = GRANLAB_TARGET_KERNELS(avx512)(e, scene, run);
+      break;
+#endif
+#ifdef GRANLAB_SIMD_HAVE_avx2
+    case SimdPath::avx2:
+      k = GRANLAB_TARGET_KERNELS(avx2)(e, scene, run);
+      break;
+#endif
+    default:
+      k = GRANLAB_TARGET_KERNELS(scalar)(e, scene, run);
       break;
   }
   if (!k) throw std::invalid_argument("no force kernel for " + kernel_name(e) +

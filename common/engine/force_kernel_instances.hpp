@@ -2,6 +2,8 @@
 // Included by the three force_kernel_bottom_*.cpp files only (split to compile in parallel).
 #pragma once
 
+#include "engine/simd_target.hpp"
+
 #include "engine/compile_time_switch.hpp"
 #include "engine/contact_force_kernel.hpp"
 #include "engine/contact_law_hertz.hpp"
@@ -10,6 +12,7 @@
 #include "engine/tangential_viscous.hpp"
 
 namespace granlab {
+GRANLAB_SIMD_NAMESPACE_BEGIN
 
 template <BottomKind Bottom>
 std::unique_ptr<ForceKernel> make_force_kernel_for(const EffectSet& e, const Scene& scene,
@@ -63,4 +66,5 @@ std::unique_ptr<ForceKernel> make_with_law(const EffectSet& e, const Scene& scen
     return make_with_law<BOTTOM, LinearSpringDashpot<MeanPairDamping>>(e, scene, run);           \
   }
 
+GRANLAB_SIMD_NAMESPACE_END
 }  // namespace granlab

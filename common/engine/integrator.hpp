@@ -4,6 +4,8 @@
 // compiled with and without rotation and body force (make_integrator).
 #pragma once
 
+#include "engine/simd_path.hpp"
+
 #include <array>
 #include <cstddef>
 #include <memory>
@@ -71,6 +73,7 @@ class Integrator {
 // moves runs of grains the kernel did not push without reading their forces. The same bits
 // either way.
 std::unique_ptr<Integrator> make_integrator(const EffectSet& effects, double dt, std::size_t n,
-                                            bool long_layer, bool free_flights = true);
+                                            bool long_layer, bool free_flights = true,
+                                            SimdPath path = default_simd_path());
 
 }  // namespace granlab

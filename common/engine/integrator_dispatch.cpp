@@ -1,18 +1,21 @@
-#include "engine/compile_time_switch.hpp"
-#include "engine/integrator_gear5.hpp"
-#include "engine/integrator_verlet.hpp"
+#include "engine/simd_factories.hpp"
 
 namespace granlab {
 
 std::unique_ptr<Integrator> make_integrator(const EffectSet& e, double dt, std::size_t n,
-                                            bool long_layer, bool free_flights) {
-  return with_flag(e.rotation, [&](auto rot) {
-    return with_flag(e.body_force(), [&](auto body) -> std::unique_ptr<Integrator> {
-      constexpr bool kRot = decltype(rot)::value, kBody = decltype(body)::value;
-      if (e.integrator == IntegratorKind::gear5) return std::make_unique<Gear5<kRot, kBody>>(dt, n);
-      return std::make_unique<VelocityVerlet<kRot, kBody>>(dt, long_layer, free_flights);
-    });
-  });
+                                            bool long_layer, bool free_flights, SimdPath path) {
+  switch (path) {
+#ifdef GRANLAB_SIMD_HAVE_avx512
+    case SimdPath::avx512:
+      return avx512::make_target_integrator(e, dt, n, long_layer, free_flights);
+#endif
+#ifdef GRANLAB_SIMD_HAVE_avx2
+    case SimdPath::avx2:
+      return avx2::make_target_integrator(e, dt, n, long_layer, free_flights);
+#endif
+    default:
+      return scalar::make_target_integrator(e, dt, n, long_layer, free_flights);
+  }
 }
 
 }  // namespace granlab

@@ -5,6 +5,8 @@
 // derivatives of the spin are kept.
 #pragma once
 
+#include "engine/simd_target.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,6 +16,7 @@
 #include "engine/integrator.hpp"
 
 namespace granlab {
+GRANLAB_SIMD_NAMESPACE_BEGIN
 
 template <bool Rotation, bool BodyForce>
 class Gear5 final : public Integrator {
@@ -211,4 +214,5 @@ class Gear5 final : public Integrator {
   Derivatives dx_, dy_, dw_;
 };
 
+GRANLAB_SIMD_NAMESPACE_END
 }  // namespace granlab

@@ -3,6 +3,8 @@
 // dashpots the onset of each contact makes it first order (docs/model.md#integrators).
 #pragma once
 
+#include "engine/simd_target.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -11,6 +13,7 @@
 #include "engine/integrator.hpp"
 
 namespace granlab {
+GRANLAB_SIMD_NAMESPACE_BEGIN
 
 template <bool Rotation, bool BodyForce>
 class VelocityVerlet final : public Integrator {
@@ -206,4 +209,5 @@ class VelocityVerlet final : public Integrator {
   bool free_;   // sparse kicks (at every size: in a gas they save more than they cost)
 };
 
+GRANLAB_SIMD_NAMESPACE_END
 }  // namespace granlab

@@ -7,7 +7,9 @@
 // Determinism.WideContactsChangeNothing (tests/determinism_test.cpp).
 #pragma once
 
-#ifdef __AVX512F__
+#include "engine/simd_target.hpp"
+
+#if GRANLAB_SIMD_WIDE
 // GCC 12's own AVX-512 headers warn of the uninitialised operand they pass on purpose
 // (_mm512_undefined_pd, GCC bug 105593).
 #pragma GCC diagnostic push
@@ -19,26 +21,25 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace granlab::wide {
+#include "engine/linear_pairs_records.hpp"
 
-struct alignas(32) Operand {
-  double vx, vy, w, r;
-};
-// A pair's force on i (on j its negation) and the torque magnitudes r_i F_t, r_j F_t.
-struct alignas(32) PairTerms {
-  double cx, cy, ri_ft, rj_ft;
-};
+namespace granlab {
+GRANLAB_SIMD_NAMESPACE_BEGIN
+namespace wide {
+
+using lanes::LinearConstants;
+using lanes::Operand;
+using lanes::PairInputs;
+using lanes::PairTerms;
+using lanes::SpringLanes;
+using lanes::SumRecord;
+using lanes::WallConstants;
 
 // -x, as unary minus: the sign bit flipped (an integer xor: _mm512_xor_pd needs AVX-512DQ).
 inline __m512d negate(__m512d x) {
   return _mm512_castsi512_pd(
       _mm512_xor_si512(_mm512_castpd_si512(x), _mm512_set1_epi64(std::int64_t(1) << 63)));
 }
-
-// A grain's contact sums while wide pairs add to them.
-struct alignas(32) SumRecord {
-  double fx, fy, torque, unused;
-};
 
 // The records of grains [begin, end), four at a time by 4x4 transposes.
 inline void pack_operands(const double* vx, const double* vy, const double* w, const double* r,
@@ -161,15 +162,6 @@ inline void contact_force(__m512d fn, __m512d vs, __m512d nx, __m512d ny, __m512
   cy = _mm512_add_pd(_mm512_mul_pd(fn, ny), _mm512_mul_pd(ft, nx));
 }
 
-// The tangential spring (tangential_spring.hpp, the linear law's constant k_t) of eight
-// contacts: their slots (SpringSlot: the force, then the stamp, 16 bytes) by index, each
-// contact's gamma_t, and the step. SpringFriction::force lane by lane, with its operations.
-struct SpringLanes {
-  double* slots;  // SpringSlot array, as doubles
-  double kt, dt;
-  std::int64_t step;
-};
-
 // F_t of the spring from F_n (clipped if asked) and vs, the slots read and (but for a second
 // evaluation at the same step, and the padding lanes) written; then c = F_n n + F_t s.
 template <bool Clip>
@@ -208,16 +200,6 @@ inline void spring_contact_force(__m512d fn, __m512d vs, __m512d nx, __m512d ny,
   cy = _mm512_add_pd(_mm512_mul_pd(fn, ny), _mm512_mul_pd(ft, nx));
 }
 
-// The touching pairs' inputs: grains, coefficient, separation (dx, dy) and its square d2; every
-// array holds a multiple of 8 entries, padding included. With a spring, each pair's slot and
-// gamma_t too.
-struct PairInputs {
-  const std::uint32_t *i, *j;
-  const double *gamma_n, *dx, *dy, *d2;
-  const std::uint32_t* slot = nullptr;
-  const double* gamma_t = nullptr;
-};
-
 // The distance and the unit normal of eight separations, as ContactForceKernel::Touching::normals
 // takes them: d = sqrt(d2), n = (dx, dy) * (1 / d) (each correctly rounded: the same bits).
 inline void unit_normal(const double* dx, const double* dy, const double* d2, __m512d& nx,
@@ -227,11 +209,6 @@ inline void unit_normal(const double* dx, const double* dy, const double* d2, __
   nx = _mm512_mul_pd(_mm512_loadu_pd(dx), inv);
   ny = _mm512_mul_pd(_mm512_loadu_pd(dy), inv);
 }
-// gamma_n: every pair's coefficient when they are all one value (the mean_pair model), which
-// the passes then take as a constant (Uniform) instead of per contact.
-struct LinearConstants {
-  double kn, limit, mu, gamma_s, gamma_n;
-};
 
 // The scalar contact (ContactForceKernel::grain_contact with LinearSpringDashpot, friction and
 // rotation; Spring: with SpringFriction's spring) for pairs [0, padded); `real` of them count
@@ -274,10 +251,6 @@ double linear_pair_terms(const Operand* g, const PairInputs& in, std::size_t rea
   }
   return _mm512_reduce_max_pd(excess);
 }
-
-struct WallConstants {
-  double kn, limit, mu_wall, gamma_s, bottom_radius, gamma_n;
-};
 
 // ContactForceKernel::wall_contact against the glued row (linear law, bottom friction,
 // rotation) for contacts [0, padded) of grains index[q]; gamma_n[i] is grain i's coefficient.
@@ -335,5 +308,7 @@ inline void add_wall_terms(const PairTerms* t, const std::uint32_t* index, std::
   }
 }
 
-}  // namespace granlab::wide
+}  // namespace wide
+GRANLAB_SIMD_NAMESPACE_END
+}  // namespace granlab
 #endif

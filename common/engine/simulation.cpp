@@ -43,11 +43,12 @@ Simulation::Simulation(const Scene& scene, const RunParameters& params, const Ef
   }
   BottomGeometry bottom{scene.bottom.kind, 0.5 * scene.bottom.diameter, params_.bottom_spacing};
   neighbors_.configure(scene.channel.length, r_max, tuning.skin_fraction * r_max, bottom);
-  forces_ = make_force_kernel(effects_, scene, params_);
+  simd_ = tuning.simd.value_or(default_simd_path());
+  forces_ = make_force_kernel(effects_, scene, params_, simd_);
   forces_->set_grains(state_);
   forces_->use_wide_contacts(tuning.wide_contacts);
   integrator_ = make_integrator(effects_, params_.dt, n, n >= tuning.long_layer_grains,
-                                tuning.free_flights);
+                                tuning.free_flights, simd_);
   near_on_ = tuning.near_candidates;
   sweeps_on_ = tuning.two_step_sweeps && effects_.integrator == IntegratorKind::verlet &&
                n >= tuning.long_layer_grains && n >= 4 * grain_range_;

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "engine/effect_set.hpp"
@@ -44,6 +45,9 @@ struct EngineTuning {
   // The linear law's contacts eight at a time on AVX-512 (wide_linear_contacts.hpp). Only
   // speed, the same bits.
   bool wide_contacts = true;
+  // Which compiled copy of the kernels runs (simd_path.hpp); unset: default_simd_path(). Only
+  // speed, the same bits.
+  std::optional<SimdPath> simd = std::nullopt;
 };
 
 // Everything a run needs to continue bit for bit: the grains (with the forces of the last
@@ -110,6 +114,7 @@ class Simulation {
   // How the force kernel's near candidates were used, and how often the list was rebuilt.
   NearCounts near_counts() const { return forces_->near_counts(); }
   std::int64_t wide_calls() const { return forces_->wide_calls(); }
+  SimdPath simd_path() const { return simd_; }
   std::int64_t list_builds() const { return neighbors_.builds(); }
   // Largest overlap beyond the watchdog's limit since the last call (negative: none).
   double take_overlap_excess();
@@ -134,6 +139,7 @@ class Simulation {
   ForceParams force_params_;
   GrainState state_;
   NeighborList neighbors_;
+  SimdPath simd_ = SimdPath::scalar;
   std::unique_ptr<ForceKernel> forces_;
   std::unique_ptr<Integrator> integrator_;
   BodyForceModel body_;

@@ -9,7 +9,9 @@
 // sparse call (a shaken, fluid layer) applies the scalar contacts to the same lists instead.
 #pragma once
 
-#ifdef __AVX512F__
+#include "engine/simd_target.hpp"
+
+#if GRANLAB_SIMD_WIDE
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -20,6 +22,7 @@
 #include "engine/linear_pairs_avx512.hpp"
 
 namespace granlab {
+GRANLAB_SIMD_NAMESPACE_BEGIN
 
 struct WideConstants {
   double kn, limit, mu, mu_wall, gamma_s, bottom_radius;
@@ -244,5 +247,6 @@ class WideLinearContacts {
   std::vector<wide::PairTerms> terms_;
 };
 
+GRANLAB_SIMD_NAMESPACE_END
 }  // namespace granlab
 #endif

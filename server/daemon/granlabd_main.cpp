@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 
 #include "daemon_config.hpp"
+#include "engine/simd_path.hpp"
 #include "http/api_handler.hpp"
 #include "http/http_server.hpp"
 #include "http/token_file.hpp"
@@ -207,6 +208,13 @@ int main(int argc, char** argv) {
     service.set_checkpoint_interval(config.checkpoint_interval);
     ApiHandler api(service, jobs, series, db,
                    {GRANLAB_VERSION, config.database, token, config.public_reads, access});
+    std::string kernels;  // a GRANLAB_SIMD this CPU cannot run stops the start, not a run
+    try {
+      kernels = simd_path_report();
+    } catch (const std::exception& e) {
+      std::cerr << "granlabd: " << e.what() << "\n";
+      return 2;
+    }
     HttpServerOptions http;
     http.bind = config.bind;
     http.port = std::uint16_t(config.port);
@@ -219,6 +227,7 @@ int main(int argc, char** argv) {
     server.start();
     spdlog::info("granlabd {} listening on {}:{}, database {}, {}", GRANLAB_VERSION, config.bind,
                  server.port(), config.database, service.executor_description());
+    spdlog::info("engine kernels: {}", kernels);
     spdlog::info("access: {}", !access               ? "no token (loopback only)"
                                : config.public_reads ? "token for submissions and cancellations"
                                                      : "token for every request");

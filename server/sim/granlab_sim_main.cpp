@@ -18,6 +18,7 @@
 #include "engine/engine_version.hpp"
 #include "engine/resolved_scene.hpp"
 #include "engine/scene_hash.hpp"
+#include "engine/simd_path.hpp"
 #include "scene/field_error.hpp"
 #include "scene/scene_canonical.hpp"
 #include "scene/scene_json.hpp"
@@ -70,11 +71,28 @@ int main(int argc, char** argv) {
                  "(frame_NNNNN.vtp, bottom.vtp, layer.pvd) and LAMMPS dump text (layer.dump)");
   app.add_flag("--progress", progress, "progress lines on stderr");
   app.add_flag("--canonical", canonical_only, "print the canonical scene and its hash, run nothing");
+  bool version = false;
+  app.add_flag("--version", version,
+               "print the engine version and the kernels' instruction set this CPU runs "
+               "(GRANLAB_SIMD=scalar|avx2|avx512 chooses another)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 1;
+  }
+  try {
+    // Decided once, before anything runs: a GRANLAB_SIMD this CPU cannot run is an error here.
+    const std::string kernels = simd_path_report();
+    if (version) {
+      std::cout << "granlab-sim (engine " << kEngineVersion << "), kernels " << kernels << "\n";
+      return 0;
+    }
+    if (!spool_dir.empty())  // the Slurm job's log names the node's choice
+      std::cerr << "granlab-sim: kernels " << kernels << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "granlab-sim: " << e.what() << "\n";
+    return 1;
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
