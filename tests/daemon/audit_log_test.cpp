@@ -4,44 +4,20 @@
 // filtered); and SQLite itself refuses to change or delete a recorded entry.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-
-#include "api_call.hpp"
-#include "daemon_test_support.hpp"
-#include "http/access_list.hpp"
-#include "http/api_handler.hpp"
-#include "pool/run_pool.hpp"
-#include "scene/sha256.hpp"
 #include "store/audit_log.hpp"
+#include "users_server.hpp"
 
 namespace granlab::daemon {
 namespace {
 
 using nlohmann::json;
-namespace fs = std::filesystem;
 
-struct AuditedServer {
-  test::TempDatabase tmp;
-  std::string token_file = tmp.path() + ".tokens";
-  Database db{tmp.path()};
-  JobStore jobs{db};
-  SeriesStore series{db};
-  JobService service{jobs, series, pool_executor(1)};
-  std::optional<ApiHandler> api;
-
-  AuditedServer() {
-    std::ofstream(token_file) << "alice submit sha256:" << sha256_hex("tok-alice") << "\n"
-                              << "bob read sha256:" << sha256_hex("tok-bob") << "\n"
-                              << "root admin sha256:" << sha256_hex("tok-root") << "\n";
-    fs::permissions(token_file, fs::perms::owner_read | fs::perms::owner_write);
-    api.emplace(service, jobs, series, db,
-                ApiInfo{"test", tmp.path(), "", false, AccessList::from_file(token_file)});
-  }
-  HttpResponse call(const std::string& method, const std::string& target, const std::string& token,
-                    const json& body = nullptr) {
-    return test::api_call(*api, method, target, token, body);
-  }
+// alice submits, bob reads, root is the admin.
+struct AuditedServer : test::UsersServer {
+  AuditedServer()
+      : UsersServer(test::token_line("alice", "submit", "tok-alice") +
+                    test::token_line("bob", "read", "tok-bob") +
+                    test::token_line("root", "admin", "tok-root")) {}
   json audit(const std::string& query = "") {
     const HttpResponse r = call("GET", "/v1/admin/audit" + query, "tok-root");
     EXPECT_EQ(r.status, 200) << r.body;
@@ -50,9 +26,7 @@ struct AuditedServer {
 };
 
 json endless_run() {
-  json scene = test::small_scene(2.0);
-  scene["run"]["measured_cycles"] = 1000;
-  return {{"kind", "run"}, {"scene", scene}};
+  return test::long_run_job();
 }
 
 TEST(AuditLog, EachActionIsRecordedWithWhoAndWhatTheyWereAnswered) {

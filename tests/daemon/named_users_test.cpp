@@ -10,66 +10,30 @@
 #include <fstream>
 #include <thread>
 
-#include "api_call.hpp"
-#include "daemon_test_support.hpp"
 #include "http/access_list.hpp"
-#include "http/api_handler.hpp"
-#include "pool/run_pool.hpp"
 #include "scene/sha256.hpp"
+#include "users_server.hpp"
 
 namespace granlab::daemon {
 namespace {
 
 using nlohmann::json;
-namespace fs = std::filesystem;
 
-struct UsersServer {
-  test::TempDatabase tmp;
-  std::string token_file = tmp.path() + ".tokens";
-  Database db{tmp.path()};
-  JobStore jobs{db};
-  SeriesStore series{db};
-  JobService service{jobs, series, pool_executor(1)};
-  std::optional<ApiHandler> api;
-
-  explicit UsersServer(const std::string& tokens) {
-    write(tokens);
-    api.emplace(service, jobs, series, db,
-                ApiInfo{"test", tmp.path(), "", false, AccessList::from_file(token_file)});
-  }
-  void write(const std::string& text) {
-    std::ofstream(token_file) << text;
-    fs::permissions(token_file, fs::perms::owner_read | fs::perms::owner_write);
-  }
-  HttpResponse call(const std::string& method, const std::string& target, const std::string& token,
-                    const json& body = nullptr) {
-    return test::api_call(*api, method, target, token, body);
-  }
-};
-
-std::string line(const std::string& name, const std::string& role, const std::string& token) {
-  return name + " " + role + " sha256:" + sha256_hex(token) + "\n";
-}
-
-// Long enough not to end before it is cancelled.
-json long_job() {
-  json scene = test::small_scene(2.0);
-  scene["run"]["measured_cycles"] = 1000;
-  return {{"kind", "run"}, {"scene", scene}};
-}
+using test::UsersServer;
 
 TEST(NamedUsers, RolesOwnersAndTheRefusalThatNamesTheOwner) {
-  UsersServer s("# the lab's tokens\n" + line("alice", "submit", "tok-a") +
-                line("bob", "read", "tok-b") + line("carol", "submit", "tok-c") +
-                line("dana", "admin", "tok-d"));
-  const HttpResponse a = s.call("POST", "/v1/jobs", "tok-a", long_job());
+  UsersServer s("# the lab's tokens\n" + test::token_line("alice", "submit", "tok-a") +
+                test::token_line("bob", "read", "tok-b") +
+                test::token_line("carol", "submit", "tok-c") +
+                test::token_line("dana", "admin", "tok-d"));
+  const HttpResponse a = s.call("POST", "/v1/jobs", "tok-a", test::long_run_job());
   ASSERT_EQ(a.status, 202) << a.body;
   const std::int64_t job = json::parse(a.body)["id"];
   EXPECT_EQ(json::parse(a.body)["owner"], "alice");
   EXPECT_EQ(s.jobs.job(job)->owner, "alice");
   // bob reads, and only reads.
   EXPECT_EQ(s.call("GET", "/v1/jobs/" + std::to_string(job), "tok-b").status, 200);
-  const HttpResponse bob = s.call("POST", "/v1/jobs", "tok-b", long_job());
+  const HttpResponse bob = s.call("POST", "/v1/jobs", "tok-b", test::long_run_job());
   EXPECT_EQ(bob.status, 403);
   EXPECT_NE(bob.body.find("needs the submit role; bob has read"), std::string::npos) << bob.body;
   // carol may not cancel alice's job, and is told whose it is.
@@ -89,7 +53,8 @@ TEST(NamedUsers, RolesOwnersAndTheRefusalThatNamesTheOwner) {
   EXPECT_EQ(s.call("POST", "/v1/admin/backup", "tok-c").status, 403);
   EXPECT_EQ(s.call("POST", "/v1/jobs/" + std::to_string(job) + "/cancel", "tok-d").status, 200);
   // Her own she may cancel.
-  const std::int64_t own = json::parse(s.call("POST", "/v1/jobs", "tok-c", long_job()).body)["id"];
+  const std::int64_t own =
+      json::parse(s.call("POST", "/v1/jobs", "tok-c", test::long_run_job()).body)["id"];
   EXPECT_EQ(s.call("POST", "/v1/jobs/" + std::to_string(own) + "/cancel", "tok-c").status, 200);
 }
 

@@ -70,17 +70,23 @@ def resolve(server: Optional[str], token: Optional[str]) -> Tuple[str, Optional[
 _UNITS = {"m": 1.0, "cm": 1e-2, "mm": 1e-3}
 
 
+def _with_unit(value: Any, name: str, units: Dict[str, float], default: str,
+               allowed: str) -> float:
+    """A number, or a text of a number and one of `units` (`default` when none) -> the number
+    times the unit's factor."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return float(value)
+    if isinstance(value, str):
+        m = re.fullmatch(r"\s*([0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(%s)?\s*" % "|".join(units),
+                         value)
+        if m:
+            return float(m.group(1)) * units[m.group(2) or default]
+    raise InvalidArgument(name, value, allowed)
+
+
 def length(value: Any, name: str) -> float:
     """3cm, "30mm", 0.03 (m) -> metres > 0."""
-    if isinstance(value, (int, float)) and not isinstance(value, bool):
-        metres = float(value)
-    elif isinstance(value, str):
-        m = re.fullmatch(r"\s*([0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(m|cm|mm)?\s*", value)
-        if not m:
-            raise InvalidArgument(name, value, "a length such as 3cm, 30mm or 0.03 (m)")
-        metres = float(m.group(1)) * _UNITS[m.group(2) or "m"]
-    else:
-        raise InvalidArgument(name, value, "a length such as 3cm, 30mm or 0.03 (m)")
+    metres = _with_unit(value, name, _UNITS, "m", "a length such as 3cm, 30mm or 0.03 (m)")
     if not metres > 0 or metres != metres or metres == float("inf"):
         raise InvalidArgument(name, value, "a length > 0")
     return metres
@@ -107,15 +113,8 @@ _SECONDS = {"s": 1.0, "m": 60.0, "h": 3600.0, "d": 86400.0}
 
 def duration(value: Any, name: str) -> float:
     """ "90d", "12h", "30m", "45s" or seconds -> seconds >= 0, as the CLI reads them."""
-    if isinstance(value, (int, float)) and not isinstance(value, bool):
-        seconds = float(value)
-    elif isinstance(value, str):
-        m = re.fullmatch(r"\s*([0-9]*\.?[0-9]+)\s*(s|m|h|d)?\s*", value)
-        if not m:
-            raise InvalidArgument(name, value, "a duration such as 90d, 12h, 30m, 45s or seconds")
-        seconds = float(m.group(1)) * _SECONDS[m.group(2) or "s"]
-    else:
-        raise InvalidArgument(name, value, "a duration such as 90d, 12h, 30m, 45s or seconds")
+    seconds = _with_unit(value, name, _SECONDS, "s",
+                         "a duration such as 90d, 12h, 30m, 45s or seconds")
     if not seconds >= 0 or seconds == float("inf"):
         raise InvalidArgument(name, value, "a duration >= 0")
     return seconds
