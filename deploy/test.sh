@@ -19,8 +19,10 @@ done
 # Line tables only (-g1): backtraces keep file:line, the build takes ~25 % less time, and the
 # code is the same (debug info never changes what GCC generates). Unity batches around the
 # engine (cmake/granlab_unity.cmake): shared headers compiled once per batch of 8 files.
+# The package configuration (no -march=native: the kernels' copies chosen at run time), so the
+# tests run what the .deb installs, and the QEMU test can run the binaries as other CPUs.
 cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DGRANLAB_UNITY=ON
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DGRANLAB_UNITY=ON -DGRANLAB_NATIVE=OFF
 cmake --build "$build" --parallel "$(nproc)"
 # The Slurm executor's tests (label slurm) run against a real single-node cluster on this
 # machine; brought down afterwards if this script brought it up. It needs root.
@@ -44,7 +46,7 @@ san=$build-sanitize
 # -O1 with line tables: a 10.5 min build on 2 cores instead of ~12.5 min at -O2 -g, line numbers
 # still in reports; the engine stays at -O3 whatever the build type, scene and analysis at -O1.
 cmake -S "$top" -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-  -DGRANLAB_SANITIZE=ON -DGRANLAB_BUILD_BENCH=OFF -DGRANLAB_UNITY=ON \
+  -DGRANLAB_SANITIZE=ON -DGRANLAB_BUILD_BENCH=OFF -DGRANLAB_UNITY=ON -DGRANLAB_NATIVE=OFF \
   -DGRANLAB_SIMD_TARGETS=avx512  # the kernels twice, not three times: scalar and the widest
 cmake --build "$san" --parallel "$(nproc)" \
   --target granlab_tests granlab_hard_case_tests granlabd_tests scene_fuzz_replay http_fuzz_replay

@@ -169,8 +169,10 @@ add_test(NAME simd_objects
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/simd/simd_objects_check.py
           ${CMAKE_OBJDUMP} ${granlab_simd_objects})
 add_test(NAME simd_qemu
-  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/simd/qemu_cpu_test.py ${CMAKE_BINARY_DIR})
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/simd/qemu_cpu_test.py ${CMAKE_BINARY_DIR}
+          ${GRANLAB_NATIVE})
 set_tests_properties(simd_objects simd_qemu PROPERTIES LABELS process)
+set_tests_properties(simd_qemu PROPERTIES SKIP_RETURN_CODE 77)
 
 add_test(NAME layering
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py

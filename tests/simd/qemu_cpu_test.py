@@ -5,7 +5,10 @@ path that CPU has (--version and the summary's "simd" say which), never an illeg
 instruction, and end a driven run on exactly the grains the native run ends on; GRANLAB_SIMD
 naming a path the CPU lacks is an error message.
 
-  qemu_cpu_test.py BUILD"""
+  qemu_cpu_test.py BUILD NATIVE
+
+NATIVE: the build's GRANLAB_NATIVE. A -march=native build runs only on CPUs like the build
+machine's, the whole program and not only the kernels: skipped (exit 77)."""
 import hashlib
 import json
 import os
@@ -38,6 +41,9 @@ def final_state(prefix, sim, work, tag):
 
 def main():
     build = sys.argv[1]
+    if len(sys.argv) > 2 and sys.argv[2].upper() in ("ON", "1", "TRUE", "YES"):
+        print("skipped: built with GRANLAB_NATIVE=ON (-march=native), which runs only on this CPU")
+        return 77
     sim = os.path.join(build, "server", "granlab-sim")
     qemu = "/usr/bin/qemu-x86_64"
     if not os.path.exists(qemu):

@@ -36,7 +36,9 @@ def functions(objdump, path):
 
 
 def main():
-    objdump, objects = sys.argv[1], sys.argv[2:]
+    # ctest passes each copy's objects as one ;-separated argument ($<TARGET_OBJECTS:...>).
+    objdump = sys.argv[1]
+    objects = [o for arg in sys.argv[2:] for o in arg.split(";") if o]
     problems, wide_own = [], 0
     for path in objects:
         target = "avx512" if "kernels_avx512" in path else "avx2" if "kernels_avx2" in path else "scalar"
