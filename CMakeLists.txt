@@ -9,7 +9,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(GRANLAB_NATIVE "Tune the engine for this machine's CPU (-march=native)" ON)
+# OFF: the kernels' scalar/avx2/avx512 copies, chosen at run time, run as fast as -march=native
+# (docs/PERFORMANCE.md, "The package build against the native one"), and on any x86-64.
+option(GRANLAB_NATIVE "Compile everything for this machine's CPU (-march=native)" OFF)
 option(GRANLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRANLAB_BUILD_BENCH "Build the benchmarks" ON)
 

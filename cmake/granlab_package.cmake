@@ -1,7 +1,7 @@
 # Installation and the Debian package: `cmake --build BUILD && (cd BUILD && cpack -G DEB)`.
 # The binaries, granlabd's systemd unit, its config file with every setting documented, man
-# pages generated from each program's --help, and the docs a server's admin needs. A package
-# for other machines is built with -DGRANLAB_NATIVE=OFF (no -march=native); docs/deploy.md.
+# pages generated from each program's --help, and the docs a server's admin needs. The default
+# GRANLAB_NATIVE=OFF builds it for any x86-64 machine (docs/deploy.md).
 include(GNUInstallDirs)
 install(TARGETS granlabd granlab granlab-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES deploy/systemd/granlabd.service DESTINATION lib/systemd/system)

@@ -66,6 +66,8 @@ target_link_libraries(granlab_engine PUBLIC granlab_scene PRIVATE Eigen3::Eigen)
 # always compiled: every x86-64 runs it.
 set(GRANLAB_SIMD_TARGETS "avx2;avx512" CACHE STRING
     "Vector copies of the engine's kernels besides scalar (avx2, avx512)")
+set(GRANLAB_SIMD_TUNE "znver3" CACHE STRING
+    "-mtune of the vector copies in a GRANLAB_NATIVE=OFF build (empty: the compiler's generic)")
 foreach(target scalar ${GRANLAB_SIMD_TARGETS})
   if(NOT target MATCHES "^(scalar|avx2|avx512)$")
     message(FATAL_ERROR "GRANLAB_SIMD_TARGETS: ${target} is not avx2 or avx512")
@@ -84,6 +86,12 @@ foreach(target scalar ${GRANLAB_SIMD_TARGETS})
   target_sources(granlab_engine PRIVATE $<TARGET_OBJECTS:granlab_kernels_${target}>)
   if(NOT target STREQUAL "scalar")
     target_compile_definitions(granlab_engine PUBLIC GRANLAB_SIMD_HAVE_${target})
+    # Tuning (scheduling, alignment) changes no instruction set and no result. Generic tuning
+    # cost the avx512 copy 5 % (Verlet) and 9 % (Gear) at rest on Zen 5 (docs/PERFORMANCE.md,
+    # "The package build against the native one"); GCC 12 knows no Zen 4 or 5.
+    if(NOT GRANLAB_NATIVE AND GRANLAB_SIMD_TUNE)
+      target_compile_options(granlab_kernels_${target} PRIVATE -mtune=${GRANLAB_SIMD_TUNE})
+    endif()
   endif()
 endforeach()
 

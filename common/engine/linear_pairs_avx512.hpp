@@ -36,7 +36,7 @@ using lanes::SumRecord;
 using lanes::WallConstants;
 
 // -x, as unary minus: the sign bit flipped (an integer xor: _mm512_xor_pd needs AVX-512DQ).
-inline __m512d negate(__m512d x) {
+GRANLAB_SIMD_INLINE __m512d negate(__m512d x) {
   return _mm512_castsi512_pd(
       _mm512_xor_si512(_mm512_castpd_si512(x), _mm512_set1_epi64(std::int64_t(1) << 63)));
 }
@@ -116,8 +116,8 @@ inline void add_pair_terms(const PairTerms* t, const std::uint32_t* pi, const st
 }
 
 // Eight grains' records as four vectors, lane l from grain index[l].
-inline void load_eight(const Operand* g, const std::uint32_t* index, __m512d& vx, __m512d& vy,
-                       __m512d& w, __m512d& r) {
+GRANLAB_SIMD_INLINE void load_eight(const Operand* g, const std::uint32_t* index, __m512d& vx,
+                                    __m512d& vy, __m512d& w, __m512d& r) {
   __m512d t[4];
   for (int l = 0; l < 4; ++l)
     t[l] = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(&g[index[l]].vx)),
@@ -133,7 +133,8 @@ inline void load_eight(const Operand* g, const std::uint32_t* index, __m512d& vx
 }
 
 // Four vectors of eight pairs' terms back to one record per pair.
-inline void store_eight(__m512d cx, __m512d cy, __m512d ti, __m512d tj, PairTerms* out) {
+GRANLAB_SIMD_INLINE void store_eight(__m512d cx, __m512d cy, __m512d ti, __m512d tj,
+                                     PairTerms* out) {
   const __m512i even = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
   const __m512i odd = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
   const __m512d u0 = _mm512_permutex2var_pd(cx, even, ti), u2 = _mm512_permutex2var_pd(cx, odd, ti);
@@ -150,8 +151,8 @@ inline void store_eight(__m512d cx, __m512d cy, __m512d ti, __m512d tj, PairTerm
 // velocity vs: F_t = std::clamp(-gamma_s vs, -cap, cap) with cap = mu |F_n| (v < -cap ? -cap :
 // (cap < v ? cap : v)), and the force c = F_n n + F_t s: cx = fn nx - ft ny, cy = fn ny + ft nx.
 template <bool Clip>
-inline void contact_force(__m512d fn, __m512d vs, __m512d nx, __m512d ny, __m512d mu,
-                          __m512d gamma_s, __m512d& cx, __m512d& cy, __m512d& ft) {
+GRANLAB_SIMD_INLINE void contact_force(__m512d fn, __m512d vs, __m512d nx, __m512d ny, __m512d mu,
+                                       __m512d gamma_s, __m512d& cx, __m512d& cy, __m512d& ft) {
   const __m512d zero = _mm512_setzero_pd();
   if constexpr (Clip) fn = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(fn, zero, _CMP_LT_OQ), fn, zero);
   const __m512d cap = _mm512_mul_pd(mu, _mm512_abs_pd(fn)), low = negate(cap);
@@ -165,9 +166,10 @@ inline void contact_force(__m512d fn, __m512d vs, __m512d nx, __m512d ny, __m512
 // F_t of the spring from F_n (clipped if asked) and vs, the slots read and (but for a second
 // evaluation at the same step, and the padding lanes) written; then c = F_n n + F_t s.
 template <bool Clip>
-inline void spring_contact_force(__m512d fn, __m512d vs, __m512d nx, __m512d ny, __m512d mu,
-                                 __m512d gamma, __m256i slot, __mmask8 lanes, const SpringLanes& sp,
-                                 __m512d& cx, __m512d& cy, __m512d& ft) {
+GRANLAB_SIMD_INLINE void spring_contact_force(__m512d fn, __m512d vs, __m512d nx, __m512d ny,
+                                              __m512d mu, __m512d gamma, __m256i slot,
+                                              __mmask8 lanes, const SpringLanes& sp, __m512d& cx,
+                                              __m512d& cy, __m512d& ft) {
   const __m512d zero = _mm512_setzero_pd();
   if constexpr (Clip) fn = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(fn, zero, _CMP_LT_OQ), fn, zero);
   const __m256i at = _mm256_slli_epi32(slot, 1);  // in doubles: a slot is two
@@ -202,8 +204,8 @@ inline void spring_contact_force(__m512d fn, __m512d vs, __m512d nx, __m512d ny,
 
 // The distance and the unit normal of eight separations, as ContactForceKernel::Touching::normals
 // takes them: d = sqrt(d2), n = (dx, dy) * (1 / d) (each correctly rounded: the same bits).
-inline void unit_normal(const double* dx, const double* dy, const double* d2, __m512d& nx,
-                        __m512d& ny, __m512d& d) {
+GRANLAB_SIMD_INLINE void unit_normal(const double* dx, const double* dy, const double* d2,
+                                     __m512d& nx, __m512d& ny, __m512d& d) {
   d = _mm512_sqrt_pd(_mm512_loadu_pd(d2));
   const __m512d inv = _mm512_div_pd(_mm512_set1_pd(1.0), d);
   nx = _mm512_mul_pd(_mm512_loadu_pd(dx), inv);

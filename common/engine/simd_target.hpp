@@ -41,6 +41,10 @@
 #define GRANLAB_SIMD_PRAGMA
 #endif
 
+// The small vector helpers of a pass, inlined whatever GCC's size limits say: out of line they
+// pass their vectors through memory, and GCC decides differently under each -mtune.
+#define GRANLAB_SIMD_INLINE [[gnu::always_inline]] inline
+
 // Around the per-target includes and definitions of a per-target file.
 #define GRANLAB_SIMD_BEGIN _Pragma("GCC push_options") GRANLAB_SIMD_PRAGMA
 #define GRANLAB_SIMD_END _Pragma("GCC pop_options")
