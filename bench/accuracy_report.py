@@ -213,9 +213,10 @@ plot "{data.name}" using 1:2 with points pt 7 ps 1.3, \\
 def transients(w, docs):
     """Which presets' points near f_c are transients: the study's slow chains measured how long
     the layer takes to settle after a step in f (docs/reproduction/results.json)."""
-    for name, path in (("quick", os.path.join(docs, "reproduction", "results.json")),
-                       ("stiff", os.path.join(docs, "reproduction", "stiff", "reproduction",
-                                              "results.json"))):
+    for name, path, report in (
+            ("quick", os.path.join(docs, "reproduction", "results.json"), "docs/REPRODUCTION.md"),
+            ("stiff", os.path.join(docs, "reproduction", "stiff", "reproduction", "results.json"),
+             "docs/reproduction/stiff/REPRODUCTION.md")):
         if not os.path.exists(path):
             continue
         slow = json.load(open(path)).get("hysteresis_slow") or {}
@@ -235,7 +236,7 @@ def transients(w, docs):
             cells.append(f"ε = {eps:+.2f}: {cyc[len(cyc) // 2]}{'+' if lower else ''} cycles "
                          f"(median of {len(rs)})")
         w(f"After a step in f the layer took this long to settle (the study's slow chains at "
-          f"3 cm, `docs/REPRODUCTION.md`; cycles until T_gran's 4-cycle means stay within 3σ of "
+          f"3 cm, `{report}`; cycles until T_gran's 4-cycle means stay within 3σ of "
           f"its last 12 cycles; a frozen step: the cycle it went solid): " + "; ".join(cells) +
           ".")
         if slower.get("epsilon_range"):
