@@ -83,7 +83,10 @@ EOF
       while daemon_alive; do sleep 0.2; done
     fi
     eval "$("$cluster" env)"
-    squeue -h -o '%i %j' | awk '$2 ~ /^granlab-/ {print $1}' | xargs -r scancel
+    # Only this database's jobs: another granlabd may share the cluster (the CI's Slurm tests
+    # on the dev cluster did, and lost their queued jobs to a cancel by name).
+    [ -f "$db" ] && sqlite3 "$db" "SELECT slurm_job_id FROM slurm_runs WHERE slurm_job_id > 0" |
+      xargs -r scancel
     # Without their Slurm jobs the runs are the database's: the next start requeues them, and
     # each continues from its last stored checkpoint (on this machine or another).
     [ -f "$db" ] && sqlite3 "$db" "DELETE FROM slurm_runs"
