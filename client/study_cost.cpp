@@ -75,7 +75,7 @@ std::string paper_estimate(const json& r, const json& beside) {
 
 json study_cost(const StudyStatus& status) {
   json parts = json::object();
-  double cpu = 0, longest_chain = 0, base_wall = 0, base_cpu = 0;
+  double cpu = 0, longest_chain = 0, base_wall = 0, base_cpu = 0, longest_search = 0;
   long long runs = 0, cached = 0, unpriced = 0;
   // A run served from the store cost nothing itself: it counts its source's CPU when the source
   // is one of the study's runs (else it is counted as unpriced).
@@ -106,26 +106,31 @@ json study_cost(const StudyStatus& status) {
     cpu += item;
     if (job.request.is_object() && job.request.value("chain", false))
       longest_chain = std::max(longest_chain, item);
+    if (!has_prefix(key, kFcSearchPrefix)) continue;
+    // A search's critical path: the runs one decision planned (the same creation time) run side
+    // by side, each batch as long as its longest run, one batch after another. Not its measured
+    // wall, which holds the pauses of a search resumed across sittings.
+    std::map<std::string, double> batches;
+    for (const api::RunReply& r : job.runs) {
+      double c = run_cpu(r);
+      if (r.cached) {
+        const auto it = r.cached_from ? computed.find(*r.cached_from) : computed.end();
+        c = it != computed.end() ? it->second : 0.0;
+      }
+      double& longest = batches[r.created];
+      longest = std::max(longest, c);
+    }
+    double path = 0;
+    for (const auto& [created, longest] : batches) path += longest;
+    longest_search = std::max(longest_search, path);
     if (key == amplitude_key(kBaseAmplitude)) {
       base_cpu = item;
-      // Its critical path: the runs one decision planned (the same creation time) run side by
-      // side, each batch as long as its longest run, one batch after another. Not its measured
-      // wall, which holds the pauses of a search resumed across sittings.
-      std::map<std::string, double> batches;
-      for (const api::RunReply& r : job.runs) {
-        double c = run_cpu(r);
-        if (r.cached) {
-          const auto it = r.cached_from ? computed.find(*r.cached_from) : computed.end();
-          c = it != computed.end() ? it->second : 0.0;
-        }
-        double& longest = batches[r.created];
-        longest = std::max(longest, c);
-      }
-      for (const auto& [created, longest] : batches) base_wall += longest;
+      base_wall = path;
     }
   }
-  // The 3 cm search's critical path, then its longest chain, run for run.
-  const double serial = base_wall + longest_chain;
+  // The 3 cm search's critical path, then its longest chain, run for run; or the longest
+  // search's, when that is longer (a study of other amplitudes has no 3 cm search).
+  const double serial = std::max(base_wall + longest_chain, longest_search);
   json wall = json::object();
   for (int cores : {2, 64}) wall[std::to_string(cores)] = std::max(cpu / cores, serial);
   return {{"cpu_seconds", cpu},
@@ -136,6 +141,7 @@ json study_cost(const StudyStatus& status) {
           {"serial_seconds", serial},
           {"longest_chain_cpu_seconds", longest_chain},
           {"base_search_wall_seconds", base_wall},
+          {"longest_search_wall_seconds", longest_search},
           {"base_search_cpu_seconds", base_cpu},
           {"wall_seconds", wall}};
 }
@@ -180,7 +186,7 @@ void study_cost_markdown(std::ostream& out, const json& r, const json& beside) {
       << "\nWall estimates: the larger of CPU / cores and the serial part: the 3 cm search's "
          "critical path (each batch of runs it planned together as long as its longest run, the "
          "batches one after another) plus the longest chained sweep, whose runs follow one "
-         "another ("
+         "another, or the longest search's critical path if that is longer ("
       << hours(c["serial_seconds"]) << " here).\n";
 }
 
