@@ -80,6 +80,13 @@ class TestReproduce:
     def test_results_json_has_every_number_the_issue_names(self, study):
         r = study["results"]
         assert r["preset"] == "quick" and r["cost"]["runs"] > 0
+        # No amount of cores makes the study shorter than its serial part, and that part holds
+        # every search's critical path (a study without 3 cm read none, issue 37).
+        c = r["cost"]
+        assert c["longest_search_wall_seconds"] >= c["base_search_wall_seconds"] > 0, c
+        assert c["serial_seconds"] >= c["longest_search_wall_seconds"], c
+        assert c["serial_seconds"] >= c["base_search_wall_seconds"] + c["longest_chain_cpu_seconds"], c
+        assert c["wall_seconds"]["64"] >= c["serial_seconds"], c
         assert [a["A0_m"] for a in r["amplitudes"]] == [0.01, 0.03, 0.07]
         for a in r["amplitudes"]:
             assert set(a["fc"]) == {"value", "sigma"} and a["fc"]["value"] > 0, a
